@@ -1,0 +1,48 @@
+# The two commands of the README, and the developer's others. Each installs what is missing
+# (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
+.PHONY: sim test bench cross format tidy deps host armel armhf clean
+
+JOBS ?= $(shell nproc)
+ARMEL_SIZE = arm-linux-gnueabi-size
+
+deps:
+	@bash scripts/deps.sh
+
+host: deps
+	@cmake --preset host >/dev/null
+	@cmake --build --preset host -j $(JOBS)
+
+armel: deps
+	@cmake --preset armel >/dev/null
+	@cmake --build --preset armel -j $(JOBS)
+
+armhf: deps
+	@cmake --preset armhf >/dev/null
+	@cmake --build --preset armhf -j $(JOBS)
+
+sim: host
+	@bash scripts/run-sim.sh
+
+test: host armel
+	@echo "== host suite"
+	@ctest --preset host
+	@echo "== armel suite (qemu-arm)"
+	@ctest --preset armel
+	@echo "== stride_core size, armel (text data bss dec hex)"
+	@$(ARMEL_SIZE) -t build/armel/src/libstride_core.a | tail -n 1
+
+cross: armel armhf
+	@ctest --preset armhf
+	@for a in armel armhf; do echo "== $$a"; arm-linux-gnueabi-size -t build/$$a/src/libstride_core.a | tail -n 1; done
+
+bench: host
+	@bash scripts/run-bench.sh
+
+format:
+	@git ls-files '*.h' '*.cpp' | xargs clang-format -i
+
+tidy: host
+	@git ls-files 'src/*.cpp' | xargs clang-tidy -p build --quiet
+
+clean:
+	@rm -rf build

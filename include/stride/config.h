@@ -1,0 +1,29 @@
+// Compile-time capacities of the core. Every fixed-size buffer in Stride is sized from here,
+// so a board with less memory changes one file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace stride::config {
+
+// Vision (paper §2).
+inline constexpr std::size_t kMaxImageWidth = 640;
+inline constexpr std::size_t kMaxImageHeight = 480;
+inline constexpr std::size_t kMaxImagePixels = kMaxImageWidth * kMaxImageHeight;
+inline constexpr std::size_t kMaxColors = 16;  // two bits (seed, grow) per colour in 32-bit masks
+inline constexpr std::size_t kMaxBlobs = 256;
+inline constexpr std::size_t kMaxLambdaRows = 16;
+
+// Robot (method.md §10).
+inline constexpr std::size_t kNumJoints = 24;
+inline constexpr std::size_t kNumLegJoints = 12;
+
+// Gait and motion library (paper §3.1-3.3).
+inline constexpr std::size_t kMaxKeyframes = 64;
+inline constexpr std::size_t kMaxMotions = 16;
+
+// Local planner (paper §3.3).
+inline constexpr std::size_t kMaxHorizon = 8;
+
+}  // namespace stride::config

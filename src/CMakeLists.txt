@@ -1,0 +1,44 @@
+# stride_core: the allocation-free, exception-free core, one static archive.
+# Each part (vision, gait, planner, decision, hal) is an OBJECT library of its own, so its tests
+# link only what they need; libstride_core.a is the union of all parts' objects.
+
+# Headers and flags every core part compiles with.
+add_library(stride_core_interface INTERFACE)
+target_include_directories(stride_core_interface INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_link_libraries(stride_core_interface INTERFACE stride_eigen)
+target_compile_features(stride_core_interface INTERFACE cxx_std_17)
+
+# stride_add_core_part(<part> SOURCES <files...> [DEPENDS <other parts...>])
+# Defines target stride_<part>. Consumers of a part (its tests) link stride_<part> and, since
+# object files do not travel transitively, the parts it DEPENDS on are linked in for them.
+function(stride_add_core_part part)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(stride_${part}_objects OBJECT ${ARG_SOURCES})
+  target_link_libraries(stride_${part}_objects PUBLIC stride_core_interface
+                                               PRIVATE stride_core_flags)
+  foreach(dep IN LISTS ARG_DEPENDS)
+    target_link_libraries(stride_${part}_objects PUBLIC stride_${dep}_objects)
+  endforeach()
+  add_library(stride_${part} STATIC $<TARGET_OBJECTS:stride_${part}_objects>)
+  target_link_libraries(stride_${part} PUBLIC stride_core_interface)
+  foreach(dep IN LISTS ARG_DEPENDS)
+    target_link_libraries(stride_${part} PUBLIC stride_${dep})
+  endforeach()
+  set_property(GLOBAL APPEND PROPERTY STRIDE_CORE_PARTS ${part})
+endfunction()
+
+# Dependency order: hal -> decision -> planner -> gait -> vision / math (header-only).
+foreach(part IN ITEMS vision gait planner decision hal)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
+
+get_property(parts GLOBAL PROPERTY STRIDE_CORE_PARTS)
+set(core_objects)
+foreach(part IN LISTS parts)
+  list(APPEND core_objects $<TARGET_OBJECTS:stride_${part}_objects>)
+endforeach()
+add_library(stride_core STATIC ${core_objects})
+target_link_libraries(stride_core PUBLIC stride_core_interface)
+set_target_properties(stride_core PROPERTIES LINKER_LANGUAGE CXX)

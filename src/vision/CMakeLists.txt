@@ -1,0 +1,3 @@
+stride_add_core_part(vision SOURCES
+  color_space.cpp
+)

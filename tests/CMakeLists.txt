@@ -1,0 +1,11 @@
+include(StrideTesting)
+
+# Shared test support: the error-hook fixture and the paths of the test data.
+add_library(stride_test_support STATIC support/core_errors.cpp)
+target_include_directories(stride_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(stride_test_support PUBLIC stride_core_interface GTest::gtest)
+target_compile_definitions(stride_test_support PUBLIC
+  STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STRIDE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+stride_add_subdirectories()

@@ -1,0 +1,1 @@
+stride_add_test(color_space_test SOURCES color_space_test.cpp LIBS stride_vision)
