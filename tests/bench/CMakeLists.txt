@@ -1,1 +1,1 @@
-stride_add_bench(color_space_bench SOURCES color_space_bench.cpp LIBS stride_vision stride_opencv)
+stride_add_subdirectories()
