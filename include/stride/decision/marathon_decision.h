@@ -1,0 +1,111 @@
+// The marathon decision of method.md §9 (paper §3.4, steps 1-8): from what vision saw of the
+// line (and of an arrow marker at a gap) and from the tilt sensor, choose what the robot does
+// next and where the local planner should aim. Pure logic: no devices, no heap.
+//
+// All cues are in the robot's ground frame at the decision instant: x forward, y left, angles
+// counter-clockwise (left) positive.
+#pragma once
+
+#include <cstdint>
+
+#include "stride/status.h"
+
+namespace stride::decision {
+
+/// What vision reports about the line this cycle.
+struct LineCue {
+  bool found = false;
+  float offset_m = 0.0f;     // lateral position of the line's centre beside the robot (+: left)
+  float heading_rad = 0.0f;  // direction of the line's near part relative to the robot's heading
+  float curve_rad = 0.0f;    // alpha: far part's direction minus near part's (+: bends left)
+};
+
+enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
+
+/// An arrow marker at a gap, as vision reports it.
+struct MarkerCue {
+  bool found = false;
+  MarkerDirection direction = MarkerDirection::kNone;
+};
+
+/// Trunk tilt from the tilt sensor.
+struct TiltCue {
+  float roll_rad = 0.0f;
+  float pitch_rad = 0.0f;
+};
+
+/// Constant parameters of the decision; every distance in metres, every angle in radians.
+struct MarathonParams {
+  float correction_offset_m = 0.05f;     // |offset| above this: correct toward the line (step 5)
+  float heading_tolerance_rad = 0.17f;   // |heading| above this: turn to the line's direction
+  float curve_threshold_rad = 0.20f;     // |alpha| above this: the curve gait (step 6)
+  float warning_offset_m = 0.30f;        // the paper's yellow positions: warn in telemetry
+  float violation_offset_m = 0.50f;      // the rule: leaving the track
+  float lookahead_m = 0.20f;             // local goal this far along the line
+  float fall_tilt_rad = 0.70f;           // |roll| or |pitch| above this: fallen
+  std::uint16_t search_cycles_max = 12;  // bounded search for a lost line, then stop
+  std::uint16_t gap_cycles_max = 60;     // bounded walk across a gap (2 m at ~4 cm a step)
+  std::uint16_t gap_turn_cycles = 6;     // turning cycles for a left/right marker (~90 deg)
+};
+
+/// Check of the parameters' consistency: kInvalidArgument when a band or bound is not positive
+/// or the bands are out of order (correction < warning < violation).
+Status validate(const MarathonParams& params);
+
+/// What the decision is doing.
+enum class Mode : std::uint8_t {
+  kFollow,    // on the line, walking along it (steps 2, 7)
+  kCorrect,   // off the line or misaligned: turning or side-stepping back (step 5)
+  kCurve,     // the line ahead bends: curve gait (step 6)
+  kSearch,    // line lost, no marker: bounded turning search
+  kCrossGap,  // line lost after an arrow marker: walking across in its direction
+  kLost,      // the search ran out: stopped
+  kFallen,    // the tilt says the robot is down: stopped
+  kFinished,  // the finish line was crossed (step 8): stopped
+};
+
+/// The basic motion the decision asks for when the planner is not used (or as its fallback).
+enum class Intent : std::uint8_t {
+  kForward,
+  kTurnLeft,
+  kTurnRight,
+  kSideLeft,
+  kSideRight,
+  kCurveLeft,
+  kCurveRight,
+  kStop,
+};
+
+/// One cycle's decision.
+struct Decision {
+  Mode mode = Mode::kFollow;
+  Intent intent = Intent::kStop;
+  bool warning = false;    // |offset| beyond the warning band (telemetry)
+  bool violation = false;  // |offset| beyond the violation band, as far as vision can tell
+  bool plan = false;       // true: let the local planner reach the goal below
+  float goal_x_m = 0.0f;   // local goal for the planner (robot frame)
+  float goal_y_m = 0.0f;
+  float goal_theta_rad = 0.0f;
+};
+
+/// Mutable state carried between cycles; start from a default-constructed one.
+struct MarathonState {
+  Mode mode = Mode::kFollow;
+  float last_offset_m = 0.0f;  // where the line was last seen, to search toward it
+  MarkerDirection marker = MarkerDirection::kNone;  // last marker seen, until the line returns
+  std::uint16_t search_cycles = 0;
+  std::uint16_t gap_cycles = 0;
+  std::uint32_t cycles = 0;
+};
+
+/// One decision cycle. `finish_crossed` comes from outside (the referee, or the simulator's
+/// track): the robot cannot see the finish itself. Stopped modes (kLost, kFallen, kFinished)
+/// are final and keep answering kStop.
+Decision decide(const MarathonParams& params, MarathonState& state, const LineCue& line,
+                const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed);
+
+/// Short stable names for telemetry and JSON.
+const char* to_string(Mode mode);
+const char* to_string(Intent intent);
+
+}  // namespace stride::decision

@@ -1,0 +1,1 @@
+stride_add_test(marathon_decision_test SOURCES marathon_decision_test.cpp LIBS stride_decision)

@@ -1,0 +1,138 @@
+// The marathon decision (method.md §9, paper steps 1-8) on hand-made cues.
+#include "stride/decision/marathon_decision.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core_errors.h"
+
+namespace stride::decision {
+namespace {
+
+class MarathonDecisionTest : public test::CoreTest {
+ protected:
+  Decision step(const LineCue& line, const MarkerCue& marker = {}, const TiltCue& tilt = {},
+                bool finish = false) {
+    return decide(params_, state_, line, marker, tilt, finish);
+  }
+  static LineCue on_line(float offset_m, float heading_rad = 0.0f, float curve_rad = 0.0f) {
+    LineCue cue;
+    cue.found = true;
+    cue.offset_m = offset_m;
+    cue.heading_rad = heading_rad;
+    cue.curve_rad = curve_rad;
+    return cue;
+  }
+  MarathonParams params_;
+  MarathonState state_;
+};
+
+TEST_F(MarathonDecisionTest, CentredOnAStraightLineWalksForwardAlongIt) {
+  const Decision d = step(on_line(0.01f));
+  EXPECT_EQ(d.mode, Mode::kFollow);
+  EXPECT_EQ(d.intent, Intent::kForward);
+  EXPECT_TRUE(d.plan);
+  EXPECT_NEAR(d.goal_x_m, params_.lookahead_m, 1e-6f);
+  EXPECT_NEAR(d.goal_y_m, 0.01f, 1e-6f);
+  EXPECT_FALSE(d.warning);
+}
+
+TEST_F(MarathonDecisionTest, OffsetBeyondTheCorrectionBandStepsTowardTheLine) {
+  EXPECT_EQ(step(on_line(0.12f)).intent, Intent::kSideLeft);
+  EXPECT_EQ(step(on_line(-0.12f)).intent, Intent::kSideRight);
+  EXPECT_EQ(state_.mode, Mode::kCorrect);
+}
+
+TEST_F(MarathonDecisionTest, MisalignedHeadingTurnsToTheLinesDirection) {
+  EXPECT_EQ(step(on_line(0.0f, 0.4f)).intent, Intent::kTurnLeft);
+  EXPECT_EQ(step(on_line(0.0f, -0.4f)).intent, Intent::kTurnRight);
+}
+
+TEST_F(MarathonDecisionTest, ABendingLineUsesTheCurveGaitAndAimsAlongTheArc) {
+  const Decision d = step(on_line(0.0f, 0.05f, 0.5f));
+  EXPECT_EQ(d.mode, Mode::kCurve);
+  EXPECT_EQ(d.intent, Intent::kCurveLeft);
+  EXPECT_NEAR(d.goal_theta_rad, 0.05f + 0.25f, 1e-6f);
+  EXPECT_EQ(step(on_line(0.0f, 0.0f, -0.5f)).intent, Intent::kCurveRight);
+}
+
+TEST_F(MarathonDecisionTest, WarningAndViolationBandsAreReported) {
+  EXPECT_FALSE(step(on_line(0.29f)).warning);
+  const Decision warned = step(on_line(0.31f));
+  EXPECT_TRUE(warned.warning);
+  EXPECT_FALSE(warned.violation);
+  EXPECT_TRUE(step(on_line(-0.51f)).violation);
+}
+
+TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenStops) {
+  step(on_line(-0.04f));
+  LineCue none;
+  for (int n = 0; n < params_.search_cycles_max; ++n) {
+    const Decision d = step(none);
+    ASSERT_EQ(d.mode, Mode::kSearch);
+    ASSERT_EQ(d.intent, Intent::kTurnRight);
+  }
+  EXPECT_EQ(step(none).mode, Mode::kLost);
+  EXPECT_EQ(step(on_line(0.0f)).intent, Intent::kStop) << "stopping is final";
+}
+
+TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgain) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kRight;
+  step(on_line(0.0f), marker);
+  for (int n = 0; n < 10; ++n) {
+    const Decision d = step(LineCue{});
+    ASSERT_EQ(d.mode, Mode::kCrossGap);
+    ASSERT_EQ(d.intent, Intent::kForward);
+  }
+  EXPECT_EQ(step(on_line(-0.02f, -0.3f)).mode, Mode::kCorrect);
+  EXPECT_EQ(state_.marker, MarkerDirection::kNone) << "the marker is spent once the line is back";
+  EXPECT_EQ(step(LineCue{}).mode, Mode::kSearch) << "a later gap without a marker is a search";
+}
+
+TEST_F(MarathonDecisionTest, AGapLongerThanTheBoundTurnsIntoASearchTowardTheMarker) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  step(on_line(-0.03f), marker);
+  for (int n = 0; n < params_.gap_cycles_max; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
+  const Decision d = step(LineCue{});
+  EXPECT_EQ(d.mode, Mode::kSearch);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft) << "the marker's side wins over the last offset";
+}
+
+TEST_F(MarathonDecisionTest, ATiltBeyondTheThresholdIsAFallAndFinal) {
+  TiltCue tilt;
+  tilt.pitch_rad = 0.9f;
+  EXPECT_EQ(step(on_line(0.0f), {}, tilt).mode, Mode::kFallen);
+  EXPECT_EQ(step(on_line(0.0f)).mode, Mode::kFallen);
+  tilt.pitch_rad = 0.0f;
+  tilt.roll_rad = -0.8f;
+  MarathonState fresh;
+  EXPECT_EQ(decide(params_, fresh, on_line(0.0f), {}, tilt, false).mode, Mode::kFallen);
+}
+
+TEST_F(MarathonDecisionTest, CrossingTheFinishStops) {
+  const Decision d = step(on_line(0.0f), {}, {}, true);
+  EXPECT_EQ(d.mode, Mode::kFinished);
+  EXPECT_EQ(d.intent, Intent::kStop);
+  EXPECT_FALSE(d.plan);
+}
+
+TEST_F(MarathonDecisionTest, ContradictoryBandsAreRejected) {
+  EXPECT_EQ(validate(params_), Status::kOk);
+  MarathonParams bad = params_;
+  bad.warning_offset_m = 0.6f;  // beyond the violation band
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(validate(bad), Status::kInvalidArgument);
+}
+
+TEST(MarathonDecisionNames, AreStable) {
+  EXPECT_STREQ(to_string(Mode::kCrossGap), "cross_gap");
+  EXPECT_STREQ(to_string(Intent::kSideLeft), "left");
+}
+
+}  // namespace
+}  // namespace stride::decision
