@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "allocation_guard.h"
 #include "core_errors.h"
 
 namespace stride::decision {
@@ -127,6 +128,18 @@ TEST_F(MarathonDecisionTest, ContradictoryBandsAreRejected) {
   bad.warning_offset_m = 0.6f;  // beyond the violation band
   expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(bad), Status::kInvalidArgument);
+}
+
+TEST_F(MarathonDecisionTest, ADecisionCycleDoesNotAllocate) {
+  STRIDE_EXPECT_NO_ALLOCATION(step(on_line(0.2f, 0.1f, 0.3f)));
+  STRIDE_EXPECT_NO_ALLOCATION(step(LineCue{}));
+}
+
+TEST(AllocationGuard, SeesAnAllocation) {
+  const test::AllocationScope scope;
+  auto* p = new int(3);
+  EXPECT_GE(scope.allocations(), 1u);
+  delete p;
 }
 
 TEST(MarathonDecisionNames, AreStable) {
