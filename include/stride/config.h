@@ -20,10 +20,15 @@ inline constexpr std::size_t kNumJoints = 24;
 inline constexpr std::size_t kNumLegJoints = 12;
 
 // Gait and motion library (paper §3.1-3.3).
-inline constexpr std::size_t kMaxKeyframes = 64;
+inline constexpr std::size_t kMaxKeyframes = 192;  // 3.84 s of keyframes at 20 ms (gait)
 inline constexpr std::size_t kMaxMotions = 16;
 
 // Local planner (paper §3.3).
 inline constexpr std::size_t kMaxHorizon = 8;
 
+}  // namespace stride::config
+
+// HAL: the C3024 streaming link (issue 7, docs/c3024-protocol.md).
+namespace stride::config {
+inline constexpr std::size_t kC3024MaxPayload = 96;  // READ_STATUS reply: 24 servos x 4 bytes
 }  // namespace stride::config
