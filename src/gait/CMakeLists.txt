@@ -1,0 +1,3 @@
+stride_add_core_part(gait SOURCES
+  motion.cpp
+)
