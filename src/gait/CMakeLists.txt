@@ -1,3 +1,4 @@
 stride_add_core_part(gait SOURCES
   motion.cpp
+  leg_kinematics.cpp
 )

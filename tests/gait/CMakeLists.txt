@@ -1,2 +1,3 @@
 stride_add_test(motion_test SOURCES motion_test.cpp LIBS stride_gait)
 stride_add_test(motion_library_test SOURCES motion_library_test.cpp LIBS stride_host HOST_ONLY)
+stride_add_test(leg_kinematics_test SOURCES leg_kinematics_test.cpp LIBS stride_gait)
