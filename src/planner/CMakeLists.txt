@@ -1,0 +1,3 @@
+stride_add_core_part(planner SOURCES
+  local_planner.cpp
+)

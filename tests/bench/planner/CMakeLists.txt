@@ -1,0 +1,1 @@
+stride_add_bench(local_planner_bench SOURCES local_planner_bench.cpp LIBS stride_planner)

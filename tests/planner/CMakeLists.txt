@@ -1,0 +1,3 @@
+stride_add_test(local_planner_test SOURCES local_planner_test.cpp LIBS stride_planner)
+stride_add_test(se2_test SOURCES se2_test.cpp LIBS stride_core_interface)
+stride_add_test(pcg32_test SOURCES pcg32_test.cpp LIBS stride_core_interface)

@@ -1,0 +1,110 @@
+// Oracles and baselines for the exact planner.
+//
+// brute_force_plan(): enumerate every sequence of 0..horizon motions (an odometer over the motion
+// indices), compose its end pose left to right from the identity, sum its energy left to right,
+// and keep the best by method.md §8 written out as one comparison of keys. No pruning.
+//
+// exhaustive_dfs_plan(): the same answer by a depth-first walk that reuses each prefix's pose
+// (still no pruning): the fair speed baseline for the branch and bound.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "stride/planner/local_planner.h"
+
+namespace stride::planner::test {
+
+/// One sequence and its outcome.
+struct Candidate {
+  std::array<std::uint8_t, config::kMaxHorizon> motions{};
+  std::size_t count = 0;
+  math::Pose2 end_pose{};
+  float energy = 0.0f;
+  GoalError error{};
+};
+
+/// Best by method.md §8: reaching beats not reaching; among reaching, (energy, count, indices);
+/// among the rest, (miss, energy, count, indices).
+inline bool oracle_better(const Candidate& a, const Candidate& b) {
+  if (a.error.reached != b.error.reached) return a.error.reached;
+  if (!a.error.reached && a.error.miss != b.error.miss) return a.error.miss < b.error.miss;
+  if (a.energy != b.energy) return a.energy < b.energy;
+  if (a.count != b.count) return a.count < b.count;
+  return std::lexicographical_compare(a.motions.begin(), a.motions.begin() + a.count,
+                                      b.motions.begin(), b.motions.begin() + b.count);
+}
+
+/// The brute-force answer; `enumerated` (optional) receives the number of sequences examined.
+inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& request,
+                                  std::size_t* enumerated = nullptr) {
+  Candidate best;
+  best.error = goal_error(best.end_pose, request);
+  std::size_t seen = 1;
+  for (std::size_t length = 1; length <= request.horizon; ++length) {
+    std::array<std::uint8_t, config::kMaxHorizon> digits{};
+    bool more = true;
+    while (more) {
+      Candidate c;
+      c.motions = digits;
+      c.count = length;
+      for (std::size_t i = 0; i < length; ++i) {
+        const BasicMotion& m = table.motions[digits[i]];
+        c.end_pose = math::compose(c.end_pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
+        c.energy += m.energy;
+      }
+      c.error = goal_error(c.end_pose, request);
+      ++seen;
+      if (oracle_better(c, best)) best = c;
+      // Next index tuple: add one at the last digit, carrying to the left.
+      more = false;
+      for (std::size_t pos = length; pos-- > 0;) {
+        if (++digits[pos] < table.count) {
+          more = true;
+          break;
+        }
+        digits[pos] = 0;
+      }
+    }
+  }
+  if (enumerated != nullptr) *enumerated = seen;
+  return best;
+}
+
+namespace detail {
+inline void dfs(const MotionTable& table, const PlanRequest& request, Candidate& node,
+                Candidate& best, std::size_t& seen) {
+  if (node.count == request.horizon) return;
+  const float c = std::cos(node.end_pose.theta_rad);
+  const float s = std::sin(node.end_pose.theta_rad);
+  const Candidate parent = node;
+  for (std::size_t k = 0; k < table.count; ++k) {
+    const BasicMotion& m = table.motions[k];
+    node.end_pose = math::compose(parent.end_pose, c, s, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
+    node.energy = parent.energy + m.energy;
+    node.motions[parent.count] = static_cast<std::uint8_t>(k);
+    node.count = parent.count + 1;
+    node.error = goal_error(node.end_pose, request);
+    ++seen;
+    if (oracle_better(node, best)) best = node;
+    dfs(table, request, node, best, seen);
+  }
+  node = parent;
+}
+}  // namespace detail
+
+/// The same answer as brute_force_plan(), by an unpruned depth-first walk.
+inline Candidate exhaustive_dfs_plan(const MotionTable& table, const PlanRequest& request,
+                                     std::size_t* enumerated = nullptr) {
+  Candidate node;
+  node.error = goal_error(node.end_pose, request);
+  Candidate best = node;
+  std::size_t seen = 1;
+  detail::dfs(table, request, node, best, seen);
+  if (enumerated != nullptr) *enumerated = seen;
+  return best;
+}
+
+}  // namespace stride::planner::test
