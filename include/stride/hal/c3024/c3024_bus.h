@@ -4,6 +4,7 @@
 // silent no-op) and play_motion is the way to move.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "stride/hal/c3024/link_config.h"
@@ -17,6 +18,9 @@ namespace stride::hal::c3024 {
 
 class C3024Bus final : public ServoBus {
  public:
+  /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
+  static void operator delete(void*, std::size_t) {}
+
   C3024Bus(SerialPort& port, const Clock& clock, const LinkConfig& config)
       : streaming_(port, clock, config), motion_code_(port, clock, config) {}
 

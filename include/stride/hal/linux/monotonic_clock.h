@@ -1,6 +1,7 @@
 // Linux back-end of hal::Clock: CLOCK_MONOTONIC.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "stride/hal/clock.h"
@@ -9,6 +10,9 @@ namespace stride::hal {
 
 class MonotonicClock final : public Clock {
  public:
+  /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
+  static void operator delete(void*, std::size_t) {}
+
   /// Microseconds of CLOCK_MONOTONIC.
   std::uint64_t now_us() const override;
 };

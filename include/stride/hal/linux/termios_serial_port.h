@@ -11,6 +11,9 @@ namespace stride::hal {
 
 class TermiosSerialPort final : public SerialPort {
  public:
+  /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
+  static void operator delete(void*, std::size_t) {}
+
   TermiosSerialPort() = default;
   ~TermiosSerialPort() override { close(); }
   TermiosSerialPort(const TermiosSerialPort&) = delete;

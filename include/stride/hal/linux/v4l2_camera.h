@@ -16,6 +16,9 @@ class V4l2Camera final : public Camera {
   /// Driver buffers requested for streaming.
   static constexpr std::size_t kBuffers = 4;
 
+  /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
+  static void operator delete(void*, std::size_t) {}
+
   V4l2Camera() = default;
   ~V4l2Camera() override { close(); }
   V4l2Camera(const V4l2Camera&) = delete;

@@ -1,0 +1,13 @@
+# HAL tests. Core ones (codec, links over a fake port) also run on armel under qemu; the ones
+# using a pty, the emulator or V4L2 are host-only.
+stride_add_test(crc16_test SOURCES crc16_test.cpp LIBS stride_hal)
+stride_add_test(frame_test SOURCES frame_test.cpp LIBS stride_hal)
+stride_add_test(messages_test SOURCES messages_test.cpp LIBS stride_hal)
+stride_add_test(streaming_link_test SOURCES streaming_link_test.cpp LIBS stride_hal)
+stride_add_test(motion_code_link_test SOURCES motion_code_link_test.cpp LIBS stride_hal)
+
+# stride_hal_linux keeps the core's promises too: the same symbol gate on its archive.
+add_test(NAME hal_linux_symbols_no_heap_no_exceptions
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-core-symbols.sh ${CMAKE_NM}
+                 $<TARGET_FILE:stride_hal_linux>)
+set_tests_properties(hal_linux_symbols_no_heap_no_exceptions PROPERTIES LABELS "core;gate")
