@@ -1,4 +1,6 @@
 stride_add_core_part(gait SOURCES
   motion.cpp
   leg_kinematics.cpp
+  footsteps.cpp
+  zmp_preview.cpp
 )

@@ -1,3 +1,5 @@
 stride_add_test(motion_test SOURCES motion_test.cpp LIBS stride_gait)
 stride_add_test(motion_library_test SOURCES motion_library_test.cpp LIBS stride_host HOST_ONLY)
 stride_add_test(leg_kinematics_test SOURCES leg_kinematics_test.cpp LIBS stride_gait)
+stride_add_test(footsteps_test SOURCES footsteps_test.cpp LIBS stride_gait)
+stride_add_test(zmp_preview_test SOURCES zmp_preview_test.cpp LIBS stride_gait)
