@@ -62,12 +62,20 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
 
 Decision without_line(const MarathonParams& params, MarathonState& state) {
   if (state.marker != MarkerDirection::kNone && state.gap_cycles < params.gap_cycles_max) {
-    // An arrow marker said the line goes on: walk across the gap; the line resumes ahead, turned
-    // the marker's way, where following picks it up.
+    // An arrow marker said where the line goes on (FIRA: a corner of 0 or 90 deg at the marker,
+    // then up to 2 m of gap): walk on to the marker, turn its way, then walk across until the
+    // line is in view again.
     ++state.gap_cycles;
     Decision d;
     d.mode = Mode::kCrossGap;
-    d.intent = Intent::kForward;
+    const bool turning = state.marker != MarkerDirection::kForward;
+    if (state.marker_ahead_m > 0.0f || !turning || state.gap_turns >= params.gap_turn_cycles) {
+      d.intent = Intent::kForward;
+      state.marker_ahead_m -= params.forward_step_m;
+    } else {
+      d.intent = state.marker == MarkerDirection::kLeft ? Intent::kTurnLeft : Intent::kTurnRight;
+      ++state.gap_turns;
+    }
     return d;
   }
   if (state.search_cycles >= params.search_cycles_max) return stopped(Mode::kLost);
@@ -87,7 +95,8 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
 Status validate(const MarathonParams& p) {
   const bool positive = p.correction_offset_m > 0.0f && p.heading_tolerance_rad > 0.0f &&
                         p.curve_threshold_rad > 0.0f && p.lookahead_m > 0.0f &&
-                        p.fall_tilt_rad > 0.0f && p.search_cycles_max > 0;
+                        p.fall_tilt_rad > 0.0f && p.search_cycles_max > 0 &&
+                        p.forward_step_m > 0.0f;
   const bool ordered =
       p.correction_offset_m < p.warning_offset_m && p.warning_offset_m < p.violation_offset_m;
   if (!positive || !ordered) return report_error(Status::kInvalidArgument, "MarathonParams");
@@ -107,6 +116,8 @@ Decision decide(const MarathonParams& params, MarathonState& state, const LineCu
   } else {
     if (marker.found && marker.direction != MarkerDirection::kNone) {
       state.marker = marker.direction;
+      state.marker_ahead_m = marker.distance_m;
+      state.gap_turns = 0;
     }
     d = line.found ? follow_line(params, state, line) : without_line(params, state);
   }

@@ -81,7 +81,7 @@ TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenStops) {
 TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgain) {
   MarkerCue marker;
   marker.found = true;
-  marker.direction = MarkerDirection::kRight;
+  marker.direction = MarkerDirection::kForward;
   step(on_line(0.0f), marker);
   for (int n = 0; n < 10; ++n) {
     const Decision d = step(LineCue{});
@@ -93,15 +93,29 @@ TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgai
   EXPECT_EQ(step(LineCue{}).mode, Mode::kSearch) << "a later gap without a marker is a search";
 }
 
-TEST_F(MarathonDecisionTest, AGapLongerThanTheBoundTurnsIntoASearchTowardTheMarker) {
+TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
   MarkerCue marker;
   marker.found = true;
   marker.direction = MarkerDirection::kLeft;
+  marker.distance_m = 3.5f * params_.forward_step_m;
+  step(on_line(0.0f), marker);
+  for (int n = 0; n < 4; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
+  for (int n = 0; n < params_.gap_turn_cycles; ++n) {
+    ASSERT_EQ(step(LineCue{}).intent, Intent::kTurnLeft) << n;
+  }
+  for (int n = 0; n < 10; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
+  EXPECT_EQ(state_.mode, Mode::kCrossGap);
+}
+
+TEST_F(MarathonDecisionTest, AGapLongerThanTheBoundTurnsIntoASearchTowardTheMarker) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kForward;
   step(on_line(-0.03f), marker);
   for (int n = 0; n < params_.gap_cycles_max; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
   const Decision d = step(LineCue{});
   EXPECT_EQ(d.mode, Mode::kSearch);
-  EXPECT_EQ(d.intent, Intent::kTurnLeft) << "the marker's side wins over the last offset";
+  EXPECT_EQ(d.intent, Intent::kTurnRight) << "a forward marker leaves the side to the last offset";
 }
 
 TEST_F(MarathonDecisionTest, ATiltBeyondTheThresholdIsAFallAndFinal) {

@@ -26,6 +26,7 @@ enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
 struct MarkerCue {
   bool found = false;
   MarkerDirection direction = MarkerDirection::kNone;
+  float distance_m = 0.0f;  // how far ahead its centre lies on the floor (0: unknown, at feet)
 };
 
 /// Trunk tilt from the tilt sensor.
@@ -44,8 +45,9 @@ struct MarathonParams {
   float lookahead_m = 0.20f;             // local goal this far along the line
   float fall_tilt_rad = 0.70f;           // |roll| or |pitch| above this: fallen
   std::uint16_t search_cycles_max = 12;  // bounded search for a lost line, then stop
-  std::uint16_t gap_cycles_max = 60;     // bounded walk across a gap (2 m at ~4 cm a step)
-  std::uint16_t gap_turn_cycles = 6;     // turning cycles for a left/right marker (~90 deg)
+  std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
+  std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
+  float forward_step_m = 0.04f;          // one forward motion's advance, for dead reckoning
 };
 
 /// Check of the parameters' consistency: kInvalidArgument when a band or bound is not positive
@@ -58,7 +60,7 @@ enum class Mode : std::uint8_t {
   kCorrect,   // off the line or misaligned: turning or side-stepping back (step 5)
   kCurve,     // the line ahead bends: curve gait (step 6)
   kSearch,    // line lost, no marker: bounded turning search
-  kCrossGap,  // line lost after an arrow marker: walking across in its direction
+  kCrossGap,  // line lost after an arrow marker: walk to it, turn its way, walk across
   kLost,      // the search ran out: stopped
   kFallen,    // the tilt says the robot is down: stopped
   kFinished,  // the finish line was crossed (step 8): stopped
@@ -93,8 +95,10 @@ struct MarathonState {
   Mode mode = Mode::kFollow;
   float last_offset_m = 0.0f;  // where the line was last seen, to search toward it
   MarkerDirection marker = MarkerDirection::kNone;  // last marker seen, until the line returns
+  float marker_ahead_m = 0.0f;  // dead-reckoned distance still to walk to the marker
   std::uint16_t search_cycles = 0;
   std::uint16_t gap_cycles = 0;
+  std::uint16_t gap_turns = 0;  // turn motions made at the current marker
   std::uint32_t cycles = 0;
 };
 
