@@ -1,3 +1,5 @@
 stride_add_core_part(decision SOURCES
   marathon_decision.cpp
+  marathon_controller.cpp
+  DEPENDS planner
 )

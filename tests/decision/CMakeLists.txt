@@ -1,1 +1,2 @@
 stride_add_test(marathon_decision_test SOURCES marathon_decision_test.cpp LIBS stride_decision)
+stride_add_test(marathon_controller_test SOURCES marathon_controller_test.cpp LIBS stride_decision)

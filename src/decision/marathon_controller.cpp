@@ -1,0 +1,49 @@
+#include "stride/decision/marathon_controller.h"
+
+namespace stride::decision {
+namespace {
+
+std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
+  if (intent == Intent::kStop) return kNoMotion;
+  return config.intent_motion[static_cast<std::size_t>(intent)];
+}
+
+}  // namespace
+
+Status validate(const ControllerConfig& config, const planner::MotionTable& table) {
+  if (validate(config.decision) != Status::kOk) return Status::kInvalidArgument;
+  for (const std::int16_t index : config.intent_motion) {
+    if (index != kNoMotion && (index < 0 || static_cast<std::size_t>(index) >= table.count)) {
+      return report_error(Status::kOutOfRange, "ControllerConfig.intent_motion");
+    }
+  }
+  if (intent_motion(config, Intent::kForward) == kNoMotion) {
+    return report_error(Status::kInvalidArgument, "ControllerConfig: no forward motion");
+  }
+  if (config.use_planner) return planner::validate(table, config.plan);
+  return Status::kOk;
+}
+
+Status control_step(const ControllerConfig& config, const planner::MotionTable& table,
+                    MarathonState& state, const LineCue& line, const MarkerCue& marker,
+                    const TiltCue& tilt, bool finish_crossed, ControllerStep& out) {
+  ControllerStep step;
+  step.decision = decide(config.decision, state, line, marker, tilt, finish_crossed);
+  step.motion = intent_motion(config, step.decision.intent);
+  Status status = Status::kOk;
+  if (config.use_planner && step.decision.plan) {
+    planner::PlanRequest request = config.plan;
+    request.goal = math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
+                               math::wrap_angle(step.decision.goal_theta_rad)};
+    status = planner::plan_exact(table, request, step.plan);
+    // An empty plan means the goal is already within tolerance: keep walking by the intent.
+    if (status == Status::kOk && step.plan.count > 0) {
+      step.planned = true;
+      step.motion = static_cast<std::int16_t>(step.plan.motion[0]);
+    }
+  }
+  out = step;
+  return status;
+}
+
+}  // namespace stride::decision

@@ -1,0 +1,167 @@
+// The marathon controller (decision + local planner) in closed loop on ideal cues: the robot's
+// pose moves by each chosen motion's displacement, and the cues are computed from that pose.
+// Physics and vision are left out on purpose: this checks that the logic converges.
+#include "stride/decision/marathon_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "allocation_guard.h"
+#include "core_errors.h"
+#include "stride/math/se2.h"
+
+namespace stride::decision {
+namespace {
+
+constexpr float kPi = 3.14159265f;
+
+enum MotionId : std::int16_t { kFwd, kLeft, kRight, kTurnL, kTurnR, kCurveL, kCurveR, kCount };
+
+// A library shaped like the HIT-2's: 5 cm steps, 2.5 cm side steps, 15 deg turns, 8 deg curves.
+constexpr std::array<planner::BasicMotion, kCount> kMotions = {{
+    {0.05f, 0.0f, 0.0f, 0.6f, 1.0f},
+    {0.0f, 0.025f, 0.0f, 0.6f, 1.3f},
+    {0.0f, -0.025f, 0.0f, 0.6f, 1.3f},
+    {0.0f, 0.0f, 15.0f * kPi / 180.0f, 0.6f, 0.9f},
+    {0.0f, 0.0f, -15.0f * kPi / 180.0f, 0.6f, 0.9f},
+    {0.045f, 0.004f, 8.0f * kPi / 180.0f, 0.6f, 1.1f},
+    {0.045f, -0.004f, -8.0f * kPi / 180.0f, 0.6f, 1.1f},
+}};
+
+ControllerConfig make_config(bool use_planner) {
+  ControllerConfig config;
+  config.use_planner = use_planner;
+  config.plan.horizon = 3;
+  config.plan.pos_tol_m = 0.03f;
+  config.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kFwd;
+  config.intent_motion[static_cast<std::size_t>(Intent::kSideLeft)] = kLeft;
+  config.intent_motion[static_cast<std::size_t>(Intent::kSideRight)] = kRight;
+  config.intent_motion[static_cast<std::size_t>(Intent::kTurnLeft)] = kTurnL;
+  config.intent_motion[static_cast<std::size_t>(Intent::kTurnRight)] = kTurnR;
+  config.intent_motion[static_cast<std::size_t>(Intent::kCurveLeft)] = kCurveL;
+  config.intent_motion[static_cast<std::size_t>(Intent::kCurveRight)] = kCurveR;
+  config.intent_motion[static_cast<std::size_t>(Intent::kStop)] = kNoMotion;
+  return config;
+}
+
+const planner::MotionTable kTable{kMotions.data(), kMotions.size()};
+
+// Ideal cues of a circle of radius r centred at (0, r) (the robot starts at the origin facing
+// +x, the circle runs counter-clockwise): offset and heading at the robot, and the bend seen over
+// the next 0.3 m.
+LineCue circle_cue(const math::Pose2& pose, float radius_m) {
+  const float dx = pose.x_m, dy = pose.y_m - radius_m;
+  const float distance = std::sqrt(dx * dx + dy * dy);
+  const float tangent = std::atan2(dy, dx) + kPi / 2.0f;
+  LineCue cue;
+  cue.found = true;
+  cue.heading_rad = math::wrap_angle(tangent - pose.theta_rad);
+  // Positive offset: the line is to the robot's left, i.e. the robot is outside the circle.
+  cue.offset_m = (distance - radius_m) / std::cos(cue.heading_rad);
+  cue.curve_rad = 0.3f / radius_m;
+  return cue;
+}
+
+LineCue straight_cue(const math::Pose2& pose) {
+  LineCue cue;
+  cue.found = true;
+  cue.heading_rad = math::wrap_angle(-pose.theta_rad);
+  cue.offset_m = -pose.y_m / std::cos(pose.theta_rad);
+  return cue;
+}
+
+class MarathonControllerTest : public test::CoreTest {};
+
+TEST_F(MarathonControllerTest, ConfigurationIsChecked) {
+  EXPECT_EQ(validate(make_config(true), kTable), Status::kOk);
+  ControllerConfig bad = make_config(false);
+  bad.intent_motion[0] = 40;
+  expect_core_error(Status::kOutOfRange);
+  EXPECT_EQ(validate(bad, kTable), Status::kOutOfRange);
+  ControllerConfig no_forward = make_config(false);
+  no_forward.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kNoMotion;
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(validate(no_forward, kTable), Status::kInvalidArgument);
+}
+
+TEST_F(MarathonControllerTest, OffsetStartConvergesOntoAStraightLine) {
+  for (const bool use_planner : {true, false}) {
+    const ControllerConfig config = make_config(use_planner);
+    MarathonState state;
+    math::Pose2 pose{0.0f, 0.15f, -0.2f};  // 15 cm left of the line, heading away
+    for (int cycle = 0; cycle < 80; ++cycle) {
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, kTable, state, straight_cue(pose), {}, {}, false, step),
+                Status::kOk);
+      ASSERT_NE(step.motion, kNoMotion);
+      const auto& m = kMotions[static_cast<std::size_t>(step.motion)];
+      pose = math::compose(pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
+    }
+    EXPECT_LT(std::fabs(pose.y_m), 0.04f) << "planner " << use_planner;
+    EXPECT_LT(std::fabs(pose.theta_rad), 0.2f) << "planner " << use_planner;
+    EXPECT_GT(pose.x_m, 1.0f) << "planner " << use_planner;
+  }
+}
+
+TEST_F(MarathonControllerTest, FollowsThePapersCircleWithinTheRule) {
+  // The paper's test: a 6.2 m circle. Walk it once on ideal cues; the deviation must stay well
+  // inside the 0.50 m rule, and the robot must come round.
+  const float radius = 6.2f / (2.0f * kPi);
+  for (const bool use_planner : {true, false}) {
+    const ControllerConfig config = make_config(use_planner);
+    MarathonState state;
+    math::Pose2 pose{};
+    float worst = 0.0f, swept = 0.0f, last_angle = -kPi / 2.0f;
+    int cycles = 0;
+    for (; cycles < 400 && swept < 2.0f * kPi; ++cycles) {
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, kTable, state, circle_cue(pose, radius), {}, {}, false, step),
+                Status::kOk);
+      ASSERT_NE(step.motion, kNoMotion);
+      const auto& m = kMotions[static_cast<std::size_t>(step.motion)];
+      pose = math::compose(pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
+      const float angle = std::atan2(pose.y_m - radius, pose.x_m);
+      swept += math::wrap_angle(angle - last_angle);
+      last_angle = angle;
+      const float r = std::hypot(pose.x_m, pose.y_m - radius);
+      worst = std::fmax(worst, std::fabs(r - radius));
+    }
+    EXPECT_GE(swept, 2.0f * kPi) << "planner " << use_planner << " after " << cycles;
+    EXPECT_LT(worst, 0.15f) << "planner " << use_planner;
+  }
+}
+
+TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardTheGoal) {
+  ControllerConfig config = make_config(true);
+  config.plan.horizon = 4;  // four 5 cm steps reach the goal 0.20 m ahead
+  MarathonState state;
+  ControllerStep step;
+  LineCue ahead;
+  ahead.found = true;
+  ASSERT_EQ(control_step(config, kTable, state, ahead, {}, {}, false, step), Status::kOk);
+  EXPECT_TRUE(step.planned);
+  EXPECT_EQ(step.motion, kFwd) << "straight ahead, forward steps are the cheapest way";
+  EXPECT_TRUE(step.plan.reached);
+}
+
+TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
+  const ControllerConfig config = make_config(true);
+  MarathonState state;
+  ControllerStep step;
+  ASSERT_EQ(control_step(config, kTable, state, straight_cue({}), {}, {}, true, step), Status::kOk);
+  EXPECT_EQ(step.decision.mode, Mode::kFinished);
+  EXPECT_EQ(step.motion, kNoMotion);
+}
+
+TEST_F(MarathonControllerTest, ACycleDoesNotAllocate) {
+  const ControllerConfig config = make_config(true);
+  MarathonState state;
+  ControllerStep step;
+  const LineCue cue = straight_cue(math::Pose2{0.0f, 0.1f, 0.3f});
+  STRIDE_EXPECT_NO_ALLOCATION((void)control_step(config, kTable, state, cue, {}, {}, false, step));
+}
+
+}  // namespace
+}  // namespace stride::decision
