@@ -11,3 +11,9 @@ add_test(NAME hal_linux_symbols_no_heap_no_exceptions
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-core-symbols.sh ${CMAKE_NM}
                  $<TARGET_FILE:stride_hal_linux>)
 set_tests_properties(hal_linux_symbols_no_heap_no_exceptions PROPERTIES LABELS "core;gate")
+stride_add_test(v4l2_camera_test SOURCES v4l2_camera_test.cpp LIBS stride_hal_linux)
+stride_add_test(termios_serial_port_test SOURCES termios_serial_port_test.cpp
+                LIBS stride_hal_linux)
+# The termios back-end and the C3024 links against the emulator on a real pty (host only).
+stride_add_test(c3024_pty_test SOURCES c3024_pty_test.cpp
+                LIBS stride_hal_linux stride_c3024_host HOST_ONLY TIMEOUT 60)

@@ -15,7 +15,28 @@ Status StreamingLink::await_reply(std::uint8_t seq, std::uint8_t reply_command,
   const std::uint8_t request_command = static_cast<std::uint8_t>(reply_command & ~kReplyBit);
   std::array<std::uint8_t, kReadChunk> chunk{};
   Frame frame;
+  bool found = false;
+  bool nak = false;
+  // Frames already buffered (behind an abandoned partial one) are looked at before reading.
+  auto drain = [&] {
+    while (decoder_.next(frame)) {
+      if (found || nak) {
+        ++counters_.stale_replies;  // a duplicate behind the answer
+      } else if (frame.seq == seq && frame.command == reply_command) {
+        reply = frame;
+        found = true;
+      } else if (frame.seq == seq && frame.command == static_cast<std::uint8_t>(Command::kNak) &&
+                 frame.length == 2 && frame.payload[0] == request_command) {
+        nak = true;
+      } else {
+        ++counters_.stale_replies;
+      }
+    }
+  };
+  drain();
   for (;;) {
+    if (found) return Status::kOk;
+    if (nak) return Status::kInvalidArgument;
     const std::uint64_t now_us = clock_.now_us();
     if (now_us >= deadline_us) return Status::kTimeout;
     const auto remaining_ms = static_cast<std::uint32_t>((deadline_us - now_us + 999u) / 1000u);
@@ -26,26 +47,10 @@ Status StreamingLink::await_reply(std::uint8_t seq, std::uint8_t reply_command,
       ++counters_.io_errors;
       return Status::kIoError;
     }
-    bool found = false;
-    bool nak = false;
     for (std::size_t n = 0; n < received; ++n) {
       if (decoder_.push(chunk[n]) != Status::kOk) decoder_.reset();
-      while (decoder_.next(frame)) {
-        if (found || nak) {
-          ++counters_.stale_replies;  // a duplicate behind the answer
-        } else if (frame.seq == seq && frame.command == reply_command) {
-          reply = frame;
-          found = true;
-        } else if (frame.seq == seq && frame.command == static_cast<std::uint8_t>(Command::kNak) &&
-                   frame.length == 2 && frame.payload[0] == request_command) {
-          nak = true;
-        } else {
-          ++counters_.stale_replies;
-        }
-      }
+      drain();
     }
-    if (found) return Status::kOk;
-    if (nak) return Status::kInvalidArgument;
   }
 }
 
@@ -85,6 +90,7 @@ Status StreamingLink::transact(Frame& request, std::uint8_t reply_command, Frame
       return report_error(Status::kIoError, "c3024::StreamingLink: read failed");
     }
     ++counters_.timeouts;
+    decoder_.abandon_partial();  // a corrupt LEN must not swallow the retry's reply
   }
   ++counters_.failures;
   return report_error(Status::kTimeout, "c3024::StreamingLink: no reply after retries");

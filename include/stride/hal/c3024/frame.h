@@ -79,6 +79,13 @@ class FrameDecoder {
   /// Extracts the next complete, valid frame into `frame`; false when none is ready.
   bool next(Frame& frame);
 
+  /// Gives up on the partial frame at the head of the buffer (its length byte may be corrupt and
+  /// be waiting for bytes that never come): drops its first byte, so next() rescans the rest.
+  /// Call when a reply timed out. No-op when nothing is buffered.
+  void abandon_partial() {
+    if (count_ > 0) discard(1);
+  }
+
   /// Drops any partial frame (the counters are kept).
   void reset() {
     count_ = 0;

@@ -1,0 +1,155 @@
+// stride-servo-emu: a C3024 board with 24 simulated servos on a pseudo-terminal, for users
+// without hardware and for the tests. Prints one JSON line with the pty path when ready, and one
+// with its statistics when stopped (SIGINT, SIGTERM or --duration-s).
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <thread>
+
+#include "c3024_config.h"
+#include "cli.h"
+#include "emulator.h"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+void on_signal(int) { g_stop = 1; }
+
+nlohmann::json stats_json(const stride::emu::EmulatorStats& s) {
+  return {{"requests", s.requests},
+          {"replies", s.replies},
+          {"dropped", s.dropped},
+          {"corrupted", s.corrupted},
+          {"truncated", s.truncated},
+          {"delayed", s.delayed},
+          {"garbage_bursts", s.garbage_bursts},
+          {"request_bytes_lost", s.request_bytes_lost},
+          {"duplicates", s.duplicates},
+          {"naks", s.naks},
+          {"codes_received", s.codes_received},
+          {"codes_ignored_busy", s.codes_ignored_busy},
+          {"unknown_codes", s.unknown_codes},
+          {"motions_played", s.motions_played},
+          {"crc_errors", s.decoder_crc_errors},
+          {"resyncs", s.decoder_resyncs}};
+}
+
+// Three demonstration motions a stock board program might hold: 1 stand, 2 crouch, 3 wave.
+void add_demo_motions(stride::emu::C3024Emulator& emu) {
+  using stride::index;
+  using stride::Joint;
+  stride::emu::Keyframe stand;
+  stand.duration_ms = 300;
+  stride::emu::Keyframe crouch;
+  crouch.duration_ms = 400;
+  for (Joint hip : {Joint::kRightHipPitch, Joint::kLeftHipPitch})
+    crouch.angle_rad[index(hip)] = -0.4f;
+  for (Joint knee : {Joint::kRightKnee, Joint::kLeftKnee}) crouch.angle_rad[index(knee)] = 0.8f;
+  for (Joint ankle : {Joint::kRightAnklePitch, Joint::kLeftAnklePitch}) {
+    crouch.angle_rad[index(ankle)] = -0.4f;
+  }
+  stride::emu::Keyframe up = stand;
+  up.angle_rad[index(Joint::kRightShoulderRoll)] = -1.4f;
+  stride::emu::Keyframe elbow = up;
+  elbow.angle_rad[index(Joint::kRightElbow)] = 0.8f;
+  emu.set_motion(1, {stand});
+  emu.set_motion(2, {crouch, stand});
+  emu.set_motion(3, {up, elbow, up, elbow, stand});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"C3024 servo board emulator on a pseudo-terminal (both links, fault injection)"};
+  std::string config_path;
+  std::string link;
+  std::uint32_t baud = 0;
+  bool no_pace = false;
+  stride::emu::FaultConfig faults;
+  std::string dead_servo;
+  std::string link_path;
+  double duration_s = 0.0;
+  app.add_option("--config", config_path, "C3024 link config (YAML), e.g. data/hal/c3024.yaml")
+      ->check(CLI::ExistingFile);
+  app.add_option("--link", link, "motion_code or streaming (overrides the config)");
+  app.add_option("--baud", baud, "baud rate to pace the line at (default: config, else 9600)");
+  app.add_flag("--no-pace", no_pace, "answer instantly instead of at the wire's speed");
+  app.add_option("--drop", faults.drop_rate, "probability a reply is lost")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--corrupt", faults.corrupt_rate, "probability a reply has a flipped bit")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--truncate", faults.truncate_rate, "probability a reply is cut short")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--garbage", faults.garbage_rate, "probability of junk bytes before a reply")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--delay-rate", faults.delay_rate, "probability a reply is held back")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--delay-ms", faults.delay_ms, "how long a delayed reply is held back")
+      ->check(CLI::Range(0u, 10000u));
+  app.add_option("--request-byte-loss", faults.request_byte_loss,
+                 "probability a byte from the host is lost")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--dead-servo", dead_servo, "joint name of a servo that stops answering");
+  app.add_option("--seed", faults.seed, "seed of the fault generator");
+  app.add_option("--link-path", link_path, "also make a symlink to the pty here");
+  app.add_option("--duration-s", duration_s, "stop after this many seconds (0: run until killed)")
+      ->check(CLI::Range(0.0, 1e6));
+  app.callback([&] {
+    stride::hal::c3024::LinkKind kind = stride::hal::c3024::LinkKind::kMotionCode;
+    std::uint32_t config_baud = 9600;
+    if (!config_path.empty()) {
+      const auto settings = stride::host::load_c3024_settings(config_path, link);
+      kind = settings.link.kind;
+      config_baud = settings.link.baud;
+    } else if (!link.empty()) {
+      kind = stride::host::parse_link_kind(link, "--link");
+      config_baud = kind == stride::hal::c3024::LinkKind::kStreaming ? 115200 : 9600;
+    }
+    if (baud == 0) baud = config_baud;
+    if (!stride::hal::c3024::valid(stride::hal::c3024::LinkConfig{kind, baud})) {
+      throw stride::host::UsageError("--baud: " + std::to_string(baud) + " is not a standard rate");
+    }
+    if (!dead_servo.empty()) {
+      for (std::size_t j = 0; j < stride::kNumJoints; ++j) {
+        if (dead_servo == stride::kJointNames[j]) faults.dead_servo = static_cast<int>(j);
+      }
+      if (faults.dead_servo < 0) {
+        throw stride::host::UsageError("--dead-servo: '" + dead_servo + "' is not a joint name");
+      }
+    }
+    stride::emu::C3024Emulator emu(kind, baud, !no_pace, faults);
+    add_demo_motions(emu);
+    try {
+      emu.start();
+    } catch (const std::runtime_error& e) {
+      throw stride::host::UsageError(e.what());
+    }
+    if (!link_path.empty()) {
+      ::unlink(link_path.c_str());
+      if (::symlink(emu.device_path().c_str(), link_path.c_str()) != 0) {
+        throw stride::host::UsageError("--link-path: cannot create symlink " + link_path);
+      }
+    }
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    stride::host::print_json({{"device", emu.device_path()},
+                              {"link", stride::host::link_kind_name(kind)},
+                              {"baud", baud},
+                              {"servos", stride::kNumJoints},
+                              {"demo_motions", {1, 2, 3}}});
+    std::fflush(stdout);
+    const auto start = std::chrono::steady_clock::now();
+    while (g_stop == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+      if (duration_s > 0.0 && elapsed.count() >= duration_s) break;
+    }
+    const auto stats = emu.stats();
+    emu.stop();
+    if (!link_path.empty()) ::unlink(link_path.c_str());
+    stride::host::print_json({{"stats", stats_json(stats)}});
+  });
+  return stride::host::run_tool(app, argc, argv);
+}
