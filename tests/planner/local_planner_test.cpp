@@ -24,7 +24,7 @@ using test::Candidate;
 
 // Under qemu-arm with soft float the oracle is ~50x slower: fewer and shorter cases there.
 #if defined(__arm__)
-constexpr int kOracleCases = 40;
+constexpr int kOracleCases = 100;
 constexpr std::size_t kOracleMaxHorizon = 4;
 constexpr int kRandomCases = 10;
 #else
