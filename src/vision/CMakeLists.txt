@@ -1,3 +1,7 @@
 stride_add_core_part(vision SOURCES
   color_space.cpp
+  color_table.cpp
+  seed_fill.cpp
+  goal_finder.cpp
+  line_extractor.cpp
 )

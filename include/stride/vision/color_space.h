@@ -2,9 +2,10 @@
 //   I = floor((R+G+B)/3)
 //   S = floor(255 * (1 - min(R,G,B) / ((R+G+B)/3))), 0 for black
 //   H = floor(256 * atan2(sqrt(3)(G-B), 2R-G-B) / 2pi) mod 256, 0 for greys
-// H is found without floating point: the pixel's direction is compared, by the sign of a cross
-// product in fixed point, with the 256 hue-boundary directions. Only a direction within ~1e-6 rad
-// of a boundary can come out one unit off.
+// H is found without floating point: an approximate hue from a small ratio table, then an exact
+// fix-up by the sign of fixed-point cross products with the hue-boundary directions. Only a
+// direction within ~1e-6 rad of a boundary can come out one unit off. S uses an exact
+// reciprocal table instead of a division.
 #pragma once
 
 #include <cstdint>

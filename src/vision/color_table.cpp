@@ -1,0 +1,211 @@
+#include "stride/vision/color_table.h"
+
+#include <cstdint>
+
+#include "hsi_fast.h"
+
+namespace stride::vision {
+namespace {
+
+bool box_valid(const HsiBox& b) { return b.s_min <= b.s_max && b.i_min <= b.i_max; }
+
+bool hue_full(const HsiBox& b) {
+  return (b.h_min == 0 && b.h_max == 255) || (b.h_min == static_cast<std::uint8_t>(b.h_max + 1));
+}
+
+// Inline core of classify_rgb, shared by every pixel format.
+inline std::uint32_t classify_pixel(const ColorTable& t, std::uint32_t r, std::uint32_t g,
+                                    std::uint32_t b) {
+  const std::uint32_t sum = r + g + b;
+  std::uint32_t lowest = r < g ? r : g;
+  lowest = b < lowest ? b : lowest;
+  const std::uint32_t i = detail::third(sum);
+  const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
+  std::uint32_t m = t.s_class[s] & t.i_class[i];
+  if ((m & t.hue_bits) != 0) {
+    const auto x = static_cast<std::int32_t>(2 * r) - static_cast<std::int32_t>(g + b);
+    const auto y = static_cast<std::int32_t>(g) - static_cast<std::int32_t>(b);
+    m &= t.h_class[detail::hue_xy(x, y)];
+  }
+  std::uint32_t gated = m & t.gated_bits;
+  for (std::size_t k = 0; gated != 0 && k < t.gate_count; ++k) {
+    const ColorTable::Gate& gate = t.gates[k];
+    if ((gated & gate.bits) == 0) continue;
+    const std::uint8_t th = gate.s_threshold[i];
+    const bool pass = gate.kind == ColorKind::kChromatic ? s >= th : s <= th;
+    if (!pass) m &= ~gate.bits;
+    gated &= ~gate.bits;
+  }
+  return m;
+}
+
+inline std::uint8_t clamp_u8(int v) {
+  return static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+}
+
+// OpenCV's BT.601 integer coefficients (imgproc color_yuv), 20-bit fixed point.
+constexpr int kCy = 1220542, kCub = 2116026, kCug = -409993, kCvg = -852492, kCvr = 1673527;
+constexpr int kShift = 20, kHalf = 1 << (kShift - 1);
+
+template <int kR, int kB>
+void classify_rgb_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
+  // Neighbouring pixels are often identical (flat floor, saturated tape): reuse the last mask.
+  std::uint32_t last_rgb = 0xFFFFFFFFu, last_mask = 0;
+  for (int x = 0; x < width; ++x, p += 3) {
+    const std::uint32_t rgb = (std::uint32_t{p[kR]} << 16) | (std::uint32_t{p[1]} << 8) | p[kB];
+    if (rgb != last_rgb) {
+      last_rgb = rgb;
+      last_mask = classify_pixel(t, p[kR], p[1], p[kB]);
+    }
+    out[x] = last_mask;
+  }
+}
+
+void classify_yuyv_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
+  for (int x = 0; x + 1 < width; x += 2, p += 4) {
+    const int u = int{p[1]} - 128, v = int{p[3]} - 128;
+    const int ruv = kHalf + kCvr * v, guv = kHalf + kCvg * v + kCug * u, buv = kHalf + kCub * u;
+    for (int k = 0; k < 2; ++k) {
+      const int yy = int{p[2 * k]} - 16;
+      const int yv = (yy > 0 ? yy : 0) * kCy;
+      out[x + k] = classify_pixel(t, clamp_u8((yv + ruv) >> kShift), clamp_u8((yv + guv) >> kShift),
+                                  clamp_u8((yv + buv) >> kShift));
+    }
+  }
+}
+
+}  // namespace
+
+Status validate(const ImageView& image) {
+  if (image.data == nullptr || image.width_px <= 0 || image.height_px <= 0) {
+    return Status::kInvalidArgument;
+  }
+  if (static_cast<std::size_t>(image.width_px) > config::kMaxImageWidth ||
+      static_cast<std::size_t>(image.height_px) > config::kMaxImageHeight) {
+    return Status::kCapacityExceeded;
+  }
+  if (image.format == PixelFormat::kYuyv && image.width_px % 2 != 0) {
+    return Status::kInvalidArgument;
+  }
+  if (image.stride_bytes < image.width_px * bytes_per_pixel(image.format)) {
+    return Status::kInvalidArgument;
+  }
+  return Status::kOk;
+}
+
+void set_paper_lambda_table(ColorConfig& cfg) {
+  constexpr LambdaRow kRows[] = {{20, 0.15f},   {40, 0.25f},  {80, 0.45f},  {160, 0.5f},
+                                 {320, 0.5f},   {640, 0.45f}, {1280, 0.4f}, {2560, 0.4f},
+                                 {5120, 0.35f}, {10240, 0.3f}};
+  cfg.lambda_rows = 0;
+  for (const LambdaRow& row : kRows) cfg.lambda_table[cfg.lambda_rows++] = row;
+}
+
+bool box_inside(const HsiBox& in, const HsiBox& out) {
+  if (in.s_min < out.s_min || in.s_max > out.s_max) return false;
+  if (in.i_min < out.i_min || in.i_max > out.i_max) return false;
+  for (int h = 0; h < 256; ++h) {
+    const auto u = static_cast<std::uint8_t>(h);
+    if (hue_in(in, u) && !hue_in(out, u)) return false;
+  }
+  return true;
+}
+
+Status validate(const ColorConfig& cfg) {
+  if (cfg.color_count == 0) return Status::kInvalidArgument;
+  if (cfg.color_count > config::kMaxColors) return Status::kCapacityExceeded;
+  if (cfg.connectivity != Connectivity::kFour && cfg.connectivity != Connectivity::kEight) {
+    return Status::kInvalidArgument;
+  }
+  if (cfg.lambda_rows > config::kMaxLambdaRows) return Status::kCapacityExceeded;
+  for (std::size_t r = 0; r < cfg.lambda_rows; ++r) {
+    const LambdaRow& row = cfg.lambda_table[r];
+    if (!(row.least_lambda >= 0.0f && row.least_lambda <= 1.0f)) return Status::kInvalidArgument;
+    if (r > 0 && row.n_high <= cfg.lambda_table[r - 1].n_high) return Status::kInvalidArgument;
+  }
+  std::size_t gated = 0;
+  for (std::size_t j = 0; j < cfg.color_count; ++j) {
+    const ColorSpec& c = cfg.colors[j];
+    if (!box_valid(c.seed) || !box_valid(c.grow)) return Status::kInvalidArgument;
+    if (!box_inside(c.seed, c.grow)) return Status::kInvalidArgument;
+    if (c.gated) ++gated;
+  }
+  if (gated > config::kMaxGatedColors) return Status::kCapacityExceeded;
+  return Status::kOk;
+}
+
+Status build_color_table(const ColorConfig& cfg, ColorTable& out) {
+  const Status status = validate(cfg);
+  if (!ok(status)) return report_error(status, "vision::build_color_table");
+  ColorTable t{};
+  t.color_count = cfg.color_count;
+  for (std::size_t j = 0; j < cfg.color_count; ++j) {
+    const ColorSpec& c = cfg.colors[j];
+    const HsiBox* boxes[2] = {&c.grow, &c.seed};
+    const std::uint32_t bits[2] = {grow_bit(j), seed_bit(j)};
+    for (int k = 0; k < 2; ++k) {
+      const HsiBox& b = *boxes[k];
+      for (int v = 0; v < 256; ++v) {
+        const auto u = static_cast<std::uint8_t>(v);
+        if (hue_in(b, u)) t.h_class[u] |= bits[k];
+        if (u >= b.s_min && u <= b.s_max) t.s_class[u] |= bits[k];
+        if (u >= b.i_min && u <= b.i_max) t.i_class[u] |= bits[k];
+      }
+      if (!hue_full(b)) t.hue_bits |= bits[k];
+    }
+    if (c.gated) {
+      ColorTable::Gate& g = t.gates[t.gate_count++];
+      g.bits = grow_bit(j) | seed_bit(j);
+      g.kind = c.kind;
+      t.gated_bits |= g.bits;
+      for (std::uint32_t i = 0; i < 256; ++i) {
+        // Largest S failing the chromatic test 1000 S + a I > 255000, i.e. largest S with
+        // 1000 S <= 255000 - a I (-1 when none): achromatic passes S <= it, chromatic S > it.
+        const std::int32_t room = 255000 - static_cast<std::int32_t>(c.gate_a_milli * i);
+        const std::int32_t largest_fail = room < 0 ? -((-room + 999) / 1000) : room / 1000;
+        const std::int32_t lf = largest_fail > 255 ? 255 : (largest_fail < -1 ? -1 : largest_fail);
+        bool none = false;
+        std::int32_t th;
+        if (c.kind == ColorKind::kChromatic) {
+          th = lf + 1;  // least passing S
+          none = th > 255;
+        } else {
+          th = lf;  // largest passing S
+          none = th < 0;
+        }
+        if (none) {
+          t.i_class[i] &= ~g.bits;
+          g.s_threshold[i] = 0;
+        } else {
+          g.s_threshold[i] = static_cast<std::uint8_t>(th);
+        }
+      }
+    }
+  }
+  out = t;
+  return Status::kOk;
+}
+
+std::uint32_t classify_rgb(const ColorTable& t, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  return classify_pixel(t, r, g, b);
+}
+
+void yuv_to_rgb(std::uint8_t y, std::uint8_t u, std::uint8_t v, std::uint8_t rgb[3]) {
+  const int uu = int{u} - 128, vv = int{v} - 128;
+  const int yy = int{y} - 16;
+  const int yv = (yy > 0 ? yy : 0) * kCy;
+  rgb[0] = clamp_u8((yv + kHalf + kCvr * vv) >> kShift);
+  rgb[1] = clamp_u8((yv + kHalf + kCvg * vv + kCug * uu) >> kShift);
+  rgb[2] = clamp_u8((yv + kHalf + kCub * uu) >> kShift);
+}
+
+void classify_row(const ColorTable& t, const ImageView& image, int y, std::uint32_t* masks) {
+  const std::uint8_t* row = image.data + static_cast<long>(y) * image.stride_bytes;
+  switch (image.format) {
+    case PixelFormat::kRgb24: classify_rgb_row<0, 2>(t, row, image.width_px, masks); break;
+    case PixelFormat::kBgr24: classify_rgb_row<2, 0>(t, row, image.width_px, masks); break;
+    case PixelFormat::kYuyv: classify_yuyv_row(t, row, image.width_px, masks); break;
+  }
+}
+
+}  // namespace stride::vision

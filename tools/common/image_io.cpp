@@ -1,0 +1,74 @@
+#include "image_io.h"
+
+#include <fstream>
+#include <iterator>
+#include <opencv2/core/utils/logger.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "cli.h"
+
+namespace stride::host {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(path + ": cannot open (missing or unreadable)");
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw UsageError(path + ": read failed");
+  return data;
+}
+
+cv::Mat load_image_rgb(const std::string& path) {
+  const std::string data = read_file(path);
+  const auto starts = [&](const char* magic, std::size_t n) {
+    return data.size() >= n && data.compare(0, n, magic, n) == 0;
+  };
+  const bool png = starts("\x89PNG\r\n\x1a\n", 8), jpeg = starts("\xFF\xD8\xFF", 3);
+  const bool ppm = starts("P6", 2) || starts("P3", 2);
+  if (!png && !jpeg && !ppm) throw UsageError(path + ": not a PNG, JPEG or PPM image");
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  cv::Mat bgr;
+  try {
+    const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8UC1, const_cast<char*>(data.data()));
+    bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
+  } catch (const cv::Exception&) {
+    bgr.release();
+  }
+  if (bgr.empty()) throw UsageError(path + ": corrupt or truncated image");
+  cv::Mat rgb;
+  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  return rgb;
+}
+
+cv::Size parse_size(const std::string& text, const std::string& flag) {
+  std::istringstream in(text);
+  int w = 0, h = 0;
+  char x = 0;
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || !in.eof() || w < 1 || h < 1 || w > 8192 ||
+      h > 8192) {
+    throw UsageError(flag + ": expected WIDTHxHEIGHT (e.g. 640x480), got '" + text + "'");
+  }
+  return {w, h};
+}
+
+std::vector<std::uint8_t> load_yuyv(const std::string& path, cv::Size size) {
+  if (size.width % 2 != 0) throw UsageError(path + ": YUYV width must be even");
+  const std::string data = read_file(path);
+  const std::size_t want =
+      static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height) * 2u;
+  if (data.size() != want) {
+    throw UsageError(path + ": YUYV " + std::to_string(size.width) + "x" +
+                     std::to_string(size.height) + " needs " + std::to_string(want) +
+                     " bytes, file has " + std::to_string(data.size()));
+  }
+  return {data.begin(), data.end()};
+}
+
+void write_png(const std::string& path, const cv::Mat& image) {
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", image, bytes)) throw UsageError(path + ": PNG encoding failed");
+  write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
+}
+
+}  // namespace stride::host
