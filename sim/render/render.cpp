@@ -1,0 +1,371 @@
+// The head camera renderer (see render.h).
+#include "render.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+namespace stride::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// A painted segment prepared for fast per-pixel distance tests.
+struct PaintPiece {
+  bool arc = false;
+  float x0 = 0, y0 = 0, dx = 0, dy = 0, length = 0;  // straight: start, unit direction, length
+  float cx = 0, cy = 0, r = 0;                       // arc: centre, radius
+  bool full = false;                                 // arc of at least 360 deg
+  float phi0 = 0, sweep = 0, sg = 1;                 // arc: start angle, |angle|, turn sign
+  float bx0 = 0, by0 = 0, bx1 = 0, by1 = 0;          // bounds
+};
+
+PaintPiece prepare(const Segment& seg) {
+  PaintPiece p;
+  const Pose2& s = seg.start;
+  if (seg.kind == Segment::Kind::kArc) {
+    p.arc = true;
+    const double sg = seg.angle_rad < 0.0 ? -1.0 : 1.0;
+    p.sg = static_cast<float>(sg);
+    p.r = static_cast<float>(seg.radius_m);
+    p.cx = static_cast<float>(s.x_m - sg * seg.radius_m * std::sin(s.heading_rad));
+    p.cy = static_cast<float>(s.y_m + sg * seg.radius_m * std::cos(s.heading_rad));
+    p.full = std::abs(seg.angle_rad) >= 2.0 * kPi - 1e-9;
+    p.phi0 = static_cast<float>(s.heading_rad - sg * kPi / 2.0);
+    p.sweep = static_cast<float>(std::abs(seg.angle_rad));
+    p.bx0 = p.cx - p.r;
+    p.by0 = p.cy - p.r;
+    p.bx1 = p.cx + p.r;
+    p.by1 = p.cy + p.r;
+  } else {
+    p.x0 = static_cast<float>(s.x_m);
+    p.y0 = static_cast<float>(s.y_m);
+    p.dx = static_cast<float>(std::cos(s.heading_rad));
+    p.dy = static_cast<float>(std::sin(s.heading_rad));
+    p.length = static_cast<float>(seg.length_m);
+    const float x1 = p.x0 + p.dx * p.length, y1 = p.y0 + p.dy * p.length;
+    p.bx0 = std::min(p.x0, x1);
+    p.by0 = std::min(p.y0, y1);
+    p.bx1 = std::max(p.x0, x1);
+    p.by1 = std::max(p.y0, y1);
+  }
+  return p;
+}
+
+// Distance from (x, y) to the piece's centre line; `limit`: callers only care below it.
+inline float piece_distance(const PaintPiece& p, float x, float y, float limit) {
+  if (!p.arc) {
+    const float rx = x - p.x0, ry = y - p.y0;
+    const float t = std::clamp(rx * p.dx + ry * p.dy, 0.0f, p.length);
+    const float ex = rx - t * p.dx, ey = ry - t * p.dy;
+    return std::sqrt(ex * ex + ey * ey);
+  }
+  const float rx = x - p.cx, ry = y - p.cy;
+  const float rho = std::sqrt(rx * rx + ry * ry);
+  const float radial = std::abs(rho - p.r);
+  if (p.full || radial > limit) return radial;
+  float delta = p.sg * (std::atan2(ry, rx) - p.phi0);
+  const float two_pi = static_cast<float>(2.0 * kPi);
+  delta = std::fmod(delta, two_pi);
+  if (delta < 0.0f) delta += two_pi;
+  if (delta <= p.sweep) return radial;
+  // Beyond an end: distance to the nearer end point.
+  const float a0 = p.phi0, a1 = p.phi0 + p.sg * p.sweep;
+  const float d0 = std::hypot(x - (p.cx + p.r * std::cos(a0)), y - (p.cy + p.r * std::sin(a0)));
+  const float d1 = std::hypot(x - (p.cx + p.r * std::cos(a1)), y - (p.cy + p.r * std::sin(a1)));
+  return std::min(d0, d1);
+}
+
+inline float coverage(float signed_distance, float footprint) {
+  return std::clamp(0.5f - signed_distance / footprint, 0.0f, 1.0f);
+}
+
+// Signed distance (m; negative inside) to the arrow of a marker, in the arrow's own frame
+// (p along the arrow, q across it), for a 10 cm marker.
+inline float arrow_sd(float p, float q, float scale) {
+  p /= scale;
+  q /= scale;
+  const float aq = std::abs(q);
+  const float shaft = std::max(aq - 0.012f, std::abs(p + 0.015f) - 0.022f);
+  // Head: the triangle (0.005, +-0.03) - (0.04, 0).
+  const float nx = 0.03f, ny = 0.035f, nn = std::sqrt(nx * nx + ny * ny);
+  const float side = ((p - 0.005f) * nx + (aq - 0.03f) * ny) / nn;
+  const float head = std::max(0.005f - p, side);
+  return std::min(shaft, head) * scale;
+}
+
+std::uint64_t mix(std::uint64_t x) {  // splitmix64
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+}  // namespace
+
+Lighting lighting_from_seed(std::uint64_t light_seed, const Track& track) {
+  Lighting light;
+  if (light_seed == 0) return light;
+  std::mt19937_64 rng(mix(light_seed));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto uni = [&](double a, double b) { return a + (b - a) * u01(rng); };
+  light.brightness = uni(0.65, 1.3);
+  light.gradient_u = uni(-0.3, 0.3);
+  light.gradient_v = uni(-0.3, 0.3);
+  for (auto& c : light.cast) c = uni(0.9, 1.1);
+  light.noise_sigma = uni(1.5, 6.0);
+  light.blur_sigma_px = uni(0.4, 1.0);
+  const int shadows = static_cast<int>(uni(0.0, 3.0));
+  for (int i = 0; i < shadows; ++i) {
+    const Pose2 at = track.pose_at(uni(0.0, track.length_m()));
+    Lighting::Shadow s;
+    s.x_m = at.x_m + uni(-0.5, 0.5);
+    s.y_m = at.y_m + uni(-0.5, 0.5);
+    s.heading_rad = uni(0.0, 2.0 * kPi);
+    s.width_m = uni(0.1, 0.5);
+    s.gain = uni(0.55, 0.8);
+    light.shadows.push_back(s);
+  }
+  return light;
+}
+
+std::vector<Distractor> make_distractors(const Track& track, std::uint64_t seed, int count) {
+  std::vector<Distractor> out;
+  std::mt19937_64 rng(mix(seed ^ 0xD15C0ull));
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  auto uni = [&](double a, double b) { return a + (b - a) * u01(rng); };
+  for (int i = 0, tries = 0; i < count && tries < 100 * (count + 1); ++tries) {
+    const Pose2 at = track.pose_at(uni(0.0, track.length_m()));
+    Distractor d;
+    d.radius_m = uni(0.03, 0.15);
+    const double side = (u01(rng) < 0.5 ? -1.0 : 1.0) * (uni(0.1, 1.0) + d.radius_m);
+    d.x_m = at.x_m - side * std::sin(at.heading_rad);
+    d.y_m = at.y_m + side * std::cos(at.heading_rad);
+    if (track.distance_to_paint_m(d.x_m, d.y_m) < d.radius_m + track.line_width_m()) continue;
+    // Half of them near the line's hue (a darker or paler version of it), half anything.
+    if (u01(rng) < 0.5) {
+      const double k = uni(0.5, 1.3);
+      for (std::size_t c = 0; c < 3; ++c) {
+        d.rgb[c] = static_cast<std::uint8_t>(std::clamp(track.line_rgb()[c] * k, 0.0, 255.0));
+      }
+    } else {
+      const double h = uni(0.0, 6.0);
+      const double x = 1.0 - std::abs(std::fmod(h, 2.0) - 1.0);
+      const std::array<std::array<double, 3>, 6> table{
+          {{1, x, 0}, {x, 1, 0}, {0, 1, x}, {0, x, 1}, {x, 0, 1}, {1, 0, x}}};
+      const auto& rgb = table[static_cast<std::size_t>(h) % 6];
+      const double v = uni(120.0, 240.0);
+      for (std::size_t c = 0; c < 3; ++c) d.rgb[c] = static_cast<std::uint8_t>(rgb[c] * v);
+    }
+    out.push_back(d);
+    ++i;
+  }
+  return out;
+}
+
+FloorRenderer::FloorRenderer(const Track& track, const RenderOptions& options)
+    : track_(&track),
+      options_(options),
+      lighting_(lighting_from_seed(options.light_seed, track)),
+      distractors_(make_distractors(track, options.distractor_seed, options.distractors)) {}
+
+void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::CameraPose& pose,
+                           cv::Mat& rgb, std::uint64_t frame_index) const {
+  const int w = in.width_px, h = in.height_px;
+  rgb.create(h, w, CV_8UC3);
+  const Eigen::Matrix3f& R = pose.optical_to_ground;
+  // ray(u, v) = A u + B v + C (ground frame), the ray pixel_to_ground casts.
+  const Eigen::Vector3f A = R.col(0) / in.fx_px;
+  const Eigen::Vector3f B = R.col(1) / in.fy_px;
+  const Eigen::Vector3f C = R.col(2) - A * in.cx_px - B * in.cy_px;
+  const Eigen::Vector3f P = pose.position_m;
+  const float f = 0.5f * (in.fx_px + in.fy_px);
+  const float max_range = static_cast<float>(options_.max_range_m);
+
+  // Visible floor bounds (clipped by max range) to pick the pieces worth testing.
+  const float reach = max_range + 0.2f;
+  const float vx0 = P.x() - reach, vy0 = P.y() - reach, vx1 = P.x() + reach, vy1 = P.y() + reach;
+  const float half_w = static_cast<float>(track_->line_width_m() / 2.0);
+  std::vector<PaintPiece> pieces;
+  for (const auto& seg : track_->segments()) {
+    if (!seg.painted()) continue;
+    PaintPiece p = prepare(seg);
+    if (p.bx1 + half_w < vx0 || p.bx0 - half_w > vx1 || p.by1 + half_w < vy0 ||
+        p.by0 - half_w > vy1) {
+      continue;
+    }
+    pieces.push_back(p);
+  }
+  struct MarkerPrep {
+    float x, y, c, s, half;
+    int dir;
+    bool dark;
+  };
+  std::vector<MarkerPrep> markers;
+  for (const auto& m : track_->markers()) {
+    if (std::abs(static_cast<float>(m.pose.x_m) - P.x()) > reach ||
+        std::abs(static_cast<float>(m.pose.y_m) - P.y()) > reach) {
+      continue;
+    }
+    markers.push_back({static_cast<float>(m.pose.x_m), static_cast<float>(m.pose.y_m),
+                       static_cast<float>(std::cos(m.pose.heading_rad)),
+                       static_cast<float>(std::sin(m.pose.heading_rad)),
+                       static_cast<float>(m.size_m / 2.0), static_cast<int>(m.direction),
+                       m.dark_square});
+  }
+  std::vector<Distractor> near;
+  for (const auto& d : distractors_) {
+    if (std::abs(static_cast<float>(d.x_m) - P.x()) < reach &&
+        std::abs(static_cast<float>(d.y_m) - P.y()) < reach) {
+      near.push_back(d);
+    }
+  }
+  struct ShadowPrep {
+    float x, y, nx, ny, half, gain;
+  };
+  std::vector<ShadowPrep> shadows;
+  for (const auto& s : lighting_.shadows) {
+    shadows.push_back({static_cast<float>(s.x_m), static_cast<float>(s.y_m),
+                       static_cast<float>(-std::sin(s.heading_rad)),
+                       static_cast<float>(std::cos(s.heading_rad)),
+                       static_cast<float>(s.width_m / 2.0), static_cast<float>(s.gain)});
+  }
+
+  const auto& line_rgb = track_->line_rgb();
+  const auto& floor_rgb = track_->floor_rgb();
+  float lr[3], fr[3], bg[3];
+  for (std::size_t c = 0; c < 3; ++c) {
+    lr[c] = static_cast<float>(line_rgb[c]);
+    fr[c] = static_cast<float>(floor_rgb[c]);
+    bg[c] = static_cast<float>(options_.background_rgb[c]);
+  }
+  const float gain0 = static_cast<float>(lighting_.brightness);
+  const float gu = static_cast<float>(lighting_.gradient_u) / static_cast<float>(w);
+  const float gv = static_cast<float>(lighting_.gradient_v) / static_cast<float>(h);
+  const float cast[3] = {static_cast<float>(lighting_.cast[0]),
+                         static_cast<float>(lighting_.cast[1]),
+                         static_cast<float>(lighting_.cast[2])};
+
+  for (int v = 0; v < h; ++v) {
+    auto* row = rgb.ptr<std::uint8_t>(v);
+    const float vf = static_cast<float>(v);
+    const Eigen::Vector3f rowray = B * vf + C;
+    for (int u = 0; u < w; ++u) {
+      const float uf = static_cast<float>(u);
+      const float rx = A.x() * uf + rowray.x();
+      const float ry = A.y() * uf + rowray.y();
+      const float rz = A.z() * uf + rowray.z();
+      float col[3];
+      bool floor_hit = false;
+      float gx = 0.0f, gy = 0.0f, fp = 0.0f;
+      if (rz < -1e-6f) {
+        const float t = -P.z() / rz;
+        gx = P.x() + t * rx;
+        gy = P.y() + t * ry;
+        const float r2 = rx * rx + ry * ry + rz * rz;
+        const float range = t * std::sqrt(r2);
+        if (range <= max_range) {
+          floor_hit = true;
+          // Ground footprint of one pixel (along the steepest direction).
+          fp = t * r2 / (f * -rz);
+        }
+      }
+      if (!floor_hit) {
+        col[0] = bg[0];
+        col[1] = bg[1];
+        col[2] = bg[2];
+      } else {
+        col[0] = fr[0];
+        col[1] = fr[1];
+        col[2] = fr[2];
+        for (const auto& d : near) {
+          const float sd =
+              std::hypot(gx - static_cast<float>(d.x_m), gy - static_cast<float>(d.y_m)) -
+              static_cast<float>(d.radius_m);
+          const float a = coverage(sd, fp);
+          if (a > 0.0f) {
+            for (int c = 0; c < 3; ++c) col[c] += a * (d.rgb[static_cast<std::size_t>(c)] - col[c]);
+          }
+        }
+        float line_cov = 0.0f;
+        for (const auto& p : pieces) {
+          const float d = piece_distance(p, gx, gy, half_w + fp);
+          line_cov = std::max(line_cov, coverage(d - half_w, fp));
+          if (line_cov >= 1.0f) break;
+        }
+        if (line_cov > 0.0f) {
+          for (int c = 0; c < 3; ++c) col[c] += line_cov * (lr[c] - col[c]);
+        }
+        for (const auto& m : markers) {
+          const float ex = gx - m.x, ey = gy - m.y;
+          const float a = ex * m.c + ey * m.s;   // along the marker's heading
+          const float b = -ex * m.s + ey * m.c;  // to its left
+          const float sq = std::max(std::abs(a), std::abs(b)) - m.half;
+          const float sq_cov = coverage(sq, fp);
+          if (sq_cov <= 0.0f) continue;
+          float ap = a, aq = b;  // the arrow's own frame
+          if (m.dir == static_cast<int>(MarkerDirection::kLeft)) {
+            ap = b;
+            aq = -a;
+          } else if (m.dir == static_cast<int>(MarkerDirection::kRight)) {
+            ap = -b;
+            aq = a;
+          }
+          const float ar_cov = coverage(arrow_sd(ap, aq, m.half / 0.05f), fp);
+          const float square = m.dark ? 20.0f : 235.0f, arrow = m.dark ? 235.0f : 20.0f;
+          const float value = square + ar_cov * (arrow - square);
+          for (int c = 0; c < 3; ++c) col[c] += sq_cov * (value - col[c]);
+        }
+        for (const auto& s : shadows) {
+          const float off = std::abs((gx - s.x) * s.nx + (gy - s.y) * s.ny);
+          const float k = std::clamp((s.half - off) / 0.05f + 0.5f, 0.0f, 1.0f);
+          const float g = 1.0f + k * (s.gain - 1.0f);
+          for (float& c : col) c *= g;
+        }
+      }
+      const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
+                                  gv * (vf - 0.5f * static_cast<float>(h)));
+      for (int c = 0; c < 3; ++c) {
+        const float value = col[c] * gain * cast[c];
+        row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+      }
+    }
+  }
+  if (lighting_.blur_sigma_px > 0.0) {
+    cv::GaussianBlur(rgb, rgb, cv::Size(0, 0), lighting_.blur_sigma_px);
+  }
+  if (lighting_.noise_sigma > 0.0) {
+    cv::RNG rng(mix(options_.light_seed * 1000003ull + frame_index));
+    cv::Mat noise(h, w, CV_16SC3);
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, lighting_.noise_sigma);
+    cv::Mat wide;
+    rgb.convertTo(wide, CV_16SC3);
+    wide += noise;
+    wide.convertTo(rgb, CV_8UC3);  // saturating
+  }
+}
+
+cv::Mat render_camera_image(const Track& track, const vision::CameraIntrinsics& intrinsics,
+                            const vision::CameraPose& pose, const RenderOptions& options) {
+  FloorRenderer renderer(track, options);
+  cv::Mat rgb;
+  renderer.render(intrinsics, pose, rgb);
+  return rgb;
+}
+
+vision::CameraIntrinsics head_camera_intrinsics(int width_px, int height_px) {
+  vision::CameraIntrinsics in;
+  in.width_px = width_px;
+  in.height_px = height_px;
+  const double hfov_rad = 60.0 * kPi / 180.0;
+  in.fx_px = static_cast<float>(width_px / 2.0 / std::tan(hfov_rad / 2.0));
+  in.fy_px = in.fx_px;
+  in.cx_px = static_cast<float>((width_px - 1) / 2.0);
+  in.cy_px = static_cast<float>((height_px - 1) / 2.0);
+  return in;
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,479 @@
+// The marathon track: YAML parsing, built-ins, law checks and geometry (see track.h).
+#include "track.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "cli.h"
+
+namespace stride::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+// The laws of method.md §11.
+constexpr double kMinLineWidthM = 0.04;
+constexpr double kMaxLineWidthM = 0.08;
+constexpr double kMinTurnRadiusM = 1.0;
+constexpr double kMaxGapM = 2.0;
+constexpr double kMinSeparationM = 1.0;
+
+using host::UsageError;
+
+double wrap_2pi(double a) {
+  a = std::fmod(a, 2.0 * kPi);
+  return a < 0.0 ? a + 2.0 * kPi : a;
+}
+
+double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
+
+Pose2 point_on(const Segment& seg, double t) {
+  const Pose2& p = seg.start;
+  if (seg.kind != Segment::Kind::kArc) {
+    return {p.x_m + t * std::cos(p.heading_rad), p.y_m + t * std::sin(p.heading_rad),
+            p.heading_rad};
+  }
+  const double sg = sign_of(seg.angle_rad);
+  const double r = seg.radius_m;
+  const double cx = p.x_m - sg * r * std::sin(p.heading_rad);
+  const double cy = p.y_m + sg * r * std::cos(p.heading_rad);
+  const double h = p.heading_rad + sg * t / r;
+  return {cx + sg * r * std::sin(h), cy - sg * r * std::cos(h), h};
+}
+
+std::array<std::uint8_t, 3> parse_rgb(const YAML::Node& node, const std::string& where) {
+  if (!node || !node.IsSequence() || node.size() != 3) {
+    throw UsageError(where + ": expected [R, G, B]");
+  }
+  std::array<std::uint8_t, 3> rgb{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int v = node[i].as<int>();
+    if (v < 0 || v > 255) throw UsageError(where + ": colour component out of 0..255");
+    rgb[i] = static_cast<std::uint8_t>(v);
+  }
+  return rgb;
+}
+
+double positive(const YAML::Node& node, const std::string& where) {
+  if (!node) throw UsageError(where + " is missing");
+  const double v = node.as<double>();
+  if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(where + " must be a positive number");
+  return v;
+}
+
+MarkerDirection parse_direction(const std::string& text, const std::string& where) {
+  if (text == "forward") return MarkerDirection::kForward;
+  if (text == "left") return MarkerDirection::kLeft;
+  if (text == "right") return MarkerDirection::kRight;
+  throw UsageError(where + ": marker must be forward, left or right, not '" + text + "'");
+}
+
+Track::Spec builtin_circle() {
+  Track::Spec spec;
+  spec.name = "circle";
+  Segment arc;
+  arc.kind = Segment::Kind::kArc;
+  arc.radius_m = 6.2 / (2.0 * kPi);  // the paper's 6.2 m circle
+  arc.angle_rad = 2.0 * kPi;
+  spec.segments.push_back(arc);
+  return spec;
+}
+
+Track::Spec builtin_straight() {
+  Track::Spec spec;
+  spec.name = "straight";
+  Segment s;
+  s.kind = Segment::Kind::kStraight;
+  s.length_m = 8.0;
+  spec.segments.push_back(s);
+  return spec;
+}
+
+Track::Spec builtin_s_curve() {
+  Track::Spec spec;
+  spec.name = "s-curve";
+  Segment s;
+  s.kind = Segment::Kind::kStraight;
+  s.length_m = 1.5;
+  Segment left;
+  left.kind = Segment::Kind::kArc;
+  left.radius_m = 1.5;
+  left.angle_rad = 90.0 * kDeg;
+  Segment right = left;
+  right.angle_rad = -90.0 * kDeg;
+  spec.segments = {s, left, right, s};
+  return spec;
+}
+
+// Name -> builder. Adding a built-in (e.g. issue 8's "hurocup") is one line here.
+const std::map<std::string, std::function<Track::Spec()>>& builtins() {
+  static const std::map<std::string, std::function<Track::Spec()>> table = {
+      {"circle", builtin_circle}, {"straight", builtin_straight}, {"s-curve", builtin_s_curve}};
+  return table;
+}
+
+}  // namespace
+
+const char* to_string(MarkerDirection direction) {
+  switch (direction) {
+    case MarkerDirection::kForward: return "forward";
+    case MarkerDirection::kLeft: return "left";
+    case MarkerDirection::kRight: return "right";
+  }
+  return "forward";
+}
+
+void project_on_segment(const Segment& seg, double x, double y, double& distance, double& along) {
+  const Pose2& p = seg.start;
+  if (seg.kind != Segment::Kind::kArc) {
+    const double c = std::cos(p.heading_rad), s = std::sin(p.heading_rad);
+    const double t = std::clamp((x - p.x_m) * c + (y - p.y_m) * s, 0.0, seg.length_m);
+    along = t;
+    distance = std::hypot(x - (p.x_m + t * c), y - (p.y_m + t * s));
+    return;
+  }
+  const double sg = sign_of(seg.angle_rad);
+  const double r = seg.radius_m;
+  const double cx = p.x_m - sg * r * std::sin(p.heading_rad);
+  const double cy = p.y_m + sg * r * std::cos(p.heading_rad);
+  const double phi = std::atan2(y - cy, x - cx);
+  const double phi0 = p.heading_rad - sg * kPi / 2.0;
+  const double delta = wrap_2pi(sg * (phi - phi0));
+  const double t = r * delta;
+  const double rho = std::hypot(x - cx, y - cy);
+  if (t <= seg.length_m) {
+    along = t;
+    distance = std::abs(rho - r);
+    return;
+  }
+  // Beyond the arc's ends: the nearer end point.
+  const Pose2 e = point_on(seg, seg.length_m);
+  const double d0 = std::hypot(x - p.x_m, y - p.y_m);
+  const double d1 = std::hypot(x - e.x_m, y - e.y_m);
+  if (d0 <= d1) {
+    along = 0.0;
+    distance = d0;
+  } else {
+    along = seg.length_m;
+    distance = d1;
+  }
+}
+
+Track Track::from_spec(const Spec& spec) {
+  Track track;
+  track.name_ = spec.name;
+  track.line_width_m_ = spec.line_width_m;
+  track.line_rgb_ = spec.line_rgb;
+  track.floor_rgb_ = spec.floor_rgb;
+  track.start_ = spec.start;
+  if (spec.segments.empty()) throw UsageError(spec.name + ": a track needs at least one segment");
+  Pose2 at = spec.start;
+  double s = 0.0;
+  std::size_t gap_index = 0;
+  for (Segment seg : spec.segments) {
+    if (seg.kind == Segment::Kind::kArc) {
+      if (!(seg.radius_m > 0.0)) throw UsageError(spec.name + ": arc radius must be positive");
+      seg.length_m = seg.radius_m * std::abs(seg.angle_rad);
+    }
+    if (!(seg.length_m > 0.0)) throw UsageError(spec.name + ": segment length must be positive");
+    if (seg.kind == Segment::Kind::kGap) {
+      if (gap_index >= spec.gap_markers.size()) {
+        throw UsageError(spec.name + ": a gap has no marker");
+      }
+      Marker marker = spec.gap_markers[gap_index++];
+      marker.pose = {at.x_m + 0.10 * std::cos(at.heading_rad),
+                     at.y_m + 0.10 * std::sin(at.heading_rad), at.heading_rad};
+      track.markers_.push_back(marker);
+      seg.angle_rad = marker.direction == MarkerDirection::kLeft    ? kPi / 2.0
+                      : marker.direction == MarkerDirection::kRight ? -kPi / 2.0
+                                                                    : 0.0;
+      at.heading_rad += seg.angle_rad;
+    }
+    seg.start = at;
+    seg.s_start_m = s;
+    track.segments_.push_back(seg);
+    at = point_on(seg, seg.length_m);
+    s += seg.length_m;
+  }
+  track.length_m_ = s;
+  track.finish_s_m_ = spec.finish_s_m < 0.0 ? s : std::min(spec.finish_s_m, s);
+  track.closed_ = std::hypot(at.x_m - spec.start.x_m, at.y_m - spec.start.y_m) < 0.05;
+  return track;
+}
+
+Track Track::from_yaml(const std::string& text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw UsageError(source + ": not valid YAML (" + e.msg + ")");
+  }
+  if (!root.IsMap()) throw UsageError(source + ": a track file is a YAML mapping");
+  Spec spec;
+  spec.name = source;
+  try {
+    if (const auto line = root["line"]) {
+      if (line["width_m"]) spec.line_width_m = positive(line["width_m"], source + ": line.width_m");
+      if (line["rgb"]) spec.line_rgb = parse_rgb(line["rgb"], source + ": line.rgb");
+    }
+    if (const auto floor = root["floor"]) {
+      if (floor["rgb"]) spec.floor_rgb = parse_rgb(floor["rgb"], source + ": floor.rgb");
+    }
+    if (const auto start = root["start"]) {
+      spec.start.x_m = start["x"] ? start["x"].as<double>() : 0.0;
+      spec.start.y_m = start["y"] ? start["y"].as<double>() : 0.0;
+      spec.start.heading_rad =
+          (start["heading_deg"] ? start["heading_deg"].as<double>() : 0.0) * kDeg;
+    }
+    const auto segments = root["segments"];
+    if (!segments || !segments.IsSequence() || segments.size() == 0) {
+      throw UsageError(source + ": 'segments' must be a non-empty list");
+    }
+    std::size_t i = 0;
+    for (const auto& node : segments) {
+      const std::string where = source + ": segments[" + std::to_string(i++) + "]";
+      if (!node.IsMap() || node.size() != 1) {
+        throw UsageError(where + ": expected one of straight, arc, gap");
+      }
+      const std::string kind = node.begin()->first.as<std::string>();
+      const YAML::Node body = node.begin()->second;
+      Segment seg;
+      if (kind == "straight") {
+        seg.kind = Segment::Kind::kStraight;
+        seg.length_m = positive(body, where + ".straight");
+      } else if (kind == "arc") {
+        seg.kind = Segment::Kind::kArc;
+        seg.radius_m = positive(body["radius"], where + ".arc.radius");
+        if (!body["angle_deg"]) throw UsageError(where + ".arc.angle_deg is missing");
+        seg.angle_rad = body["angle_deg"].as<double>() * kDeg;
+        if (seg.angle_rad == 0.0 || !std::isfinite(seg.angle_rad)) {
+          throw UsageError(where + ".arc.angle_deg must be non-zero");
+        }
+      } else if (kind == "gap") {
+        seg.kind = Segment::Kind::kGap;
+        seg.length_m = positive(body["length"], where + ".gap.length");
+        Marker marker;
+        marker.direction = parse_direction(
+            body["marker"] ? body["marker"].as<std::string>() : std::string("forward"),
+            where + ".gap");
+        if (body["style"]) {
+          const std::string style = body["style"].as<std::string>();
+          if (style != "dark" && style != "light") {
+            throw UsageError(where + ".gap.style must be dark or light");
+          }
+          marker.dark_square = style == "dark";
+        }
+        spec.gap_markers.push_back(marker);
+      } else {
+        throw UsageError(where + ": unknown segment '" + kind + "' (straight, arc, gap)");
+      }
+      spec.segments.push_back(seg);
+    }
+    if (const auto finish = root["finish"]) {
+      if (finish.IsScalar() && finish.as<std::string>() == "end") {
+        spec.finish_s_m = -1.0;
+      } else {
+        spec.finish_s_m = positive(finish, source + ": finish (end or metres)");
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    throw UsageError(source + ": " + e.msg);
+  }
+  return from_spec(spec);
+}
+
+Track Track::from_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError(path + ": cannot read track file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return from_yaml(text.str(), path);
+}
+
+Track Track::builtin(const std::string& name) {
+  const auto it = builtins().find(name);
+  if (it == builtins().end()) throw UsageError("unknown built-in track '" + name + "'");
+  return from_spec(it->second());
+}
+
+std::vector<std::string> Track::builtin_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : builtins()) names.push_back(entry.first);
+  return names;
+}
+
+Track Track::load(const std::string& name_or_file, bool strict,
+                  std::vector<std::string>* warnings) {
+  const bool is_builtin = builtins().count(name_or_file) != 0;
+  if (!is_builtin) {
+    std::ifstream probe(name_or_file);
+    if (!probe) {
+      throw UsageError("--track: '" + name_or_file +
+                       "' is neither a readable file nor a built-in (circle, straight, s-curve)");
+    }
+  }
+  Track track = is_builtin ? builtin(name_or_file) : from_file(name_or_file);
+  const LawReport report = track.check_laws();
+  for (const auto& breach : report.breaches) {
+    if (strict) throw UsageError(track.name() + ": breaks the marathon laws: " + breach);
+    if (warnings != nullptr) warnings->push_back(track.name() + ": " + breach);
+  }
+  return track;
+}
+
+Pose2 Track::pose_at(double s) const {
+  s = std::clamp(s, 0.0, length_m_);
+  for (const auto& seg : segments_) {
+    if (s <= seg.s_start_m + seg.length_m) return point_on(seg, s - seg.s_start_m);
+  }
+  return point_on(segments_.back(), segments_.back().length_m);
+}
+
+Projection Track::project(double x, double y) const { return project(x, y, 0.0, length_m_); }
+
+Projection Track::project(double x, double y, double s_lo, double s_hi) const {
+  Projection best;
+  best.distance_m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& seg = segments_[i];
+    if (seg.s_start_m > s_hi || seg.s_start_m + seg.length_m < s_lo) continue;
+    double d = 0.0, t = 0.0;
+    project_on_segment(seg, x, y, d, t);
+    // Clamp to the window when the segment straddles it.
+    const double s = seg.s_start_m + t;
+    if (s < s_lo || s > s_hi) {
+      const double sc = std::clamp(s, s_lo, s_hi);
+      const Pose2 p = point_on(seg, sc - seg.s_start_m);
+      d = std::hypot(x - p.x_m, y - p.y_m);
+      t = sc - seg.s_start_m;
+    }
+    if (d < best.distance_m) {
+      best.distance_m = d;
+      best.s_m = seg.s_start_m + t;
+      best.segment = i;
+    }
+  }
+  return best;
+}
+
+double Track::distance_to_paint_m(double x, double y) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& seg : segments_) {
+    if (!seg.painted()) continue;
+    double d = 0.0, t = 0.0;
+    project_on_segment(seg, x, y, d, t);
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+double Track::lateral_offset_m(double x, double y, double s) const {
+  const Pose2 p = pose_at(s);
+  return -(x - p.x_m) * std::sin(p.heading_rad) + (y - p.y_m) * std::cos(p.heading_rad);
+}
+
+std::array<double, 4> Track::bounds(double margin) const {
+  std::array<double, 4> b{1e300, 1e300, -1e300, -1e300};
+  const double step = 0.05;
+  for (double s = 0.0;; s += step) {
+    const Pose2 p = pose_at(std::min(s, length_m_));
+    b[0] = std::min(b[0], p.x_m);
+    b[1] = std::min(b[1], p.y_m);
+    b[2] = std::max(b[2], p.x_m);
+    b[3] = std::max(b[3], p.y_m);
+    if (s >= length_m_) break;
+  }
+  return {b[0] - margin, b[1] - margin, b[2] + margin, b[3] + margin};
+}
+
+LawReport Track::check_laws() const {
+  LawReport report;
+  std::ostringstream msg;
+  auto add = [&report](const std::string& line) { report.breaches.push_back(line); };
+  if (line_width_m_ < kMinLineWidthM - 1e-9 || line_width_m_ > kMaxLineWidthM + 1e-9) {
+    add("line width " + std::to_string(line_width_m_) + " m is outside 0.04-0.08 m");
+  }
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& seg = segments_[i];
+    const std::string where = "segment " + std::to_string(i);
+    if (seg.kind == Segment::Kind::kArc && seg.radius_m < kMinTurnRadiusM - 1e-9) {
+      std::ostringstream line;
+      line << where << ": turn radius " << seg.radius_m << " m is under 1 m";
+      add(line.str());
+    }
+    if (seg.kind == Segment::Kind::kGap && seg.length_m > kMaxGapM + 1e-9) {
+      std::ostringstream line;
+      line << where << ": gap of " << seg.length_m << " m is longer than 2 m";
+      add(line.str());
+    }
+  }
+  // Separation and crossings: sample the centre line, hash into 1 m cells, and flag any two
+  // samples closer than 1 m whose arc-length separation (around the loop, if closed) exceeds
+  // 2.5 m (with turns of at least 1 m radius, nearer samples are the same stretch of line).
+  const double step = 0.05;
+  const std::size_t n = static_cast<std::size_t>(std::ceil(length_m_ / step)) + 1;
+  std::vector<Pose2> pts(n);
+  for (std::size_t k = 0; k < n; ++k) pts[k] = pose_at(static_cast<double>(k) * step);
+  std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
+  auto key = [](std::int64_t cx, std::int64_t cy) { return cx * 1000003 + cy; };
+  for (std::size_t k = 0; k < n; ++k) {
+    grid[key(static_cast<std::int64_t>(std::floor(pts[k].x_m)),
+             static_cast<std::int64_t>(std::floor(pts[k].y_m)))]
+        .push_back(k);
+  }
+  double worst = kMinSeparationM;
+  double worst_s = 0.0, worst_s2 = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto cx = static_cast<std::int64_t>(std::floor(pts[k].x_m));
+    const auto cy = static_cast<std::int64_t>(std::floor(pts[k].y_m));
+    for (std::int64_t dx = -1; dx <= 1; ++dx) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find(key(cx + dx, cy + dy));
+        if (it == grid.end()) continue;
+        for (const std::size_t j : it->second) {
+          if (j <= k) continue;
+          double sep = static_cast<double>(j - k) * step;
+          if (closed_) sep = std::min(sep, length_m_ - sep);
+          if (sep <= 2.5) continue;
+          const double d = std::hypot(pts[k].x_m - pts[j].x_m, pts[k].y_m - pts[j].y_m);
+          if (d < worst) {
+            worst = d;
+            worst_s = static_cast<double>(k) * step;
+            worst_s2 = static_cast<double>(j) * step;
+          }
+        }
+      }
+    }
+  }
+  if (worst < kMinSeparationM) {
+    std::ostringstream line;
+    line.precision(3);
+    line << "the line at s = " << worst_s << " m and s = " << worst_s2 << " m is only " << worst
+         << " m apart (crossings and segments closer than 1 m are not allowed)";
+    add(line.str());
+  }
+  (void)msg;
+  return report;
+}
+
+ProgressTracker::ProgressTracker(const Track& track, double window_m)
+    : track_(&track), window_m_(window_m) {}
+
+Projection ProgressTracker::update(double x, double y) {
+  const Projection p = track_->project(x, y, std::max(0.0, s_m_ - window_m_),
+                                       std::min(track_->length_m(), s_m_ + window_m_));
+  s_m_ = std::max(s_m_, p.s_m);
+  if (s_m_ >= track_->finish_s_m() - 0.02) finished_ = true;
+  return p;
+}
+
+}  // namespace stride::sim
