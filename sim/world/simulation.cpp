@@ -1,0 +1,401 @@
+// The ODE world (see simulation.h).
+#include "simulation.h"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+
+namespace stride::sim {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMaxContactsPerPair = 8;
+constexpr std::size_t kMaxContacts = 512;
+
+void init_ode_once() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+}
+
+Eigen::Isometry3d from_ode(const dReal* pos, const dReal* rot) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = Eigen::Vector3d(pos[0], pos[1], pos[2]);
+  Eigen::Matrix3d r;
+  r << rot[0], rot[1], rot[2], rot[4], rot[5], rot[6], rot[8], rot[9], rot[10];
+  t.linear() = r;
+  return t;
+}
+
+void to_ode(const Eigen::Matrix3d& r, dMatrix3 out) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out[4 * i + j] = r(i, j);
+    out[4 * i + 3] = 0.0;
+  }
+}
+
+}  // namespace
+
+struct Simulation::Ode {
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dGeomID floor = nullptr;
+  std::vector<dBodyID> bodies;
+  std::vector<dJointID> hinges;
+  std::vector<dJointFeedback> hinge_feedback;
+  std::vector<dGeomID> geoms;
+  std::vector<std::vector<char>> may_collide;  // body x body
+  // Contacts of the current step, with feedback for the floor force.
+  std::vector<dJointFeedback> contact_feedback;
+  std::vector<int> contact_body;  // robot body of each floor contact (-1: robot-robot)
+  const WorldConfig* config = nullptr;
+
+  static void near_callback(void* data, dGeomID a, dGeomID b) {
+    auto* self = static_cast<Ode*>(data);
+    self->collide(a, b);
+  }
+
+  void collide(dGeomID a, dGeomID b) {
+    // The robot's geom first, so body 1 of every floor contact is the robot's.
+    if (dGeomGetData(a) == nullptr) std::swap(a, b);
+    const auto ia = reinterpret_cast<std::intptr_t>(dGeomGetData(a)) - 1;  // -1: floor
+    const auto ib = reinterpret_cast<std::intptr_t>(dGeomGetData(b)) - 1;
+    if (ia < 0 && ib < 0) return;
+    const bool self_pair = ia >= 0 && ib >= 0;
+    if (self_pair) {
+      if (ia == ib) return;
+      if (!may_collide[static_cast<std::size_t>(ia)][static_cast<std::size_t>(ib)]) return;
+    }
+    dContact contact[kMaxContactsPerPair];
+    const int n =
+        dCollide(a, b, static_cast<int>(kMaxContactsPerPair), &contact[0].geom, sizeof(dContact));
+    if (n <= 0) return;
+    // The spring-damper of one pair spread over its n contact points.
+    const double h = config->step_s;
+    const double kp = config->contact_kp / n, kd = config->contact_kd / n;
+    const double erp = h * kp / (h * kp + kd);
+    const double cfm = 1.0 / (h * kp + kd);
+    const dBodyID ba = dGeomGetBody(a), bb = dGeomGetBody(b);
+    for (int i = 0; i < n; ++i) {
+      if (contact_feedback.size() >= kMaxContacts) return;
+      dContact& c = contact[i];
+      c.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      c.surface.mu = self_pair ? config->self_friction : config->friction;
+      c.surface.soft_erp = erp;
+      c.surface.soft_cfm = cfm;
+      const dJointID j = dJointCreateContact(world, contact_group, &c);
+      dJointAttach(j, ba, bb);
+      contact_feedback.emplace_back();
+      dJointSetFeedback(j, &contact_feedback.back());
+      // The robot body on side 1 of the joint, for the floor force.
+      contact_body.push_back(self_pair ? -1 : static_cast<int>(ia));
+    }
+  }
+};
+
+Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
+    : model_(model), config_(config), ode_(std::make_unique<Ode>()), rng_(config.seed) {
+  init_ode_once();
+  Ode& o = *ode_;
+  o.config = &config_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0.0, 0.0, -9.81);
+  dWorldSetQuickStepNumIterations(o.world, config_.quickstep_iterations);
+  dWorldSetCFM(o.world, 1e-7);
+  dWorldSetERP(o.world, 0.2);
+  dWorldSetContactSurfaceLayer(o.world, 0.0005);
+  dWorldSetAutoDisableFlag(o.world, 0);
+  o.space = dSimpleSpaceCreate(nullptr);
+  o.contact_group = dJointGroupCreate(0);
+  o.floor = dCreatePlane(o.space, 0.0, 0.0, 1.0, 0.0);
+  dGeomSetData(o.floor, nullptr);
+  o.contact_feedback.reserve(kMaxContacts);
+
+  const std::size_t nb = model_.bodies.size();
+  for (std::size_t i = 0; i < nb; ++i) {
+    const BodySpec& spec = model_.bodies[i];
+    const dBodyID body = dBodyCreate(o.world);
+    dBodySetPosition(body, spec.com.x(), spec.com.y(), spec.com.z());
+    dMass mass;
+    const Eigen::Matrix3d& I = spec.inertia;
+    dMassSetParameters(&mass, spec.mass_kg, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                       I(1, 2));
+    dBodySetMass(body, &mass);
+    o.bodies.push_back(body);
+    for (const GeomSpec& g : spec.geoms) {
+      dGeomID geom = nullptr;
+      switch (g.kind) {
+        case GeomSpec::Kind::kBox:
+          geom = dCreateBox(o.space, g.size.x(), g.size.y(), g.size.z());
+          break;
+        case GeomSpec::Kind::kCylinder:
+          geom = dCreateCylinder(o.space, g.size.x(), g.size.y());
+          break;
+        case GeomSpec::Kind::kSphere: geom = dCreateSphere(o.space, g.size.x()); break;
+      }
+      dGeomSetBody(geom, body);
+      dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(i) + 1));
+      const Eigen::Vector3d offset = g.pose.translation() - spec.com;
+      dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
+      dMatrix3 r;
+      to_ode(g.pose.linear(), r);
+      dGeomSetOffsetRotation(geom, r);
+      o.geoms.push_back(geom);
+    }
+  }
+  for (const JointSpec& spec : model_.joints) {
+    const dJointID hinge = dJointCreateHinge(o.world, nullptr);
+    // Attached (child, parent): ODE's hinge angle is then +q of the URDF.
+    dJointAttach(hinge, o.bodies[static_cast<std::size_t>(spec.child)],
+                 o.bodies[static_cast<std::size_t>(spec.parent)]);
+    dJointSetHingeAnchor(hinge, spec.anchor.x(), spec.anchor.y(), spec.anchor.z());
+    dJointSetHingeAxis(hinge, spec.axis.x(), spec.axis.y(), spec.axis.z());
+    if (spec.limited) {
+      dJointSetHingeParam(hinge, dParamLoStop, std::max(spec.lower_rad, -kPi));
+      dJointSetHingeParam(hinge, dParamHiStop, std::min(spec.upper_rad, kPi));
+    }
+    o.hinges.push_back(hinge);
+  }
+  o.hinge_feedback.resize(o.hinges.size());
+  for (std::size_t j = 0; j < o.hinges.size(); ++j) {
+    dJointSetFeedback(o.hinges[j], &o.hinge_feedback[j]);
+  }
+
+  // Self-collision: bodies more than two joints apart in the tree.
+  o.may_collide.assign(nb, std::vector<char>(nb, config_.self_collision ? 1 : 0));
+  auto parent = [&](int b) {
+    return b < 0 ? -1 : model_.bodies[static_cast<std::size_t>(b)].parent;
+  };
+  for (std::size_t a = 0; a < nb; ++a) {
+    for (std::size_t b = 0; b < nb; ++b) {
+      const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+      if (ia == ib || parent(ia) == ib || parent(ib) == ia || parent(parent(ia)) == ib ||
+          parent(parent(ib)) == ia || (parent(ia) == parent(ib) && parent(ia) >= 0)) {
+        o.may_collide[a][b] = 0;
+      }
+    }
+  }
+
+  const std::size_t nj = model_.joints.size();
+  setpoint_.assign(nj, 0.0);
+  ramp_from_ = ramp_to_ = pending_ = setpoint_;
+  floor_force_.assign(nb, 0.0);
+  imu_frame_ = model_.find_frame("imu_link");
+  trunk_body_ = imu_frame_ >= 0 ? model_.frames[static_cast<std::size_t>(imu_frame_)].body : 0;
+  place(std::vector<double>(nj, 0.0));
+}
+
+Simulation::~Simulation() {
+  if (!ode_) return;
+  dJointGroupDestroy(ode_->contact_group);
+  dSpaceDestroy(ode_->space);  // destroys its geoms
+  dWorldDestroy(ode_->world);
+}
+
+void Simulation::place(const std::vector<double>& q_in, double x, double y, double yaw) {
+  Ode& o = *ode_;
+  const std::size_t nb = model_.bodies.size();
+  std::vector<double> q(model_.joints.size(), 0.0);
+  for (std::size_t j = 0; j < q.size() && j < q_in.size(); ++j) q[j] = q_in[j];
+  // Forward kinematics of the zero-pose -> current motion of each body (parents come first).
+  std::vector<Eigen::Isometry3d> motion(nb, Eigen::Isometry3d::Identity());
+  motion[0] = Eigen::Translation3d(x, y, 0.0) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+  for (std::size_t b = 1; b < nb; ++b) {
+    const BodySpec& spec = model_.bodies[b];
+    const JointSpec& joint = model_.joints[static_cast<std::size_t>(spec.joint)];
+    motion[b] = motion[static_cast<std::size_t>(spec.parent)] * Eigen::Translation3d(joint.anchor) *
+                Eigen::AngleAxisd(q[static_cast<std::size_t>(spec.joint)], joint.axis) *
+                Eigen::Translation3d(-joint.anchor);
+  }
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Eigen::Vector3d p = motion[b] * model_.bodies[b].com;
+    dBodySetPosition(o.bodies[b], p.x(), p.y(), p.z());
+    dMatrix3 r;
+    to_ode(motion[b].linear(), r);
+    dBodySetRotation(o.bodies[b], r);
+    dBodySetLinearVel(o.bodies[b], 0, 0, 0);
+    dBodySetAngularVel(o.bodies[b], 0, 0, 0);
+  }
+  // Lift so the lowest point is 0.5 mm above the floor.
+  double lowest = 1e300;
+  for (dGeomID g : o.geoms) {
+    dReal aabb[6];
+    dGeomGetAABB(g, aabb);
+    lowest = std::min(lowest, static_cast<double>(aabb[4]));
+  }
+  if (o.geoms.empty()) lowest = 0.0;
+  const double lift = 0.0005 - lowest;
+  for (dBodyID body : o.bodies) {
+    const dReal* p = dBodyGetPosition(body);
+    dBodySetPosition(body, p[0], p[1], p[2] + lift);
+  }
+  setpoint_ = q;
+  ramp_from_ = ramp_to_ = q;
+  ramp_time_s_ = 0.0;
+  has_pending_ = false;
+  steps_ = 0;
+  next_command_s_ = 0.0;
+  max_torque_ratio_ = max_speed_ratio_ = max_limit_excess_ = 0.0;
+  start_com_z_ = com().z();
+  const TiltReading truth = true_tilt();
+  tilt_state_ = tilt_reading_ = truth;
+  next_tilt_s_ = 0.0;
+}
+
+void Simulation::command(const std::vector<double>& target, double move_time_s) {
+  pending_ = setpoint_;
+  for (std::size_t j = 0; j < pending_.size() && j < target.size(); ++j) {
+    const JointSpec& spec = model_.joints[j];
+    pending_[j] = spec.limited ? std::clamp(target[j], spec.lower_rad, spec.upper_rad) : target[j];
+  }
+  pending_move_s_ = std::max(0.0, move_time_s);
+  has_pending_ = true;
+}
+
+void Simulation::set_torque(bool on) { torque_on_ = on; }
+
+double Simulation::joint_angle(std::size_t j) const { return dJointGetHingeAngle(ode_->hinges[j]); }
+
+double Simulation::joint_velocity(std::size_t j) const {
+  return dJointGetHingeAngleRate(ode_->hinges[j]);
+}
+
+double Simulation::joint_torque(std::size_t j) const {
+  // The hinge's motor/limit row acts about the axis; the other rows have no axial torque.
+  // Torque on the child (body 1) about the hinge anchor: t1 + (com - anchor) x f1.
+  const Ode& o = *ode_;
+  const dJointFeedback& f = o.hinge_feedback[j];
+  const dBodyID child = o.bodies[static_cast<std::size_t>(model_.joints[j].child)];
+  dVector3 anchor, axis;
+  dJointGetHingeAnchor(o.hinges[j], anchor);
+  dJointGetHingeAxis(o.hinges[j], axis);
+  const dReal* c = dBodyGetPosition(child);
+  const Eigen::Vector3d r(c[0] - anchor[0], c[1] - anchor[1], c[2] - anchor[2]);
+  const Eigen::Vector3d force(f.f1[0], f.f1[1], f.f1[2]);
+  const Eigen::Vector3d torque = Eigen::Vector3d(f.t1[0], f.t1[1], f.t1[2]) + r.cross(force);
+  return torque.dot(Eigen::Vector3d(axis[0], axis[1], axis[2]));
+}
+
+void Simulation::control() {
+  Ode& o = *ode_;
+  const double t = time_s();
+  if (has_pending_ && t + 1e-12 >= next_command_s_) {
+    ramp_from_ = setpoint_;
+    ramp_to_ = pending_;
+    ramp_start_s_ = t;
+    ramp_time_s_ = pending_move_s_;
+    has_pending_ = false;
+    next_command_s_ = t + config_.servo.command_period_s;
+  }
+  const double k =
+      ramp_time_s_ > 0.0 ? std::clamp((t - ramp_start_s_) / ramp_time_s_, 0.0, 1.0) : 1.0;
+  for (std::size_t j = 0; j < o.hinges.size(); ++j) {
+    setpoint_[j] = ramp_from_[j] + k * (ramp_to_[j] - ramp_from_[j]);
+    const JointSpec& spec = model_.joints[j];
+    const double error = setpoint_[j] - joint_angle(j);
+    double vel = 0.0;
+    if (std::abs(error) >= config_.servo.deadband_rad) {
+      vel = std::clamp(config_.servo.gain_per_s * error, -spec.velocity_radps, spec.velocity_radps);
+    }
+    dJointSetHingeParam(o.hinges[j], dParamVel, vel);
+    // Torque off: only the gear train's friction holds (about 2 % of stall).
+    dJointSetHingeParam(o.hinges[j], dParamFMax,
+                        torque_on_ ? spec.effort_nm : 0.02 * spec.effort_nm);
+  }
+}
+
+void Simulation::step() {
+  Ode& o = *ode_;
+  control();
+  o.contact_feedback.clear();
+  o.contact_body.clear();
+  dSpaceCollide(o.space, &o, &Ode::near_callback);
+  dWorldQuickStep(o.world, config_.step_s);
+  std::fill(floor_force_.begin(), floor_force_.end(), 0.0);
+  for (std::size_t i = 0; i < o.contact_feedback.size(); ++i) {
+    const int code = o.contact_body[i];
+    if (code >= 0) floor_force_[static_cast<std::size_t>(code)] += o.contact_feedback[i].f1[2];
+  }
+  dJointGroupEmpty(o.contact_group);
+  ++steps_;
+  for (std::size_t j = 0; j < o.hinges.size(); ++j) {
+    const JointSpec& spec = model_.joints[j];
+    // At a stop the axial torque is the stop's, not the servo's: count only joints off them.
+    const double qj = joint_angle(j);
+    const bool at_stop = spec.limited && (qj < spec.lower_rad + 0.01 || qj > spec.upper_rad - 0.01);
+    if (!at_stop) {
+      max_torque_ratio_ = std::max(max_torque_ratio_, std::abs(joint_torque(j)) / spec.effort_nm);
+    }
+    max_speed_ratio_ =
+        std::max(max_speed_ratio_, std::abs(joint_velocity(j)) / spec.velocity_radps);
+    if (spec.limited) {
+      const double q = joint_angle(j);
+      max_limit_excess_ = std::max({max_limit_excess_, spec.lower_rad - q, q - spec.upper_rad});
+    }
+  }
+  update_tilt();
+}
+
+void Simulation::run(double seconds) {
+  const auto n = static_cast<std::uint64_t>(std::llround(seconds / config_.step_s));
+  for (std::uint64_t i = 0; i < n; ++i) step();
+}
+
+Eigen::Vector3d Simulation::com() const {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double m = 0.0;
+  for (std::size_t b = 0; b < ode_->bodies.size(); ++b) {
+    const dReal* p = dBodyGetPosition(ode_->bodies[b]);
+    c += model_.bodies[b].mass_kg * Eigen::Vector3d(p[0], p[1], p[2]);
+    m += model_.bodies[b].mass_kg;
+  }
+  return c / m;
+}
+
+Eigen::Isometry3d Simulation::body_pose(std::size_t b) const {
+  return from_ode(dBodyGetPosition(ode_->bodies[b]), dBodyGetRotation(ode_->bodies[b]));
+}
+
+Eigen::Vector3d Simulation::body_velocity(std::size_t b) const {
+  const dReal* v = dBodyGetLinearVel(ode_->bodies[b]);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Isometry3d Simulation::frame_pose(int frame) const {
+  const FrameSpec& f = model_.frames[static_cast<std::size_t>(frame < 0 ? 0 : frame)];
+  const auto b = static_cast<std::size_t>(f.body);
+  // Current body pose x (zero-pose body frame)^-1 x zero-pose frame.
+  return body_pose(b) * Eigen::Translation3d(-model_.bodies[b].com) * f.pose;
+}
+
+TiltReading Simulation::true_tilt() const {
+  const Eigen::Matrix3d r = frame_pose(imu_frame_ >= 0 ? imu_frame_ : 0).linear();
+  TiltReading t;
+  t.roll_rad = std::atan2(r(2, 1), r(2, 2));
+  t.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  return t;
+}
+
+void Simulation::update_tilt() {
+  const TiltReading truth = true_tilt();
+  const double a = 1.0 - std::exp(-config_.step_s / std::max(config_.tilt.lag_s, 1e-6));
+  tilt_state_.roll_rad += a * (truth.roll_rad - tilt_state_.roll_rad);
+  tilt_state_.pitch_rad += a * (truth.pitch_rad - tilt_state_.pitch_rad);
+  if (time_s() + 1e-12 >= next_tilt_s_) {
+    std::normal_distribution<double> noise(0.0, config_.tilt.noise_rad);
+    tilt_reading_.roll_rad = tilt_state_.roll_rad + noise(rng_);
+    tilt_reading_.pitch_rad = tilt_state_.pitch_rad + noise(rng_);
+    next_tilt_s_ += config_.tilt.sample_period_s;
+  }
+}
+
+bool Simulation::fallen() const {
+  const Eigen::Matrix3d r = body_pose(static_cast<std::size_t>(trunk_body_)).linear();
+  const double up = std::clamp(r(2, 2), -1.0, 1.0);
+  return std::acos(up) > 50.0 * kPi / 180.0 || com().z() < 0.55 * start_com_z_;
+}
+
+}  // namespace stride::sim

@@ -1,0 +1,149 @@
+// The ODE world with one robot: bodies and hinges from a RobotModel, HSR-5990TG servos behind
+// a C3024-like command link, a tilt sensor, foot contacts and ground truth. Honest physics:
+// the robot moves only through its joint motors (speed- and torque-limited) and the contact
+// forces of the floor; nothing holds, pushes or teleports it once the run has started.
+//
+// Units: SI (m, kg, s, rad, N, N m). Frames: world x forward, y left, z up; floor at z = 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "robot/urdf_loader.h"
+
+namespace stride::sim {
+
+/// The servo model (HSR-5990TG, position control) and its command link.
+struct ServoConfig {
+  /// Proportional gain of the servo's position loop: commanded speed = gain * error, clamped
+  /// to the servo's speed; the motor's torque is capped at its stall torque.
+  double gain_per_s = 40.0;
+  /// Dead band: errors below it are not corrected (the motor holds instead), about 1 us of the
+  /// 600-2400 us pulse for 180 deg, i.e. 0.1 deg.
+  double deadband_rad = 0.1 * 3.14159265358979323846 / 180.0;
+  /// The C3024 board takes a new set of 24 targets at most every this often (9600 baud 8N1,
+  /// about 28 bytes per frame and its echo: an estimate, not a measurement).
+  double command_period_s = 0.030;
+};
+
+/// The tilt sensor on the trunk (imu_link): first-order lag and white noise, sampled.
+struct TiltConfig {
+  double noise_rad = 0.5 * 3.14159265358979323846 / 180.0;  // standard deviation
+  double lag_s = 0.03;                                      // time constant
+  double sample_period_s = 0.01;
+};
+
+/// Everything about the world that is a choice (docs/simulator.md explains each).
+struct WorldConfig {
+  double step_s = 0.001;  // fixed physics step
+  /// Contacts as a spring-damper per foot (field-notes.md): ERP = h kp / (h kp + kd),
+  /// CFM = 1 / (h kp + kd), spread over the contact points of one geom pair.
+  double contact_kp = 3.5e4;   // N/m
+  double contact_kd = 700.0;   // N s/m
+  double friction = 0.9;       // Coulomb, floor-robot (pyramid approximation)
+  double self_friction = 0.5;  // robot-robot
+  int quickstep_iterations = 30;
+  bool self_collision = true;  // between bodies more than two joints apart in the tree
+  std::uint64_t seed = 1;      // sensor noise
+  ServoConfig servo;
+  TiltConfig tilt;
+};
+
+/// Trunk roll/pitch (rad), as stride::hal::Tilt defines them.
+struct TiltReading {
+  double roll_rad = 0.0;
+  double pitch_rad = 0.0;
+};
+
+/// A simulated robot in its world. Not copyable (owns the ODE world).
+class Simulation {
+ public:
+  Simulation(const RobotModel& model, const WorldConfig& config = {});
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Places the robot before the run (the only time bodies are set directly): joint angles
+  /// `q_rad` (model joint order; missing entries 0), the root body turned to `yaw_rad` with
+  /// its lowest point 0.5 mm above the floor at (x_m, y_m). Velocities are zeroed, servo
+  /// targets set to `q_rad`, time reset to 0.
+  void place(const std::vector<double>& q_rad, double x_m = 0.0, double y_m = 0.0,
+             double yaw_rad = 0.0);
+
+  /// Advances one physics step (servo control included).
+  void step();
+  /// Advances by `seconds` (rounded to whole steps).
+  void run(double seconds);
+
+  /// Servo targets (model joint order), as the C3024 takes them: latched at its next command
+  /// tick, then reached through a linear ramp over `move_time_s` (0: at once).
+  void command(const std::vector<double>& target_rad, double move_time_s);
+  /// Switches every servo's torque on or off (off: the joints are free).
+  void set_torque(bool on);
+
+  const RobotModel& model() const { return model_; }
+  const WorldConfig& config() const { return config_; }
+  double time_s() const { return static_cast<double>(steps_) * config_.step_s; }
+  std::uint64_t steps() const { return steps_; }
+
+  std::size_t joint_count() const { return model_.joints.size(); }
+  double joint_angle(std::size_t j) const;
+  double joint_velocity(std::size_t j) const;
+  /// Torque the servo applied to the child link about the joint axis in the last step (N m),
+  /// from ODE's joint feedback (motor and limit together).
+  double joint_torque(std::size_t j) const;
+  /// The servo's current setpoint (after the C3024 latch and ramp).
+  double joint_setpoint(std::size_t j) const { return setpoint_[j]; }
+
+  /// Ground truth.
+  Eigen::Vector3d com() const;
+  Eigen::Isometry3d body_pose(std::size_t body) const;
+  Eigen::Vector3d body_velocity(std::size_t body) const;
+  /// Pose of a URDF link's frame (e.g. "camera_link", "imu_link"), -1 -> root.
+  Eigen::Isometry3d frame_pose(int frame) const;
+  /// Trunk roll/pitch without noise or lag (the truth), and as the sensor reports it.
+  TiltReading true_tilt() const;
+  TiltReading tilt() const { return tilt_reading_; }
+  /// Vertical floor force on a body in the last step (N); a foot's contact force.
+  double floor_force_n(std::size_t body) const { return floor_force_[body]; }
+  /// True once the trunk tilts more than 50 deg or the COM sinks below 55 % of its start.
+  bool fallen() const;
+  /// Largest |torque| / effort and |velocity| / speed over every joint and step so far
+  /// (the servo caps; 1 means at the cap). Joints resting on a stop (within 0.01 rad) are left
+  /// out of the torque ratio, since there the stop carries the load.
+  double max_torque_ratio() const { return max_torque_ratio_; }
+  double max_speed_ratio() const { return max_speed_ratio_; }
+  /// Largest excursion beyond a joint limit seen so far (rad, 0 if none).
+  double max_limit_excess_rad() const { return max_limit_excess_; }
+
+ private:
+  struct Ode;
+  void control();
+  void update_tilt();
+
+  RobotModel model_;
+  WorldConfig config_;
+  std::unique_ptr<Ode> ode_;
+  std::uint64_t steps_ = 0;
+  bool torque_on_ = true;
+  std::vector<double> setpoint_, ramp_from_, ramp_to_, pending_;
+  double ramp_start_s_ = 0.0, ramp_time_s_ = 0.0, pending_move_s_ = 0.0;
+  bool has_pending_ = false;
+  double next_command_s_ = 0.0;
+  std::vector<double> floor_force_;
+  double max_torque_ratio_ = 0.0, max_speed_ratio_ = 0.0, max_limit_excess_ = 0.0;
+  double start_com_z_ = 0.0;
+  int trunk_body_ = 0;
+  int imu_frame_ = -1;
+  std::mt19937_64 rng_;
+  TiltReading tilt_state_, tilt_reading_;
+  double next_tilt_s_ = 0.0;
+};
+
+}  // namespace stride::sim
