@@ -1,0 +1,48 @@
+# LCM message types (package stride), generated at build time into the build tree:
+#   stride_lcm_types  INTERFACE target: the lcm-gen -x headers (header-only C++) and liblcm
+#   stride_lcm_jar    optional (not built by default): build/lcm/stride_lcm_types.jar for lcm-spy,
+#                     made with lcm-gen -j + javac + jar when a JDK is found
+file(GLOB stride_lcm_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
+list(SORT stride_lcm_files)
+set(stride_lcm_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
+set(stride_lcm_headers)
+foreach(lcm_file IN LISTS stride_lcm_files)
+  get_filename_component(type_name ${lcm_file} NAME_WE)
+  list(APPEND stride_lcm_headers ${stride_lcm_gen_dir}/stride/${type_name}.hpp)
+endforeach()
+add_custom_command(
+  OUTPUT ${stride_lcm_headers}
+  COMMAND ${LCM_GEN} -x --cpp-std c++11 --cpp-hpath ${stride_lcm_gen_dir} ${stride_lcm_files}
+  DEPENDS ${stride_lcm_files}
+  COMMENT "lcm-gen -x: stride LCM types"
+  VERBATIM)
+add_custom_target(stride_lcm_gen DEPENDS ${stride_lcm_headers})
+
+add_library(stride_lcm_types INTERFACE)
+target_include_directories(stride_lcm_types SYSTEM INTERFACE ${stride_lcm_gen_dir})
+target_link_libraries(stride_lcm_types INTERFACE PkgConfig::LCM)
+add_dependencies(stride_lcm_types stride_lcm_gen)
+
+find_program(STRIDE_JAVAC javac)
+find_program(STRIDE_JAR jar)
+if(STRIDE_JAVAC AND STRIDE_JAR AND EXISTS /usr/share/java/lcm.jar)
+  set(java_dir ${CMAKE_CURRENT_BINARY_DIR}/java)
+  set(stride_lcm_jar ${CMAKE_CURRENT_BINARY_DIR}/stride_lcm_types.jar)
+  set(java_sources)
+  foreach(lcm_file IN LISTS stride_lcm_files)
+    get_filename_component(type_name ${lcm_file} NAME_WE)
+    list(APPEND java_sources ${java_dir}/src/stride/${type_name}.java)
+  endforeach()
+  add_custom_command(
+    OUTPUT ${stride_lcm_jar}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${java_dir}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${java_dir}/src ${java_dir}/classes
+    COMMAND ${LCM_GEN} -j --jpath ${java_dir}/src ${stride_lcm_files}
+    COMMAND ${STRIDE_JAVAC} -nowarn -cp /usr/share/java/lcm.jar -d ${java_dir}/classes
+            ${java_sources}
+    COMMAND ${STRIDE_JAR} cf ${stride_lcm_jar} -C ${java_dir}/classes .
+    DEPENDS ${stride_lcm_files}
+    COMMENT "lcm-gen -j + javac: stride_lcm_types.jar for lcm-spy"
+    VERBATIM)
+  add_custom_target(stride_lcm_jar DEPENDS ${stride_lcm_jar})
+endif()
