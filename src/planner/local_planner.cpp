@@ -10,7 +10,10 @@
 //       within pos_tol of the goal, and the path from P to it has length at most sum r_i);
 //   (b) sum t_i >= a_need = |wrap(goal.theta - P.theta)| - angle_tol   (the circle distance obeys
 //       the triangle inequality and the net turn is at most sum t_i);
-//   (c) k >= k_min = max(1, ceil(d_need / r_max), ceil(a_need / t_max)), so k_min <= rem is needed.
+//   (c) k >= k_min = max(1, ceil(d_need / r_max), ceil(a_need / t_max)), so k_min <= rem is needed;
+//   (d) (a) and (b) at once: (sum r_i, sum t_i) is a sum of at most rem points (r_j, t_j), so it
+//       lies in rem * conv({(r_j, t_j)} and (0, 0)); (d_need, a_need) must be dominated by a
+//       point of that polygon (checked on its upper-right boundary, see shortfall()).
 // Its energy is then E_p + sum e_i with, for every (u, v) >= 0 such that u r_j + v t_j <= e_j for
 // every motion j (a point of the dual of the LP "min sum e_i x_i s.t. sum r_i x_i >= d_need,
 // sum t_i x_i >= a_need, x >= 0"):
@@ -30,9 +33,12 @@
 // pruned unless the tie rule already decides them.
 //
 // Phase 2 (only when nothing reaches) looks for the nearest end pose. For an extension of at most
-// rem motions: dist_end >= dist(P, goal) - rem r_max and angle_end >= angle(P, goal) - rem t_max,
-// so miss_end >= max(0, .) + w max(0, .), an admissible bound on the miss; nodes whose bound
-// exceeds the incumbent's miss are pruned.
+// rem motions with (D, A) = (sum r_i, sum t_i): dist_end >= dist(P, goal) - D and angle_end >=
+// angle(P, goal) - A (same triangle inequalities), so miss_end >= max(0, dist - D) +
+// w max(0, angle - A) >= the minimum of that over (D, A) in the polygon of (d): an admissible
+// bound on the miss. Nodes whose bound exceeds the incumbent's miss are pruned. The incumbent
+// starts as a greedy walk and children are visited nearest first; every node is compared by the
+// full rule, so neither changes the answer, only how soon the bound bites.
 //
 // Random planner: paper §3.3 steps 1-9, as documented at plan_random() in the header.
 #include "stride/planner/local_planner.h"
@@ -98,7 +104,79 @@ struct Bounds {
   std::array<float, kMaxDualPoints> v{};
   std::size_t dual_points = 0;
   float slack_m = 0.0f;
+  // The upper-right (Pareto) boundary of conv({(r_i, t_i)} and (0, 0)), x rising, y falling:
+  // k motions (or fewer) reach at most k times this in (sum r, sum t).
+  std::array<float, config::kMaxMotions + 1> fx{};
+  std::array<float, config::kMaxMotions + 1> fy{};
+  std::size_t frontier = 0;
 };
+
+// min over (D, A) in k conv(frontier) of max(0, d - D) + weight max(0, a - A): how short of
+// (d, a) in (translation, turn) the best k motions fall, with the two shortfalls weighted. The
+// function is convex and piecewise linear on each edge, so the minimum lies at a vertex or where
+// D = d or A = a on an edge.
+float shortfall(const Bounds& b, float d, float a, float k, float weight) {
+  auto f = [&](float x, float y) {
+    return std::fmax(0.0f, d - x) + weight * std::fmax(0.0f, a - y);
+  };
+  float best = f(0.0f, 0.0f);
+  for (std::size_t j = 0; j < b.frontier; ++j) {
+    const float x = k * b.fx[j];
+    const float y = k * b.fy[j];
+    best = std::fmin(best, f(x, y));
+    if (j + 1 == b.frontier) break;
+    const float x2 = k * b.fx[j + 1];
+    const float y2 = k * b.fy[j + 1];
+    if (x < d && d < x2) {  // where the edge crosses D = d
+      best = std::fmin(best, f(d, y + (d - x) / (x2 - x) * (y2 - y)));
+    }
+    if (y2 < a && a < y) {  // where the edge crosses A = a
+      best = std::fmin(best, f(x + (y - a) / (y - y2) * (x2 - x), a));
+    }
+  }
+  return best;
+}
+
+void make_frontier(Bounds& b, std::size_t n) {
+  // Points sorted by (x, y), then Andrew's monotone chain for the upper hull.
+  std::array<float, config::kMaxMotions + 1> px{};
+  std::array<float, config::kMaxMotions + 1> py{};
+  std::size_t count = 0;
+  auto insert = [&](float x, float y) {
+    std::size_t k = count++;
+    while (k > 0 && (px[k - 1] > x || (px[k - 1] == x && py[k - 1] > y))) {
+      px[k] = px[k - 1];
+      py[k] = py[k - 1];
+      --k;
+    }
+    px[k] = x;
+    py[k] = y;
+  };
+  insert(0.0f, 0.0f);
+  for (std::size_t i = 0; i < n; ++i) insert(b.r[i], b.t[i]);
+  std::size_t h = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    while (h >= 2 && (b.fx[h - 1] - b.fx[h - 2]) * (py[i] - b.fy[h - 2]) -
+                             (b.fy[h - 1] - b.fy[h - 2]) * (px[i] - b.fx[h - 2]) >=
+                         0.0f) {
+      --h;
+    }
+    b.fx[h] = px[i];
+    b.fy[h] = py[i];
+    ++h;
+  }
+  // Keep the part from the (last) highest vertex on: the Pareto boundary.
+  std::size_t top = 0;
+  for (std::size_t j = 0; j < h; ++j) {
+    if (b.fy[j] >= b.fy[top]) top = j;
+  }
+  b.frontier = 0;
+  for (std::size_t j = top; j < h; ++j) {
+    b.fx[b.frontier] = b.fx[j];
+    b.fy[b.frontier] = b.fy[j];
+    ++b.frontier;
+  }
+}
 
 // Scales (u, v) >= 0 down until u r_j + v t_j <= e_j for every motion, and keeps it unless a
 // kept point dominates it.
@@ -149,6 +227,7 @@ void make_bounds(const MotionTable& table, const PlanRequest& request, Bounds& b
   const float extent = std::fabs(request.goal.x_m) + std::fabs(request.goal.y_m) +
                        static_cast<float>(request.horizon) * b.r_max;
   b.slack_m = 1e-4f * (1.0f + extent);
+  make_frontier(b, n);
   // Candidate dual points: one per constraint alone, one per pair of constraints made tight.
   for (std::size_t i = 0; i < n; ++i) {
     if (b.r[i] > 0.0f) add_dual_point(b, m, n, m[i].energy / b.r[i], 0.0f);
@@ -180,6 +259,7 @@ class ExactSearch {
       reach(0, origin, 0.0f, root);
       if (!have_best_) {
         record(best_, seq_.data(), 0, 0.0f, origin, root);  // the empty sequence is a candidate
+        greedy_incumbent(origin, root);
         nearest(0, origin, 0.0f, root);
       }
     }
@@ -203,6 +283,13 @@ class ExactSearch {
     if (a_need > 0.0f) {
       if (a_need > frem * bounds_.t_max) return;  // (b), (c): too much turn for rem motions
       k_min = std::fmax(k_min, std::ceil(a_need / bounds_.t_max - 1e-3f));
+    }
+    // (a) and (b) together: (d_need, a_need) must lie under rem times the frontier. The
+    // threshold only absorbs the rounding of shortfall() itself.
+    if (d_need > 0.0f || a_need > 0.0f) {
+      const float dn = std::fmax(d_need, 0.0f);
+      const float an = std::fmax(a_need, 0.0f);
+      if (shortfall(bounds_, dn, an, frem, 1.0f) > 1e-5f * (1.0f + dn + an)) return;
     }
     if (have_best_) {
       float lb = k_min * bounds_.e_min;
@@ -234,25 +321,73 @@ class ExactSearch {
     }
   }
 
+  // Phase 2 starts from a good incumbent, so its bound prunes from the first node: the walk
+  // that always takes the motion ending nearest the goal. It is only a candidate; the search
+  // below compares every node by the full rule, so the answer does not depend on it.
+  void greedy_incumbent(Pose2 pose, GoalError error) {
+    float energy = 0.0f;
+    for (std::size_t depth = 0; depth < request_.horizon; ++depth) {
+      const float c = std::cos(pose.theta_rad);
+      const float s = std::sin(pose.theta_rad);
+      std::size_t pick = 0;
+      Pose2 pick_pose;
+      GoalError pick_error;
+      for (std::size_t i = 0; i < n_; ++i) {
+        const Pose2 child = math::compose(pose, c, s, motion_pose(motions_[i]));
+        const GoalError e = goal_error(child, request_);
+        ++evaluated_;
+        if (i == 0 || e.miss < pick_error.miss) {
+          pick = i;
+          pick_pose = child;
+          pick_error = e;
+        }
+      }
+      if (!(pick_error.miss < error.miss)) break;  // no motion helps any more
+      seq_[depth] = static_cast<std::uint8_t>(pick);
+      energy += motions_[pick].energy;
+      pose = pick_pose;
+      error = pick_error;
+      if (better_nearest(error.miss, energy, depth + 1, seq_.data(), best_)) {
+        record(best_, seq_.data(), depth + 1, energy, pose, error);
+      }
+    }
+  }
+
   // Phase 2: the node at `depth` is a candidate; then its extensions, unless none can be nearer.
+  // Children are visited nearest first, so good incumbents come early.
   void nearest(std::size_t depth, const Pose2& pose, float energy, const GoalError& error) {
     if (depth > 0 && better_nearest(error.miss, energy, depth, seq_.data(), best_)) {
       record(best_, seq_.data(), depth, energy, pose, error);
     }
     const std::size_t rem = request_.horizon - depth;
-    if (rem == 0) return;
-    const float frem = static_cast<float>(rem);
-    const float d_low = std::fmax(0.0f, error.distance_m - frem * bounds_.r_max - bounds_.slack_m);
-    const float a_low = std::fmax(0.0f, error.angle_rad - frem * bounds_.t_max - kSlackRad);
-    if (d_low + request_.angle_weight_m_per_rad * a_low > best_.miss) return;
+    if (rem == 0 || nearest_bound(error, rem) > best_.miss) return;
     const float c = std::cos(pose.theta_rad);
     const float s = std::sin(pose.theta_rad);
+    std::array<Pose2, config::kMaxMotions> child;
+    std::array<GoalError, config::kMaxMotions> child_error;
+    std::array<std::uint8_t, config::kMaxMotions> order;
     for (std::size_t i = 0; i < n_; ++i) {
-      const Pose2 child = math::compose(pose, c, s, motion_pose(motions_[i]));
-      seq_[depth] = static_cast<std::uint8_t>(i);
+      child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
+      child_error[i] = goal_error(child[i], request_);
       ++evaluated_;
-      nearest(depth + 1, child, energy + motions_[i].energy, goal_error(child, request_));
+      std::size_t k = i;  // insertion sort by miss
+      while (k > 0 && child_error[order[k - 1]].miss > child_error[i].miss) {
+        order[k] = order[k - 1];
+        --k;
+      }
+      order[k] = static_cast<std::uint8_t>(i);
     }
+    for (std::size_t k = 0; k < n_; ++k) {
+      const std::size_t i = order[k];
+      seq_[depth] = static_cast<std::uint8_t>(i);
+      nearest(depth + 1, child[i], energy + motions_[i].energy, child_error[i]);
+    }
+  }
+
+  // Lower bound on the miss of any sequence of at most `rem` more motions.
+  float nearest_bound(const GoalError& error, std::size_t rem) const {
+    return shortfall(bounds_, error.distance_m - bounds_.slack_m, error.angle_rad - kSlackRad,
+                     static_cast<float>(rem), request_.angle_weight_m_per_rad);
   }
 
   const BasicMotion* motions_;

@@ -24,9 +24,9 @@ using test::Candidate;
 
 // Under qemu-arm with soft float the oracle is ~50x slower: fewer and shorter cases there.
 #if defined(__arm__)
-constexpr int kOracleCases = 100;
+constexpr int kOracleCases = 150;  // horizons 1..4: about 2 s under qemu-arm
 constexpr std::size_t kOracleMaxHorizon = 4;
-constexpr int kRandomCases = 10;
+constexpr int kRandomCases = 40;
 #else
 constexpr int kOracleCases = 400;
 constexpr std::size_t kOracleMaxHorizon = 5;
@@ -280,8 +280,9 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceOnRandomLibrariesAndGoals) {
     const Candidate oracle = brute_force_plan(table, request, &enumerated);
     ASSERT_TRUE(same_answer(plan, oracle)) << "trial " << trial << " horizon " << horizon;
     ASSERT_TRUE(self_consistent(table, request, plan)) << "trial " << trial;
-    // Pruning never costs more than enumerating (twice, when the fallback search runs too).
-    EXPECT_LE(plan.evaluated, oracle.error.reached ? enumerated : 2 * enumerated);
+    // Pruning never costs more than enumerating (twice, plus a greedy walk, when the fallback
+    // search runs too).
+    EXPECT_LE(plan.evaluated, oracle.error.reached ? enumerated : 2 * enumerated + horizon * n);
     (oracle.error.reached ? reached : fallback) += 1;
   }
   // Both rules were exercised, each in a good share of the cases.
@@ -290,21 +291,23 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceOnRandomLibrariesAndGoals) {
 }
 
 TEST_F(LocalPlannerTest, ExactEqualsTheUnprunedWalkAtTheMaximumHorizon) {
-  // A few cases at horizon kMaxHorizon with a small library (3^8 sequences), including zero
-  // energies and zero-length motions, the corners of the bounds.
+  // Horizons 6..kMaxHorizon with small libraries: a fixed one with a zero-energy turn and a
+  // mixed motion (the corners of the bounds), and random 4-motion ones.
   std::mt19937 rng(7);
-  const std::vector<BasicMotion> motions = {
+  const std::vector<BasicMotion> fixed = {
       {0.05f, 0.0f, 0.0f, 0.8f, 2.0f},
       {0.0f, 0.0f, 0.4f, 0.8f, 0.0f},
       {0.02f, 0.02f, -0.2f, 0.8f, 1.0f},
   };
 #if defined(__arm__)
-  constexpr int kCases = 3;
+  constexpr int kCases = 4;
 #else
-  constexpr int kCases = 30;
+  constexpr int kCases = 60;
 #endif
   for (int trial = 0; trial < kCases; ++trial) {
-    const PlanRequest request = random_request(rng, table_of(motions), config::kMaxHorizon);
+    const auto motions = trial % 2 == 0 ? fixed : random_library(rng, 4, trial % 4 == 1);
+    const std::size_t horizon = trial % 2 == 0 ? config::kMaxHorizon : 6;
+    const PlanRequest request = random_request(rng, table_of(motions), horizon);
     Plan plan;
     ASSERT_TRUE(ok(plan_exact(table_of(motions), request, plan)));
     EXPECT_TRUE(same_answer(plan, test::exhaustive_dfs_plan(table_of(motions), request)))

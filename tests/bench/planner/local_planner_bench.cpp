@@ -83,6 +83,17 @@ void BM_Exact(benchmark::State& state) {
   const auto n = static_cast<double>(state.iterations());
   state.counters["nodes"] = static_cast<double>(nodes) / n;
   state.counters["reached_pct"] = 100.0 * static_cast<double>(reached) / n;
+  // Mean nodes over the goal set, split by outcome (the fallback runs a second search).
+  double sum[2] = {0.0, 0.0};
+  int count[2] = {0, 0};
+  for (const PlanRequest& r : requests) {
+    Plan plan;
+    if (!stride::ok(stride::planner::plan_exact(kTable, r, plan))) break;
+    sum[plan.reached ? 1 : 0] += plan.evaluated;
+    ++count[plan.reached ? 1 : 0];
+  }
+  state.counters["nodes_reached"] = count[1] > 0 ? sum[1] / count[1] : 0.0;
+  state.counters["nodes_fallback"] = count[0] > 0 ? sum[0] / count[0] : 0.0;
   state.SetItemsProcessed(state.iterations());
 }
 
