@@ -21,6 +21,11 @@ add_custom_target(stride_lcm_gen DEPENDS ${stride_lcm_headers})
 add_library(stride_lcm_types INTERFACE)
 target_include_directories(stride_lcm_types SYSTEM INTERFACE ${stride_lcm_gen_dir})
 target_link_libraries(stride_lcm_types INTERFACE PkgConfig::LCM)
+# LCM 1.3.1's lcm_coretypes.h decodes float/double arrays through an int32_t*/int64_t* cast: at
+# -O2 GCC 12's strict aliasing makes every decoded float 0 (checked: plan_t.total_energy = 12.5
+# decodes as 0 with -O2, right with -O0 or -fno-strict-aliasing). Everything that includes the
+# generated types compiles without strict aliasing.
+target_compile_options(stride_lcm_types INTERFACE -fno-strict-aliasing)
 add_dependencies(stride_lcm_types stride_lcm_gen)
 
 find_program(STRIDE_JAVAC javac)

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "allocation_guard.h"
 #include "core_errors.h"
 #include "stride/hal/c3024/crc16.h"
 
@@ -171,6 +172,24 @@ TEST_F(FrameTest, RandomBytesNeverOverflowOrForgeFrames) {
   // A forged frame needs A5 5A, a short enough LEN and a matching CRC: about 1 in 2^16 * 2^16 *
   // 2.7 per byte, so none at all in 200 000 random bytes is what we expect.
   EXPECT_EQ(frames, 0u);
+}
+
+TEST_F(FrameTest, EncodeAndDecodeAllocateNothing) {
+  const Frame sent = make_frame(3, 0x10, 50, 8);
+  std::uint8_t bytes[kMaxFrameBytes];
+  std::size_t size = 0;
+  FrameDecoder decoder;
+  Frame got;
+  std::size_t frames = 0;
+  STRIDE_EXPECT_NO_ALLOCATION(for (int n = 0; n < 100; ++n) {
+    if (encode_frame(sent, bytes, sizeof bytes, size) != Status::kOk) break;
+    for (std::size_t k = 0; k < size; ++k) {
+      if (decoder.push(bytes[k]) != Status::kOk) break;
+      while (decoder.next(got)) ++frames;
+    }
+  });
+  EXPECT_EQ(frames, 100u);
+  EXPECT_TRUE(same(got, sent));
 }
 
 TEST_F(FrameTest, PushWithoutNextReportsCapacity) {
