@@ -3,4 +3,5 @@ stride_add_core_part(gait SOURCES
   leg_kinematics.cpp
   footsteps.cpp
   zmp_preview.cpp
+  walking_pattern.cpp
 )

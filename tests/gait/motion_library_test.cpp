@@ -87,7 +87,8 @@ TEST(MotionLibrary, RoundTripIsExact) {
       EXPECT_EQ(a.keyframes[k].angle_rad, b.keyframes[k].angle_rad) << a.name.data() << " " << k;
     }
   }
-  EXPECT_NE(text.find("energy: ~  # not yet measured"), std::string::npos) << text.substr(0, 600);
+  EXPECT_NE(text.find("energy: null  # not yet measured"), std::string::npos)
+      << text.substr(0, 600);
   EXPECT_EQ(motion_library_to_yaml(*back), text) << "a second round trip changes nothing";
 }
 

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -155,6 +156,14 @@ void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string
   if (!ok(gait::validate(motion))) fail(source, at, "invalid motion");
 }
 
+// Shortest text that reads back as the same float ("0.02", not "0.0199999996").
+std::string number(float value) {
+  if (value == 0.0f) return "0";  // also -0
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
 }  // namespace
 
 std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yaml_text,
@@ -204,8 +213,7 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     throw UsageError("motion library: count exceeds capacity");
   }
   YAML::Emitter out;
-  out.SetFloatPrecision(9);  // float round trip
-  out.SetDoublePrecision(9);
+  out.SetNullFormat(YAML::LowerNull);
   out << YAML::BeginMap;
   out << YAML::Key << "robot" << YAML::Value << library.robot.data();
   out << YAML::Key << "joints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -220,16 +228,17 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     }
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << motion.name.data();
-    out << YAML::Key << "duration_s" << YAML::Value << motion.duration_s;
+    out << YAML::Key << "duration_s" << YAML::Value << number(motion.duration_s);
     out << YAML::Key << "displacement" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "dx" << YAML::Value << motion.displacement.dx_m;
-    out << YAML::Key << "dy" << YAML::Value << motion.displacement.dy_m;
+    out << YAML::Key << "dx" << YAML::Value << number(motion.displacement.dx_m);
+    out << YAML::Key << "dy" << YAML::Value << number(motion.displacement.dy_m);
     out << YAML::Key << "dtheta_deg" << YAML::Value
-        << static_cast<float>(static_cast<double>(motion.displacement.dtheta_rad) * 180.0 / kPi);
+        << number(static_cast<float>(static_cast<double>(motion.displacement.dtheta_rad) * 180.0 /
+                                     kPi));
     out << YAML::EndMap;
     out << YAML::Key << "energy" << YAML::Value;
     if (motion.has_energy) {
-      out << motion.energy;
+      out << number(motion.energy);
     } else {
       out << YAML::Null << YAML::Comment("not yet measured (stride-sim motion fills it)");
     }
@@ -237,9 +246,9 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     for (std::size_t k = 0; k < motion.keyframe_count; ++k) {
       const gait::Keyframe& frame = motion.keyframes[k];
       out << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "t" << YAML::Value << frame.time_s;
+      out << YAML::Key << "t" << YAML::Value << number(frame.time_s);
       out << YAML::Key << "q_rad" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (float angle : frame.angle_rad) out << angle;
+      for (float angle : frame.angle_rad) out << number(angle);
       out << YAML::EndSeq << YAML::EndMap;
     }
     out << YAML::EndSeq;

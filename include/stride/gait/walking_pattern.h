@@ -1,0 +1,96 @@
+// The off-line walking pattern (paper §3.1; issue 4): footsteps -> ZMP reference -> COM by ZMP
+// preview control (cart-table model) -> swing-foot trajectories -> leg IK -> joint keyframes of
+// a basic motion. Every motion starts and ends standing still on both feet, COM centred between
+// them, so any sequence of motions composes; the displacement is that of the feet's midpoint.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "stride/gait/footsteps.h"
+#include "stride/gait/leg_kinematics.h"
+#include "stride/gait/motion.h"
+#include "stride/gait/robot_model.h"
+#include "stride/gait/zmp_preview.h"
+#include "stride/status.h"
+
+namespace stride::gait {
+
+/// Most samples of one pattern at the control period (5.12 s at 10 ms).
+inline constexpr std::size_t kMaxPatternSamples = 512;
+
+/// Gait parameters. Units in the names; all times > 0.
+struct GaitParams {
+  float control_period_s = 0.01f;      // pattern sampling = the player's control period
+  float keyframe_period_s = 0.02f;     // keyframe spacing in the motion (a multiple of the above)
+  float step_time_s = 0.40f;           // one step: single support + double support
+  float double_support_ratio = 0.20f;  // fraction of step_time_s on both feet, in [0.05, 0.9]
+  float start_time_s = 0.30f;          // first double support: the ZMP shifts to the stance foot
+  float settle_time_s = 0.50f;         // last double support: the COM comes to rest, centred
+  float step_height_m = 0.020f;        // swing-foot lift
+  float pelvis_height_m = 0.235f;      // pelvis origin above the floor (0.265 = straight legs)
+  float foot_separation_m = 0.074f;    // feet centre to centre when standing
+  float preview_time_s = 1.0f;         // ZMP preview horizon
+  float zmp_weight = 1.0f;             // preview-control weights (Kajita: q = 1, r = 1e-6)
+  float jerk_weight = 1e-6f;
+  float neck_pitch_rad = 0.7f;  // camera looking down at the floor ahead, every motion
+  float arm_roll_rad = 0.12f;   // arms held out from the body (left +, right -)
+  float speed_margin = 0.8f;    // fraction of the servo speed a motion may use
+  FootDistanceLimits foot_distance = {};
+};
+
+/// One control-period sample of a pattern (ground frame of the motion's start).
+struct PatternSample {
+  float com_x_m = 0.0f, com_y_m = 0.0f;          // planned COM (height: com_height_m)
+  float zmp_ref_x_m = 0.0f, zmp_ref_y_m = 0.0f;  // ZMP reference
+  float pelvis_x_m = 0.0f, pelvis_y_m = 0.0f, pelvis_yaw_rad = 0.0f;
+  std::array<Footstep, 2> feet = {};   // indexed by Side; heights below
+  std::array<float, 2> foot_z_m = {};  // sole height above the floor
+  std::array<bool, 2> support = {};    // foot on the floor and bearing weight
+};
+
+/// A planned walking pattern, with what its checks need.
+struct WalkingPattern {
+  std::array<PatternSample, kMaxPatternSamples> samples = {};
+  std::size_t count = 0;
+  float period_s = 0.0f;
+  float com_height_m = 0.0f;
+  FootstepList footsteps = {};
+  std::size_t clipped_steps = 0;  // footsteps moved by the foot-distance constraint
+  Displacement displacement = {};
+};
+
+/// What pattern_to_motion measured.
+struct MotionReport {
+  float zmp_margin_m = 0.0f;         // least distance of the cart-table ZMP inside the support
+  float peak_speed_fraction = 0.0f;  // highest joint speed / servo limit (player's peak)
+  float worst_limit_gap_rad = 0.0f;  // least distance of a leg joint target to its limit
+};
+
+/// Plans `count` steps from the standing pose, first swinging `first_swing`, each step given
+/// relative to the previous footprint (eq. 4/5, footsteps.h). kInvalidArgument on bad params
+/// or gains of another period/height, kCapacityExceeded when the pattern is too long.
+Status plan_walk(const RobotModel& model, const GaitParams& params, const PreviewGains& gains,
+                 Side first_swing, const StepCommand* steps, std::size_t count,
+                 WalkingPattern& pattern);
+
+/// The COM height the gains must be computed for: pelvis height plus the model's COM offset.
+float com_height_m(const RobotModel& model, const GaitParams& params);
+
+/// Least signed distance of the pattern's cart-table ZMP to the edge of its support polygon
+/// (positive inside), over all samples. kInvalidArgument on an empty pattern.
+Status zmp_margin(const RobotModel& model, const WalkingPattern& pattern, float& margin_m);
+
+/// Turns a pattern into a named motion (leg IK at every sample; arms, waist and neck at the
+/// params' pose), keyframes every keyframe_period_s. kUnreachable / kOutOfRange when a sample
+/// breaks reach or a joint limit, kOutOfRange when the player would exceed speed_margin of a
+/// servo's speed; `motion` untouched on failure. `report` filled on kOk.
+Status pattern_to_motion(const RobotModel& model, const GaitParams& params,
+                         const WalkingPattern& pattern, const char* name, Motion& motion,
+                         MotionReport& report);
+
+/// The joint targets of the standing pose of `params` (bent knees, neck pitched).
+Status standing_pose(const RobotModel& model, const GaitParams& params,
+                     JointArray<float>& angle_rad);
+
+}  // namespace stride::gait
