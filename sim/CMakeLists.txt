@@ -18,12 +18,13 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
                                     PRIVATE stride_warnings)
 
 # URDF loader and the ODE world with its servos and sensors.
-add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp)
+add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride_simulation PUBLIC stride_sim_host_headers stride_core_interface PkgConfig::ODE
+target_link_libraries(stride_simulation PUBLIC stride_sim_host_headers stride_render stride_core_interface PkgConfig::ODE
                                                 PkgConfig::URDFDOM
                                         PRIVATE stride_warnings)
 
 add_executable(stride-sim main.cpp)
 target_link_libraries(stride-sim PRIVATE stride_simulation stride_render stride_host
                                          stride_warnings)
+target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,21 +1,373 @@
-// stride-sim: the command line of contracts.md. The ODE world is not built yet (issue 6), so
-// every subcommand parses its flags and then says so, with a non-zero exit.
+// stride-sim: the simulator's command line (contracts.md "stride-sim").
+//   stand   [--seconds N] [--robot URDF]
+//   motion  --name NAME [--repeat N] [--robot URDF] [--update] [--library LIB]
+//   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
+//   marathon ... (issue 8)
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cmath>
 #include <iostream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli.h"
+#include "motion_library.h"
+#include "render/render.h"
+#include "track/track.h"
+#include "world/sim_hal.h"
+#include "world/simulation.h"
+
+namespace {
+
+using stride::host::UsageError;
+using namespace stride::sim;
+
+constexpr double kPi = 3.14159265358979323846;
+const char* const kDefaultRobot = STRIDE_DATA_DIR "/robots/hit2.urdf";
+const char* const kDefaultLibrary = STRIDE_DATA_DIR "/motions/hit2.yaml";
+
+double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool ends_with(const std::string& s, const char* suffix) {
+  const std::string x(suffix);
+  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+}
+
+// The standing pose: knees slightly bent (off their stops), head pitched 35 deg down so the
+// camera sees the floor 0.3-1.5 m ahead. Joints are found by name suffix, so other robots'
+// URDFs with the usual names get the same; any other joint stays at 0.
+std::vector<double> stand_pose(const RobotModel& model,
+                               double neck_pitch_rad = 35.0 * kPi / 180.0) {
+  std::vector<double> q(model.joints.size(), 0.0);
+  for (std::size_t j = 0; j < q.size(); ++j) {
+    const std::string& n = model.joints[j].name;
+    double v = 0.0;
+    if (ends_with(n, "hip_pitch")) v = -0.15;
+    if (ends_with(n, "knee")) v = 0.30;
+    if (ends_with(n, "ankle_pitch")) v = -0.15;
+    if (n == "neck_pitch") v = neck_pitch_rad;
+    const JointSpec& s = model.joints[j];
+    q[j] = s.limited ? std::clamp(v, s.lower_rad, s.upper_rad) : v;
+  }
+  return q;
+}
+
+Eigen::Vector3d planar_pose(const Simulation& sim) {
+  const Eigen::Isometry3d p = sim.body_pose(0);
+  const Eigen::Vector3d x = p.linear().col(0);
+  return {p.translation().x(), p.translation().y(), std::atan2(x.y(), x.x())};
+}
+
+int cmd_stand(double seconds, const std::string& robot) {
+  if (!(seconds > 0.0) || seconds > 36000.0) throw UsageError("--seconds: must be in (0, 36000]");
+  const RobotModel model = load_urdf(robot);
+  Simulation sim(model);
+  sim.place(stand_pose(model));
+  const Eigen::Vector3d c0 = sim.com();
+  double min_z = c0.z(), drift = 0.0;
+  bool fell = false;
+  const double t0 = wall_now();
+  const auto steps = static_cast<long>(std::llround(seconds / sim.config().step_s));
+  for (long i = 0; i < steps; ++i) {
+    sim.step();
+    const Eigen::Vector3d c = sim.com();
+    min_z = std::min(min_z, c.z());
+    drift = std::max(drift, std::hypot(c.x() - c0.x(), c.y() - c0.y()));
+    if (sim.fallen()) fell = true;
+  }
+  const double wall = wall_now() - t0;
+  stride::host::print_json({{"fell", fell},
+                            {"com_drift_m", drift},
+                            {"min_com_height_m", min_z},
+                            {"seconds", sim.time_s()},
+                            {"start_com_height_m", c0.z()},
+                            {"max_torque_ratio", sim.max_torque_ratio()},
+                            {"wall_s", wall},
+                            {"realtime_factor", sim.time_s() / std::max(wall, 1e-9)},
+                            {"robot", robot}});
+  return 0;
+}
+
+// Raised-cosine keyframe interpolation (method.md §6). TODO(gait): use the core's keyframe
+// player (stride/gait/keyframe_player.h) once it lands; this follows the same formula.
+double motion_angle(const stride::gait::Motion& m, std::size_t joint, double t) {
+  const auto& k = m.keyframes;
+  if (t <= static_cast<double>(k[0].time_s)) return static_cast<double>(k[0].angle_rad[joint]);
+  for (std::size_t i = 0; i + 1 < m.keyframe_count; ++i) {
+    const double t0 = static_cast<double>(k[i].time_s), t1 = static_cast<double>(k[i + 1].time_s);
+    if (t <= t1) {
+      const double tau = (t - t0) / (t1 - t0);
+      const double a0 = static_cast<double>(k[i].angle_rad[joint]);
+      const double a1 = static_cast<double>(k[i + 1].angle_rad[joint]);
+      return a0 + (a1 - a0) * (1.0 - std::cos(kPi * tau)) / 2.0;
+    }
+  }
+  return static_cast<double>(k[m.keyframe_count - 1].angle_rad[joint]);
+}
+
+struct Energy {
+  double abs_work = 0.0, p_int = 0.0, p2_int = 0.0, tau2_int = 0.0, time = 0.0;
+  void add(double p_abs, double p, double tau2, double dt) {
+    abs_work += p_abs * dt;
+    p_int += p * dt;
+    p2_int += p * p * dt;
+    tau2_int += tau2 * dt;
+    time += dt;
+  }
+  double p_av() const { return abs_work / time; }
+  double d_av() const {
+    const double pa = p_av();
+    return std::sqrt(std::max(0.0, (p2_int - 2.0 * pa * p_int + pa * pa * time) / time));
+  }
+  double p_l() const { return tau2_int / time; }
+};
+
+int cmd_motion(const std::string& name, int repeat, const std::string& robot, bool update,
+               const std::string& library_path) {
+  if (repeat < 1 || repeat > 10000) throw UsageError("--repeat: must be in 1..10000");
+  auto library = stride::host::load_motion_library(library_path);
+  const stride::gait::Motion* motion = stride::gait::find_motion(*library, name.c_str());
+  if (motion == nullptr) {
+    std::string names;
+    for (std::size_t i = 0; i < library->count; ++i) {
+      names += (i ? ", " : "") + std::string(library->motions[i].name.data());
+    }
+    throw UsageError("--name: no motion '" + name + "' in " + library_path + " (has " + names +
+                     ")");
+  }
+  const RobotModel model = load_urdf(robot);
+  const auto map = map_joints(model);
+  for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+    if (map[i] < 0) {
+      throw UsageError(robot + ": has no joint '" + std::string(stride::kJointNames[i]) +
+                       "' that the motion library drives");
+    }
+  }
+  Simulation sim(model);
+  std::vector<double> q0 = stand_pose(model);
+  for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+    q0[static_cast<std::size_t>(map[i])] = motion_angle(*motion, i, 0.0);
+  }
+  sim.place(q0);
+  sim.run(0.5);  // settle on the floor
+  const double period = sim.config().servo.command_period_s;
+  const double duration = static_cast<double>(motion->duration_s);
+  std::vector<double> target(model.joints.size());
+  for (std::size_t j = 0; j < target.size(); ++j) target[j] = sim.joint_setpoint(j);
+  double sum_dx = 0, sum_dy = 0, sum_dth = 0, sum_e = 0, sum_pav = 0, sum_dav = 0, sum_pl = 0;
+  int done = 0;
+  bool fell = false;
+  for (int r = 0; r < repeat && !fell; ++r) {
+    const Eigen::Vector3d start = planar_pose(sim);
+    Energy energy;
+    const double t_start = sim.time_s();
+    double next_command = t_start;
+    while (sim.time_s() - t_start < duration - 1e-9) {
+      const double t = sim.time_s() - t_start;
+      if (sim.time_s() + 1e-9 >= next_command) {
+        // Aim at where the motion is one command period ahead; the board ramps there.
+        const double ahead = std::min(t + period, duration);
+        for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+          target[static_cast<std::size_t>(map[i])] = motion_angle(*motion, i, ahead);
+        }
+        sim.command(target, ahead - t);
+        next_command += period;
+      }
+      sim.step();
+      double p_abs = 0, p = 0, tau2 = 0;
+      for (std::size_t i = 0; i < stride::kNumLegJoints; ++i) {
+        const auto j = static_cast<std::size_t>(map[i]);
+        const double tau = sim.joint_torque(j), w = sim.joint_velocity(j);
+        p_abs += std::abs(tau * w);
+        p += tau * w;
+        tau2 += tau * tau;
+      }
+      energy.add(p_abs, p, tau2, sim.config().step_s);
+      if (sim.fallen()) {
+        fell = true;
+        break;
+      }
+    }
+    if (fell) break;
+    const Eigen::Vector3d end = planar_pose(sim);
+    const double c = std::cos(start.z()), s = std::sin(start.z());
+    const double ex = end.x() - start.x(), ey = end.y() - start.y();
+    sum_dx += c * ex + s * ey;
+    sum_dy += -s * ex + c * ey;
+    sum_dth += std::remainder(end.z() - start.z(), 2.0 * kPi);
+    sum_pav += energy.p_av();
+    sum_dav += energy.d_av();
+    sum_pl += energy.p_l();
+    sum_e += energy.p_av() + energy.d_av() + energy.p_l();
+    ++done;
+  }
+  const double n = std::max(done, 1);
+  const double e = sum_e / n;
+  bool updated = false;
+  if (update && !fell && done > 0) {
+    std::size_t index = 0;
+    if (stride::gait::find_motion_index(*library, name.c_str(), index) == stride::Status::kOk) {
+      library->motions[index].has_energy = true;
+      library->motions[index].energy = static_cast<float>(e);
+      stride::host::save_motion_library(library_path, *library);
+      updated = true;
+    }
+  }
+  stride::host::print_json(
+      {{"name", name},
+       {"repeat", repeat},
+       {"completed", done},
+       {"dx", sum_dx / n},
+       {"dy", sum_dy / n},
+       {"dtheta_deg", sum_dth / n * 180.0 / kPi},
+       {"duration_s", duration},
+       {"energy", e},
+       {"P_av", sum_pav / n},
+       {"D_av", sum_dav / n},
+       {"P_L", sum_pl / n},
+       {"fell", fell},
+       {"fell_at_s", fell ? sim.time_s() - 0.5 : 0.0},
+       {"nominal",
+        {{"dx", motion->displacement.dx_m},
+         {"dy", motion->displacement.dy_m},
+         {"dtheta_deg", motion->displacement.dtheta_rad * 180.0f / static_cast<float>(kPi)}}},
+       {"max_torque_ratio", sim.max_torque_ratio()},
+       {"updated", updated}});
+  if (update && !updated) {
+    std::cerr << "stride-sim: motion '" << name << "' fell; energy not written to " << library_path
+              << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+std::vector<double> parse_numbers(const std::string& text, std::size_t count, const char* flag) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const double v = std::stod(item, &used);
+      if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
+      out.push_back(v);
+    } catch (const std::exception&) {
+      throw UsageError(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
+                       " comma-separated numbers");
+    }
+  }
+  if (out.size() != count) {
+    throw UsageError(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
+                     " comma-separated numbers");
+  }
+  return out;
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const auto& w : warnings) std::cerr << "stride-sim: warning: " << w << "\n";
+}
+
+int cmd_render(const std::string& track_name, const std::string& pose_text, const std::string& out,
+               std::uint64_t light_seed, int width, int height, int distractors,
+               double neck_pitch_deg, bool strict, const std::string& robot) {
+  const auto pose = parse_numbers(pose_text, 3, "--pose");
+  if (!ends_with(out, ".png")) throw UsageError("--out: '" + out + "' must be a .png file");
+  if (width < 16 || height < 16 || width > 4096 || height > 4096) {
+    throw UsageError("--width/--height: must be 16..4096");
+  }
+  if (distractors < 0 || distractors > 1000) throw UsageError("--distractors: must be 0..1000");
+  std::vector<std::string> warnings;
+  const Track track = Track::load(track_name, strict, &warnings);
+  print_warnings(warnings);
+  const RobotModel model = load_urdf(robot);
+  const int camera = model.find_frame("camera_link");
+  if (camera < 0) throw UsageError(robot + ": has no camera_link");
+  Simulation sim(model);
+  sim.place(stand_pose(model, neck_pitch_deg * kPi / 180.0), pose[0], pose[1],
+            pose[2] * kPi / 180.0);
+  const stride::vision::CameraPose cam = camera_pose(sim, camera);
+  RenderOptions options;
+  options.light_seed = light_seed;
+  options.distractors = distractors;
+  FloorRenderer renderer(track, options);
+  cv::Mat rgb, bgr;
+  const double t0 = wall_now();
+  renderer.render(head_camera_intrinsics(width, height), cam, rgb);
+  const double ms = (wall_now() - t0) * 1e3;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  std::vector<unsigned char> png;
+  if (!cv::imencode(".png", bgr, png)) throw UsageError("--out: PNG encoding failed");
+  stride::host::write_file_atomically(out, std::string(png.begin(), png.end()));
+  const Eigen::Vector3f axis = cam.optical_to_ground.col(2);
+  stride::host::print_json(
+      {{"out", out},
+       {"width", width},
+       {"height", height},
+       {"track", track.name()},
+       {"camera_height_m", cam.position_m.z()},
+       {"camera_pitch_down_deg", std::asin(-axis.z()) * 180.0f / static_cast<float>(kPi)},
+       {"render_ms", ms}});
+  return 0;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Stride simulator: the HIT-2 in ODE", "stride-sim"};
   app.require_subcommand(1);
-  std::string chosen;
-  for (const char* name : {"marathon", "motion", "stand", "render"}) {
-    auto* sub = app.add_subcommand(name);
-    sub->allow_extras();
-    sub->callback([&chosen, name] { chosen = name; });
-  }
+  int result = 0;
+
+  std::string robot = kDefaultRobot;
+  double seconds = 10.0;
+  auto* stand = app.add_subcommand("stand", "Hold the standing pose; print fall and COM drift");
+  stand->add_option("--seconds", seconds, "Simulated seconds (default 10)");
+  stand->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
+  stand->callback([&] { result = cmd_stand(seconds, robot); });
+
+  std::string name, library = kDefaultLibrary;
+  int repeat = 1;
+  bool update = false;
+  auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
+  motion->add_option("--name", name, "Motion name")->required();
+  motion->add_option("--repeat", repeat, "Repetitions in a row (default 1)");
+  motion->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
+  motion->add_option("--library", library, "Motion library (default data/motions/hit2.yaml)");
+  motion->add_flag("--update", update, "Write the measured energy into the library");
+  motion->callback([&] { result = cmd_motion(name, repeat, robot, update, library); });
+
+  std::string track, pose, out;
+  std::uint64_t light_seed = 0;
+  int width = 640, height = 480, distractors = 0;
+  double neck_pitch_deg = 35.0;
+  bool strict = false;
+  auto* render = app.add_subcommand("render", "Write the head camera's image at a pose");
+  render->add_option("--track", track, "Built-in name or track YAML")->required();
+  render->add_option("--pose", pose, "X,Y,HEADING_DEG of the robot")->required();
+  render->add_option("--out", out, "Output PNG")->required();
+  render->add_option("--light-seed", light_seed, "Lighting variation seed (0: clean)");
+  render->add_option("--width", width, "Image width (default 640)");
+  render->add_option("--height", height, "Image height (default 480)");
+  render->add_option("--distractors", distractors, "Distractor patches on the floor");
+  render->add_option("--neck-pitch-deg", neck_pitch_deg, "Head pitch down (default 35)");
+  render->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
+  render->add_flag("--strict", strict, "Treat a breach of the marathon laws as an error");
+  render->callback([&] {
+    result = cmd_render(track, pose, out, light_seed, width, height, distractors, neck_pitch_deg,
+                        strict, robot);
+  });
+
+  auto* marathon = app.add_subcommand("marathon", "The whole marathon loop (issue 8)");
+  marathon->allow_extras();
+  marathon->callback([&] {
+    std::cerr << "stride-sim: 'marathon' is not available yet (issue 8)\n";
+    result = 3;
+  });
+
   if (const int code = stride::host::run_tool(app, argc, argv); code != 0) return code;
-  std::cerr << "stride-sim: '" << chosen
-            << "' is not available yet: the ODE simulator has not landed (issue 6)\n";
-  return 3;
+  return result;
 }

@@ -292,7 +292,11 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
         }
         float line_cov = 0.0f;
         for (const auto& p : pieces) {
-          const float d = piece_distance(p, gx, gy, half_w + fp);
+          const float band = half_w + fp;
+          if (gx < p.bx0 - band || gx > p.bx1 + band || gy < p.by0 - band || gy > p.by1 + band) {
+            continue;
+          }
+          const float d = piece_distance(p, gx, gy, band);
           line_cov = std::max(line_cov, coverage(d - half_w, fp));
           if (line_cov >= 1.0f) break;
         }
@@ -301,6 +305,7 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
         }
         for (const auto& m : markers) {
           const float ex = gx - m.x, ey = gy - m.y;
+          if (std::abs(ex) > 0.08f + fp || std::abs(ey) > 0.08f + fp) continue;
           const float a = ex * m.c + ey * m.s;   // along the marker's heading
           const float b = -ex * m.s + ey * m.c;  // to its left
           const float sq = std::max(std::abs(a), std::abs(b)) - m.half;
@@ -360,7 +365,7 @@ vision::CameraIntrinsics head_camera_intrinsics(int width_px, int height_px) {
   vision::CameraIntrinsics in;
   in.width_px = width_px;
   in.height_px = height_px;
-  const double hfov_rad = 60.0 * kPi / 180.0;
+  const double hfov_rad = 50.0 * kPi / 180.0;  // as data/cameras/pro5000.yaml assumes
   in.fx_px = static_cast<float>(width_px / 2.0 / std::tan(hfov_rad / 2.0));
   in.fy_px = in.fx_px;
   in.cx_px = static_cast<float>((width_px - 1) / 2.0);

@@ -83,8 +83,9 @@ class FloorRenderer {
 cv::Mat render_camera_image(const Track& track, const vision::CameraIntrinsics& intrinsics,
                             const vision::CameraPose& pose, const RenderOptions& options = {});
 
-/// Intrinsics of the HIT-2's head camera (Logitech QuickCam Pro 5000 class: 60 deg horizontal
-/// field of view, square pixels, centred principal point) at 640x480 or 320x240 (any size).
+/// Intrinsics of the HIT-2's head camera (Logitech QuickCam Pro 5000: 50 deg horizontal field
+/// of view as data/cameras/pro5000.yaml assumes, square pixels, centred principal point) at
+/// 640x480 or 320x240 (any size).
 vision::CameraIntrinsics head_camera_intrinsics(int width_px, int height_px);
 
 }  // namespace stride::sim

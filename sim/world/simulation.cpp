@@ -195,7 +195,8 @@ Simulation::~Simulation() {
   dWorldDestroy(ode_->world);
 }
 
-void Simulation::place(const std::vector<double>& q_in, double x, double y, double yaw) {
+void Simulation::place(const std::vector<double>& q_in, double x, double y, double yaw,
+                       double clearance) {
   Ode& o = *ode_;
   const std::size_t nb = model_.bodies.size();
   std::vector<double> q(model_.joints.size(), 0.0);
@@ -227,7 +228,7 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
     lowest = std::min(lowest, static_cast<double>(aabb[4]));
   }
   if (o.geoms.empty()) lowest = 0.0;
-  const double lift = 0.0005 - lowest;
+  const double lift = clearance - lowest;
   for (dBodyID body : o.bodies) {
     const dReal* p = dBodyGetPosition(body);
     dBodySetPosition(body, p[0], p[1], p[2] + lift);

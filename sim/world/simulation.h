@@ -71,10 +71,10 @@ class Simulation {
 
   /// Places the robot before the run (the only time bodies are set directly): joint angles
   /// `q_rad` (model joint order; missing entries 0), the root body turned to `yaw_rad` with
-  /// its lowest point 0.5 mm above the floor at (x_m, y_m). Velocities are zeroed, servo
-  /// targets set to `q_rad`, time reset to 0.
+  /// its lowest point `clearance_m` above the floor at (x_m, y_m). Velocities are zeroed,
+  /// servo targets set to `q_rad`, time reset to 0.
   void place(const std::vector<double>& q_rad, double x_m = 0.0, double y_m = 0.0,
-             double yaw_rad = 0.0);
+             double yaw_rad = 0.0, double clearance_m = 0.0005);
 
   /// Advances one physics step (servo control included).
   void step();
