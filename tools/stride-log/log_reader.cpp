@@ -1,0 +1,172 @@
+#include "log_reader.h"
+
+#include <lcm/eventlog.h>
+
+#include <cstdio>
+#include <functional>
+#include <map>
+
+#include "cli.h"
+#include "stride/decision_t.hpp"
+#include "stride/imu_t.hpp"
+#include "stride/plan_t.hpp"
+#include "stride/servo_cmd_t.hpp"
+#include "stride/truth_t.hpp"
+#include "stride/vision_t.hpp"
+#include "telemetry.h"
+
+namespace stride::log {
+namespace {
+
+using Columns = std::vector<std::string>;
+
+Columns indexed(const std::string& base, int count) {
+  Columns names;
+  for (int n = 0; n < count; ++n) names.push_back(base + "_" + std::to_string(n));
+  return names;
+}
+
+Columns operator+(Columns a, const Columns& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+template <typename T>
+bool decode(const Event& event, T& message) {
+  const int size = static_cast<int>(event.data.size());
+  return message.decode(event.data.data(), 0, size) == size;
+}
+
+struct TypeColumns {
+  Columns names;
+  std::function<bool(const Event&, Row&)> fill;
+};
+
+const std::map<std::string, TypeColumns>& table() {
+  static const std::map<std::string, TypeColumns> kTable = {
+      {host::kChannelVision,
+       {{"utime", "frame_number", "process_time_ms", "line_found", "line_offset_m",
+         "line_angle_rad", "curve_angle_rad", "finish_seen", "blob_count", "blob_used"},
+        [](const Event& e, Row& r) {
+          vision_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime),      double(m.frame_number), m.process_time_ms,
+                      double(m.line_found), m.line_offset_m,        m.line_angle_rad,
+                      m.curve_angle_rad,    double(m.finish_seen),  double(m.blob_count),
+                      double(m.blob_used)};
+          return true;
+        }}},
+      {host::kChannelDecision,
+       {{"utime", "cycle", "action", "line_offset_m", "curve_angle_rad", "correction_threshold_m",
+         "warning", "off_track", "finished", "line_lost"},
+        [](const Event& e, Row& r) {
+          decision_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime),    double(m.cycle),     double(m.action),
+                      m.line_offset_m,    m.curve_angle_rad,   m.correction_threshold_m,
+                      double(m.warning),  double(m.off_track), double(m.finished),
+                      double(m.line_lost)};
+          return true;
+        }}},
+      {host::kChannelPlan,
+       {Columns{"utime", "cycle", "planner", "goal_x_m", "goal_y_m", "goal_theta_rad", "length"} +
+            indexed("motion_id", 8) + indexed("motion_energy", 8) +
+            Columns{"total_energy", "reaches_goal", "end_x_m", "end_y_m", "end_theta_rad",
+                    "plan_time_ms"},
+        [](const Event& e, Row& r) {
+          plan_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime), double(m.cycle),  double(m.planner), m.goal_x_m,
+                      m.goal_y_m,      m.goal_theta_rad, double(m.length)};
+          for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_id[n]);
+          for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_energy[n]);
+          r.values.insert(r.values.end(), {m.total_energy, double(m.reaches_goal), m.end_x_m,
+                                           m.end_y_m, m.end_theta_rad, m.plan_time_ms});
+          return true;
+        }}},
+      {host::kChannelServoCmd,
+       {Columns{"utime", "move_time_ms", "motion_code", "link", "status", "requests", "timeouts",
+                "retries", "failures", "crc_errors", "resyncs"} +
+            indexed("target_rad", 24) + indexed("measured_rad", 24) + indexed("responding", 24),
+        [](const Event& e, Row& r) {
+          servo_cmd_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime),      double(m.move_time_ms), double(m.motion_code),
+                      double(m.link),       double(m.status),       double(m.requests),
+                      double(m.timeouts),   double(m.retries),      double(m.failures),
+                      double(m.crc_errors), double(m.resyncs)};
+          for (float v : m.target_rad) r.values.push_back(v);
+          for (float v : m.measured_rad) r.values.push_back(v);
+          for (bool v : m.responding) r.values.push_back(v ? 1 : 0);
+          return true;
+        }}},
+      {host::kChannelImu,
+       {{"utime", "roll_rad", "pitch_rad"},
+        [](const Event& e, Row& r) {
+          imu_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime), m.roll_rad, m.pitch_rad};
+          return true;
+        }}},
+      {host::kChannelTruth,
+       {{"utime", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "line_distance_m",
+         "distance_along_m", "off_track", "fallen"},
+        [](const Event& e, Row& r) {
+          truth_t m;
+          if (!decode(e, m)) return false;
+          r.values = {double(m.utime),
+                      m.x_m,
+                      m.y_m,
+                      m.z_m,
+                      m.roll_rad,
+                      m.pitch_rad,
+                      m.yaw_rad,
+                      m.line_distance_m,
+                      m.distance_along_m,
+                      double(m.off_track),
+                      double(m.fallen)};
+          return true;
+        }}},
+  };
+  return kTable;
+}
+
+}  // namespace
+
+std::vector<Event> read_log(const std::string& path) {
+  std::FILE* probe = std::fopen(path.c_str(), "rb");
+  if (probe == nullptr) throw host::UsageError(path + ": cannot open log");
+  unsigned char magic[4] = {};
+  const std::size_t got = std::fread(magic, 1, 4, probe);
+  std::fclose(probe);
+  if (got != 4 || magic[0] != 0xED || magic[1] != 0xA1 || magic[2] != 0xDA || magic[3] != 0x01) {
+    throw host::UsageError(path + ": not an LCM event log (no 0xEDA1DA01 sync word at the start)");
+  }
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
+  if (log == nullptr) throw host::UsageError(path + ": cannot open log");
+  std::vector<Event> events;
+  while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log)) {
+    Event event;
+    event.event_number = e->eventnum;
+    event.timestamp_us = e->timestamp;
+    event.channel.assign(e->channel, static_cast<std::size_t>(e->channellen));
+    const auto* data = static_cast<const std::uint8_t*>(e->data);
+    event.data.assign(data, data + e->datalen);
+    events.push_back(std::move(event));
+    lcm_eventlog_free_event(e);
+  }
+  lcm_eventlog_destroy(log);
+  return events;
+}
+
+std::vector<std::string> columns_for(const std::string& channel) {
+  const auto it = table().find(channel);
+  return it == table().end() ? std::vector<std::string>{} : it->second.names;
+}
+
+bool decode_row(const std::string& channel, const Event& event, Row& row) {
+  const auto it = table().find(channel);
+  return it != table().end() && it->second.fill(event, row);
+}
+
+}  // namespace stride::log
