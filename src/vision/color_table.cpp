@@ -14,20 +14,22 @@ bool hue_full(const HsiBox& b) {
 }
 
 // Inline core of classify_rgb, shared by every pixel format.
-inline std::uint32_t classify_pixel(const ColorTable& t, std::uint32_t r, std::uint32_t g,
-                                    std::uint32_t b) {
+__attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTable& t,
+                                                                   std::uint32_t r, std::uint32_t g,
+                                                                   std::uint32_t b) {
   const std::uint32_t sum = r + g + b;
   std::uint32_t lowest = r < g ? r : g;
   lowest = b < lowest ? b : lowest;
   const std::uint32_t i = detail::third(sum);
   const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
   std::uint32_t m = t.s_class[s] & t.i_class[i];
-  if ((m & t.hue_bits) != 0) {
+  if (__builtin_expect((m & t.hue_bits) != 0, 0)) {
     const auto x = static_cast<std::int32_t>(2 * r) - static_cast<std::int32_t>(g + b);
     const auto y = static_cast<std::int32_t>(g) - static_cast<std::int32_t>(b);
     m &= t.h_class[detail::hue_xy(x, y)];
   }
   std::uint32_t gated = m & t.gated_bits;
+  if (__builtin_expect(gated == 0, 1)) return m;
   for (std::size_t k = 0; gated != 0 && k < t.gate_count; ++k) {
     const ColorTable::Gate& gate = t.gates[k];
     if ((gated & gate.bits) == 0) continue;
@@ -49,16 +51,7 @@ constexpr int kShift = 20, kHalf = 1 << (kShift - 1);
 
 template <int kR, int kB>
 void classify_rgb_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
-  // Neighbouring pixels are often identical (flat floor, saturated tape): reuse the last mask.
-  std::uint32_t last_rgb = 0xFFFFFFFFu, last_mask = 0;
-  for (int x = 0; x < width; ++x, p += 3) {
-    const std::uint32_t rgb = (std::uint32_t{p[kR]} << 16) | (std::uint32_t{p[1]} << 8) | p[kB];
-    if (rgb != last_rgb) {
-      last_rgb = rgb;
-      last_mask = classify_pixel(t, p[kR], p[1], p[kB]);
-    }
-    out[x] = last_mask;
-  }
+  for (int x = 0; x < width; ++x, p += 3) out[x] = classify_pixel(t, p[kR], p[1], p[kB]);
 }
 
 void classify_yuyv_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {

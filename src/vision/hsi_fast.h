@@ -140,7 +140,7 @@ inline std::uint8_t hue_xy(std::int32_t x, std::int32_t y) {
 
 /// Exact saturation of method.md §1 from the channel sum and minimum.
 inline std::uint8_t saturation_sum_min(std::uint32_t sum, std::uint32_t lowest) {
-  if (sum == 0) return 0;
+  // kReciprocals[0] = 0, so black (sum 0) gives S = 0 without a branch.
   return static_cast<std::uint8_t>(divide(255u * (sum - 3u * lowest), sum));
 }
 

@@ -47,29 +47,40 @@ class Scanner {
       cur_tail_[c] = kNone;
       scan_[c] = prev_head_[c];
     }
+    // Only changes of the mask cost anything: a grow bit switching on or off opens or closes a
+    // run, a seed bit switching on or off opens or closes a stretch of seed pixels inside it.
     std::uint32_t prev = 0;
     for (int x = 0; x < width_; ++x) {
       const std::uint32_t m = masks[x];
-      const std::uint32_t g = m & 0xFFFFu;
-      const std::uint32_t changed = g ^ prev;
-      if (changed != 0) {
-        for (std::uint32_t closed = changed & prev; closed != 0; closed &= closed - 1) {
-          if (!close(lowest_bit(closed), x - 1, y)) return false;
-        }
-        for (std::uint32_t opened = changed & g; opened != 0; opened &= opened - 1) {
-          const int c = lowest_bit(opened);
-          open_x_[c] = static_cast<std::uint16_t>(x);
-          seeds_[c] = 0;
-          first_seed_[c] = kNoSeed;
-        }
-        prev = g;
+      if (m == prev) continue;
+      const std::uint32_t g = m & 0xFFFFu, pg = prev & 0xFFFFu;
+      const std::uint32_t s = (m >> 16) & g, ps = (prev >> 16) & pg;
+      for (std::uint32_t off = ps & ~s; off != 0; off &= off - 1) {
+        const int c = lowest_bit(off);
+        seeds_[c] = static_cast<std::uint16_t>(seeds_[c] + (x - seed_start_[c]));
       }
-      for (std::uint32_t s = (m >> 16) & g; s != 0; s &= s - 1) {
-        const int c = lowest_bit(s);
-        if (seeds_[c]++ == 0) first_seed_[c] = static_cast<std::uint16_t>(x);
+      for (std::uint32_t closed = pg & ~g; closed != 0; closed &= closed - 1) {
+        if (!close(lowest_bit(closed), x - 1, y)) return false;
       }
+      for (std::uint32_t opened = g & ~pg; opened != 0; opened &= opened - 1) {
+        const int c = lowest_bit(opened);
+        open_x_[c] = static_cast<std::uint16_t>(x);
+        seeds_[c] = 0;
+        first_seed_[c] = kNoSeed;
+      }
+      for (std::uint32_t on = s & ~ps; on != 0; on &= on - 1) {
+        const int c = lowest_bit(on);
+        seed_start_[c] = static_cast<std::uint16_t>(x);
+        if (first_seed_[c] == kNoSeed) first_seed_[c] = static_cast<std::uint16_t>(x);
+      }
+      prev = (s << 16) | g;
     }
-    for (std::uint32_t open = prev; open != 0; open &= open - 1) {
+    const std::uint32_t pg = prev & 0xFFFFu;
+    for (std::uint32_t on = (prev >> 16) & pg; on != 0; on &= on - 1) {
+      const int c = lowest_bit(on);
+      seeds_[c] = static_cast<std::uint16_t>(seeds_[c] + (width_ - seed_start_[c]));
+    }
+    for (std::uint32_t open = pg; open != 0; open &= open - 1) {
       if (!close(lowest_bit(open), width_ - 1, y)) return false;
     }
     for (std::size_t c = 0; c < config::kMaxColors; ++c) prev_head_[c] = cur_head_[c];
@@ -122,6 +133,7 @@ class Scanner {
   std::uint16_t open_x_[config::kMaxColors] = {};
   std::uint16_t seeds_[config::kMaxColors] = {};
   std::uint16_t first_seed_[config::kMaxColors] = {};
+  std::uint16_t seed_start_[config::kMaxColors] = {};
 };
 
 // Turns the joined runs into blobs. `out` is written only when everything fits.

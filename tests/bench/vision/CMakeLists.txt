@@ -1,1 +1,2 @@
 stride_add_bench(color_space_bench SOURCES color_space_bench.cpp LIBS stride_vision stride_opencv)
+stride_add_bench(pipeline_bench SOURCES pipeline_bench.cpp LIBS stride_vision stride_host stride_opencv)
