@@ -174,7 +174,11 @@ TEST(StridePlanTool, RefusesBadFlags) {
   expect_refused(lib + " --goal 0.1,,0 --horizon 3 --method exact", "--goal");
   expect_refused(lib + " --goal 0.1,0,nan --horizon 3 --method exact", "--goal");
   expect_refused(lib + " --goal 0.1,0,0, --horizon 3 --method exact", "--goal");
+  expect_refused(lib + " --goal 1e39,0,0 --horizon 3 --method exact", "--goal");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --pos-tol -1", "--pos-tol");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --pos-tol 1e39", "--pos-tol");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --angle-weight -1",
+                 "--angle-weight");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --angle-tol -5", "--angle-tol");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method random --samples 0", "--samples");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3", "--method");

@@ -55,6 +55,11 @@ stride::math::Pose2 parse_goal(const std::string& text) {
       !parse_number(parts[2], v[2])) {
     throw UsageError("--goal: expected X,Y,THETA_DEG (three finite numbers), got '" + text + "'");
   }
+  for (double x : v) {
+    if (!std::isfinite(static_cast<float>(x))) {
+      throw UsageError("--goal: '" + text + "' is out of the range of a float");
+    }
+  }
   return stride::math::Pose2{static_cast<float>(v[0]), static_cast<float>(v[1]),
                              stride::math::wrap_angle(static_cast<float>(v[2] * kPiD / 180.0))};
 }
@@ -83,13 +88,13 @@ void run(const Options& o) {
                      std::to_string(o.horizon));
   }
   const stride::math::Pose2 goal = parse_goal(o.goal);
-  if (!std::isfinite(o.pos_tol_m) || o.pos_tol_m < 0.0) {
+  if (!std::isfinite(static_cast<float>(o.pos_tol_m)) || o.pos_tol_m < 0.0) {
     throw UsageError("--pos-tol: must be a number >= 0 (metres)");
   }
-  if (!std::isfinite(o.angle_tol_deg) || o.angle_tol_deg < 0.0) {
+  if (!std::isfinite(static_cast<float>(o.angle_tol_deg)) || o.angle_tol_deg < 0.0) {
     throw UsageError("--angle-tol: must be a number >= 0 (degrees)");
   }
-  if (!std::isfinite(o.angle_weight) || o.angle_weight < 0.0) {
+  if (!std::isfinite(static_cast<float>(o.angle_weight)) || o.angle_weight < 0.0) {
     throw UsageError("--angle-weight: must be a number >= 0 (metres per radian)");
   }
   if (o.samples < 1 || o.samples > 100000000) {
