@@ -1,5 +1,6 @@
 stride_add_core_part(decision SOURCES
   marathon_decision.cpp
   marathon_controller.cpp
-  DEPENDS planner
+  line_perception.cpp
+  DEPENDS planner vision
 )

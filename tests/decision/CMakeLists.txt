@@ -1,2 +1,3 @@
 stride_add_test(marathon_decision_test SOURCES marathon_decision_test.cpp LIBS stride_decision)
 stride_add_test(marathon_controller_test SOURCES marathon_controller_test.cpp LIBS stride_decision)
+stride_add_test(line_perception_test SOURCES line_perception_test.cpp LIBS stride_decision)

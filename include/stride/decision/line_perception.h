@@ -1,0 +1,57 @@
+// From a camera frame to the decision's cues (paper §2 -> §3.4): the seed fill finds the line
+// colour's blobs, the largest accepted one is the line, and the line extraction gives, through the
+// robot's camera model, the offset, heading and bend the marathon decision takes. The same code
+// runs on the robot (V4L2 frames) and in the simulator (rendered frames).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "stride/config.h"
+#include "stride/decision/marathon_decision.h"
+#include "stride/status.h"
+#include "stride/vision/camera_model.h"
+#include "stride/vision/color_table.h"
+#include "stride/vision/image.h"
+#include "stride/vision/line_extractor.h"
+#include "stride/vision/seed_fill.h"
+
+namespace stride::decision {
+
+/// Constant inputs of the perception, set up once.
+struct PerceptionConfig {
+  const vision::ColorTable* table = nullptr;  // built from `colors`
+  const vision::ColorConfig* colors = nullptr;
+  std::uint8_t line_color = 0;            // index of the line's colour in `colors`
+  vision::CameraIntrinsics intrinsics{};  // of the frames given to perceive_line()
+  vision::CameraPose camera{};            // the camera's nominal pose over the floor
+  vision::LineParams line{};
+};
+
+/// Scratch memory of one perception, sized once (about 1.3 MB at 640x480: keep it static).
+struct PerceptionWork {
+  vision::SeedFillWork fill;
+  vision::BlobList blobs;
+  std::array<std::uint32_t, config::kMaxImageWidth> row_masks;
+  std::array<std::uint8_t, config::kMaxImagePixels> line_mask;
+};
+
+/// What one frame showed.
+struct Perception {
+  LineCue line{};               // for decide()
+  vision::LineResult fit{};     // the extraction behind it
+  std::int32_t line_blob = -1;  // index in work.blobs of the line's blob; -1: none
+};
+
+/// Checks the configuration: tables and colours set, the line colour among them, intrinsics
+/// with positive focal lengths. kInvalidArgument otherwise.
+Status validate(const PerceptionConfig& config);
+
+/// Runs the vision on `image` (its size must match the intrinsics') and fills `out`. A frame
+/// without an accepted line blob, or whose line does not reach the floor, gives
+/// out.line.found == false (not an error). Errors: kInvalidArgument for a bad image or config,
+/// kCapacityExceeded when the seed fill's capacities are exceeded; `out` is then untouched.
+Status perceive_line(const PerceptionConfig& config, const vision::ImageView& image,
+                     PerceptionWork& work, Perception& out);
+
+}  // namespace stride::decision

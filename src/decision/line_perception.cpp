@@ -1,0 +1,71 @@
+#include "stride/decision/line_perception.h"
+
+namespace stride::decision {
+namespace {
+
+constexpr float kRadPerDeg = 3.14159265f / 180.0f;
+
+// Grow mask of one colour inside the blob's box (the only part extract_line reads).
+void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& image,
+                    const vision::Blob& blob, PerceptionWork& work) {
+  const std::uint32_t bit = vision::grow_bit(config.line_color);
+  const auto width = static_cast<std::size_t>(image.width_px);
+  for (int y = blob.y0; y <= blob.y1; ++y) {
+    vision::classify_row(*config.table, image, y, work.row_masks.data());
+    std::uint8_t* row = work.line_mask.data() + static_cast<std::size_t>(y) * width;
+    for (int x = blob.x0; x <= blob.x1; ++x) {
+      row[x] = (work.row_masks[static_cast<std::size_t>(x)] & bit) != 0 ? 1 : 0;
+    }
+  }
+}
+
+}  // namespace
+
+Status validate(const PerceptionConfig& config) {
+  if (config.table == nullptr || config.colors == nullptr ||
+      config.line_color >= config.colors->color_count || !(config.intrinsics.fx_px > 0.0f) ||
+      !(config.intrinsics.fy_px > 0.0f)) {
+    return report_error(Status::kInvalidArgument, "PerceptionConfig");
+  }
+  return Status::kOk;
+}
+
+Status perceive_line(const PerceptionConfig& config, const vision::ImageView& image,
+                     PerceptionWork& work, Perception& out) {
+  if (validate(config) != Status::kOk) return Status::kInvalidArgument;
+  if (image.width_px != config.intrinsics.width_px ||
+      image.height_px != config.intrinsics.height_px) {
+    return report_error(Status::kInvalidArgument, "perceive_line: frame size != intrinsics");
+  }
+  const Status filled =
+      vision::seed_fill(*config.table, *config.colors, image, work.fill, work.blobs);
+  if (filled != Status::kOk) return filled;
+
+  Perception p;
+  for (std::size_t k = 0; k < work.blobs.count; ++k) {
+    const vision::Blob& b = work.blobs.blobs[k];
+    if (b.color != config.line_color || !b.accepted) continue;
+    if (p.line_blob < 0 ||
+        b.n_high > work.blobs.blobs[static_cast<std::size_t>(p.line_blob)].n_high) {
+      p.line_blob = static_cast<std::int32_t>(k);
+    }
+  }
+  if (p.line_blob >= 0) {
+    const vision::Blob& blob = work.blobs.blobs[static_cast<std::size_t>(p.line_blob)];
+    fill_line_mask(config, image, blob, work);
+    const vision::MaskView mask{work.line_mask.data(), image.width_px, image.height_px,
+                                image.width_px};
+    const vision::LineCamera camera{&config.intrinsics, &config.camera};
+    if (vision::extract_line(mask, blob, config.line, camera, p.fit) == Status::kOk &&
+        p.fit.found && p.fit.on_ground) {
+      p.line.found = true;
+      p.line.offset_m = p.fit.near_ground.y0_m;  // beside the camera's foot point
+      p.line.heading_rad = p.fit.heading_deg * kRadPerDeg;
+      p.line.curve_rad = p.fit.alpha_deg * kRadPerDeg;
+    }
+  }
+  out = p;
+  return Status::kOk;
+}
+
+}  // namespace stride::decision
