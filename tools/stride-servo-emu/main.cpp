@@ -11,6 +11,7 @@
 #include "c3024_config.h"
 #include "cli.h"
 #include "emulator.h"
+#include "motion_library.h"
 
 namespace {
 
@@ -59,6 +60,27 @@ void add_demo_motions(stride::emu::C3024Emulator& emu) {
   emu.set_motion(3, {up, elbow, up, elbow, stand});
 }
 
+// A motion library as the board's stored basic motions: code k plays motions[k - 1], each
+// keyframe reached at its time (RoboBASIC MOVE with the time since the previous keyframe).
+std::size_t add_library_motions(stride::emu::C3024Emulator& emu, const std::string& path) {
+  const auto library = stride::host::load_motion_library(path);
+  for (std::size_t m = 0; m < library->count; ++m) {
+    const stride::gait::Motion& motion = library->motions[m];
+    std::vector<stride::emu::Keyframe> keyframes;
+    float previous_s = 0.0f;
+    for (std::size_t k = 0; k < motion.keyframe_count; ++k) {
+      stride::emu::Keyframe frame;
+      frame.angle_rad = motion.keyframes[k].angle_rad;
+      frame.duration_ms =
+          static_cast<std::uint32_t>((motion.keyframes[k].time_s - previous_s) * 1000.0f + 0.5f);
+      previous_s = motion.keyframes[k].time_s;
+      keyframes.push_back(frame);
+    }
+    emu.set_motion(static_cast<std::uint8_t>(m + 1), std::move(keyframes));
+  }
+  return library->count;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -71,6 +93,7 @@ int main(int argc, char** argv) {
   std::string dead_servo;
   std::string link_path;
   double duration_s = 0.0;
+  std::string motions_path;
   app.add_option("--config", config_path, "C3024 link config (YAML), e.g. data/hal/c3024.yaml")
       ->check(CLI::ExistingFile);
   app.add_option("--link", link, "motion_code or streaming (overrides the config)");
@@ -94,6 +117,9 @@ int main(int argc, char** argv) {
   app.add_option("--dead-servo", dead_servo, "joint name of a servo that stops answering");
   app.add_option("--seed", faults.seed, "seed of the fault generator");
   app.add_option("--link-path", link_path, "also make a symlink to the pty here");
+  app.add_option("--motions", motions_path,
+                 "motion library (YAML): code k plays motions[k-1] (default: 3 demo motions)")
+      ->check(CLI::ExistingFile);
   app.add_option("--duration-s", duration_s, "stop after this many seconds (0: run until killed)")
       ->check(CLI::Range(0.0, 1e6));
   app.callback([&] {
@@ -120,7 +146,14 @@ int main(int argc, char** argv) {
       }
     }
     stride::emu::C3024Emulator emu(kind, baud, !no_pace, faults);
-    add_demo_motions(emu);
+    nlohmann::json motions = {1, 2, 3};
+    if (motions_path.empty()) {
+      add_demo_motions(emu);
+    } else {
+      const std::size_t count = add_library_motions(emu, motions_path);
+      motions = nlohmann::json::array();
+      for (std::size_t m = 1; m <= count; ++m) motions.push_back(m);
+    }
     try {
       emu.start();
     } catch (const std::runtime_error& e) {
@@ -138,7 +171,7 @@ int main(int argc, char** argv) {
                               {"link", stride::host::link_kind_name(kind)},
                               {"baud", baud},
                               {"servos", stride::kNumJoints},
-                              {"demo_motions", {1, 2, 3}}});
+                              {"motion_codes", motions}});
     std::fflush(stdout);
     const auto start = std::chrono::steady_clock::now();
     while (g_stop == 0) {
