@@ -8,11 +8,20 @@ namespace {
 
 constexpr std::size_t kMax = config::kMaxGoalRays;
 
-// Walks from (x, y) by (dx, dy) while inside; returns the last inside pixel's coordinate.
-int walk(const MaskView& m, int x, int y, int dx, int dy) {
-  while (m.at(x + dx, y + dy)) {
-    x += dx;
-    y += dy;
+// Walks from (x, y) by (dx, dy) while an inside pixel lies within gap + 1 steps; returns the
+// last inside pixel's coordinate along the walk.
+int walk(const MaskView& m, int x, int y, int dx, int dy, int gap) {
+  for (;;) {
+    int step = 1;
+    // Across a hole, land only where two inside pixels follow: a stray pixel outside the blob
+    // does not extend it.
+    while (step <= gap + 1 && !(m.at(x + step * dx, y + step * dy) &&
+                                (step == 1 || m.at(x + (step + 1) * dx, y + (step + 1) * dy)))) {
+      ++step;
+    }
+    if (step > gap + 1) break;
+    x += step * dx;
+    y += step * dy;
   }
   return dx != 0 ? x : y;
 }
@@ -83,13 +92,15 @@ Status find_goal(const MaskView& mask, int seed_x, int seed_y, const GoalParams&
                  GoalResult& out) {
   if (mask.data == nullptr || params.rays_per_side < 1 ||
       static_cast<std::size_t>(params.rays_per_side) > kMax || !(params.span >= 0.0f) ||
-      params.span > 1.0f || !(params.outlier_px > 0.0f)) {
+      params.span > 1.0f || !(params.outlier_px > 0.0f) || params.max_gap_px < 0 ||
+      params.max_gap_px > 16) {
     return report_error(Status::kInvalidArgument, "vision::find_goal params");
   }
   if (!mask.at(seed_x, seed_y)) return report_error(Status::kInvalidArgument, "vision::find_goal");
+  const int gap = params.max_gap_px;
   // Rough extent from the single rays through the seed.
-  const int ax = walk(mask, seed_x, seed_y, -1, 0), bx = walk(mask, seed_x, seed_y, 1, 0);
-  const int cy = walk(mask, seed_x, seed_y, 0, -1), dy = walk(mask, seed_x, seed_y, 0, 1);
+  const int ax = walk(mask, seed_x, seed_y, -1, 0, gap), bx = walk(mask, seed_x, seed_y, 1, 0, gap);
+  const int cy = walk(mask, seed_x, seed_y, 0, -1, gap), dy = walk(mask, seed_x, seed_y, 0, 1, gap);
   const int n = params.rays_per_side;
   float tl[kMax], vl[kMax], tr[kMax], vr[kMax], tu[kMax], vu[kMax], td[kMax], vd[kMax];
   std::size_t nl = 0, nr = 0, nu = 0, nd = 0;
@@ -99,15 +110,19 @@ Status find_goal(const MaskView& mask, int seed_x, int seed_y, const GoalParams&
     // Horizontal rays (left and right sides) on rows across [cy, dy], from the seed's column.
     const int y =
         static_cast<int>(std::lround(static_cast<float>(cy) + frac * static_cast<float>(dy - cy)));
-    if (mask.at(seed_x, y)) {
-      tl[nl] = static_cast<float>(y), vl[nl++] = static_cast<float>(walk(mask, seed_x, y, -1, 0));
-      tr[nr] = static_cast<float>(y), vr[nr++] = static_cast<float>(walk(mask, seed_x, y, 1, 0));
+    {
+      tl[nl] = static_cast<float>(y),
+      vl[nl++] = static_cast<float>(walk(mask, seed_x, y, -1, 0, gap));
+      tr[nr] = static_cast<float>(y),
+      vr[nr++] = static_cast<float>(walk(mask, seed_x, y, 1, 0, gap));
     }
     const int x =
         static_cast<int>(std::lround(static_cast<float>(ax) + frac * static_cast<float>(bx - ax)));
-    if (mask.at(x, seed_y)) {
-      tu[nu] = static_cast<float>(x), vu[nu++] = static_cast<float>(walk(mask, x, seed_y, 0, -1));
-      td[nd] = static_cast<float>(x), vd[nd++] = static_cast<float>(walk(mask, x, seed_y, 0, 1));
+    {
+      tu[nu] = static_cast<float>(x),
+      vu[nu++] = static_cast<float>(walk(mask, x, seed_y, 0, -1, gap));
+      td[nd] = static_cast<float>(x),
+      vd[nd++] = static_cast<float>(walk(mask, x, seed_y, 0, 1, gap));
     }
   }
   GoalResult r;

@@ -3,3 +3,5 @@ stride_add_test(color_table_test SOURCES color_table_test.cpp LIBS stride_vision
 stride_add_test(seed_fill_test SOURCES seed_fill_test.cpp LIBS stride_vision)
 stride_add_test(seed_fill_opencv_test SOURCES seed_fill_opencv_test.cpp
                 LIBS stride_vision stride_host stride_opencv HOST_ONLY)
+stride_add_test(goal_finder_test SOURCES goal_finder_test.cpp LIBS stride_vision)
+stride_add_test(line_extractor_test SOURCES line_extractor_test.cpp LIBS stride_vision)

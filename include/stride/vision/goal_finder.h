@@ -21,9 +21,10 @@ struct PointPx {
 
 /// Goal-finder tuning.
 struct GoalParams {
-  int rays_per_side = 9;    ///< parallel rays per side, 1..kMaxGoalRays
+  int rays_per_side = 15;   ///< parallel rays per side, 1..kMaxGoalRays
   float span = 0.6f;        ///< fraction of the side the rays cover, centred, 0..1
-  float outlier_px = 2.5f;  ///< a boundary point further than this from the side's median line
+  int max_gap_px = 2;       ///< a ray steps over holes of up to this many pixels (noise)
+  float outlier_px = 1.5f;  ///< a boundary point further than this from the side's median line
                             ///< is dropped
 };
 
