@@ -1,6 +1,6 @@
 // The local planners of method.md §8. See local_planner.h for the problem and the answer rule.
 //
-// Exact planner: depth-first branch and bound over sequences, motions tried in index order.
+// Exact planner: depth-first branch and bound over sequences.
 //
 // Phase 1 looks for the best reaching sequence. At a node (a prefix p with end pose P and energy
 // E_p that does not itself reach), any reaching extension p + q, q = (m_1 .. m_k), 1 <= k <= rem,
@@ -22,8 +22,10 @@
 // So LB = max(k_min e_min, max over a set of dual points of u d_need + v a_need) never exceeds the
 // energy of any reaching extension: the bound is admissible, and pruning a node whose E_p + LB
 // cannot beat the incumbent never loses the answer. The incumbent is beaten only by a smaller
-// energy, or an equal energy with fewer motions (extensions are visited after the incumbent in
-// lexicographic order, so an equal energy and count never wins), hence the two prune tests below.
+// energy, or an equal energy with fewer motions, or an equal energy and count with lower indices:
+// pruned() tests exactly that, so the order in which children are visited does not change the
+// answer. They are visited by increasing bound, the most promising first, which finds a good
+// incumbent early.
 // A node that reaches is not extended: extensions cost at least as much (energies are >= 0 and
 // float addition is monotone) and have more motions.
 //
@@ -269,56 +271,88 @@ class ExactSearch {
 
  private:
   // Phase 1 below a non-reaching node at `depth` with end pose `pose` and energy `energy`.
+  // Phase 1 below a non-reaching node at `depth` with end pose `pose` and energy `energy`.
   void reach(std::size_t depth, const Pose2& pose, float energy, const GoalError& error) {
+    float at_least = 0.0f;
+    if (!reach_bound(depth, energy, error, at_least) || pruned(depth, at_least)) return;
+    const float c = std::cos(pose.theta_rad);
+    const float s = std::sin(pose.theta_rad);
+    std::array<Pose2, config::kMaxMotions> child;
+    std::array<GoalError, config::kMaxMotions> child_error;
+    std::array<float, config::kMaxMotions> child_bound;
+    std::array<std::uint8_t, config::kMaxMotions> order;
+    std::size_t open = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
+      const float child_energy = energy + motions_[i].energy;
+      seq_[depth] = static_cast<std::uint8_t>(i);
+      ++evaluated_;
+      child_error[i] = goal_error(child[i], request_);
+      if (child_error[i].reached) {
+        if (!have_best_ || better_reaching(child_energy, depth + 1, seq_.data(), best_)) {
+          record(best_, seq_.data(), depth + 1, child_energy, child[i], child_error[i]);
+          have_best_ = true;
+        }
+        continue;
+      }
+      if (!reach_bound(depth + 1, child_energy, child_error[i], child_bound[i])) continue;
+      std::size_t k = open++;  // insertion sort by bound: the most promising first
+      while (k > 0 && child_bound[order[k - 1]] > child_bound[i]) {
+        order[k] = order[k - 1];
+        --k;
+      }
+      order[k] = static_cast<std::uint8_t>(i);
+    }
+    for (std::size_t k = 0; k < open; ++k) {
+      const std::size_t i = order[k];
+      seq_[depth] = static_cast<std::uint8_t>(i);
+      if (pruned(depth + 1, child_bound[i])) continue;
+      reach(depth + 1, child[i], energy + motions_[i].energy, child_error[i]);
+    }
+  }
+
+  // False when no extension of the node can reach (a)-(d); else `at_least` = a lower bound on
+  // the energy of any reaching extension, shrunk for rounding.
+  bool reach_bound(std::size_t depth, float energy, const GoalError& error, float& at_least) {
     const std::size_t rem = request_.horizon - depth;
-    if (rem == 0) return;
+    if (rem == 0) return false;
     const float d_need = error.distance_m - request_.pos_tol_m - bounds_.slack_m;
     const float a_need = error.angle_rad - request_.angle_tol_rad - kSlackRad;
     const float frem = static_cast<float>(rem);
     float k_min = 1.0f;
     if (d_need > 0.0f) {
-      if (d_need > frem * bounds_.r_max) return;  // (a), (c): too far for rem motions
+      if (d_need > frem * bounds_.r_max) return false;  // (a), (c): too far for rem motions
       k_min = std::fmax(k_min, std::ceil(d_need / bounds_.r_max - 1e-3f));
     }
     if (a_need > 0.0f) {
-      if (a_need > frem * bounds_.t_max) return;  // (b), (c): too much turn for rem motions
+      if (a_need > frem * bounds_.t_max) return false;  // (b), (c): too much turn
       k_min = std::fmax(k_min, std::ceil(a_need / bounds_.t_max - 1e-3f));
     }
-    // (a) and (b) together: (d_need, a_need) must lie under rem times the frontier. The
-    // threshold only absorbs the rounding of shortfall() itself.
-    if (d_need > 0.0f || a_need > 0.0f) {
-      const float dn = std::fmax(d_need, 0.0f);
-      const float an = std::fmax(a_need, 0.0f);
-      if (shortfall(bounds_, dn, an, frem, 1.0f) > 1e-5f * (1.0f + dn + an)) return;
+    const float dn = std::fmax(d_need, 0.0f);
+    const float an = std::fmax(a_need, 0.0f);
+    // (d): (d_need, a_need) must lie under rem times the frontier. The threshold only absorbs
+    // the rounding of shortfall() itself.
+    if ((dn > 0.0f || an > 0.0f) &&
+        shortfall(bounds_, dn, an, frem, 1.0f) > 1e-5f * (1.0f + dn + an)) {
+      return false;
     }
-    if (have_best_) {
-      float lb = k_min * bounds_.e_min;
-      const float dn = std::fmax(d_need, 0.0f);
-      const float an = std::fmax(a_need, 0.0f);
-      for (std::size_t k = 0; k < bounds_.dual_points; ++k) {
-        lb = std::fmax(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
-      }
-      const float at_least = (energy + lb) * kEnergyShrink;
-      if (at_least > best_.energy) return;
-      if (at_least >= best_.energy && depth + 1 >= best_.count) return;
+    float lb = k_min * bounds_.e_min;
+    for (std::size_t k = 0; k < bounds_.dual_points; ++k) {
+      lb = std::fmax(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
     }
-    const float c = std::cos(pose.theta_rad);
-    const float s = std::sin(pose.theta_rad);
-    for (std::size_t i = 0; i < n_; ++i) {
-      const Pose2 child = math::compose(pose, c, s, motion_pose(motions_[i]));
-      const float child_energy = energy + motions_[i].energy;
-      seq_[depth] = static_cast<std::uint8_t>(i);
-      ++evaluated_;
-      const GoalError e = goal_error(child, request_);
-      if (e.reached) {
-        if (!have_best_ || better_reaching(child_energy, depth + 1, seq_.data(), best_)) {
-          record(best_, seq_.data(), depth + 1, child_energy, child, e);
-          have_best_ = true;
-        }
-      } else {
-        reach(depth + 1, child, child_energy, e);
-      }
-    }
+    at_least = (energy + lb) * kEnergyShrink;
+    return true;
+  }
+
+  // True when no extension of seq_[0..depth) whose energy is at least `at_least` can beat the
+  // incumbent: a smaller energy is impossible, and at equal energy it needs fewer motions or,
+  // with as many, lower indices (extensions have depth + 1 motions or more).
+  bool pruned(std::size_t depth, float at_least) const {
+    if (!have_best_) return false;
+    if (at_least > best_.energy) return true;
+    if (at_least < best_.energy) return false;
+    if (depth + 1 > best_.count) return true;
+    return depth + 1 == best_.count && lex_less(best_.motion.data(), seq_.data(), depth);
   }
 
   // Phase 2 starts from a good incumbent, so its bound prunes from the first node: the walk
