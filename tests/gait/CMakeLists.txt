@@ -3,3 +3,5 @@ stride_add_test(motion_library_test SOURCES motion_library_test.cpp LIBS stride_
 stride_add_test(leg_kinematics_test SOURCES leg_kinematics_test.cpp LIBS stride_gait)
 stride_add_test(footsteps_test SOURCES footsteps_test.cpp LIBS stride_gait)
 stride_add_test(zmp_preview_test SOURCES zmp_preview_test.cpp LIBS stride_gait)
+stride_add_test(keyframe_player_test SOURCES keyframe_player_test.cpp LIBS stride_gait)
+stride_add_test(energy_test SOURCES energy_test.cpp LIBS stride_gait)

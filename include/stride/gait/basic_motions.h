@@ -1,0 +1,69 @@
+// The basic motions of the HIT-2 library (method.md §8) as footstep commands, and the whole
+// library built from them with the walking-pattern generator: forward, backward, left, right,
+// turn_left, turn_right, curve_left, curve_right (arcs for the marathon) and step_forward.
+#pragma once
+
+#include <array>
+#include <cstddef>
+
+#include "stride/gait/footsteps.h"
+#include "stride/gait/motion.h"
+#include "stride/gait/walking_pattern.h"
+
+namespace stride::gait {
+
+/// Step sizes of the basic motions.
+struct LibraryParams {
+  float step_length_m = 0.065f;   // forward and curve steps (foot to foot, along x)
+  std::size_t forward_steps = 7;  // steps in forward / curve motions (first and last are half)
+  float back_step_m = 0.04f;
+  std::size_t backward_steps = 4;
+  float side_step_m = 0.04f;    // left / right
+  float turn_rad = 0.349066f;   // turn_left / turn_right (20 deg)
+  float curve_radius_m = 1.0f;  // curve_left / curve_right
+  float short_step_m = 0.04f;   // step_forward
+};
+
+/// The basic motions, in library order.
+enum class BasicMotion : std::uint8_t {
+  kForward = 0,
+  kBackward,
+  kLeft,
+  kRight,
+  kTurnLeft,
+  kTurnRight,
+  kCurveLeft,
+  kCurveRight,
+  kStepForward,
+};
+
+/// How many basic motions there are.
+inline constexpr std::size_t kNumBasicMotions = 9;
+
+/// Their names in the motion library.
+inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
+    "forward",    "backward",   "left",        "right",       "turn_left",
+    "turn_right", "curve_left", "curve_right", "step_forward"};
+
+/// The footstep commands of `motion`: which foot swings first and the steps (eq. 4/5).
+/// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps].
+Status basic_motion_steps(BasicMotion motion, const LibraryParams& library, const GaitParams& gait,
+                          Side& first_swing, std::array<StepCommand, kMaxFootsteps>& steps,
+                          std::size_t& count);
+
+/// Scratch memory for build_motion_library (one pattern; large, so the caller owns it).
+struct LibraryScratch {
+  WalkingPattern pattern;
+  Motion motion;
+};
+
+/// Builds every basic motion into `library` (which is cleared first), with its report.
+/// Fails with the first motion's error (`failed` names its index); `library` may then hold the
+/// motions before it. A motion whose ZMP margin is not positive fails with kOutOfRange.
+Status build_motion_library(const RobotModel& model, const GaitParams& gait,
+                            const LibraryParams& params, const PreviewGains& gains,
+                            LibraryScratch& scratch, MotionLibrary& library,
+                            std::array<MotionReport, kNumBasicMotions>& reports,
+                            std::size_t& failed);
+
+}  // namespace stride::gait
