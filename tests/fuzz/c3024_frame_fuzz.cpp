@@ -27,9 +27,10 @@ std::size_t c3024_frames(const std::uint8_t* data, std::size_t size) {
       check(frame.length <= kMaxPayloadBytes);
       std::size_t written = 0;
       check(encode_frame(frame, bytes, sizeof bytes, written) == Status::kOk);
-      // The frame ended at byte n: its encoding is exactly the input's last `written` bytes.
+      // The frame's encoding occurs in the input seen so far (it may end before byte n: a
+      // frame behind a corrupt LEN is found only once that bogus candidate fails its CRC).
       check(written <= n + 1);
-      check(std::memcmp(bytes, data + n + 1 - written, written) == 0);
+      check(memmem(data, n + 1, bytes, written) != nullptr);
       JointArray<float> targets{};
       std::uint16_t move_time_ms = 0;
       (void)parse_set_targets(frame, targets, move_time_ms);

@@ -5,6 +5,7 @@
 #include <dirent.h>
 
 #include <fstream>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -70,12 +71,21 @@ TEST(C3024FrameFuzz, SeedCorpusReplays) {
     if (entry->d_name[0] == '.') continue;
     std::ifstream in(dir + "/" + entry->d_name, std::ios::binary);
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-    frames += c3024_frames(bytes.data(), bytes.size());
+    const std::size_t found = c3024_frames(bytes.data(), bytes.size());
+    const std::string name = entry->d_name;
+    // Frames per file, from the independent Python encoder that wrote them (README.md there).
+    const std::map<std::string, std::size_t> expected = {
+        {"ping", 1},           {"set_targets", 1},      {"status_reply", 1},
+        {"torque_and_nak", 2}, {"garbage_then_ack", 1}, {"late_frame_behind_bogus_len", 1}};
+    if (expected.count(name) != 0) {
+      EXPECT_EQ(found, expected.at(name)) << name;
+    }
+    frames += found;
     ++files;
   }
   closedir(d);
-  EXPECT_GE(files, 4);
-  EXPECT_EQ(frames, 6u);  // the corpus was written by an independent Python encoder
+  EXPECT_GE(files, 6);
+  EXPECT_GE(frames, 7u);
 }
 
 }  // namespace
