@@ -195,7 +195,7 @@ void plot(const std::vector<Event>& events, const std::string& out_path) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Summarise, export and plot Stride LCM logs"};
+  CLI::App app{"Summarise, export and plot Stride LCM logs", "stride-log"};
   app.require_subcommand(1);
   std::string log_path;
   double gap_factor = 3.0;

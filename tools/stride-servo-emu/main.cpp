@@ -84,7 +84,8 @@ std::size_t add_library_motions(stride::emu::C3024Emulator& emu, const std::stri
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"C3024 servo board emulator on a pseudo-terminal (both links, fault injection)"};
+  CLI::App app{"C3024 servo board emulator on a pseudo-terminal (both links, fault injection)",
+               "stride-servo-emu"};
   std::string config_path;
   std::string link;
   std::uint32_t baud = 0;
