@@ -9,3 +9,8 @@ stride_add_test(walking_pattern_test SOURCES walking_pattern_test.cpp LIBS strid
 stride_add_test(robot_model_urdf_test SOURCES robot_model_urdf_test.cpp LIBS stride_host HOST_ONLY)
 stride_add_test(motion_library_data_test SOURCES motion_library_data_test.cpp LIBS stride_host
                 HOST_ONLY)
+stride_add_test(stride_gait_tool_test SOURCES stride_gait_tool_test.cpp LIBS stride_host HOST_ONLY)
+if(TARGET stride_gait_tool_test)
+  target_compile_definitions(stride_gait_tool_test PRIVATE STRIDE_GAIT_BIN="$<TARGET_FILE:stride-gait>")
+  add_dependencies(stride_gait_tool_test stride-gait)
+endif()

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <memory>
 
+#include "allocation_guard.h"
 #include "core_errors.h"
 
 namespace stride::gait {
@@ -146,6 +147,19 @@ TEST_F(KeyframePlayerTest, SpeedLimiterHoldsBackAndCounts) {
   EXPECT_GT(player.speed_limited_ticks(), 0u);
   EXPECT_NEAR(q[index(Joint::kRightKnee)], 1.0f, 1e-6f) << "it still gets there";
   EXPECT_EQ(ticks, 14) << "1 rad at 0.0748 rad per tick";
+}
+
+TEST_F(KeyframePlayerTest, TicksWithoutTheHeap) {
+  KeyframePlayer player(kModel, PlayerParams{});
+  const auto up = ramp("up", 0.3f, 0.6f, 0.5f);
+  JointArray<float> q{};
+  STRIDE_EXPECT_NO_ALLOCATION({
+    player.reset(JointArray<float>{});
+    if (ok(player.enqueue(*up)) && ok(player.enqueue(*up))) {
+      while (player.busy()) player.tick(q);
+    }
+  });
+  EXPECT_EQ(player.motions_completed(), 2u);
 }
 
 TEST_F(KeyframePlayerTest, RejectsInvalidMotions) {

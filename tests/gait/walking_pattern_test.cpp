@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "allocation_guard.h"
 #include "core_errors.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
@@ -133,6 +134,25 @@ TEST_F(WalkingPatternTest, DisplacementsPointTheRightWay) {
   // The marathon's pace: at least 0.1 m/s walking forward.
   const Motion* forward = find_motion(*library, "forward");
   EXPECT_GE(forward->displacement.dx_m / forward->duration_s, 0.1f);
+}
+
+TEST_F(WalkingPatternTest, PlansWithoutTheHeap) {
+  const GaitParams gait;
+  auto pattern = std::make_unique<WalkingPattern>();
+  auto motion = std::make_unique<Motion>();
+  const StepCommand steps[3] = {{0.05f, 0.074f, 0.1f}, {0.05f, 0.074f, 0.1f}, {0.0f, 0.074f, 0.0f}};
+  PreviewGains gains;
+  MotionReport report;
+  Status planned = Status::kInvalidArgument, made = Status::kInvalidArgument;
+  STRIDE_EXPECT_NO_ALLOCATION({
+    if (ok(compute_preview_gains(gait.control_period_s, com_height_m(kModel, gait), 1.0f, 1e-6f,
+                                 100, gains))) {
+      planned = plan_walk(kModel, gait, gains, Side::kLeft, steps, 3, *pattern);
+      made = pattern_to_motion(kModel, gait, *pattern, "arc", *motion, report);
+    }
+  });
+  EXPECT_EQ(planned, Status::kOk);
+  EXPECT_EQ(made, Status::kOk);
 }
 
 TEST_F(WalkingPatternTest, BadInputsAreRejectedNotPlanned) {

@@ -1,0 +1,95 @@
+// stride-gait as users run it: JSON on stdout, one line on stderr and a non-zero exit on bad
+// input, and never a half-written or replaced library when generation fails.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "motion_library.h"
+
+namespace {
+
+struct ToolRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+ToolRun run(const std::string& args) {
+  const std::string err_path = ::testing::TempDir() + "/stride_gait_tool_test.err";
+  const std::string command = std::string(STRIDE_GAIT_BIN) + " " + args + " 2>" + err_path;
+  ToolRun result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+    result.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  result.err = slurp(err_path);
+  return result;
+}
+
+const std::string kRobot = std::string(STRIDE_SOURCE_DIR) + "/data/robots/hit2.urdf";
+
+TEST(StrideGaitTool, GeneratesTheLibraryAndReportsIt) {
+  const std::string out = ::testing::TempDir() + "/stride_gait_tool_lib.yaml";
+  const ToolRun r = run("generate --robot " + kRobot + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_GE(json.at("forward_speed_m_s").get<double>(), 0.1);
+  ASSERT_EQ(json.at("motions").size(), 9u);
+  for (const auto& motion : json.at("motions")) {
+    EXPECT_GT(motion.at("zmp_margin_m").get<double>(), 0.015) << motion.at("name");
+    EXPECT_TRUE(motion.at("energy").is_null());
+  }
+  const auto library = stride::host::load_motion_library(out);
+  EXPECT_EQ(library->count, 9u);
+  EXPECT_FALSE(library->motions[0].has_energy);
+  EXPECT_NE(slurp(out).find("energy: null  # not yet measured"), std::string::npos);
+  std::remove(out.c_str());
+}
+
+TEST(StrideGaitTool, BadInputIsOneLineAndLeavesTheOldFile) {
+  const std::string out = ::testing::TempDir() + "/stride_gait_tool_keep.yaml";
+  {
+    std::ofstream keep(out);
+    keep << "previous contents\n";
+  }
+  const std::string bad = ::testing::TempDir() + "/stride_gait_tool_bad.urdf";
+  {
+    std::ofstream file(bad);
+    file << "<robot name=\"x\"><link name=\"a\"/>";  // truncated XML
+  }
+  ToolRun r = run("generate --robot " + bad + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "stride-gait: " + bad + ": not a valid URDF (urdfdom could not parse it)\n");
+  // Steps the servos cannot make fast enough: refused, nothing written.
+  r = run("generate --robot " + kRobot + " --out " + out + " --step-length 0.12 --step-time 0.2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err.rfind("stride-gait: motion '", 0), 0u) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  r = run("generate --robot " + kRobot + " --out " + out + " --step-length 5");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--step-length"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  EXPECT_EQ(slurp(out), "previous contents\n");
+  std::remove(out.c_str());
+  std::remove(bad.c_str());
+}
+
+}  // namespace
