@@ -1,0 +1,1 @@
+stride_add_bench(c3024_codec_bench SOURCES c3024_codec_bench.cpp LIBS stride_hal)
