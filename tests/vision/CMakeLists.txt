@@ -5,3 +5,9 @@ stride_add_test(seed_fill_opencv_test SOURCES seed_fill_opencv_test.cpp
                 LIBS stride_vision stride_host stride_opencv HOST_ONLY)
 stride_add_test(goal_finder_test SOURCES goal_finder_test.cpp LIBS stride_vision)
 stride_add_test(line_extractor_test SOURCES line_extractor_test.cpp LIBS stride_vision)
+stride_add_test(stride_vision_test SOURCES stride_vision_test.cpp LIBS stride_host HOST_ONLY)
+if(TARGET stride_vision_test)
+  target_compile_definitions(stride_vision_test PRIVATE
+    STRIDE_VISION_BIN="$<TARGET_FILE:stride-vision>")
+  add_dependencies(stride_vision_test stride-vision)
+endif()

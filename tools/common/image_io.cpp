@@ -1,5 +1,9 @@
 #include "image_io.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <opencv2/core/utils/logger.hpp>
@@ -29,12 +33,23 @@ cv::Mat load_image_rgb(const std::string& path) {
   if (!png && !jpeg && !ppm) throw UsageError(path + ": not a PNG, JPEG or PPM image");
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   cv::Mat bgr;
+  // libpng and libjpeg print their own complaints on stderr; the tool's one line says it all.
+  std::fflush(stderr);
+  const int saved = dup(2);
+  const int devnull = open("/dev/null", O_WRONLY);
+  if (saved >= 0 && devnull >= 0) dup2(devnull, 2);
   try {
     const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8UC1, const_cast<char*>(data.data()));
     bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
   } catch (const cv::Exception&) {
     bgr.release();
   }
+  std::fflush(stderr);
+  if (saved >= 0) {
+    dup2(saved, 2);
+    close(saved);
+  }
+  if (devnull >= 0) close(devnull);
   if (bgr.empty()) throw UsageError(path + ": corrupt or truncated image");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
