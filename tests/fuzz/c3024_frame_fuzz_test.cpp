@@ -2,8 +2,6 @@
 // valid frames with random bit flips and splices, and the seed corpus in tests/data/hal.
 #include <gtest/gtest.h>
 
-#include <dirent.h>
-
 #include <fstream>
 #include <map>
 #include <random>
@@ -61,31 +59,20 @@ TEST(C3024FrameFuzz, RandomAndMutatedInputsKeepTheInvariants) {
   EXPECT_GT(frames, 300u);  // most unflipped frames still decode
 }
 
+// The files are listed, not read from the directory: under qemu-arm a 32-bit readdir of a host
+// file system with 64-bit directory offsets fails with EOVERFLOW and would list nothing.
 TEST(C3024FrameFuzz, SeedCorpusReplays) {
-  const std::string dir = std::string(STRIDE_TEST_DATA_DIR) + "/hal/c3024_frame_corpus";
-  DIR* d = opendir(dir.c_str());
-  ASSERT_NE(d, nullptr) << dir;
-  int files = 0;
-  std::size_t frames = 0;
-  while (dirent* entry = readdir(d)) {
-    if (entry->d_name[0] == '.') continue;
-    std::ifstream in(dir + "/" + entry->d_name, std::ios::binary);
+  const std::string dir = std::string(STRIDE_TEST_DATA_DIR) + "/hal/c3024_frame_corpus/";
+  // Frames per file, from the independent Python encoder that wrote them (README.md there).
+  const std::map<std::string, std::size_t> expected = {
+      {"ping", 1},           {"set_targets", 1},      {"status_reply", 1},
+      {"torque_and_nak", 2}, {"garbage_then_ack", 1}, {"late_frame_behind_bogus_len", 1}};
+  for (const auto& [name, frames] : expected) {
+    std::ifstream in(dir + name, std::ios::binary);
+    ASSERT_TRUE(in.good()) << dir + name;
     std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), {});
-    const std::size_t found = c3024_frames(bytes.data(), bytes.size());
-    const std::string name = entry->d_name;
-    // Frames per file, from the independent Python encoder that wrote them (README.md there).
-    const std::map<std::string, std::size_t> expected = {
-        {"ping", 1},           {"set_targets", 1},      {"status_reply", 1},
-        {"torque_and_nak", 2}, {"garbage_then_ack", 1}, {"late_frame_behind_bogus_len", 1}};
-    if (expected.count(name) != 0) {
-      EXPECT_EQ(found, expected.at(name)) << name;
-    }
-    frames += found;
-    ++files;
+    EXPECT_EQ(c3024_frames(bytes.data(), bytes.size()), frames) << name;
   }
-  closedir(d);
-  EXPECT_GE(files, 6);
-  EXPECT_GE(frames, 7u);
 }
 
 }  // namespace
