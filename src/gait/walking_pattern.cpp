@@ -254,30 +254,37 @@ Status zmp_margin(const RobotModel& model, const WalkingPattern& pattern, float&
         cart_table_zmp(cy.data(), pattern.count, pattern.period_s, pattern.com_height_m, zy.data());
   }
   if (!ok(status)) return status;
-  const float hl = 0.5f * model.leg.foot_length_m, hw = 0.5f * model.leg.foot_width_m;
   float worst = 1e9f;
   for (std::size_t k = 0; k < pattern.count; ++k) {
-    const PatternSample& s = pattern.samples[k];
-    float xs[8], ys[8];
-    std::size_t n = 0;
-    for (std::size_t f = 0; f < 2; ++f) {
-      if (!s.support[f]) continue;
-      const Footstep& foot = s.feet[f];
-      const float c = std::cos(foot.yaw_rad), sn = std::sin(foot.yaw_rad);
-      const float corners[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
-      for (const auto& corner : corners) {
-        xs[n] = foot.x_m + c * corner[0] - sn * corner[1];
-        ys[n] = foot.y_m + sn * corner[0] + c * corner[1];
-        ++n;
-      }
-    }
-    if (n == 0) return Status::kInvalidArgument;  // a flight phase has no support polygon
-    float hx[9], hy[9];
-    const std::size_t hull = convex_hull(xs, ys, n, hx, hy);
-    const float d = signed_distance(hx, hy, hull, zx[k], zy[k]);
+    float d = 0.0f;
+    status = support_margin(model, pattern.samples[k], zx[k], zy[k], d);
+    if (!ok(status)) return status;
     if (d < worst) worst = d;
   }
   margin_m = worst;
+  return Status::kOk;
+}
+
+Status support_margin(const RobotModel& model, const PatternSample& s, float x_m, float y_m,
+                      float& margin_m) {
+  const float hl = 0.5f * model.leg.foot_length_m, hw = 0.5f * model.leg.foot_width_m;
+  float xs[8], ys[8];
+  std::size_t n = 0;
+  for (std::size_t f = 0; f < 2; ++f) {
+    if (!s.support[f]) continue;
+    const Footstep& foot = s.feet[f];
+    const float c = std::cos(foot.yaw_rad), sn = std::sin(foot.yaw_rad);
+    const float corners[4][2] = {{hl, hw}, {-hl, hw}, {-hl, -hw}, {hl, -hw}};
+    for (const auto& corner : corners) {
+      xs[n] = foot.x_m + c * corner[0] - sn * corner[1];
+      ys[n] = foot.y_m + sn * corner[0] + c * corner[1];
+      ++n;
+    }
+  }
+  if (n == 0) return Status::kInvalidArgument;  // a flight phase has no support polygon
+  float hx[9], hy[9];
+  const std::size_t hull = convex_hull(xs, ys, n, hx, hy);
+  margin_m = signed_distance(hx, hy, hull, x_m, y_m);
   return Status::kOk;
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "motion_library.h"
+#include "multibody.h"
 #include "robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 
@@ -53,10 +54,24 @@ void generate(Options o) {
         " (reach, a joint limit, the servo speed or the ZMP margin); use smaller steps or "
         "longer --step-time");
   }
+  std::unique_ptr<host::MassModel> mass;
+  if (!o.fixture) mass = std::make_unique<host::MassModel>(o.robot);
   nlohmann::json motions = nlohmann::json::array();
   double forward_speed = 0.0;
   for (std::size_t i = 0; i < library->count; ++i) {
     const Motion& motion = library->motions[i];
+    nlohmann::json multibody = nullptr;
+    if (mass) {  // re-plan the (deterministic) pattern for the multi-body second opinion
+      Side first = Side::kLeft;
+      std::array<StepCommand, kMaxFootsteps> steps{};
+      std::size_t count = 0;
+      if (ok(basic_motion_steps(static_cast<BasicMotion>(i), o.library, o.gait, first, steps,
+                                count)) &&
+          ok(plan_walk(model, o.gait, gains, first, steps.data(), count, scratch->pattern))) {
+        multibody = rounded(static_cast<float>(
+            host::multibody_zmp_margin(*mass, model, scratch->pattern, o.gait, motion)));
+      }
+    }
     const Displacement& d = motion.displacement;
     if (name_equals(motion.name, "forward")) forward_speed = d.dx_m / motion.duration_s;
     motions.push_back({{"name", motion.name.data()},
@@ -66,6 +81,7 @@ void generate(Options o) {
                        {"dtheta_deg", rounded(d.dtheta_rad * 180.0f / kPi)},
                        {"keyframes", motion.keyframe_count},
                        {"zmp_margin_m", rounded(reports[i].zmp_margin_m)},
+                       {"multibody_zmp_margin_m", multibody},
                        {"peak_speed_fraction", rounded(reports[i].peak_speed_fraction)},
                        {"joint_limit_gap_rad", rounded(reports[i].worst_limit_gap_rad)},
                        {"energy", nullptr}});

@@ -81,6 +81,12 @@ float com_height_m(const RobotModel& model, const GaitParams& params);
 /// (positive inside), over all samples. kInvalidArgument on an empty pattern.
 Status zmp_margin(const RobotModel& model, const WalkingPattern& pattern, float& margin_m);
 
+/// Signed distance of the point (x_m, y_m) to the edge of sample `s`'s support polygon (the
+/// convex hull of the supporting soles), positive inside. kInvalidArgument when no foot
+/// supports.
+Status support_margin(const RobotModel& model, const PatternSample& s, float x_m, float y_m,
+                      float& margin_m);
+
 /// Turns a pattern into a named motion (leg IK at every sample; arms, waist and neck at the
 /// params' pose), keyframes every keyframe_period_s. kUnreachable / kOutOfRange when a sample
 /// breaks reach or a joint limit, kOutOfRange when the player would exceed speed_margin of a
