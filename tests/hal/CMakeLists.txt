@@ -17,6 +17,7 @@ stride_add_test(termios_serial_port_test SOURCES termios_serial_port_test.cpp
 # The termios back-end and the C3024 links against the emulator on a real pty (host only).
 stride_add_test(c3024_pty_test SOURCES c3024_pty_test.cpp
                 LIBS stride_hal_linux stride_c3024_host HOST_ONLY TIMEOUT 60)
+stride_add_test(c3024_config_test SOURCES c3024_config_test.cpp LIBS stride_c3024_host HOST_ONLY)
 # stride-robot (skeleton) run as a child process against the in-process emulator.
 stride_add_test(stride_robot_test SOURCES stride_robot_test.cpp
                 LIBS stride_c3024_host stride_lcm_types nlohmann_json::nlohmann_json HOST_ONLY
