@@ -14,22 +14,18 @@ bool hue_full(const HsiBox& b) {
 }
 
 // Inline core of classify_rgb, shared by every pixel format.
-__attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTable& t,
-                                                                   std::uint32_t r, std::uint32_t g,
-                                                                   std::uint32_t b) {
-  const std::uint32_t sum = r + g + b;
-  std::uint32_t lowest = r < g ? r : g;
-  lowest = b < lowest ? b : lowest;
-  const std::uint32_t i = detail::third(sum);
-  const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
-  std::uint32_t m = t.s_class[s] & t.i_class[i];
-  if (__builtin_expect((m & t.hue_bits) != 0, 0)) {
+// The rare paths, out of line so the hot loop keeps its registers: the hue (only when a
+// hue-restricted colour is still possible) and the eq. 2 gates (only for gated colours still set).
+__attribute__((noinline)) std::uint32_t finish_pixel(const ColorTable& t, std::uint32_t m,
+                                                     std::uint32_t r, std::uint32_t g,
+                                                     std::uint32_t b, std::uint32_t s,
+                                                     std::uint32_t i) {
+  if ((m & t.hue_bits) != 0) {
     const auto x = static_cast<std::int32_t>(2 * r) - static_cast<std::int32_t>(g + b);
     const auto y = static_cast<std::int32_t>(g) - static_cast<std::int32_t>(b);
     m &= t.h_class[detail::hue_xy(x, y)];
   }
   std::uint32_t gated = m & t.gated_bits;
-  if (__builtin_expect(gated == 0, 1)) return m;
   for (std::size_t k = 0; gated != 0 && k < t.gate_count; ++k) {
     const ColorTable::Gate& gate = t.gates[k];
     if ((gated & gate.bits) == 0) continue;
@@ -39,6 +35,19 @@ __attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTa
     gated &= ~gate.bits;
   }
   return m;
+}
+
+__attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTable& t,
+                                                                   std::uint32_t r, std::uint32_t g,
+                                                                   std::uint32_t b) {
+  const std::uint32_t sum = r + g + b;
+  std::uint32_t lowest = r < g ? r : g;
+  lowest = b < lowest ? b : lowest;
+  const std::uint32_t i = detail::third(sum);
+  const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
+  const std::uint32_t m = t.s_class[s] & t.i_class[i];
+  if (__builtin_expect((m & t.slow_bits) == 0, 1)) return m;
+  return finish_pixel(t, m, r, g, b, s, i);
 }
 
 inline std::uint8_t clamp_u8(int v) {
@@ -145,12 +154,14 @@ Status build_color_table(const ColorConfig& cfg, ColorTable& out) {
         if (u >= b.i_min && u <= b.i_max) t.i_class[u] |= bits[k];
       }
       if (!hue_full(b)) t.hue_bits |= bits[k];
+      if (!hue_full(b)) t.slow_bits |= bits[k];
     }
     if (c.gated) {
       ColorTable::Gate& g = t.gates[t.gate_count++];
       g.bits = grow_bit(j) | seed_bit(j);
       g.kind = c.kind;
       t.gated_bits |= g.bits;
+      t.slow_bits |= g.bits;
       for (std::uint32_t i = 0; i < 256; ++i) {
         // Largest S failing the chromatic test 1000 S + a I > 255000, i.e. largest S with
         // 1000 S <= 255000 - a I (-1 when none): achromatic passes S <= it, chromatic S > it.

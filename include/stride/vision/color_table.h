@@ -84,6 +84,7 @@ struct ColorTable {
   std::array<std::uint32_t, 256> i_class{};  ///< paper's IClass (gate-impossible I cleared)
   std::uint32_t hue_bits = 0;                ///< bits whose hue interval is not the whole circle
   std::uint32_t gated_bits = 0;              ///< bits of all gated colours
+  std::uint32_t slow_bits = 0;  ///< hue_bits | gated_bits: pixels needing more than two look-ups
   std::size_t gate_count = 0;
   /// Per gated colour: its bits, its kind, and the S threshold per I.
   struct Gate {
