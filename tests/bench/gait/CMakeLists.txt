@@ -1,0 +1,1 @@
+stride_add_bench(leg_kinematics_bench SOURCES leg_kinematics_bench.cpp LIBS stride_gait)
