@@ -84,8 +84,10 @@ class Track {
   struct Spec {
     std::string name = "track";
     double line_width_m = 0.04;
-    std::array<std::uint8_t, 3> line_rgb{30, 60, 200};
-    std::array<std::uint8_t, 3> floor_rgb{200, 200, 190};
+    // Red tape on grey concrete, as on the FIRA course of tests/data/images (so the built-ins
+    // match data/colors/marathon.yaml).
+    std::array<std::uint8_t, 3> line_rgb{150, 25, 40};
+    std::array<std::uint8_t, 3> floor_rgb{139, 133, 128};
     Pose2 start;
     std::vector<Segment> segments;
     std::vector<Marker> gap_markers;  // direction and style of each gap's marker, in order
