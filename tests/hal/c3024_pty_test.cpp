@@ -80,8 +80,14 @@ TEST_F(C3024PtyTest, EveryStreamingCommandOverThePty) {
   }
   ASSERT_EQ(bus.set_torque(false), Status::kOk);
   EXPECT_FALSE(emulator_->torque_on());
+  emulator_->set_tilt({0.05f, -0.12f});
+  C3024TiltSensor tilt_sensor(bus);
+  Tilt tilt;
+  ASSERT_EQ(tilt_sensor.read(tilt), Status::kOk);
+  EXPECT_NEAR(tilt.roll_rad, 0.05f, 1e-4f);
+  EXPECT_NEAR(tilt.pitch_rad, -0.12f, 1e-4f);
   const LinkCounters c = bus.streaming().counters();
-  EXPECT_EQ(c.completed, 4u);
+  EXPECT_EQ(c.completed, 5u);
   EXPECT_EQ(c.timeouts + c.crc_errors + c.resyncs + c.stale_replies + c.failures, 0u);
 }
 

@@ -101,6 +101,18 @@ TEST_F(MessagesTest, MalformedPayloadsAreCorrupt) {
   EXPECT_EQ(parse_ping_reply(frame, info), Status::kCorrupt);
 }
 
+TEST_F(MessagesTest, TiltReplyRoundTrips) {
+  Frame frame;
+  make_tilt_reply({0.1234f, -0.5f}, frame);
+  EXPECT_EQ(frame.length, 4);
+  Tilt tilt;
+  ASSERT_EQ(parse_tilt_reply(frame, tilt), Status::kOk);
+  EXPECT_NEAR(tilt.roll_rad, 0.1234f, 0.6e-4f);
+  EXPECT_NEAR(tilt.pitch_rad, -0.5f, 0.6e-4f);
+  frame.length = 3;
+  EXPECT_EQ(parse_tilt_reply(frame, tilt), Status::kCorrupt);
+}
+
 TEST_F(MessagesTest, WireTimeAt8N1) {
   // 57-byte SET_TARGETS frame: 570 bit times.
   EXPECT_EQ(wire_time_us(57, 9600), 59375u);

@@ -96,6 +96,9 @@ TEST_F(MotionCodeLinkTest, BusOverMotionCodesAnswersNotSupportedForTargets) {
   EXPECT_EQ(received_, std::vector<std::uint8_t>{99});
   EXPECT_EQ(bus.play_motion(5), Status::kOk);
   EXPECT_FALSE(bus.supports_targets());
+  C3024TiltSensor tilt_sensor(bus);
+  Tilt tilt;
+  EXPECT_EQ(tilt_sensor.read(tilt), Status::kNotSupported);
 }
 
 TEST_F(MotionCodeLinkTest, BusOverStreamingRefusesMotionCodes) {

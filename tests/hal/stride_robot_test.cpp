@@ -64,14 +64,18 @@ TEST(StrideRobot, StreamingLinkDrivesTheEmulatedServos) {
 
   lcm_eventlog_t* file = lcm_eventlog_create(log.c_str(), "r");
   ASSERT_NE(file, nullptr);
-  int events = 0;
+  int servo_events = 0;
+  int imu_events = 0;
   while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(file)) {
-    EXPECT_EQ(std::string(e->channel), "STRIDE_SERVO_CMD");
-    ++events;
+    const std::string channel(e->channel);
+    servo_events += channel == "STRIDE_SERVO_CMD" ? 1 : 0;
+    imu_events += channel == "STRIDE_IMU" ? 1 : 0;
     lcm_eventlog_free_event(e);
   }
   lcm_eventlog_destroy(file);
-  EXPECT_EQ(events, j["ticks"].get<int>());
+  EXPECT_EQ(servo_events, j["ticks"].get<int>());
+  EXPECT_EQ(imu_events, j["tilt_reads"].get<int>());
+  EXPECT_GT(imu_events, 0);
   std::remove(log.c_str());
 }
 

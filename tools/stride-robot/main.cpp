@@ -1,6 +1,7 @@
 // stride-robot: the on-robot loop. SKELETON (issue 7): config loading, the HAL wiring (C3024 over
 // termios, V4L2 camera, monotonic clock), a fixed-rate loop that plays one motion of the motion
-// library over either C3024 link, and STRIDE_SERVO_CMD telemetry. Vision -> decision -> planner
+// library over either C3024 link, and STRIDE_SERVO_CMD (+ STRIDE_IMU on the streaming link)
+// telemetry. Vision -> decision -> planner
 // are not wired in yet: the loop walks the chosen motion over and over, it does not follow a line.
 #include <chrono>
 #include <csignal>
@@ -19,6 +20,7 @@
 #include "stride/hal/linux/monotonic_clock.h"
 #include "stride/hal/linux/termios_serial_port.h"
 #include "stride/hal/linux/v4l2_camera.h"
+#include "stride/imu_t.hpp"
 #include "telemetry.h"
 
 namespace {
@@ -63,6 +65,7 @@ nlohmann::json run(const Options& o) {
                      std::strerror(port.last_errno()) + ")");
   }
   c3024::C3024Bus bus(port, clock, settings.link);
+  c3024::C3024TiltSensor tilt_sensor(bus);
 
   stride::hal::V4l2Camera camera;
   std::vector<std::uint8_t> pixels;
@@ -84,7 +87,7 @@ nlohmann::json run(const Options& o) {
   const auto move_time_ms = static_cast<std::uint16_t>(period_s * 1000.0 + 0.5);
 
   std::uint64_t ticks = 0, sent = 0, failed = 0, not_supported = 0, frames = 0, camera_errors = 0;
-  std::uint64_t motions_started = 0;
+  std::uint64_t motions_started = 0, tilt_reads = 0;
   stride::Status last_status = stride::Status::kOk;
   if (bus.supports_targets()) {
     if (bus.set_torque(true) != stride::Status::kOk) ++failed;
@@ -130,6 +133,15 @@ nlohmann::json run(const Options& o) {
             cmd.responding[j] = status[j].responding;
           }
         }
+      }
+      stride::hal::Tilt tilt;
+      if (tilt_sensor.read(tilt) == stride::Status::kOk) {  // the tilt sensor on the board's AD
+        stride::imu_t imu{};
+        imu.utime = cmd.utime;
+        imu.roll_rad = tilt.roll_rad;
+        imu.pitch_rad = tilt.pitch_rad;
+        telemetry.publish(stride::host::kChannelImu, imu);
+        ++tilt_reads;
       }
       stride::host::fill_link_counters(bus.streaming().counters(), cmd);
     } else {
@@ -194,6 +206,7 @@ nlohmann::json run(const Options& o) {
           {"commands_sent", sent},
           {"commands_failed", failed},
           {"motions_started", motions_started},
+          {"tilt_reads", tilt_reads},
           {"camera_frames", frames},
           {"camera_errors", camera_errors},
           {"telemetry_published", telemetry.published()},

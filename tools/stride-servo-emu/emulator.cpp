@@ -81,6 +81,11 @@ void C3024Emulator::set_motion(std::uint8_t code, std::vector<Keyframe> keyframe
   motions_[code] = std::move(keyframes);
 }
 
+void C3024Emulator::set_tilt(const hal::Tilt& tilt) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  tilt_ = tilt;
+}
+
 void C3024Emulator::force(std::initializer_list<Fault> faults) {
   std::lock_guard<std::mutex> lock(mutex_);
   forced_.insert(forced_.end(), faults.begin(), faults.end());
@@ -252,6 +257,13 @@ void C3024Emulator::on_frame(const c3024::Frame& request) {
       c3024::make_status_reply(status, reply);
       break;
     }
+    case c3024::Command::kReadTilt:
+      if (request.length != 0) {
+        c3024::make_nak(request.command, c3024::NakCode::kBadLength, reply);
+      } else {
+        c3024::make_tilt_reply(tilt_, reply);
+      }
+      break;
     case c3024::Command::kSetTorque: {
       bool on = false;
       if (c3024::parse_set_torque(request, on) != Status::kOk) {

@@ -16,6 +16,7 @@
 #include "stride/hal/c3024/frame.h"
 #include "stride/hal/c3024/link_config.h"
 #include "stride/hal/servo_bus.h"
+#include "stride/hal/tilt_sensor.h"
 #include "stride/joints.h"
 
 namespace stride::emu {
@@ -88,6 +89,8 @@ class C3024Emulator {
 
   /// Stores basic motion `code` (motion-code link).
   void set_motion(std::uint8_t code, std::vector<Keyframe> keyframes);
+  /// Sets what the board's tilt sensor reads (READ_TILT).
+  void set_tilt(const hal::Tilt& tilt);
   /// Forces faults on the next replies, in order.
   void force(std::initializer_list<Fault> faults);
   /// Replaces the random faults (the seed restarts the generator).
@@ -139,6 +142,7 @@ class C3024Emulator {
   hal::c3024::FrameDecoder decoder_;
   std::array<Servo, kNumJoints> servos_{};
   bool torque_on_ = false;
+  hal::Tilt tilt_{};
   bool have_last_ = false;
   std::uint8_t last_seq_ = 0;
   std::uint8_t last_command_ = 0;

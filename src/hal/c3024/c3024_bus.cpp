@@ -25,4 +25,11 @@ Status C3024Bus::play_motion(std::uint8_t code) {
   return motion_code_.play(code);
 }
 
+Status C3024Bus::read_tilt(Tilt& tilt) {
+  if (kind() != LinkKind::kStreaming) return Status::kNotSupported;
+  return streaming_.read_tilt(tilt);
+}
+
+Status C3024TiltSensor::read(Tilt& tilt) { return bus_.read_tilt(tilt); }
+
 }  // namespace stride::hal::c3024

@@ -34,6 +34,14 @@ std::int8_t load_to_wire(float torque_nm) {
   return static_cast<std::int8_t>(units >= 0.0f ? units + 0.5f : units - 0.5f);
 }
 
+std::int16_t clamped_wire(float angle_rad) {
+  const float clamped =
+      angle_rad > 3.2767f ? 3.2767f : (angle_rad < -3.2767f ? -3.2767f : angle_rad);
+  std::int16_t wire = 0;
+  if (angle_to_wire(clamped, wire) != Status::kOk) wire = 0;  // NaN reports as 0
+  return wire;
+}
+
 }  // namespace
 
 Status angle_to_wire(float angle_rad, std::int16_t& wire) {
@@ -145,6 +153,22 @@ Status parse_ping_reply(const Frame& frame, PingInfo& info) {
   info.servo_count = frame.payload[1];
   info.firmware_major = frame.payload[2];
   info.firmware_minor = frame.payload[3];
+  return Status::kOk;
+}
+
+void make_tilt_reply(const Tilt& tilt, Frame& frame) {
+  frame.command = reply_to(Command::kReadTilt);
+  frame.length = kTiltReplyPayloadBytes;
+  put_u16(frame.payload.data(), static_cast<std::uint16_t>(clamped_wire(tilt.roll_rad)));
+  put_u16(frame.payload.data() + 2, static_cast<std::uint16_t>(clamped_wire(tilt.pitch_rad)));
+}
+
+Status parse_tilt_reply(const Frame& frame, Tilt& tilt) {
+  if (frame.command != reply_to(Command::kReadTilt) || frame.length != kTiltReplyPayloadBytes) {
+    return Status::kCorrupt;
+  }
+  tilt.roll_rad = wire_to_angle_rad(to_signed(get_u16(frame.payload.data())));
+  tilt.pitch_rad = wire_to_angle_rad(to_signed(get_u16(frame.payload.data() + 2)));
   return Status::kOk;
 }
 

@@ -149,6 +149,20 @@ Status StreamingLink::set_torque(bool on) {
   return Status::kOk;
 }
 
+Status StreamingLink::read_tilt(Tilt& tilt) {
+  Frame request;
+  make_empty(Command::kReadTilt, request);
+  Frame reply;
+  const Status got = transact(request, reply_to(Command::kReadTilt), reply);
+  if (got != Status::kOk) return got;
+  Tilt parsed;
+  if (parse_tilt_reply(reply, parsed) != Status::kOk) {
+    return report_error(Status::kCorrupt, "c3024::StreamingLink::read_tilt: malformed reply");
+  }
+  tilt = parsed;
+  return Status::kOk;
+}
+
 LinkCounters StreamingLink::counters() const {
   LinkCounters counters = counters_;
   counters.crc_errors = decoder_.counters().crc_errors;

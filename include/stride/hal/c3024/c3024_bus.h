@@ -13,6 +13,7 @@
 #include "stride/hal/clock.h"
 #include "stride/hal/serial_port.h"
 #include "stride/hal/servo_bus.h"
+#include "stride/hal/tilt_sensor.h"
 
 namespace stride::hal::c3024 {
 
@@ -33,6 +34,9 @@ class C3024Bus final : public ServoBus {
   /// Motion-code link: plays a stored basic motion. kNotSupported on the streaming link.
   Status play_motion(std::uint8_t code);
 
+  /// Streaming link: reads the tilt sensor on the board. kNotSupported on the motion-code link.
+  Status read_tilt(Tilt& tilt);
+
   /// Whether set_targets/read_status work on this link.
   bool supports_targets() const { return kind() == LinkKind::kStreaming; }
   LinkKind kind() const { return streaming_.config().kind; }
@@ -43,6 +47,19 @@ class C3024Bus final : public ServoBus {
  private:
   StreamingLink streaming_;
   MotionCodeLink motion_code_;
+};
+
+/// The tilt sensor behind a C3024 board (streaming link only; kNotSupported otherwise).
+class C3024TiltSensor final : public TiltSensor {
+ public:
+  /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
+  static void operator delete(void*, std::size_t) {}
+
+  explicit C3024TiltSensor(C3024Bus& bus) : bus_(bus) {}
+  Status read(Tilt& tilt) override;
+
+ private:
+  C3024Bus& bus_;
 };
 
 }  // namespace stride::hal::c3024

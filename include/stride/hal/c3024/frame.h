@@ -27,6 +27,7 @@ enum class Command : std::uint8_t {
   kSetTargets = 0x10,  // u16 move_time_ms, 24 x i16 position (1e-4 rad) -> empty ack
   kReadStatus = 0x11,  // -> 24 x (i16 position 1e-4 rad, u8 flags, i8 load 0.025 N m)
   kSetTorque = 0x12,   // u8 0 off / 1 on -> empty ack
+  kReadTilt = 0x13,    // -> i16 roll, i16 pitch (1e-4 rad): the tilt sensor on the board's AD ports
   kNak = 0x7F,         // reply: u8 request command, u8 NakCode
 };
 

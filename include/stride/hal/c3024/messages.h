@@ -8,6 +8,7 @@
 
 #include "stride/hal/c3024/frame.h"
 #include "stride/hal/servo_bus.h"
+#include "stride/hal/tilt_sensor.h"
 #include "stride/joints.h"
 #include "stride/status.h"
 
@@ -25,6 +26,7 @@ inline constexpr float kLoadUnitNm = 0.025f;
 inline constexpr std::uint8_t kSetTargetsPayloadBytes = 2 + 2 * kNumJoints;
 inline constexpr std::uint8_t kStatusPayloadBytes = 4 * kNumJoints;
 inline constexpr std::uint8_t kPingReplyPayloadBytes = 4;
+inline constexpr std::uint8_t kTiltReplyPayloadBytes = 4;
 static_assert(kStatusPayloadBytes <= kMaxPayloadBytes);
 
 /// Status flag bits of one servo in a READ_STATUS reply.
@@ -68,6 +70,11 @@ Status parse_status_reply(const Frame& frame, JointArray<ServoStatus>& status);
 void make_ping_reply(const PingInfo& info, Frame& frame);
 /// Reads a PING reply.
 Status parse_ping_reply(const Frame& frame, PingInfo& info);
+
+/// Fills a READ_TILT reply (angles clamped to the wire's range, NaN sent as 0).
+void make_tilt_reply(const Tilt& tilt, Frame& frame);
+/// Reads a READ_TILT reply.
+Status parse_tilt_reply(const Frame& frame, Tilt& tilt);
 
 /// Fills an empty acknowledgement of `request`.
 void make_ack(Command request, Frame& frame);

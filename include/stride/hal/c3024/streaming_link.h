@@ -12,6 +12,7 @@
 #include "stride/hal/clock.h"
 #include "stride/hal/serial_port.h"
 #include "stride/hal/servo_bus.h"
+#include "stride/hal/tilt_sensor.h"
 #include "stride/status.h"
 
 namespace stride::hal::c3024 {
@@ -49,6 +50,8 @@ class StreamingLink {
   Status read_status(JointArray<ServoStatus>& status);
   /// SET_TORQUE, acknowledged.
   Status set_torque(bool on);
+  /// READ_TILT: the trunk tilt sensor wired to the board.
+  Status read_tilt(Tilt& tilt);
 
   /// Counters, with the decoder's folded in.
   LinkCounters counters() const;
