@@ -40,6 +40,8 @@ std::size_t c3024_frames(const std::uint8_t* data, std::size_t size) {
       (void)parse_set_torque(frame, on);
       PingInfo info;
       (void)parse_ping_reply(frame, info);
+      hal::Tilt tilt;
+      (void)parse_tilt_reply(frame, tilt);
     }
     check(decoder.buffered() < kMaxFrameBytes);
   }
