@@ -297,8 +297,10 @@ Status standing_pose(const RobotModel& model, const GaitParams& params,
   const float half = 0.5f * params.foot_separation_m;
   for (Side side : {Side::kRight, Side::kLeft}) {
     FootPose foot;
+    // The pelvis stands back by the COM offset (plan_walk: pelvis = COM - offset), so the feet
+    // sit at +offset in the pelvis frame.
     foot.sole_m =
-        Eigen::Vector3f(-model.com_x_m, (side == Side::kLeft ? half : -half) - model.com_y_m,
+        Eigen::Vector3f(model.com_x_m, (side == Side::kLeft ? half : -half) + model.com_y_m,
                         -params.pelvis_height_m);
     LegAngles leg{};
     const Status status = leg_inverse(model, side, foot, leg);

@@ -40,8 +40,8 @@ inline constexpr float kHsr5990VelocityRadS = 7.48f;
 inline constexpr float kHsr5990EffortNm = 2.94f;
 
 /// The HIT-2 of notes/hit2.md (the URDF is the source of truth; this is the test fixture).
-/// COM height: a rough estimate (upper body above the pelvis, legs below); the URDF reader
-/// computes the real one.
+/// Centre of mass: as data/robots/hit2.urdf gives it in the zero pose (about 1 cm below the
+/// pelvis origin); the URDF reader computes it from the links.
 constexpr RobotModel hit2_fixture() {
   RobotModel model;
   const float lower[kNumLegJoints / 2] = {-1.0f, -0.8f, -1.57f, 0.0f, -1.2f, -0.8f};
@@ -63,7 +63,8 @@ constexpr RobotModel hit2_fixture() {
   model.lower_rad[index(Joint::kNeckPitch)] = -0.4f;
   model.upper_rad[index(Joint::kNeckPitch)] = 1.3f;
   model.mass_kg = 3.53f;
-  model.com_z_m = 0.02f;
+  model.com_x_m = -0.0008f;
+  model.com_z_m = -0.0108f;
   return model;
 }
 
