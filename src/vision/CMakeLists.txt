@@ -4,4 +4,5 @@ stride_add_core_part(vision SOURCES
   seed_fill.cpp
   goal_finder.cpp
   line_extractor.cpp
+  marker_detector.cpp
 )

@@ -197,6 +197,35 @@ TEST(StrideVision, CalibrateMakesAnEntryThatLoadsAndAPlot) {
                         "--roi");
 }
 
+TEST(StrideVision, MarkerOnTheRealFrames) {
+  // image560 shows the black marker with a white "turn right" arrow above the line's end.
+  const Result r =
+      run("marker --colors " + kColors + " --image " + kImages + "fira-marathon_image560.png");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::ordered_json::parse(r.out);
+  const std::vector<std::string> want = {"found", "direction", "bbox", "confidence"};
+  const auto k = keys(j);
+  EXPECT_TRUE(std::equal(want.begin(), want.end(), k.begin())) << r.out;
+  ASSERT_TRUE(j["found"]);
+  EXPECT_EQ(j["direction"], "right");
+  // The square spans about x 192..313, y 131..234 in the frame.
+  EXPECT_NEAR(j["bbox"][0].get<double>(), 192, 8);
+  EXPECT_NEAR(j["bbox"][1].get<double>(), 131, 8);
+  EXPECT_NEAR(j["bbox"][2].get<double>(), 313, 8);
+  EXPECT_NEAR(j["bbox"][3].get<double>(), 234, 8);
+  EXPECT_GT(j["confidence"].get<double>(), 0.6);
+  for (const char* none :
+       {"fira-marathon_image0.png", "fira-marathon_image740.png", "fira-marathon_image900.png"}) {
+    const Result n = run("marker --colors " + kColors + " --image " + kImages + none);
+    ASSERT_EQ(n.code, 0) << n.err;
+    EXPECT_FALSE(nlohmann::json::parse(n.out)["found"]) << none;
+  }
+  write(tmp("nomarker.yaml"), "colors:\n  - {name: a, box: {h: [0, 9]}}\n");
+  expect_one_line_error(run("marker --colors " + tmp("nomarker.yaml") + " --image " + kImages +
+                            "fira-marathon_image560.png"),
+                        "marker_dark");
+}
+
 TEST(StrideVision, BadInputIsOneClearLine) {
   const std::string img = kImages + "fira-marathon_image0.png";
   expect_one_line_error(run("segment --colors " + kColors + " --image /nonexistent.png"),

@@ -20,6 +20,7 @@
 #include "stride/vision/color_table.h"
 #include "stride/vision/goal_finder.h"
 #include "stride/vision/line_extractor.h"
+#include "stride/vision/marker_detector.h"
 #include "stride/vision/seed_fill.h"
 
 namespace {
@@ -480,6 +481,36 @@ void run_calibrate(const std::string& image, const std::string& roi_text, const 
   std::cout << stride::host::color_entry_yaml(name, spec);
 }
 
+// ---- marker ---------------------------------------------------------------------------------
+void run_marker(const std::string& colors, const std::string& image) {
+  const auto cfg = stride::host::load_color_config(colors);
+  sv::MarkerParams params;
+  params.dark_color = static_cast<std::uint8_t>(cfg.index_of("marker_dark", colors));
+  params.light_color = static_cast<std::uint8_t>(cfg.index_of("marker_light", colors));
+  const auto table = build_table(cfg, colors);
+  const Frame f = load_frame(image, "");
+  auto work = std::make_unique<sv::MarkerWork>();
+  sv::MarkerResult m;
+  const stride::Status status = sv::detect_marker(table, cfg.config, f.view, params, *work, m);
+  if (status == stride::Status::kCapacityExceeded) {
+    throw UsageError(image + ": too many blobs or runs for the core's capacities");
+  }
+  if (!ok(status)) throw UsageError(image + ": the marker detector rejected the image");
+  ordered_json j;
+  j["found"] = m.found;
+  if (m.found) {
+    j["direction"] = sv::to_string(m.direction);
+    j["bbox"] = {m.x0, m.y0, m.x1, m.y1};
+    j["confidence"] = round_to(m.confidence, 3);
+    j["polarity"] = m.light_arrow ? "light_arrow" : "dark_arrow";
+  } else {
+    j["direction"] = nullptr;
+    j["bbox"] = nullptr;
+    j["confidence"] = round_to(m.confidence, 3);
+  }
+  print(j);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -524,6 +555,11 @@ int main(int argc, char** argv) {
   calibrate->add_option("--name", name, "colour name")->required();
   calibrate->add_option("--plot", plot, "draw the H, S, I histograms (PNG)");
   calibrate->callback([&] { run_calibrate(image, roi, name, plot); });
+
+  auto* marker = app.add_subcommand("marker", "find a marathon arrow marker");
+  marker->add_option("--colors", colors, "colour configuration YAML")->required();
+  marker->add_option("--image", image, "PNG, JPEG or PPM")->required();
+  marker->callback([&] { run_marker(colors, image); });
 
   return stride::host::run_tool(app, argc, argv);
 }

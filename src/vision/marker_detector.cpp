@@ -1,0 +1,181 @@
+#include "stride/vision/marker_detector.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace stride::vision {
+namespace {
+
+constexpr int kGrid = 16;
+constexpr int kCells = kGrid * kGrid;
+
+// Arrow shapes in the square's unit box (u right, v down), pointing up.
+bool straight_up(float u, float v) {
+  if (v >= 0.12f && v <= 0.5f && std::fabs(u - 0.5f) <= 0.34f * (v - 0.12f) / 0.38f) return true;
+  return v > 0.5f && v <= 0.88f && std::fabs(u - 0.5f) <= 0.11f;
+}
+// The "turn right" arrow: a stem up from the bottom, a bar to the right, a head pointing right.
+bool bent_right(float u, float v) {
+  if (u >= 0.14f && u <= 0.36f && v >= 0.36f && v <= 0.88f) return true;
+  if (u >= 0.14f && u <= 0.66f && v >= 0.36f && v <= 0.58f) return true;
+  return u >= 0.62f && u <= 0.9f && std::fabs(v - 0.47f) <= 0.3f * (0.9f - u) / 0.28f;
+}
+
+enum class Shape : std::uint8_t { kUp, kRight, kLeft, kBentRight, kBentLeft };
+constexpr Shape kShapes[] = {Shape::kUp, Shape::kRight, Shape::kLeft, Shape::kBentRight,
+                             Shape::kBentLeft};
+
+bool shape_at(Shape s, float u, float v) {
+  switch (s) {
+    case Shape::kUp: return straight_up(u, v);
+    case Shape::kRight: return straight_up(v, 1.0f - u);  // rotated a quarter turn clockwise
+    case Shape::kLeft: return straight_up(v, u);
+    case Shape::kBentRight: return bent_right(u, v);
+    case Shape::kBentLeft: return bent_right(1.0f - u, v);
+  }
+  return false;
+}
+
+MarkerDirection direction_of(Shape s) {
+  switch (s) {
+    case Shape::kUp: return MarkerDirection::kForward;
+    case Shape::kLeft:
+    case Shape::kBentLeft: return MarkerDirection::kLeft;
+    default: return MarkerDirection::kRight;
+  }
+}
+
+// Normalised cross-correlation of a grid with a template sampled 2 x 2 per cell.
+float correlate(const float* grid, Shape s) {
+  float t[kCells];
+  float tm = 0.0f, gm = 0.0f;
+  for (int c = 0; c < kCells; ++c) {
+    const int gx = c % kGrid, gy = c / kGrid;
+    float acc = 0.0f;
+    for (int k = 0; k < 4; ++k) {
+      const float u = (static_cast<float>(gx) + 0.25f + 0.5f * static_cast<float>(k % 2)) / kGrid;
+      const float v = (static_cast<float>(gy) + 0.25f + 0.5f * static_cast<float>(k / 2)) / kGrid;
+      acc += shape_at(s, u, v) ? 0.25f : 0.0f;
+    }
+    t[c] = acc;
+    tm += acc;
+    gm += grid[c];
+  }
+  tm /= kCells;
+  gm /= kCells;
+  float dot = 0.0f, tt = 0.0f, gg = 0.0f;
+  for (int c = 0; c < kCells; ++c) {
+    const float a = grid[c] - gm, b = t[c] - tm;
+    dot += a * b, tt += b * b, gg += a * a;
+  }
+  if (tt <= 0.0f || gg <= 1e-9f) return 0.0f;
+  return dot / std::sqrt(tt * gg);
+}
+
+// The RGB of pixel (x, y) of any format; false outside the image.
+bool pixel_rgb(const ImageView& im, int x, int y, std::uint8_t rgb[3]) {
+  if (x < 0 || y < 0 || x >= im.width_px || y >= im.height_px) return false;
+  const std::uint8_t* row = im.data + static_cast<long>(y) * im.stride_bytes;
+  switch (im.format) {
+    case PixelFormat::kRgb24:
+      rgb[0] = row[3 * x], rgb[1] = row[3 * x + 1], rgb[2] = row[3 * x + 2];
+      break;
+    case PixelFormat::kBgr24:
+      rgb[0] = row[3 * x + 2], rgb[1] = row[3 * x + 1], rgb[2] = row[3 * x];
+      break;
+    case PixelFormat::kYuyv: {
+      const std::uint8_t* p = row + 4 * (x / 2);
+      yuv_to_rgb(p[(x % 2) * 2], p[1], p[3], rgb);
+      break;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+Status detect_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
+                     const MarkerParams& params, MarkerWork& work, MarkerResult& out) {
+  if (params.dark_color >= cfg.color_count || params.light_color >= cfg.color_count ||
+      params.dark_color == params.light_color || table.color_count != cfg.color_count) {
+    return report_error(Status::kInvalidArgument, "vision::detect_marker colours");
+  }
+  const Status filled = seed_fill(table, cfg, image, work.fill, work.blobs);
+  if (!ok(filled)) return filled;  // already reported
+  MarkerResult best;
+  for (std::size_t k = 0; k < work.blobs.count; ++k) {
+    const Blob& sq = work.blobs.blobs[k];
+    const bool dark_square = sq.color == params.dark_color;
+    if (!sq.accepted || (!dark_square && sq.color != params.light_color)) continue;
+    if (sq.n_high < params.min_square_px) continue;
+    const int w = sq.x1 - sq.x0 + 1, h = sq.y1 - sq.y0 + 1;
+    if (w < 10 || h < 10 || w > 3 * h || h > 3 * w) continue;
+    const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
+    const std::uint32_t square_bit = grow_bit(sq.color);
+    // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
+    // rotations well under 45 deg); then the grid is sampled in the square's own frame through
+    // the bilinear map of the unit square onto those corners (rotation and perspective).
+    std::uint32_t arrow_px = 0, square_px = 0;
+    float corner[4][2] = {};  // ul, ur, ll, lr
+    // Scores to maximise: -(x+y) for ul, x-y for ur, y-x for ll, x+y for lr.
+    int best_score[4] = {-(1 << 30), -(1 << 30), -(1 << 30), -(1 << 30)};
+    for (int y = sq.y0; y <= sq.y1; ++y) {
+      classify_row(table, image, y, work.fill.row_masks.data());
+      for (int x = sq.x0; x <= sq.x1; ++x) {
+        const std::uint32_t m = work.fill.row_masks[static_cast<std::size_t>(x)];
+        const bool arrow = (m & arrow_bit) != 0, square = (m & square_bit) != 0;
+        arrow_px += arrow ? 1u : 0u;
+        square_px += (!arrow && square) ? 1u : 0u;
+        if (!arrow && !square) continue;
+        const int score[4] = {-(x + y), x - y, y - x, x + y};
+        for (int q = 0; q < 4; ++q) {
+          if (score[q] > best_score[q]) {
+            best_score[q] = score[q];
+            corner[q][0] = static_cast<float>(x);
+            corner[q][1] = static_cast<float>(y);
+          }
+        }
+      }
+    }
+    const float area = static_cast<float>(w * h);
+    const float arrow_share = static_cast<float>(arrow_px) / area;
+    const float solid = static_cast<float>(arrow_px + square_px) / area;
+    if (arrow_share < 0.08f || arrow_share > 0.6f || solid < 0.6f) continue;
+    float grid[kCells] = {};
+    constexpr int kSub = 3;
+    for (int c = 0; c < kCells; ++c) {
+      int hits = 0;
+      for (int sub = 0; sub < kSub * kSub; ++sub) {
+        const float u =
+            (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) /
+            kGrid;
+        const float v =
+            (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) /
+            kGrid;
+        const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
+        float px = 0.0f, py = 0.0f;
+        for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
+        const int ix = static_cast<int>(std::lround(px)), iy = static_cast<int>(std::lround(py));
+        std::uint8_t rgb[3];
+        if (!pixel_rgb(image, ix, iy, rgb)) continue;
+        hits += (classify_rgb(table, rgb[0], rgb[1], rgb[2]) & arrow_bit) != 0 ? 1 : 0;
+      }
+      grid[c] = static_cast<float>(hits) / (kSub * kSub);
+    }
+    for (Shape s : kShapes) {
+      const float score = correlate(grid, s);
+      if (score > best.confidence) {
+        best.confidence = score;
+        best.direction = direction_of(s);
+        best.light_arrow = dark_square;
+        best.x0 = sq.x0, best.y0 = sq.y0, best.x1 = sq.x1, best.y1 = sq.y1;
+      }
+    }
+  }
+  best.found = best.confidence >= params.min_confidence;
+  if (best.confidence < 0.0f) best.confidence = 0.0f;
+  out = best;
+  return Status::kOk;
+}
+
+}  // namespace stride::vision
