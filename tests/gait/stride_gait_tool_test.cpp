@@ -57,8 +57,19 @@ TEST(StrideGaitTool, GeneratesTheLibraryAndReportsIt) {
     EXPECT_GT(motion.at("zmp_margin_m").get<double>(), 0.015) << motion.at("name");
     EXPECT_TRUE(motion.at("energy").is_null());
   }
-  const auto library = stride::host::load_motion_library(out);
+  auto library = stride::host::load_motion_library(out);
   EXPECT_EQ(library->count, 9u);
+  const ToolRun checked = run("check --library " + out + " --robot " + kRobot);
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+  EXPECT_TRUE(nlohmann::json::parse(checked.out).at("ok").get<bool>());
+  // A knee bent backwards past its limit is caught by check, naming motion, keyframe, joint.
+  library->motions[2].keyframes[5].angle_rad[stride::index(stride::Joint::kLeftKnee)] = -0.5f;
+  stride::host::save_motion_library(out, *library);
+  const ToolRun broken = run("check --library " + out + " --robot " + kRobot);
+  EXPECT_EQ(broken.exit_code, 1);
+  EXPECT_EQ(broken.err, "stride-gait: " + out +
+                            ": motion 'left' keyframe 5: l_knee = -0.500000 rad is outside its "
+                            "limits\n");
   EXPECT_FALSE(library->motions[0].has_energy);
   EXPECT_NE(slurp(out).find("energy: null  # not yet measured"), std::string::npos);
   std::remove(out.c_str());

@@ -11,6 +11,7 @@
 #include "multibody.h"
 #include "robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
+#include "stride/gait/keyframe_player.h"
 
 namespace {
 
@@ -95,6 +96,62 @@ void generate(Options o) {
                     {"motions", motions}});
 }
 
+// Checks a library against a robot: joint limits, servo speed when played at 100 Hz, and the
+// required motions; prints each motion's numbers. Exit 1 (one line) on the first breach.
+void check(const std::string& library_path, const std::string& robot_path, bool fixture) {
+  const RobotModel model = fixture ? hit2_fixture() : host::load_robot_model_urdf(robot_path);
+  const auto library = host::load_motion_library(library_path);
+  nlohmann::json motions = nlohmann::json::array();
+  for (std::size_t i = 0; i < library->count; ++i) {
+    const Motion& motion = library->motions[i];
+    const std::string name = motion.name.data();
+    for (std::size_t k = 0; k < motion.keyframe_count; ++k) {
+      for (std::size_t j = 0; j < kNumJoints; ++j) {
+        const float q = motion.keyframes[k].angle_rad[j];
+        if (!(q >= model.lower_rad[j] && q <= model.upper_rad[j])) {
+          throw host::UsageError(library_path + ": motion '" + name + "' keyframe " +
+                                 std::to_string(k) + ": " + kJointNames[j] + " = " +
+                                 std::to_string(q) + " rad is outside its limits");
+        }
+      }
+    }
+    KeyframePlayer player(model, PlayerParams{});
+    player.reset(motion.keyframes[0].angle_rad);
+    if (!ok(player.play_now(motion))) {
+      throw host::UsageError(library_path + ": motion '" + name + "' is invalid");
+    }
+    JointArray<float> q{};
+    while (player.busy()) player.tick(q);
+    if (player.speed_limited_ticks() > 0) {
+      throw host::UsageError(library_path + ": motion '" + name + "' asks more than the servo " +
+                             "speed in " + std::to_string(player.speed_limited_ticks()) + " ticks");
+    }
+    const Displacement& d = motion.displacement;
+    motions.push_back({{"name", name},
+                       {"duration_s", rounded(motion.duration_s)},
+                       {"dx", rounded(d.dx_m)},
+                       {"dy", rounded(d.dy_m)},
+                       {"dtheta_deg", rounded(d.dtheta_rad * 180.0f / kPi)},
+                       {"keyframes", motion.keyframe_count},
+                       {"energy", motion.has_energy ? nlohmann::json(rounded(motion.energy))
+                                                    : nlohmann::json(nullptr)}});
+  }
+  nlohmann::json missing = nlohmann::json::array();
+  for (const char* name : {"forward", "backward", "left", "right", "turn_left", "turn_right"}) {
+    if (find_motion(*library, name) == nullptr) missing.push_back(name);
+  }
+  if (!missing.empty()) {
+    throw host::UsageError(library_path + ": missing motions " + missing.dump());
+  }
+  const Motion* forward = find_motion(*library, "forward");
+  host::print_json({{"library", library_path},
+                    {"robot", library->robot.data()},
+                    {"ok", true},
+                    {"forward_speed_m_s",
+                     std::round(forward->displacement.dx_m / forward->duration_s * 1e4) / 1e4},
+                    {"motions", motions}});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -130,5 +187,11 @@ int main(int argc, char** argv) {
   gen->add_option("--short-step", o.library.short_step_m, "step_forward length, m")
       ->check(CLI::Range(0.001f, 0.08f));
   gen->callback([&]() { generate(o); });
+  std::string library_path = "data/motions/hit2.yaml";
+  CLI::App* chk = app.add_subcommand("check", "check a motion library against the robot");
+  chk->add_option("--library", library_path, "motion library to check");
+  chk->add_option("--robot", o.robot, "URDF of the robot")->check(CLI::ExistingFile);
+  chk->add_flag("--fixture", o.fixture, "use the built-in HIT-2 numbers instead of a URDF");
+  chk->callback([&]() { check(library_path, o.robot, o.fixture); });
   return stride::host::run_tool(app, argc, argv);
 }
