@@ -34,7 +34,7 @@ bool clip_to_foot_distance(const Footstep& stance, const FootDistanceLimits& lim
   if (distance < limits.min_m) wanted = limits.min_m;
   if (distance > limits.max_m) wanted = limits.max_m;
   if (wanted == distance) return false;
-  float ux, uy;
+  float ux = 0.0f, uy = 0.0f;
   if (distance > 1e-6f) {
     ux = dx / distance;
     uy = dy / distance;
