@@ -26,5 +26,8 @@ target_link_libraries(stride_simulation PUBLIC stride_sim_host_headers stride_re
 
 add_executable(stride-sim main.cpp)
 target_link_libraries(stride-sim PRIVATE stride_simulation stride_render stride_host
-                                         stride_warnings)
+                                         stride_marathon stride_warnings)
 target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+# The marathon loop (sim/marathon, issue 8).
+add_subdirectory(marathon)

@@ -2,7 +2,10 @@
 //   stand   [--seconds N] [--robot URDF]
 //   motion  --name NAME [--repeat N] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
-//   marathon ... (issue 8)
+//   marathon [--track NAME|FILE] [--light-seed K] [--seed K] [--max-seconds N] [--out DIR]
+//            [--lcm-url URL] [--robot URDF] [--video FILE]
+#include <unistd.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -14,6 +17,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "marathon/marathon.h"
 #include "motion_library.h"
 #include "render/render.h"
 #include "track/track.h"
@@ -361,11 +365,31 @@ int main(int argc, char** argv) {
                         strict, robot);
   });
 
-  auto* marathon = app.add_subcommand("marathon", "The whole marathon loop (issue 8)");
-  marathon->allow_extras();
+  stride::sim::MarathonOptions run;
+  run.robot = kDefaultRobot;
+  run.motions = kDefaultLibrary;
+  run.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
+  run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
+  auto* marathon = app.add_subcommand("marathon", "Walk a track following its line (issue 8)");
+  marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
+  marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)");
+  marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)");
+  marathon->add_option("--max-seconds", run.max_seconds, "Simulated time limit (default 600)");
+  marathon->add_option("--out", run.out_dir, "Output folder (default marathon-out)");
+  marathon->add_option("--lcm-url", run.lcm_url, "Telemetry LCM URL (default OUT/telemetry.lcm)");
+  marathon->add_option("--robot", run.robot, "URDF (default data/robots/hit2.urdf)");
+  marathon->add_option("--library", run.motions, "Motion library (default data/motions/hit2.yaml)");
+  marathon->add_option("--colors", run.colors, "Colour config (default data/colors/marathon.yaml)");
+  marathon->add_option("--camera", run.camera, "Camera model (default data/cameras/pro5000.yaml)");
+  marathon->add_option("--video", run.video, "Also write an MJPEG AVI: top view + camera view");
+  marathon->add_flag("--strict", run.strict, "Treat a breach of the marathon laws as an error");
+  marathon->add_flag("!--no-planner", run.use_planner, "Play the decision's motions directly");
   marathon->callback([&] {
-    std::cerr << "stride-sim: 'marathon' is not available yet (issue 8)\n";
-    result = 3;
+    run.progress = isatty(STDERR_FILENO) != 0;
+    const stride::sim::MarathonResult r = stride::sim::run_marathon(run);
+    print_warnings(r.track_warnings);
+    std::cout << stride::sim::summary_json(r) << std::endl;
+    result = 0;
   });
 
   if (const int code = stride::host::run_tool(app, argc, argv); code != 0) return code;

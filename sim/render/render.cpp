@@ -74,8 +74,9 @@ inline float piece_distance(const PaintPiece& p, float x, float y, float limit) 
   if (delta <= p.sweep) return radial;
   // Beyond an end: distance to the nearer end point.
   const float a0 = p.phi0, a1 = p.phi0 + p.sg * p.sweep;
-  const float d0 = std::hypot(x - (p.cx + p.r * std::cos(a0)), y - (p.cy + p.r * std::sin(a0)));
-  const float d1 = std::hypot(x - (p.cx + p.r * std::cos(a1)), y - (p.cy + p.r * std::sin(a1)));
+  const float x0 = x - (p.cx + p.r * std::cos(a0)), y0 = y - (p.cy + p.r * std::sin(a0));
+  const float x1 = x - (p.cx + p.r * std::cos(a1)), y1 = y - (p.cy + p.r * std::sin(a1));
+  const float d0 = std::sqrt(x0 * x0 + y0 * y0), d1 = std::sqrt(x1 * x1 + y1 * y1);
   return std::min(d0, d1);
 }
 
@@ -170,7 +171,14 @@ FloorRenderer::FloorRenderer(const Track& track, const RenderOptions& options)
     : track_(&track),
       options_(options),
       lighting_(lighting_from_seed(options.light_seed, track)),
-      distractors_(make_distractors(track, options.distractor_seed, options.distractors)) {}
+      distractors_(make_distractors(track, options.distractor_seed, options.distractors)) {
+  if (lighting_.noise_sigma > 0.0) {
+    std::mt19937_64 rng(mix(options.light_seed ^ 0x5EEDull));
+    std::normal_distribution<double> normal(0.0, lighting_.noise_sigma);
+    noise_.resize(std::size_t{1} << 18);
+    for (auto& n : noise_) n = static_cast<std::int16_t>(std::lround(normal(rng)));
+  }
+}
 
 void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::CameraPose& pose,
                            cv::Mat& rgb, std::uint64_t frame_index) const {
@@ -282,9 +290,10 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
         col[1] = fr[1];
         col[2] = fr[2];
         for (const auto& d : near) {
-          const float sd =
-              std::hypot(gx - static_cast<float>(d.x_m), gy - static_cast<float>(d.y_m)) -
-              static_cast<float>(d.radius_m);
+          const float ex = gx - static_cast<float>(d.x_m), ey = gy - static_cast<float>(d.y_m);
+          const float reach_d = static_cast<float>(d.radius_m) + fp;
+          if (std::abs(ex) > reach_d || std::abs(ey) > reach_d) continue;
+          const float sd = std::sqrt(ex * ex + ey * ey) - static_cast<float>(d.radius_m);
           const float a = coverage(sd, fp);
           if (a > 0.0f) {
             for (int c = 0; c < 3; ++c) col[c] += a * (d.rgb[static_cast<std::size_t>(c)] - col[c]);
@@ -342,14 +351,19 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
   if (lighting_.blur_sigma_px > 0.0) {
     cv::GaussianBlur(rgb, rgb, cv::Size(0, 0), lighting_.blur_sigma_px);
   }
-  if (lighting_.noise_sigma > 0.0) {
-    cv::RNG rng(mix(options_.light_seed * 1000003ull + frame_index));
-    cv::Mat noise(h, w, CV_16SC3);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, lighting_.noise_sigma);
-    cv::Mat wide;
-    rgb.convertTo(wide, CV_16SC3);
-    wide += noise;
-    wide.convertTo(rgb, CV_8UC3);  // saturating
+  if (lighting_.noise_sigma > 0.0 && !noise_.empty()) {
+    // Gaussian noise from a precomputed table, read sequentially from a per-frame offset.
+    const std::uint64_t key = mix(options_.light_seed * 1000003ull + frame_index);
+    const std::size_t mask = noise_.size() - 1;
+    std::size_t at = static_cast<std::size_t>(key) & mask;
+    for (int v = 0; v < h; ++v) {
+      auto* row = rgb.ptr<std::uint8_t>(v);
+      for (int i = 0; i < 3 * w; ++i) {
+        const int value = row[i] + noise_[at];
+        at = (at + 1) & mask;
+        row[i] = static_cast<std::uint8_t>(value < 0 ? 0 : value > 255 ? 255 : value);
+      }
+    }
   }
 }
 

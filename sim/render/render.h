@@ -77,6 +77,7 @@ class FloorRenderer {
   RenderOptions options_;
   Lighting lighting_;
   std::vector<Distractor> distractors_;
+  std::vector<std::int16_t> noise_;  // Gaussian samples of the lighting's sigma
 };
 
 /// One-shot convenience: a frame of `track` seen from `pose`.

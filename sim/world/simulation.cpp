@@ -241,6 +241,8 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
   next_command_s_ = 0.0;
   max_torque_ratio_ = max_speed_ratio_ = max_limit_excess_ = 0.0;
   start_com_z_ = com().z();
+  ode_rand_ = static_cast<unsigned long>(config_.seed);
+  rng_.seed(config_.seed);
   const TiltReading truth = true_tilt();
   tilt_state_ = tilt_reading_ = truth;
   next_tilt_s_ = 0.0;
@@ -314,7 +316,11 @@ void Simulation::step() {
   o.contact_feedback.clear();
   o.contact_body.clear();
   dSpaceCollide(o.space, &o, &Ode::near_callback);
+  // QuickStep reorders constraints with ODE's global random generator: give it this world's
+  // own state, so a run depends only on its seed, not on other worlds in the process.
+  dRandSetSeed(ode_rand_);
   dWorldQuickStep(o.world, config_.step_s);
+  ode_rand_ = dRandGetSeed();
   std::fill(floor_force_.begin(), floor_force_.end(), 0.0);
   for (std::size_t i = 0; i < o.contact_feedback.size(); ++i) {
     const int code = o.contact_body[i];

@@ -142,6 +142,7 @@ class Simulation {
   int trunk_body_ = 0;
   int imu_frame_ = -1;
   std::mt19937_64 rng_;
+  unsigned long ode_rand_ = 0;  // this world's state of ODE's constraint-reordering generator
   TiltReading tilt_state_, tilt_reading_;
   double next_tilt_s_ = 0.0;
 };

@@ -1,0 +1,86 @@
+// `stride-sim marathon` (contracts.md, issue 8): the whole loop, honestly closed.
+//
+//   SimCamera (rendered frame) -> perceive_line (core vision) -> control_step (core decision +
+//   exact local planner) -> KeyframePlayer (core gait, raised-cosine joins) -> SimServoBus (HAL)
+//   -> ODE.
+//
+// The controller sees only the camera frame and the tilt sensor. The ground truth is used by the
+// referee alone (deviation from the line, progress, the finish whistle, falls) and for the
+// outputs, plus once before the start to calibrate the camera's mounting on the standing robot,
+// as a team does with a checkerboard.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "track/track.h"
+
+namespace stride::sim {
+
+/// Everything `stride-sim marathon` takes (defaults as documented in README.md).
+struct MarathonOptions {
+  std::string track = "circle";  // a built-in name or a track YAML file
+  bool strict = false;           // track law breaches are errors, not warnings
+  std::uint64_t light_seed = 0;  // the renderer's lighting (0: clean light)
+  std::uint64_t seed = 1;        // physics and sensor noise
+  double max_seconds = 600.0;    // simulated time limit
+  std::string out_dir = "marathon-out";
+  std::string lcm_url;        // "" = file://OUT/telemetry.lcm?mode=w
+  std::string robot;          // URDF
+  std::string motions;        // motion library YAML
+  std::string colors;         // colour configuration YAML
+  std::string camera;         // camera model YAML
+  std::string video;          // "" = none; else an MJPEG AVI of top view + camera view
+  int camera_width_px = 320;  // frames the vision gets
+  int camera_height_px = 240;
+  bool progress = false;    // a progress line on stderr
+  bool use_planner = true;  // exact local planner (needs measured energies)
+};
+
+/// A point of the run for the outputs (ground truth).
+struct PathSample {
+  double t_s = 0.0, x_m = 0.0, y_m = 0.0;
+  double deviation_m = 0.0;
+};
+
+/// A footprint: where a foot stood when it took weight.
+struct Footprint {
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+  bool right = false;
+};
+
+/// What the run did (the JSON of contracts.md, plus details).
+struct MarathonResult {
+  bool finished = false;
+  double time_s = 0.0;      // simulated time at the finish (or at the end of the run)
+  double distance_m = 0.0;  // progress along the track's centre line
+  double max_deviation_m = 0.0;
+  bool left_track = false;  // deviation beyond 0.50 m at any time
+  int falls = 0;
+  int steps = 0;        // basic motions played
+  double energy = 0.0;  // E = P_av + D_av + P_L of method.md §7 over the whole run
+  double p_av_w = 0.0;  // its P_av: mean absolute mechanical power of the leg joints
+  double work_j = 0.0;  // P_av x run time: the leg joints' absolute mechanical work
+  double wall_s = 0.0;
+  double realtime_factor = 0.0;
+  int warnings = 0;        // decision cycles that raised the warning band
+  int lost_cycles = 0;     // decision cycles without the line in view
+  int planned_cycles = 0;  // decision cycles the local planner chose the motion
+  std::string end_mode;    // the decision's last mode
+  std::vector<std::string> track_warnings;
+  std::vector<PathSample> path;
+  std::vector<Footprint> footprints;
+  std::vector<PathSample> warning_points, violation_points;
+};
+
+/// Runs the marathon and writes OUT/summary.json, OUT/trajectory.png (each atomically) and,
+/// unless options.lcm_url says otherwise, OUT/telemetry.lcm, creating OUT. Throws
+/// stride::host::UsageError for bad input (files, flags) or an output that cannot be written.
+MarathonResult run_marathon(const MarathonOptions& options);
+
+/// The summary of contracts.md as JSON text (one object, fields in the contract's order, then
+/// the extras).
+std::string summary_json(const MarathonResult& result);
+
+}  // namespace stride::sim

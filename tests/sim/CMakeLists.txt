@@ -1,0 +1,13 @@
+# Simulator tests (host only: ODE, urdfdom, OpenCV).
+stride_add_test(urdf_loader_test SOURCES urdf_loader_test.cpp LIBS stride_simulation HOST_ONLY
+                TIMEOUT 120)
+stride_add_test(simulation_test SOURCES simulation_test.cpp LIBS stride_simulation HOST_ONLY
+                TIMEOUT 300)
+stride_add_test(track_test SOURCES track_test.cpp LIBS stride_track HOST_ONLY)
+stride_add_test(render_test SOURCES render_test.cpp LIBS stride_render HOST_ONLY)
+if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
+  stride_add_test(stride_sim_cli_test SOURCES stride_sim_cli_test.cpp HOST_ONLY TIMEOUT 300)
+  add_dependencies(stride_sim_cli_test stride-sim)
+  target_compile_definitions(stride_sim_cli_test PRIVATE
+    STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
+endif()

@@ -1,0 +1,93 @@
+// stride-sim's command line: results on stdout, bad input -> one line on stderr, non-zero exit.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int code = 0;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  const std::string err_file = testing::TempDir() + "/stride_sim_err.txt";
+  const std::string command = std::string(STRIDE_SIM_BIN) + " " + args + " 2>" + err_file;
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buf{};
+  while (pipe != nullptr && fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
+  const int status = pipe != nullptr ? pclose(pipe) : -1;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(StrideSimCli, StandPrintsTheContractsFields) {
+  const Result r = run("stand --seconds 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* field : {"\"fell\":false", "\"com_drift_m\"", "\"min_com_height_m\""}) {
+    EXPECT_NE(r.out.find(field), std::string::npos) << r.out;
+  }
+}
+
+TEST(StrideSimCli, RenderWritesAPng) {
+  const std::string out = testing::TempDir() + "/stride_sim_render.png";
+  std::remove(out.c_str());
+  const Result r = run("render --track circle --pose 0,0,0 --out " + out + " --light-seed 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::ifstream png(out, std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
+  const std::string dir = testing::TempDir();
+  {
+    std::ofstream bad(dir + "/not_a_robot.urdf");
+    bad << "hello";
+    std::ofstream nojoint(dir + "/nojoint.urdf");
+    nojoint << "<robot name='x'><link name='a'><inertial><mass value='1'/>"
+               "<inertia ixx='0.001' ixy='0' ixz='0' iyy='0.001' iyz='0' izz='0.001'/>"
+               "</inertial></link></robot>";
+    std::ofstream track(dir + "/bad_track.yaml");
+    track << "segments: [{straight: -2}]";
+  }
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"stand --robot /no/such.urdf", "/no/such.urdf"},
+      {"stand --robot " + dir + "/not_a_robot.urdf", "not_a_robot.urdf"},
+      {"stand --robot " + dir + "/nojoint.urdf", "no movable"},
+      {"stand --seconds -1", "--seconds"},
+      {"render --track nowhere --pose 0,0,0 --out " + dir + "/x.png", "--track"},
+      {"render --track " + dir + "/bad_track.yaml --pose 0,0,0 --out " + dir + "/x.png",
+       "bad_track.yaml"},
+      {"render --track circle --pose 0,0 --out " + dir + "/x.png", "--pose"},
+      {"render --track circle --pose 0,0,0 --out " + dir + "/x.jpg", "--out"},
+      {"render --track circle --pose 0,0,0 --out " + dir + "/x.png --strict", "laws"},
+      {"motion --name no_such_motion", "no_such_motion"},
+      {std::string("motion --name forward --robot ") + STRIDE_TEST_DATA_DIR + "/sim/kid20.urdf",
+       "kid20.urdf"},
+      {"motion --name forward --repeat 0", "--repeat"},
+      {"marathon", "issue 8"},
+  };
+  for (const auto& [args, expect] : cases) {
+    const Result r = run(args);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(expect), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args;
+  }
+}
+
+}  // namespace
