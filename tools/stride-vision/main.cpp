@@ -254,7 +254,28 @@ void run_goal(const std::string& colors, const std::string& image, const std::st
     const sv::MaskView view{mask.data(), f.width, f.height, f.width};
     int sx = static_cast<int>(std::lround(blob->cx_px)),
         sy = static_cast<int>(std::lround(blob->cy_px));
-    if (!view.at(sx, sy)) sx = blob->seed_x, sy = blob->seed_y;
+    // The seed point: the centroid, or the nearest pixel well inside the blob (all eight
+    // neighbours inside) when the centroid falls in a hole (e.g. a marker's arrow).
+    const auto interior = [&](int x, int y) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (!view.at(x + dx, y + dy)) return false;
+        }
+      }
+      return true;
+    };
+    if (!interior(sx, sy)) {
+      bool found = false;
+      for (int r = 1; r < 200 && !found; ++r) {
+        for (int dy = -r; dy <= r && !found; ++dy) {
+          for (int dx = -r; dx <= r && !found; ++dx) {
+            if (std::max(std::abs(dx), std::abs(dy)) != r || !interior(sx + dx, sy + dy)) continue;
+            sx += dx, sy += dy, found = true;
+          }
+        }
+      }
+      if (!found) sx = blob->seed_x, sy = blob->seed_y;
+    }
     if (!ok(sv::find_goal(view, sx, sy, sv::GoalParams{}, goal))) goal.found = false;
   }
   j["found"] = goal.found;
