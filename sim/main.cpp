@@ -20,6 +20,9 @@
 #include "marathon/marathon.h"
 #include "motion_library.h"
 #include "render/render.h"
+#include "robot_model_urdf.h"
+#include "stride/gait/energy.h"
+#include "stride/gait/keyframe_player.h"
 #include "track/track.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
@@ -97,40 +100,6 @@ int cmd_stand(double seconds, const std::string& robot) {
   return 0;
 }
 
-// Raised-cosine keyframe interpolation (method.md §6). TODO(gait): use the core's keyframe
-// player (stride/gait/keyframe_player.h) once it lands; this follows the same formula.
-double motion_angle(const stride::gait::Motion& m, std::size_t joint, double t) {
-  const auto& k = m.keyframes;
-  if (t <= static_cast<double>(k[0].time_s)) return static_cast<double>(k[0].angle_rad[joint]);
-  for (std::size_t i = 0; i + 1 < m.keyframe_count; ++i) {
-    const double t0 = static_cast<double>(k[i].time_s), t1 = static_cast<double>(k[i + 1].time_s);
-    if (t <= t1) {
-      const double tau = (t - t0) / (t1 - t0);
-      const double a0 = static_cast<double>(k[i].angle_rad[joint]);
-      const double a1 = static_cast<double>(k[i + 1].angle_rad[joint]);
-      return a0 + (a1 - a0) * (1.0 - std::cos(kPi * tau)) / 2.0;
-    }
-  }
-  return static_cast<double>(k[m.keyframe_count - 1].angle_rad[joint]);
-}
-
-struct Energy {
-  double abs_work = 0.0, p_int = 0.0, p2_int = 0.0, tau2_int = 0.0, time = 0.0;
-  void add(double p_abs, double p, double tau2, double dt) {
-    abs_work += p_abs * dt;
-    p_int += p * dt;
-    p2_int += p * p * dt;
-    tau2_int += tau2 * dt;
-    time += dt;
-  }
-  double p_av() const { return abs_work / time; }
-  double d_av() const {
-    const double pa = p_av();
-    return std::sqrt(std::max(0.0, (p2_int - 2.0 * pa * p_int + pa * pa * time) / time));
-  }
-  double p_l() const { return tau2_int / time; }
-};
-
 int cmd_motion(const std::string& name, int repeat, const std::string& robot, bool update,
                const std::string& library_path) {
   if (repeat < 1 || repeat > 10000) throw UsageError("--repeat: must be in 1..10000");
@@ -153,62 +122,75 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
     }
   }
   Simulation sim(model);
+  // The core's keyframe player (method.md §6) and energy meter (§7), as on the robot.
+  const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
+  stride::gait::PlayerParams params;
+  params.control_period_s = static_cast<float>(sim.config().servo.command_period_s);
+  stride::gait::KeyframePlayer player(gait_model, params);
   std::vector<double> q0 = stand_pose(model);
+  stride::JointArray<float> targets{};
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-    q0[static_cast<std::size_t>(map[i])] = motion_angle(*motion, i, 0.0);
+    targets[i] = motion->keyframes[0].angle_rad[i];
+    q0[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
   }
   sim.place(q0);
   sim.run(0.5);  // settle on the floor
+  player.reset(targets);
   const double period = sim.config().servo.command_period_s;
+  const auto steps_per_tick = static_cast<int>(std::llround(period / sim.config().step_s));
   const double duration = static_cast<double>(motion->duration_s);
   std::vector<double> target(model.joints.size());
   for (std::size_t j = 0; j < target.size(); ++j) target[j] = sim.joint_setpoint(j);
   double sum_dx = 0, sum_dy = 0, sum_dth = 0, sum_e = 0, sum_pav = 0, sum_dav = 0, sum_pl = 0;
+  double sum_time = 0;
   int done = 0;
   bool fell = false;
-  for (int r = 0; r < repeat && !fell; ++r) {
-    const Eigen::Vector3d start = planar_pose(sim);
-    Energy energy;
-    const double t_start = sim.time_s();
-    double next_command = t_start;
-    while (sim.time_s() - t_start < duration - 1e-9) {
-      const double t = sim.time_s() - t_start;
-      if (sim.time_s() + 1e-9 >= next_command) {
-        // Aim at where the motion is one command period ahead; the board ramps there.
-        const double ahead = std::min(t + period, duration);
-        for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-          target[static_cast<std::size_t>(map[i])] = motion_angle(*motion, i, ahead);
-        }
-        sim.command(target, ahead - t);
-        next_command += period;
-      }
+  if (player.play_now(*motion) != stride::Status::kOk) {
+    throw UsageError(library_path + ": motion '" + name + "' is not playable");
+  }
+  Eigen::Vector3d start = planar_pose(sim);
+  double t_start = sim.time_s();
+  stride::gait::EnergyMeter meter;
+  stride::JointArray<float> torque{}, velocity{};
+  while (done < repeat && !fell) {
+    if (done + 1 < repeat) (void)player.enqueue(*motion);  // kCapacityExceeded while one waits
+    player.tick(targets);
+    for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+      target[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
+    }
+    sim.command(target, period);
+    for (int k = 0; k < steps_per_tick && !fell; ++k) {
       sim.step();
-      double p_abs = 0, p = 0, tau2 = 0;
-      for (std::size_t i = 0; i < stride::kNumLegJoints; ++i) {
+      for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
         const auto j = static_cast<std::size_t>(map[i]);
-        const double tau = sim.joint_torque(j), w = sim.joint_velocity(j);
-        p_abs += std::abs(tau * w);
-        p += tau * w;
-        tau2 += tau * tau;
+        torque[i] = static_cast<float>(sim.joint_torque(j));
+        velocity[i] = static_cast<float>(sim.joint_velocity(j));
       }
-      energy.add(p_abs, p, tau2, sim.config().step_s);
-      if (sim.fallen()) {
-        fell = true;
-        break;
-      }
+      (void)meter.add(torque, velocity);
+      fell = sim.fallen();
     }
     if (fell) break;
-    const Eigen::Vector3d end = planar_pose(sim);
-    const double c = std::cos(start.z()), s = std::sin(start.z());
-    const double ex = end.x() - start.x(), ey = end.y() - start.y();
-    sum_dx += c * ex + s * ey;
-    sum_dy += -s * ex + c * ey;
-    sum_dth += std::remainder(end.z() - start.z(), 2.0 * kPi);
-    sum_pav += energy.p_av();
-    sum_dav += energy.d_av();
-    sum_pl += energy.p_l();
-    sum_e += energy.p_av() + energy.d_av() + energy.p_l();
-    ++done;
+    if (player.motions_completed() > static_cast<std::size_t>(done)) {
+      const Eigen::Vector3d end = planar_pose(sim);
+      const double c = std::cos(start.z()), s = std::sin(start.z());
+      const double ex = end.x() - start.x(), ey = end.y() - start.y();
+      sum_dx += c * ex + s * ey;
+      sum_dy += -s * ex + c * ey;
+      sum_dth += std::remainder(end.z() - start.z(), 2.0 * kPi);
+      stride::gait::EnergyMeasures m;
+      if (meter.result(static_cast<float>(sim.config().step_s), m) == stride::Status::kOk) {
+        sum_pav += static_cast<double>(m.p_av_w);
+        sum_dav += static_cast<double>(m.d_av_w);
+        sum_pl += static_cast<double>(m.p_l_nm2);
+        sum_e += static_cast<double>(m.e);
+      }
+      sum_time += sim.time_s() - t_start;
+      meter.reset();
+      start = end;
+      t_start = sim.time_s();
+      ++done;
+    }
+    if (sim.time_s() > 0.5 + 3.0 * duration * repeat + 10.0) break;  // a player that never ends
   }
   const double n = std::max(done, 1);
   const double e = sum_e / n;
@@ -229,13 +211,18 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
        {"dx", sum_dx / n},
        {"dy", sum_dy / n},
        {"dtheta_deg", sum_dth / n * 180.0 / kPi},
-       {"duration_s", duration},
+       {"duration_s", done > 0 ? sum_time / done : duration},
+       {"nominal_duration_s", duration},
        {"energy", e},
        {"P_av", sum_pav / n},
        {"D_av", sum_dav / n},
        {"P_L", sum_pl / n},
        {"fell", fell},
        {"fell_at_s", fell ? sim.time_s() - 0.5 : 0.0},
+       {"fall_tilt_deg",
+        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPi},
+         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPi}}},
+       {"end_com_m", {sim.com().x(), sim.com().y(), sim.com().z()}},
        {"nominal",
         {{"dx", motion->displacement.dx_m},
          {"dy", motion->displacement.dy_m},
