@@ -101,7 +101,7 @@ int cmd_stand(double seconds, const std::string& robot) {
 }
 
 int cmd_motion(const std::string& name, int repeat, const std::string& robot, bool update,
-               const std::string& library_path) {
+               const std::string& library_path, const std::string& trace_path) {
   if (repeat < 1 || repeat > 10000) throw UsageError("--repeat: must be in 1..10000");
   auto library = stride::host::load_motion_library(library_path);
   const stride::gait::Motion* motion = stride::gait::find_motion(*library, name.c_str());
@@ -152,6 +152,9 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
   double t_start = sim.time_s();
   stride::gait::EnergyMeter meter;
   stride::JointArray<float> torque{}, velocity{};
+  std::ostringstream trace;
+  trace << "t_s,roll_deg,pitch_deg,com_x_m,com_y_m,com_z_m,l_foot_n,r_foot_n\n";
+  const auto l_foot = model.find_body("l_foot"), r_foot = model.find_body("r_foot");
   while (done < repeat && !fell) {
     if (done + 1 < repeat) (void)player.enqueue(*motion);  // kCapacityExceeded while one waits
     player.tick(targets);
@@ -168,6 +171,14 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
       }
       (void)meter.add(torque, velocity);
       fell = sim.fallen();
+      if (!trace_path.empty() && sim.steps() % 10 == 0) {
+        const TiltReading tilt = sim.true_tilt();
+        const Eigen::Vector3d c = sim.com();
+        trace << sim.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPi << ','
+              << tilt.pitch_rad * 180.0 / kPi << ',' << c.x() << ',' << c.y() << ',' << c.z() << ','
+              << (l_foot >= 0 ? sim.floor_force_n(static_cast<std::size_t>(l_foot)) : 0.0) << ','
+              << (r_foot >= 0 ? sim.floor_force_n(static_cast<std::size_t>(r_foot)) : 0.0) << '\n';
+      }
     }
     if (fell) break;
     if (player.motions_completed() > static_cast<std::size_t>(done)) {
@@ -192,6 +203,7 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
     }
     if (sim.time_s() > 0.5 + 3.0 * duration * repeat + 10.0) break;  // a player that never ends
   }
+  if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trace.str());
   const double n = std::max(done, 1);
   const double e = sum_e / n;
   bool updated = false;
@@ -329,7 +341,9 @@ int main(int argc, char** argv) {
   motion->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
   motion->add_option("--library", library, "Motion library (default data/motions/hit2.yaml)");
   motion->add_flag("--update", update, "Write the measured energy into the library");
-  motion->callback([&] { result = cmd_motion(name, repeat, robot, update, library); });
+  std::string trace;
+  motion->add_option("--trace", trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
+  motion->callback([&] { result = cmd_motion(name, repeat, robot, update, library, trace); });
 
   std::string track, pose, out;
   std::uint64_t light_seed = 0;
