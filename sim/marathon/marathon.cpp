@@ -88,8 +88,10 @@ Library load_library(const std::string& path) {
   lib.motions = host::load_motion_library(path);
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
     const gait::Motion& m = lib.motions->motions[k];
+    // Until `stride-sim motion --update` has measured a motion's energy, its duration stands in
+    // as its cost, so the planner then picks the quickest sequence (reported in the summary).
     lib.table.push_back({m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                         m.duration_s, m.has_energy ? m.energy : 0.0f});
+                         m.duration_s, m.has_energy ? m.energy : m.duration_s});
     lib.energies = lib.energies && m.has_energy;
   }
   return lib;
@@ -125,8 +127,10 @@ decision::ControllerConfig make_controller(const Library& lib, bool use_planner,
           static_cast<std::uint16_t>(std::lround(0.5 * kPi / static_cast<double>(dtheta)));
     }
   }
-  config.use_planner = use_planner && lib.energies;
+  config.use_planner = use_planner;
   config.plan.horizon = 3;
+  // Aim about one long motion ahead along the line.
+  config.decision.lookahead_m = std::max(0.2f, lib.table[static_cast<std::size_t>(fwd)].dx_m);
   config.plan.pos_tol_m = 0.05f;
   config.plan.angle_tol_rad = static_cast<float>(12.0 * kPi / 180.0);
   return config;
@@ -236,6 +240,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   // The world, the robot standing at the start in the first pose of its forward motion.
   WorldConfig world;
   world.seed = options.seed;
+  world.servo.command_period_s = options.command_period_s;
   Simulation sim(model, world);
   const gait::Motion& forward =
       lib.motions->motions[static_cast<std::size_t>(controller.intent_motion[0])];
@@ -279,9 +284,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   player.reset(pose0);
   gait::EnergyMeter meter;
   gait::TiltCorrection tilt_correction;
-  if (const char* g = std::getenv("STRIDE_TILT_GAIN")) {
-    tilt_correction.gain_pitch = tilt_correction.gain_roll = std::strtof(g, nullptr);
-  }
+  tilt_correction.gain_pitch = tilt_correction.gain_roll = static_cast<float>(options.tilt_gain);
   ProgressTracker referee(track);
   decision::MarathonState state;
   const auto feet = foot_bodies(model);
@@ -313,11 +316,6 @@ MarathonResult run_marathon(const MarathonOptions& options) {
         result.warning_points.push_back(sample);
       }
       next_sample += 0.1;
-      if (std::getenv("STRIDE_DEBUG")) {
-        const TiltReading tr = sim.true_tilt();
-        std::fprintf(stderr, "DBG t %.2f com %.3f %.3f %.3f roll %.3f pitch %.3f busy %d\n", t,
-                     com.x(), com.y(), com.z(), tr.roll_rad, tr.pitch_rad, player.busy());
-      }
     }
     if (sim.fallen()) {
       ++result.falls;
@@ -401,7 +399,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
     JointArray<float> targets{};
     player.tick(targets);
     hal::Tilt balance;
-    if (tilt_sensor.read(balance) == Status::kOk) {
+    if (options.tilt_gain != 0.0 && tilt_sensor.read(balance) == Status::kOk) {
       std::size_t limited = 0;
       (void)gait::apply_tilt_correction(gait_model, tilt_correction, balance.pitch_rad,
                                         balance.roll_rad, targets, limited);

@@ -35,7 +35,14 @@ struct MarathonOptions {
   int camera_width_px = 320;  // frames the vision gets
   int camera_height_px = 240;
   bool progress = false;    // a progress line on stderr
-  bool use_planner = true;  // exact local planner (needs measured energies)
+  bool use_planner = true;  // exact local planner (durations stand in for unmeasured energies)
+  // The servo controller's command period: the C3024 streaming link at 115200 baud closes a
+  // set-targets-and-read loop at about 50 Hz (docs/c3024-protocol.md).
+  double command_period_s = 0.02;
+  // Gain of the gait's on-line tilt correction (gait::TiltCorrection), 0 = off. Off by
+  // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
+  // in the short-course tests (see the issue 8 note).
+  double tilt_gain = 0.0;
 };
 
 /// A point of the run for the outputs (ground truth).

@@ -348,13 +348,21 @@ Projection Track::project(double x, double y, double s_lo, double s_hi) const {
     if (seg.s_start_m > s_hi || seg.s_start_m + seg.length_m < s_lo) continue;
     double d = 0.0, t = 0.0;
     project_on_segment(seg, x, y, d, t);
-    // Clamp to the window when the segment straddles it.
+    // When the nearest point lies outside the window, the nearest one inside it is at one of
+    // the window's ends on this segment; which one is a matter of distance, not of arc length
+    // (on a full circle a point just behind the start projects near its far end).
     const double s = seg.s_start_m + t;
     if (s < s_lo || s > s_hi) {
-      const double sc = std::clamp(s, s_lo, s_hi);
-      const Pose2 p = point_on(seg, sc - seg.s_start_m);
-      d = std::hypot(x - p.x_m, y - p.y_m);
-      t = sc - seg.s_start_m;
+      d = std::numeric_limits<double>::infinity();
+      for (const double end : {std::max(s_lo, seg.s_start_m),
+                               std::min(s_hi, seg.s_start_m + seg.length_m)}) {
+        const Pose2 p = point_on(seg, end - seg.s_start_m);
+        const double de = std::hypot(x - p.x_m, y - p.y_m);
+        if (de < d) {
+          d = de;
+          t = end - seg.s_start_m;
+        }
+      }
     }
     if (d < best.distance_m) {
       best.distance_m = d;

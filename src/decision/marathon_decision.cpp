@@ -34,7 +34,11 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
   d.violation = off > params.violation_offset_m;
   const bool misaligned = std::fabs(line.heading_rad) > params.heading_tolerance_rad;
   const bool curving = std::fabs(line.curve_rad) > params.curve_threshold_rad;
-  if (off > params.correction_offset_m || misaligned) {
+  // On a bend the line ahead already points the bend's way, so a heading error in the bend's
+  // direction is the curve gait's to take, not a correction's.
+  const bool bend_explains_heading =
+      curving && (line.heading_rad > 0.0f) == (line.curve_rad > 0.0f);
+  if (off > params.correction_offset_m || (misaligned && !bend_explains_heading)) {
     // Step 5: turn toward the line's direction when misaligned, else step sideways onto it.
     d.mode = Mode::kCorrect;
     if (misaligned) {

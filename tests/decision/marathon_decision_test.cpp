@@ -58,6 +58,12 @@ TEST_F(MarathonDecisionTest, ABendingLineUsesTheCurveGaitAndAimsAlongTheArc) {
   EXPECT_EQ(step(on_line(0.0f, 0.0f, -0.5f)).intent, Intent::kCurveRight);
 }
 
+TEST_F(MarathonDecisionTest, OnABendAHeadingErrorTheBendsWayIsLeftToTheCurveGait) {
+  EXPECT_EQ(step(on_line(0.0f, 0.4f, 0.5f)).intent, Intent::kCurveLeft);
+  EXPECT_EQ(step(on_line(0.0f, -0.4f, 0.5f)).intent, Intent::kTurnRight)
+      << "a heading error against the bend is still corrected";
+}
+
 TEST_F(MarathonDecisionTest, WarningAndViolationBandsAreReported) {
   EXPECT_FALSE(step(on_line(0.29f)).warning);
   const Decision warned = step(on_line(0.31f));
