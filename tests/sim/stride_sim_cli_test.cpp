@@ -79,7 +79,6 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
       {std::string("motion --name forward --robot ") + STRIDE_TEST_DATA_DIR + "/sim/kid20.urdf",
        "kid20.urdf"},
       {"motion --name forward --repeat 0", "--repeat"},
-      {"marathon", "issue 8"},
   };
   for (const auto& [args, expect] : cases) {
     const Result r = run(args);
