@@ -37,9 +37,9 @@ namespace {
 
 using host::UsageError;
 constexpr double kPi = 3.14159265358979323846;
-constexpr float kControlPeriodS = 0.01f;  // the gait player's rate (100 Hz)
-constexpr double kLeaveTrackM = 0.50;     // method.md §9 / §11
-constexpr double kWarningM = 0.30;        // the paper's yellow band, for the referee's marks
+constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
+constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
+constexpr double kWarningM = 0.30;  // the paper's yellow band, for the referee's marks
 
 // The intent each library motion name carries out (decision::Intent order).
 struct IntentName {
@@ -76,23 +76,32 @@ vision::CameraPose calibrate_camera(const Simulation& sim, int camera_frame) {
   return robot;
 }
 
-// Motion table for the planner and the intent map; planning needs every energy measured.
+// The motions the marathon may play, as the planner's table. A motion whose energy has been
+// measured by `stride-sim motion --update` has been walked in the simulator (it refuses to
+// record a motion that fell): only those are played. A library with none measured is played
+// whole, durations standing in for the energies, so the planner picks the quickest sequence.
 struct Library {
   std::unique_ptr<gait::MotionLibrary> motions;
   std::vector<planner::BasicMotion> table;
-  bool energies = true;
+  std::vector<std::size_t> library_index;  // table entry -> index in `motions`
+  bool energies = false;                   // the table's costs are measured energies
+  const gait::Motion& motion(std::int16_t entry) const {
+    return motions->motions[library_index[static_cast<std::size_t>(entry)]];
+  }
 };
 
 Library load_library(const std::string& path) {
   Library lib;
   lib.motions = host::load_motion_library(path);
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
+    lib.energies = lib.energies || lib.motions->motions[k].has_energy;
+  }
+  for (std::size_t k = 0; k < lib.motions->count; ++k) {
     const gait::Motion& m = lib.motions->motions[k];
-    // Until `stride-sim motion --update` has measured a motion's energy, its duration stands in
-    // as its cost, so the planner then picks the quickest sequence (reported in the summary).
+    if (lib.energies && !m.has_energy) continue;
     lib.table.push_back({m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                         m.duration_s, m.has_energy ? m.energy : m.duration_s});
-    lib.energies = lib.energies && m.has_energy;
+                         m.duration_s, lib.energies ? m.energy : m.duration_s});
+    lib.library_index.push_back(k);
   }
   return lib;
 }
@@ -102,9 +111,11 @@ decision::ControllerConfig make_controller(const Library& lib, bool use_planner,
   decision::ControllerConfig config;
   config.intent_motion.fill(decision::kNoMotion);
   for (const IntentName& in : kIntentNames) {
-    std::size_t index = 0;
-    if (gait::find_motion_index(*lib.motions, in.motion, index) == Status::kOk) {
-      config.intent_motion[static_cast<std::size_t>(in.intent)] = static_cast<std::int16_t>(index);
+    for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
+      if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, in.motion)) {
+        config.intent_motion[static_cast<std::size_t>(in.intent)] =
+            static_cast<std::int16_t>(entry);
+      }
     }
   }
   // Without curve steps the turns stand in for them.
@@ -117,7 +128,9 @@ decision::ControllerConfig make_controller(const Library& lib, bool use_planner,
     slot[at(decision::Intent::kCurveRight)] = slot[at(decision::Intent::kTurnRight)];
   }
   const std::int16_t fwd = slot[at(decision::Intent::kForward)];
-  if (fwd == decision::kNoMotion) throw UsageError(path + ": has no 'forward' motion");
+  if (fwd == decision::kNoMotion) {
+    throw UsageError(path + ": has no (measured) 'forward' motion");
+  }
   const std::int16_t turn = slot[at(decision::Intent::kTurnLeft)];
   config.decision.forward_step_m = std::max(0.01f, lib.table[static_cast<std::size_t>(fwd)].dx_m);
   if (turn != decision::kNoMotion) {
@@ -125,6 +138,10 @@ decision::ControllerConfig make_controller(const Library& lib, bool use_planner,
     if (dtheta > 0.01f) {
       config.decision.gap_turn_cycles =
           static_cast<std::uint16_t>(std::lround(0.5 * kPi / static_cast<double>(dtheta)));
+      // A lost line is searched for over at most ~75 deg of turning: more, and the robot could
+      // find the line again facing back the way it came.
+      config.decision.search_cycles_max = static_cast<std::uint16_t>(
+          std::max(1L, std::lround(75.0 * kPi / 180.0 / static_cast<double>(dtheta))));
     }
   }
   config.use_planner = use_planner;
@@ -224,6 +241,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const decision::ControllerConfig controller =
       make_controller(lib, options.use_planner, options.motions);
   const planner::MotionTable table{lib.table.data(), lib.table.size()};
+  result.measured_energies = lib.energies;
   if (decision::validate(controller, table) != Status::kOk) {
     throw UsageError(options.motions + ": motions unusable by the marathon controller");
   }
@@ -242,8 +260,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   world.seed = options.seed;
   world.servo.command_period_s = options.command_period_s;
   Simulation sim(model, world);
-  const gait::Motion& forward =
-      lib.motions->motions[static_cast<std::size_t>(controller.intent_motion[0])];
+  const gait::Motion& forward = lib.motion(controller.intent_motion[0]);
   JointArray<float> pose0 = forward.keyframes[0].angle_rad;
   std::vector<double> q0(model.joints.size(), 0.0);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
@@ -266,6 +283,13 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   perception.line_color = static_cast<std::uint8_t>(line_color);
   perception.intrinsics = intrinsics;
   perception.camera = calibrate_camera(sim, camera_frame);
+  perception.detect_markers = !track.markers().empty();
+  if (perception.detect_markers) {
+    perception.marker.dark_color =
+        static_cast<std::uint8_t>(colors.index_of("marker_dark", "--colors"));
+    perception.marker.light_color =
+        static_cast<std::uint8_t>(colors.index_of("marker_light", "--colors"));
+  }
   if (decision::validate(perception) != Status::kOk) {
     throw UsageError(options.camera + ": camera model unusable for the line perception");
   }
@@ -295,13 +319,15 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const double t0 = sim.time_s();
   int frame = 0;
   double next_progress = 0.0, next_sample = 0.0, finish_time = -1.0;
+  double idle_since = -1.0;  // when the player last ran out of motion
   bool running = true;
   cv::Mat last_view;
   while (running && sim.time_s() - t0 < options.max_seconds) {
     const double t = sim.time_s() - t0;
     const Eigen::Vector3d com = sim.com();
-    const Projection on_track = referee.update(com.x(), com.y());
-    const double deviation = on_track.distance_m;
+    referee.update(com.x(), com.y());
+    // The rule: distance to the closest point of the whole centre line.
+    const double deviation = track.project(com.x(), com.y()).distance_m;
     if (finish_time < 0.0 && referee.finished()) finish_time = t;
     result.max_deviation_m = std::max(result.max_deviation_m, deviation);
     if (deviation > kLeaveTrackM && !result.left_track) {
@@ -323,7 +349,9 @@ MarathonResult run_marathon(const MarathonOptions& options) {
     }
 
     // A decision when the last motion has been played out: look, decide, plan, play.
-    if (!player.busy()) {
+    if (!player.busy() && idle_since < 0.0) idle_since = t;
+    if (!player.busy() && t - idle_since >= options.settle_s - 1e-9) {
+      idle_since = -1.0;
       const bool finish = referee.finished();
       hal::FrameBuffer fb{frame_bytes.data(), frame_bytes.size()};
       hal::Tilt tilt;
@@ -342,10 +370,10 @@ MarathonResult run_marathon(const MarathonOptions& options) {
       if (tilt_sensor.read(tilt) != Status::kOk) tilt = hal::Tilt{};
       decision::ControllerStep step;
       const decision::TiltCue tilt_cue{tilt.roll_rad, tilt.pitch_rad};
-      (void)decision::control_step(controller, table, state, seen.line, decision::MarkerCue{},
-                                   tilt_cue, finish, step);
+      (void)decision::control_step(controller, table, state, seen.line, seen.marker, tilt_cue,
+                                   finish, step);
       telemetry.publish(host::kChannelVision,
-                        vision_message(sim, frame, vision_ms, seen, work->blobs));
+                        vision_message(sim, frame, vision_ms, seen, work->vision.blobs));
       decision_t dm{};
       dm.utime = utime(sim);
       dm.cycle = static_cast<std::int32_t>(state.cycles);
@@ -388,8 +416,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
         result.finished = step.decision.mode == decision::Mode::kFinished;
         break;
       }
-      if (player.enqueue(lib.motions->motions[static_cast<std::size_t>(step.motion)]) !=
-          Status::kOk) {
+      if (player.enqueue(lib.motion(step.motion)) != Status::kOk) {
         throw UsageError(options.motions + ": a motion was refused by the keyframe player");
       }
       ++result.steps;
@@ -505,6 +532,7 @@ std::string summary_json(const MarathonResult& r) {
   j["lost_cycles"] = r.lost_cycles;
   j["planned_cycles"] = r.planned_cycles;
   j["end_mode"] = r.end_mode;
+  j["cost"] = r.measured_energies ? "energy" : "duration";
   j["track_warnings"] = r.track_warnings;
   return j.dump();
 }

@@ -43,6 +43,9 @@ struct MarathonOptions {
   // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
   // in the short-course tests (see the issue 8 note).
   double tilt_gain = 0.0;
+  // Time the robot stands between two motions before it looks and decides: lets the sway of
+  // the last motion die out (and the camera see from a still head).
+  double settle_s = 0.3;
 };
 
 /// A point of the run for the outputs (ground truth).
@@ -71,10 +74,11 @@ struct MarathonResult {
   double work_j = 0.0;  // P_av x run time: the leg joints' absolute mechanical work
   double wall_s = 0.0;
   double realtime_factor = 0.0;
-  int warnings = 0;        // decision cycles that raised the warning band
-  int lost_cycles = 0;     // decision cycles without the line in view
-  int planned_cycles = 0;  // decision cycles the local planner chose the motion
-  std::string end_mode;    // the decision's last mode
+  int warnings = 0;                // decision cycles that raised the warning band
+  int lost_cycles = 0;             // decision cycles without the line in view
+  int planned_cycles = 0;          // decision cycles the local planner chose the motion
+  std::string end_mode;            // the decision's last mode
+  bool measured_energies = false;  // planner costs: measured energies (else durations)
   std::vector<std::string> track_warnings;
   std::vector<PathSample> path;
   std::vector<Footprint> footprints;

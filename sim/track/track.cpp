@@ -354,8 +354,8 @@ Projection Track::project(double x, double y, double s_lo, double s_hi) const {
     const double s = seg.s_start_m + t;
     if (s < s_lo || s > s_hi) {
       d = std::numeric_limits<double>::infinity();
-      for (const double end : {std::max(s_lo, seg.s_start_m),
-                               std::min(s_hi, seg.s_start_m + seg.length_m)}) {
+      for (const double end :
+           {std::max(s_lo, seg.s_start_m), std::min(s_hi, seg.s_start_m + seg.length_m)}) {
         const Pose2 p = point_on(seg, end - seg.s_start_m);
         const double de = std::hypot(x - p.x_m, y - p.y_m);
         if (de < d) {
@@ -479,7 +479,9 @@ ProgressTracker::ProgressTracker(const Track& track, double window_m)
 Projection ProgressTracker::update(double x, double y) {
   const Projection p = track_->project(x, y, std::max(0.0, s_m_ - window_m_),
                                        std::min(track_->length_m(), s_m_ + window_m_));
-  s_m_ = std::max(s_m_, p.s_m);
+  // Progress counts only from on-track positions: off the track, the window's nearest point
+  // can be its far end, and taking it would let the progress creep forward a window at a time.
+  if (p.distance_m <= kOnTrackM) s_m_ = std::max(s_m_, p.s_m);
   if (s_m_ >= track_->finish_s_m() - 0.02) finished_ = true;
   return p;
 }

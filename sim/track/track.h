@@ -147,6 +147,9 @@ void project_on_segment(const Segment& segment, double x_m, double y_m, double& 
 /// each update searches only a window around the last arc length.
 class ProgressTracker {
  public:
+  /// A position farther than this from the line's centre is off the track (the marathon rule)
+  /// and earns no progress.
+  static constexpr double kOnTrackM = 0.50;
   explicit ProgressTracker(const Track& track, double window_m = 1.0);
   /// Feeds the robot's ground position; returns its projection on the track.
   Projection update(double x_m, double y_m);

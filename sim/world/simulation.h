@@ -22,14 +22,17 @@ namespace stride::sim {
 /// The servo model (HSR-5990TG, position control) and its command link.
 struct ServoConfig {
   /// Proportional gain of the servo's position loop: commanded speed = gain * error, clamped
-  /// to the servo's speed; the motor's torque is capped at its stall torque.
-  double gain_per_s = 40.0;
+  /// to the servo's speed; the motor's torque is capped at its stall torque. 100/s (a 10 ms
+  /// time constant, as stiff as a digital servo's loop): at 40/s the lag tipped the 0.4 s
+  /// steps of the forward gait over the stance foot (issue 8 note).
+  double gain_per_s = 100.0;
   /// Dead band: errors below it are not corrected (the motor holds instead), about 1 us of the
   /// 600-2400 us pulse for 180 deg, i.e. 0.1 deg.
   double deadband_rad = 0.1 * 3.14159265358979323846 / 180.0;
-  /// The C3024 board takes a new set of 24 targets at most every this often (9600 baud 8N1,
-  /// about 28 bytes per frame and its echo: an estimate, not a measurement).
-  double command_period_s = 0.030;
+  /// The C3024 board takes a new set of 24 targets at most every this often: its streaming
+  /// link at 115200 baud closes a set-targets-and-read loop at 50-60 Hz (measured against
+  /// stride-servo-emu, docs/c3024-protocol.md). The stock 9600-baud link is far slower.
+  double command_period_s = 0.020;
 };
 
 /// The tilt sensor on the trunk (imu_link): first-order lag and white noise, sampled.

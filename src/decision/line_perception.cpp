@@ -24,7 +24,9 @@ void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& ima
 Status validate(const PerceptionConfig& config) {
   if (config.table == nullptr || config.colors == nullptr ||
       config.line_color >= config.colors->color_count || !(config.intrinsics.fx_px > 0.0f) ||
-      !(config.intrinsics.fy_px > 0.0f)) {
+      !(config.intrinsics.fy_px > 0.0f) ||
+      (config.detect_markers && (config.marker.dark_color >= config.colors->color_count ||
+                                 config.marker.light_color >= config.colors->color_count))) {
     return report_error(Status::kInvalidArgument, "PerceptionConfig");
   }
   return Status::kOk;
@@ -37,21 +39,21 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
       image.height_px != config.intrinsics.height_px) {
     return report_error(Status::kInvalidArgument, "perceive_line: frame size != intrinsics");
   }
+  vision::BlobList& blobs = work.vision.blobs;
   const Status filled =
-      vision::seed_fill(*config.table, *config.colors, image, work.fill, work.blobs);
+      vision::seed_fill(*config.table, *config.colors, image, work.vision.fill, blobs);
   if (filled != Status::kOk) return filled;
 
   Perception p;
-  for (std::size_t k = 0; k < work.blobs.count; ++k) {
-    const vision::Blob& b = work.blobs.blobs[k];
+  for (std::size_t k = 0; k < blobs.count; ++k) {
+    const vision::Blob& b = blobs.blobs[k];
     if (b.color != config.line_color || !b.accepted) continue;
-    if (p.line_blob < 0 ||
-        b.n_high > work.blobs.blobs[static_cast<std::size_t>(p.line_blob)].n_high) {
+    if (p.line_blob < 0 || b.n_high > blobs.blobs[static_cast<std::size_t>(p.line_blob)].n_high) {
       p.line_blob = static_cast<std::int32_t>(k);
     }
   }
   if (p.line_blob >= 0) {
-    const vision::Blob& blob = work.blobs.blobs[static_cast<std::size_t>(p.line_blob)];
+    const vision::Blob& blob = blobs.blobs[static_cast<std::size_t>(p.line_blob)];
     fill_line_mask(config, image, blob, work);
     const vision::MaskView mask{work.line_mask.data(), image.width_px, image.height_px,
                                 image.width_px};
@@ -62,6 +64,26 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
       p.line.offset_m = p.fit.near_ground.y0_m;  // beside the camera's foot point
       p.line.heading_rad = p.fit.heading_deg * kRadPerDeg;
       p.line.curve_rad = p.fit.alpha_deg * kRadPerDeg;
+    }
+  }
+  if (config.detect_markers) {
+    // The detector runs its own seed fill over the shared work; the line's blobs are consumed.
+    const Status found = vision::detect_marker(*config.table, *config.colors, image, config.marker,
+                                               work.vision, p.marker_fit);
+    if (found != Status::kOk) return found;
+    if (p.marker_fit.found) {
+      p.marker.found = true;
+      p.marker.direction = p.marker_fit.direction == vision::MarkerDirection::kForward
+                               ? MarkerDirection::kForward
+                               : (p.marker_fit.direction == vision::MarkerDirection::kLeft
+                                      ? MarkerDirection::kLeft
+                                      : MarkerDirection::kRight);
+      Eigen::Vector2f ground;
+      const float u = 0.5f * static_cast<float>(p.marker_fit.x0 + p.marker_fit.x1);
+      const float v = 0.5f * static_cast<float>(p.marker_fit.y0 + p.marker_fit.y1);
+      if (vision::pixel_to_ground(config.intrinsics, config.camera, u, v, ground)) {
+        p.marker.distance_m = ground.x();
+      }
     }
   }
   out = p;

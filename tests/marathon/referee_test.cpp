@@ -35,5 +35,14 @@ TEST(Referee, WalkingRoundTheCircleFinishesOnlyAtTheEnd) {
   EXPECT_NEAR(referee.s_m(), circle.length_m(), 0.03);
 }
 
+TEST(Referee, WalkingOffTheTrackEarnsNoProgress) {
+  const Track straight = Track::builtin("straight");
+  ProgressTracker referee(straight);
+  referee.update(0.5, 0.0);
+  const double before = referee.s_m();
+  for (int k = 0; k < 50; ++k) referee.update(0.5, 2.0);  // 2 m beside the line
+  EXPECT_NEAR(referee.s_m(), before, 1e-9);
+}
+
 }  // namespace
 }  // namespace stride::sim

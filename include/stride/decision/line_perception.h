@@ -14,6 +14,7 @@
 #include "stride/vision/color_table.h"
 #include "stride/vision/image.h"
 #include "stride/vision/line_extractor.h"
+#include "stride/vision/marker_detector.h"
 #include "stride/vision/seed_fill.h"
 
 namespace stride::decision {
@@ -26,12 +27,14 @@ struct PerceptionConfig {
   vision::CameraIntrinsics intrinsics{};  // of the frames given to perceive_line()
   vision::CameraPose camera{};            // the camera's nominal pose over the floor
   vision::LineParams line{};
+  bool detect_markers = false;  // also look for an arrow marker (colours in `marker`)
+  vision::MarkerParams marker{};
 };
 
 /// Scratch memory of one perception, sized once (about 1.3 MB at 640x480: keep it static).
+/// The seed fill's work and blob list are the marker detector's, shared.
 struct PerceptionWork {
-  vision::SeedFillWork fill;
-  vision::BlobList blobs;
+  vision::MarkerWork vision;
   std::array<std::uint32_t, config::kMaxImageWidth> row_masks;
   std::array<std::uint8_t, config::kMaxImagePixels> line_mask;
 };
@@ -40,16 +43,20 @@ struct PerceptionWork {
 struct Perception {
   LineCue line{};               // for decide()
   vision::LineResult fit{};     // the extraction behind it
-  std::int32_t line_blob = -1;  // index in work.blobs of the line's blob; -1: none
+  std::int32_t line_blob = -1;  // index in work.vision.blobs of the line's blob; -1: none
+  MarkerCue marker{};           // for decide(), when markers are detected
+  vision::MarkerResult marker_fit{};
 };
 
-/// Checks the configuration: tables and colours set, the line colour among them, intrinsics
-/// with positive focal lengths. kInvalidArgument otherwise.
+/// Checks the configuration: tables and colours set, the line (and marker) colours among them,
+/// intrinsics with positive focal lengths. kInvalidArgument otherwise.
 Status validate(const PerceptionConfig& config);
 
 /// Runs the vision on `image` (its size must match the intrinsics') and fills `out`. A frame
 /// without an accepted line blob, or whose line does not reach the floor, gives
-/// out.line.found == false (not an error). Errors: kInvalidArgument for a bad image or config,
+/// out.line.found == false (not an error); likewise a frame without a marker. A marker's
+/// distance is where the ray through its box's centre meets the floor. Errors: kInvalidArgument
+/// for a bad image or config,
 /// kCapacityExceeded when the seed fill's capacities are exceeded; `out` is then untouched.
 Status perceive_line(const PerceptionConfig& config, const vision::ImageView& image,
                      PerceptionWork& work, Perception& out);
