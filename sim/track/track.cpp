@@ -88,6 +88,22 @@ Track::Spec builtin_circle() {
   return spec;
 }
 
+// The line runs on 0.6 m past an open course's finish, as the tape does past a finish line:
+// the head camera sees the floor from some 0.3 m ahead of the feet, so a line ending at the
+// finish would vanish from view before the robot got there.
+void add_runout(Track::Spec& spec) {
+  double course_m = 0.0;
+  for (const Segment& seg : spec.segments) {
+    course_m +=
+        seg.kind == Segment::Kind::kArc ? seg.radius_m * std::abs(seg.angle_rad) : seg.length_m;
+  }
+  Segment runout;
+  runout.kind = Segment::Kind::kStraight;
+  runout.length_m = 0.6;
+  spec.segments.push_back(runout);
+  spec.finish_s_m = course_m;
+}
+
 Track::Spec builtin_straight() {
   Track::Spec spec;
   spec.name = "straight";
@@ -95,6 +111,7 @@ Track::Spec builtin_straight() {
   s.kind = Segment::Kind::kStraight;
   s.length_m = 8.0;
   spec.segments.push_back(s);
+  add_runout(spec);
   return spec;
 }
 
@@ -111,6 +128,7 @@ Track::Spec builtin_s_curve() {
   Segment right = left;
   right.angle_rad = -90.0 * kDeg;
   spec.segments = {s, left, right, s};
+  add_runout(spec);
   return spec;
 }
 

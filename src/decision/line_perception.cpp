@@ -19,6 +19,38 @@ void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& ima
   }
 }
 
+// Floor distance ahead of the middle row of an image fit.
+bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit, float& x_m) {
+  const float v = 0.5f * (fit.v_min_px + fit.v_max_px);
+  Eigen::Vector2f ground;
+  if (!vision::pixel_to_ground(config.intrinsics, config.camera, fit.u0_px + fit.du_dv * v, v,
+                               ground)) {
+    return false;
+  }
+  x_m = ground.x();
+  return true;
+}
+
+// The line where the robot stands. The camera sees the line from some 0.3 m ahead, and a
+// straight fit there, carried back to the robot, misses a bend's sag: on an arc of curvature k
+// seen around x_n the straight fit's intercept lies k x_n^2 / 2 off and its direction k x_n
+// ahead. The bend (near to far fit) gives k; the cue is taken on that arc at x = 0.
+LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& fit) {
+  LineCue cue;
+  cue.found = true;
+  cue.offset_m = fit.near_ground.y0_m;
+  cue.heading_rad = fit.heading_deg * kRadPerDeg;
+  cue.curve_rad = fit.alpha_deg * kRadPerDeg;
+  float x_near = 0.0f, x_far = 0.0f;
+  if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
+      x_far - x_near > 0.05f) {
+    const float curvature = cue.curve_rad / (x_far - x_near);
+    cue.offset_m += 0.5f * curvature * x_near * x_near;
+    cue.heading_rad -= curvature * x_near;
+  }
+  return cue;
+}
+
 }  // namespace
 
 Status validate(const PerceptionConfig& config) {
@@ -60,10 +92,7 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     const vision::LineCamera camera{&config.intrinsics, &config.camera};
     if (vision::extract_line(mask, blob, config.line, camera, p.fit) == Status::kOk &&
         p.fit.found && p.fit.on_ground) {
-      p.line.found = true;
-      p.line.offset_m = p.fit.near_ground.y0_m;  // beside the camera's foot point
-      p.line.heading_rad = p.fit.heading_deg * kRadPerDeg;
-      p.line.curve_rad = p.fit.alpha_deg * kRadPerDeg;
+      p.line = cue_at_robot(config, p.fit);
     }
   }
   if (config.detect_markers) {

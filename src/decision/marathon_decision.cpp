@@ -54,8 +54,11 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
     d.intent = Intent::kForward;
   }
   set_goal_on_line(params, line, curving, d);
-  state.last_offset_m = line.offset_m;
+  // Where the line leads: the local goal's side, which counts its heading and bend, not only
+  // where it passed beside the robot.
+  state.last_offset_m = d.goal_y_m;
   state.search_cycles = 0;
+  state.blind_walked_m = 0.0f;
   // Line found again after a gap or a search: that marker is spent.
   if (state.mode == Mode::kCrossGap || state.mode == Mode::kSearch) {
     state.marker = MarkerDirection::kNone;
@@ -80,6 +83,16 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
       d.intent = state.marker == MarkerDirection::kLeft ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
     }
+    return d;
+  }
+  // The line last led straight on: it ends (or breaks) just ahead of the camera's view, and
+  // the feet have not got there yet. Walk on a little before searching.
+  if (std::fabs(state.last_offset_m) < params.correction_offset_m &&
+      state.blind_walked_m < params.blind_forward_m && state.search_cycles == 0) {
+    state.blind_walked_m += params.forward_step_m;
+    Decision d;
+    d.mode = Mode::kSearch;
+    d.intent = Intent::kForward;
     return d;
   }
   if (state.search_cycles >= params.search_cycles_max) return stopped(Mode::kLost);

@@ -72,8 +72,21 @@ TEST_F(MarathonDecisionTest, WarningAndViolationBandsAreReported) {
   EXPECT_TRUE(step(on_line(-0.51f)).violation);
 }
 
+TEST_F(MarathonDecisionTest, ALostLineIsSearchedWhereItLedNotOnlyWhereItPassed) {
+  step(on_line(-0.01f, 0.4f, 0.3f));  // just right of the robot, but running off to the left
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);
+}
+
+TEST_F(MarathonDecisionTest, ALineLostStraightAheadIsWalkedOnBeforeTheSearch) {
+  step(on_line(0.0f));
+  const int blind = static_cast<int>(std::ceil(params_.blind_forward_m / params_.forward_step_m));
+  for (int n = 0; n < blind; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);
+  EXPECT_EQ(state_.mode, Mode::kSearch);
+}
+
 TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenStops) {
-  step(on_line(-0.04f));
+  step(on_line(-0.08f));
   LineCue none;
   for (int n = 0; n < params_.search_cycles_max; ++n) {
     const Decision d = step(none);
@@ -117,7 +130,7 @@ TEST_F(MarathonDecisionTest, AGapLongerThanTheBoundTurnsIntoASearchTowardTheMark
   MarkerCue marker;
   marker.found = true;
   marker.direction = MarkerDirection::kForward;
-  step(on_line(-0.03f), marker);
+  step(on_line(-0.08f), marker);
   for (int n = 0; n < params_.gap_cycles_max; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
   const Decision d = step(LineCue{});
   EXPECT_EQ(d.mode, Mode::kSearch);

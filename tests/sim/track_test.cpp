@@ -39,12 +39,14 @@ TEST(Track, CircleIsThePapersSixPointTwoMetres) {
 TEST(Track, SCurveEndsWhereGeometrySays) {
   const Track t = Track::builtin("s-curve");
   EXPECT_TRUE(t.check_laws().ok());
-  // 1.5 straight, left 90 on r 1.5, right 90 on r 1.5, 1.5 straight: ends at (6, 3), heading 0.
-  const Pose2 end = t.pose_at(t.length_m());
+  // 1.5 straight, left 90 on r 1.5, right 90 on r 1.5, 1.5 straight: finishes at (6, 3),
+  // heading 0, and the line runs on 0.6 m past the finish.
+  const Pose2 end = t.pose_at(t.finish_s_m());
   EXPECT_NEAR(end.x_m, 1.5 + 1.5 + 1.5 + 1.5, 1e-9);
   EXPECT_NEAR(end.y_m, 3.0, 1e-9);
   EXPECT_NEAR(end.heading_rad, 0.0, 1e-9);
-  EXPECT_NEAR(t.length_m(), 3.0 + 1.5 * kPi, 1e-9);
+  EXPECT_NEAR(t.finish_s_m(), 3.0 + 1.5 * kPi, 1e-9);
+  EXPECT_NEAR(t.length_m(), t.finish_s_m() + 0.6, 1e-9);
 }
 
 TEST(Track, YamlWithGapAndMarker) {

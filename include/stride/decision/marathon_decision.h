@@ -48,6 +48,8 @@ struct MarathonParams {
   std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
   std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
   float forward_step_m = 0.04f;          // one forward motion's advance, for dead reckoning
+  float blind_forward_m = 0.30f;  // a line lost straight ahead (its end, as the camera sees from
+                                  // ahead of the feet) is walked on this far before a search
 };
 
 /// Check of the parameters' consistency: kInvalidArgument when a band or bound is not positive
@@ -93,12 +95,13 @@ struct Decision {
 /// Mutable state carried between cycles; start from a default-constructed one.
 struct MarathonState {
   Mode mode = Mode::kFollow;
-  float last_offset_m = 0.0f;  // where the line was last seen, to search toward it
+  float last_offset_m = 0.0f;  // side the line last led to (its local goal's y), to search there
   MarkerDirection marker = MarkerDirection::kNone;  // last marker seen, until the line returns
   float marker_ahead_m = 0.0f;  // dead-reckoned distance still to walk to the marker
   std::uint16_t search_cycles = 0;
   std::uint16_t gap_cycles = 0;
   std::uint16_t gap_turns = 0;  // turn motions made at the current marker
+  float blind_walked_m = 0.0f;  // walked on since the line was lost straight ahead
   std::uint32_t cycles = 0;
 };
 
