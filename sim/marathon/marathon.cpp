@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -461,15 +462,16 @@ MarathonResult run_marathon(const MarathonOptions& options) {
     imu.pitch_rad = static_cast<float>(tilt_now.pitch_rad);
     telemetry.publish(host::kChannelImu, imu);
     const Eigen::Isometry3d pelvis = sim.body_pose(0);
-    const Eigen::Vector3d rpy = pelvis.linear().eulerAngles(2, 1, 0);
+    // Z-Y-X angles of the pelvis, each in its principal range (Eigen's eulerAngles may flip).
+    const Eigen::Matrix3d r = pelvis.linear();
     truth_t truth{};
     truth.utime = imu.utime;
     truth.x_m = pelvis.translation().x();
     truth.y_m = pelvis.translation().y();
     truth.z_m = pelvis.translation().z();
-    truth.yaw_rad = rpy.x();
-    truth.pitch_rad = rpy.y();
-    truth.roll_rad = rpy.z();
+    truth.yaw_rad = yaw_of(pelvis);
+    truth.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+    truth.roll_rad = std::atan2(r(2, 1), r(2, 2));
     truth.line_distance_m = static_cast<float>(deviation);
     truth.distance_along_m = static_cast<float>(referee.s_m());
     truth.off_track = deviation > kLeaveTrackM;

@@ -33,7 +33,10 @@ struct GaitParams {
   float preview_time_s = 1.0f;         // ZMP preview horizon
   float zmp_weight = 1.0f;             // preview-control weights (Kajita: q = 1, r = 1e-6)
   float jerk_weight = 1e-6f;
-  float neck_pitch_rad = 0.7f;  // camera looking down at the floor ahead, every motion
+  // Camera looking down at the floor ahead, every motion: 1.0 rad puts the near edge of the
+  // view ~0.15 m ahead of the feet, so the 1 m-radius arcs of the marathon stay in view (at 0.7
+  // the line left the 50 deg field of view on the paper's circle).
+  float neck_pitch_rad = 1.0f;
   float arm_roll_rad = 0.12f;   // arms held out from the body (left +, right -)
   float speed_margin = 0.8f;    // fraction of the servo speed a motion may use
   FootDistanceLimits foot_distance = {};
