@@ -3,7 +3,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git python3
   clang-format clang-tidy
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libopencv-dev libode-dev liburdfdom-dev liburdfdom-headers-dev
