@@ -1,44 +1,30 @@
 // stride-robot (skeleton) against the emulator on a pty for a few seconds, both links: it runs,
 // its commands reach the emulated servos, telemetry is logged; a missing device is one line.
 #include <gtest/gtest.h>
+
 #include <lcm/eventlog.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include "tool_run.h"
 
 #include <cstdio>
 #include <fstream>
 #include <string>
 
 #include "emulator.h"
+#include "tool_run.h"
 
 namespace {
 
 using stride::emu::C3024Emulator;
 using stride::hal::c3024::LinkKind;
 
-struct ToolRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using stride::test::ToolRun;
 
 ToolRun run_robot(const std::string& args) {
-  const std::string err_path =
-      ::testing::TempDir() + "stride_robot_err_" + std::to_string(getpid());
-  const std::string command = std::string("cd ") + STRIDE_SOURCE_DIR + " && timeout 20 " +
-                              STRIDE_ROBOT_BIN + " " + args + " 2>" + err_path;
-  ToolRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::remove(err_path.c_str());
-  return r;
+  return stride::test::run_command(std::string("cd ") + STRIDE_SOURCE_DIR + " && timeout 20 " +
+                                   STRIDE_ROBOT_BIN + " " + args);
 }
 
 TEST(StrideRobot, StreamingLinkDrivesTheEmulatedServos) {

@@ -16,29 +16,14 @@
 #include "stride/plan_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/vision_t.hpp"
+#include "tool_run.h"
 
 namespace {
 
-struct ToolRun {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using stride::test::ToolRun;
 
 ToolRun run(const std::string& args) {
-  const std::string err_path = ::testing::TempDir() + "stride_log_err_" + std::to_string(getpid());
-  const std::string command = std::string(STRIDE_LOG_BIN) + " " + args + " 2>" + err_path;
-  ToolRun r;
-  FILE* pipe = popen(command.c_str(), "r");
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.out.append(buf, n);
-  const int raw = pclose(pipe);
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  std::ifstream e(err_path);
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  std::remove(err_path.c_str());
-  return r;
+  return stride::test::run_command(std::string(STRIDE_LOG_BIN) + " " + args);
 }
 
 template <typename T>
