@@ -1,6 +1,7 @@
 // stride-gait as users run it: JSON on stdout, one line on stderr and a non-zero exit on bad
 // input, and never a half-written or replaced library when generation fails.
 #include <gtest/gtest.h>
+#include "tool_run.h"
 
 #include <algorithm>
 #include <array>
@@ -29,18 +30,12 @@ std::string slurp(const std::string& path) {
 }
 
 ToolRun run(const std::string& args) {
-  const std::string err_path = ::testing::TempDir() + "/stride_gait_tool_test.err";
-  const std::string command = std::string(STRIDE_GAIT_BIN) + " " + args + " 2>" + err_path;
+  const stride::test::ToolRun r =
+      stride::test::run_command(std::string(STRIDE_GAIT_BIN) + " " + args);
   ToolRun result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    result.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.err = slurp(err_path);
+  result.exit_code = r.status;
+  result.out = r.out;
+  result.err = r.err;
   return result;
 }
 

@@ -2,6 +2,7 @@
 // one clear stderr line with a non-zero exit for every kind of bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include "tool_run.h"
 
 #include <array>
 #include <cstdio>
@@ -26,24 +27,12 @@ const std::string kData = STRIDE_TEST_DATA_DIR "/planner/";
 const std::string kSix = kData + "six_motions.yaml";
 
 Run run_tool(const std::string& args) {
-  const std::string err_path =
-      ::testing::TempDir() + "stride_plan_err_" + std::to_string(::getpid()) + ".txt";
-  const std::string command =
-      std::string("'") + STRIDE_PLAN_EXE + "' " + args + " 2>'" + err_path + "' </dev/null";
+  const stride::test::ToolRun t =
+      stride::test::run_command(std::string("'") + STRIDE_PLAN_EXE + "' " + args + " </dev/null");
   Run r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream err(err_path);
-  std::stringstream text;
-  text << err.rdbuf();
-  r.err = text.str();
-  std::remove(err_path.c_str());
+  r.exit_code = t.status;
+  r.out = t.out;
+  r.err = t.err;
   return r;
 }
 

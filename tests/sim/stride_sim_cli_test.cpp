@@ -1,5 +1,6 @@
 // stride-sim's command line: results on stdout, bad input -> one line on stderr, non-zero exit.
 #include <gtest/gtest.h>
+#include "tool_run.h"
 
 #include <array>
 #include <cstdio>
@@ -14,17 +15,9 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  const std::string err_file = testing::TempDir() + "/stride_sim_err.txt";
-  const std::string command = std::string(STRIDE_SIM_BIN) + " " + args + " 2>" + err_file;
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buf{};
-  while (pipe != nullptr && fgets(buf.data(), buf.size(), pipe) != nullptr) r.out += buf.data();
-  const int status = pipe != nullptr ? pclose(pipe) : -1;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  r.err.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  return r;
+  const stride::test::ToolRun t =
+      stride::test::run_command(std::string(STRIDE_SIM_BIN) + " " + args);
+  return Result{t.status, t.out, t.err};
 }
 
 int lines(const std::string& s) {

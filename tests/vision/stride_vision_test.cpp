@@ -1,6 +1,7 @@
 // stride-vision end to end (contracts.md): JSON fields and order, the mask and plot files, and
 // every bad input as one stderr line with a non-zero exit.
 #include <gtest/gtest.h>
+#include "tool_run.h"
 
 #include <cstdio>
 #include <fstream>
@@ -30,30 +31,13 @@ std::string tmp(const std::string& name) {
   return testing::TempDir() + "stride_vision_test_" + name;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void write(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
 }
 
 Result run(const std::string& args) {
-  const std::string err = tmp("stderr.txt");
-  const std::string cmd = kBin + " " + args + " 2>" + err;
-  Result r{-1, "", ""};
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.out.append(buf, n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.err = slurp(err);
-  return r;
+  const stride::test::ToolRun t = stride::test::run_command(kBin + " " + args);
+  return Result{t.status, t.out, t.err};
 }
 
 std::vector<std::string> keys(const nlohmann::ordered_json& j) {
