@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "cli.h"
+#include "yaml_text.h"
 
 namespace stride::sim {
 namespace {
@@ -229,12 +230,7 @@ Track Track::from_spec(const Spec& spec) {
 }
 
 Track Track::from_yaml(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw UsageError(source + ": not valid YAML (" + e.msg + ")");
-  }
+  const YAML::Node root = host::parse_yaml_text(text, source);
   if (!root.IsMap()) throw UsageError(source + ": a track file is a YAML mapping");
   Spec spec;
   spec.name = source;

@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "image_io.h"
+#include "yaml_text.h"
 
 namespace stride::host {
 namespace {
@@ -52,13 +53,7 @@ vision::CameraIntrinsics CameraConfig::scaled_to(int width_px, int height_px) co
 }
 
 CameraConfig parse_camera_config(const std::string& text, const std::string& where) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw UsageError(where + ": malformed YAML (line " + std::to_string(e.mark.line + 1) + ": " +
-                     e.msg + ")");
-  }
+  const YAML::Node root = parse_yaml_text(text, where);
   if (!root.IsMap()) throw UsageError(where + ": expected a YAML map of camera parameters");
   CameraConfig c;
   c.name = root["name"] ? root["name"].as<std::string>() : std::string("camera");

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "image_io.h"
+#include "yaml_text.h"
 
 namespace stride::host {
 namespace {
@@ -69,13 +70,7 @@ std::size_t ColorConfigFile::index_of(const std::string& name, const std::string
 }
 
 ColorConfigFile parse_color_config(const std::string& text, const std::string& where) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw UsageError(where + ": malformed YAML (line " + std::to_string(e.mark.line + 1) + ": " +
-                     e.msg + ")");
-  }
+  const YAML::Node root = parse_yaml_text(text, where);
   if (!root.IsMap()) throw UsageError(where + ": expected a YAML map with a 'colors' list");
   ColorConfigFile out;
   vision::ColorConfig& cfg = out.config;

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli.h"
+#include "yaml_text.h"
 
 namespace stride::host {
 
@@ -168,13 +169,7 @@ std::string number(float value) {
 
 std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yaml_text,
                                                           const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
-    throw UsageError(source + ": not valid YAML (line " + std::to_string(e.mark.line + 1) +
-                     "): " + e.msg);
-  }
+  const YAML::Node root = parse_yaml_text(yaml_text, source);
   if (!root.IsMap()) throw UsageError(source + ": not a motion library (expected a YAML map)");
   auto library = std::make_unique<gait::MotionLibrary>();
   read_name(library->robot, root["robot"], source, "robot");
