@@ -96,9 +96,9 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     }
   }
   if (config.detect_markers) {
-    // The detector runs its own seed fill over the shared work; the line's blobs are consumed.
-    const Status found = vision::detect_marker(*config.table, *config.colors, image, config.marker,
-                                               work.vision, p.marker_fit);
+    // The marker's squares are among the blobs the line's seed fill already found.
+    const Status found = vision::find_marker(*config.table, *config.colors, image, config.marker,
+                                             work.vision, p.marker_fit);
     if (found != Status::kOk) return found;
     if (p.marker_fit.found) {
       p.marker.found = true;

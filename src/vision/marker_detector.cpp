@@ -94,14 +94,31 @@ bool pixel_rgb(const ImageView& im, int x, int y, std::uint8_t rgb[3]) {
 
 }  // namespace
 
+namespace {
+
+bool marker_colours_valid(const ColorTable& table, const ColorConfig& cfg,
+                          const MarkerParams& params) {
+  return params.dark_color < cfg.color_count && params.light_color < cfg.color_count &&
+         params.dark_color != params.light_color && table.color_count == cfg.color_count;
+}
+
+}  // namespace
+
 Status detect_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
                      const MarkerParams& params, MarkerWork& work, MarkerResult& out) {
-  if (params.dark_color >= cfg.color_count || params.light_color >= cfg.color_count ||
-      params.dark_color == params.light_color || table.color_count != cfg.color_count) {
+  if (!marker_colours_valid(table, cfg, params)) {
     return report_error(Status::kInvalidArgument, "vision::detect_marker colours");
   }
   const Status filled = seed_fill(table, cfg, image, work.fill, work.blobs);
   if (!ok(filled)) return filled;  // already reported
+  return find_marker(table, cfg, image, params, work, out);
+}
+
+Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
+                   const MarkerParams& params, MarkerWork& work, MarkerResult& out) {
+  if (!marker_colours_valid(table, cfg, params)) {
+    return report_error(Status::kInvalidArgument, "vision::find_marker colours");
+  }
   MarkerResult best;
   for (std::size_t k = 0; k < work.blobs.count; ++k) {
     const Blob& sq = work.blobs.blobs[k];

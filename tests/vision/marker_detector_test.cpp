@@ -126,6 +126,22 @@ TEST_F(MarkerDetectorTest, DirectionOfBothPolaritiesAtSeveralAngles) {
   }
 }
 
+TEST_F(MarkerDetectorTest, OnBlobsAlreadyFoundItAnswersAsTheWholeDetector) {
+  const std::vector<std::uint8_t> rgb = render(Arrow::kBentLeft, false, 12.0f, 0.75f, 7);
+  const ImageView view{rgb.data(), kW, kH, kW * 3, PixelFormat::kRgb24};
+  const MarkerResult whole = detect(rgb);
+  ASSERT_EQ(seed_fill(table_, cfg_, view, work_->fill, work_->blobs), Status::kOk);
+  MarkerResult given;
+  ASSERT_EQ(find_marker(table_, cfg_, view, MarkerParams{}, *work_, given), Status::kOk);
+  ASSERT_TRUE(whole.found);
+  EXPECT_EQ(given.found, whole.found);
+  EXPECT_EQ(given.direction, whole.direction);
+  EXPECT_EQ(given.light_arrow, whole.light_arrow);
+  EXPECT_EQ(given.x0, whole.x0);
+  EXPECT_EQ(given.y1, whole.y1);
+  EXPECT_EQ(given.confidence, whole.confidence);
+}
+
 TEST_F(MarkerDetectorTest, NoArrowNoMarker) {
   EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 3)).found);  // a plain dark square
   std::vector<std::uint8_t> floor(kW * kH * 3, 140);

@@ -56,4 +56,10 @@ struct MarkerWork {
 Status detect_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
                      const MarkerParams& params, MarkerWork& work, MarkerResult& out);
 
+/// The same on a frame whose blobs `work.blobs` already holds (seed_fill() of `image` under
+/// `table`, e.g. by the line perception), so the frame is not segmented twice. Errors as
+/// detect_marker() but for the seed fill's.
+Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
+                   const MarkerParams& params, MarkerWork& work, MarkerResult& out);
+
 }  // namespace stride::vision
