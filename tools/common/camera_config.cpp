@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "cli.h"
-#include "image_io.h"
+#include "file_io.h"
 #include "yaml_text.h"
 
 namespace stride::host {

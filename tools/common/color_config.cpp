@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cli.h"
-#include "image_io.h"
+#include "file_io.h"
 #include "yaml_text.h"
 
 namespace stride::host {

@@ -15,14 +15,6 @@
 
 namespace stride::host {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw UsageError(path + ": cannot open (missing or unreadable)");
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw UsageError(path + ": read failed");
-  return data;
-}
-
 cv::Mat load_image_rgb(const std::string& path) {
   const std::string data = read_file(path);
   const auto starts = [&](const char* magic, std::size_t n) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "file_io.h"  // read_file
+
 namespace stride::host {
 
 /// Loads a PNG, JPEG or PPM file as 8-bit RGB (CV_8UC3, R first). Throws UsageError.
@@ -20,8 +22,5 @@ std::vector<std::uint8_t> load_yuyv(const std::string& path, cv::Size size);
 
 /// Encodes `image` as PNG (8- or 16-bit grey, or 3-channel BGR) and writes it atomically.
 void write_png(const std::string& path, const cv::Mat& image);
-
-/// Reads a whole file. Throws UsageError naming the path when it cannot.
-std::string read_file(const std::string& path);
 
 }  // namespace stride::host
