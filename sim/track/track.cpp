@@ -133,11 +133,96 @@ Track::Spec builtin_s_curve() {
   return spec;
 }
 
-// Name -> builder. Adding a built-in (e.g. issue 8's "hurocup") is one line here.
+// The full marathon (method.md §11) and the hurocup lap that makes it in 15 laps.
+constexpr double kMarathonM = 421.95;
+constexpr int kHurocupLapsPerMarathon = 15;
+
+// A closed lap of 28.13 m (421.95 m / 15) on a 9 x 6.2 m patch, counter-clockwise from (0, 0)
+// heading +x, within the laws: turns of 1.0-1.2 m radius, corners of 90 deg only at the gaps,
+// gaps of 1.5 m (forward, dark marker), 1.0 m (left, light marker) and 1.0 m (right, dark
+// marker), legs at least 3 m apart. The turns add up to 360 deg: four left quarter arcs, a
+// left and a right corner. Outline (x, y in m):
+//   (0,0) -> 2 -> forward gap -> (4.5,0) ) r 1.2 up to (5.7,6.2) -> left gap -> west to (1.05,6.2)
+//   ) r 1.2 down to (-0.15,3.8) -> right gap -> west to (-2.15,3.8) ) r 1.0 down to (-3.15,1.2)
+//   ) r 1.2 -> east along y = 0 back to the start.
+Track::Spec builtin_hurocup() {
+  Track::Spec spec;
+  spec.name = "hurocup";
+  const auto straight = [](double length_m) {
+    Segment s;
+    s.kind = Segment::Kind::kStraight;
+    s.length_m = length_m;
+    return s;
+  };
+  const auto left_arc = [](double radius_m) {
+    Segment s;
+    s.kind = Segment::Kind::kArc;
+    s.radius_m = radius_m;
+    s.angle_rad = 90.0 * kDeg;
+    return s;
+  };
+  const auto gap = [&spec](double length_m, MarkerDirection direction, bool dark) {
+    Segment s;
+    s.kind = Segment::Kind::kGap;
+    s.length_m = length_m;
+    Marker m;
+    m.direction = direction;
+    m.dark_square = dark;
+    spec.gap_markers.push_back(m);
+    return s;
+  };
+  // The top leg's length `c` sets the lap's length; the closing leg along y = 0 is then c - 1.7
+  // (x closes), and the lap is 13.6 m of fixed straights and gaps + 2c + arcs of 2.3 pi m.
+  const double lap_m = kMarathonM / kHurocupLapsPerMarathon;
+  const double c = 0.5 * (lap_m - 13.6 - 2.3 * kPi);
+  spec.segments = {straight(2.0),    gap(1.5, MarkerDirection::kForward, true),
+                   straight(1.0),    left_arc(1.2),
+                   straight(5.0),    gap(1.0, MarkerDirection::kLeft, false),
+                   straight(c),      left_arc(1.2),
+                   straight(1.2),    gap(1.0, MarkerDirection::kRight, true),
+                   straight(1.0),    left_arc(1.0),
+                   straight(1.6),    left_arc(1.2),
+                   straight(c - 1.7)};
+  return spec;
+}
+
+// Name -> builder. Adding a built-in is one line here.
 const std::map<std::string, std::function<Track::Spec()>>& builtins() {
   static const std::map<std::string, std::function<Track::Spec()>> table = {
-      {"circle", builtin_circle}, {"straight", builtin_straight}, {"s-curve", builtin_s_curve}};
+      {"circle", builtin_circle},
+      {"straight", builtin_straight},
+      {"s-curve", builtin_s_curve},
+      {"hurocup", builtin_hurocup}};
   return table;
+}
+
+std::string builtin_list() {
+  std::string names;
+  for (const auto& entry : builtins()) names += (names.empty() ? "" : ", ") + entry.first;
+  return names;
+}
+
+void check_laps(int laps) {
+  if (laps < 1 || laps > Track::kMaxLaps) {
+    throw UsageError("--laps: must be 1.." + std::to_string(Track::kMaxLaps) + ", not " +
+                     std::to_string(laps));
+  }
+}
+
+constexpr const char* kLapsSuffix = ":laps=";
+
+// "NAME:laps=N" -> NAME, N (strict digits); false when `text` has no such suffix.
+bool split_laps(const std::string& text, std::string& name, int& laps) {
+  const std::size_t at = text.rfind(kLapsSuffix);
+  if (at == std::string::npos) return false;
+  const std::string digits = text.substr(at + std::string(kLapsSuffix).size());
+  if (digits.empty() || digits.size() > 6 ||
+      digits.find_first_not_of("0123456789") != std::string::npos) {
+    throw UsageError("--laps: '" + digits + "' in '" + text + "' is not a whole number of laps");
+  }
+  name = text.substr(0, at);
+  laps = std::stoi(digits);
+  return true;
 }
 
 }  // namespace
@@ -325,22 +410,66 @@ std::vector<std::string> Track::builtin_names() {
   return names;
 }
 
-Track Track::load(const std::string& name_or_file, bool strict,
-                  std::vector<std::string>* warnings) {
+std::string Track::with_laps(const std::string& name_or_file, int laps) {
+  check_laps(laps);
+  return laps == 1 ? name_or_file : name_or_file + kLapsSuffix + std::to_string(laps);
+}
+
+Track Track::load(const std::string& name_or_file, bool strict, std::vector<std::string>* warnings,
+                  int laps) {
+  check_laps(laps);
   const bool is_builtin = builtins().count(name_or_file) != 0;
   if (!is_builtin) {
     std::ifstream probe(name_or_file);
     if (!probe) {
+      std::string base;
+      int more = 1;
+      if (split_laps(name_or_file, base, more)) {
+        check_laps(more);
+        if (static_cast<long>(more) * laps > kMaxLaps) check_laps(kMaxLaps + 1);
+        return load(base, strict, warnings, more * laps);
+      }
       throw UsageError("--track: '" + name_or_file +
-                       "' is neither a readable file nor a built-in (circle, straight, s-curve)");
+                       "' is neither a readable file nor a built-in (" + builtin_list() + ")");
     }
   }
   Track track = is_builtin ? builtin(name_or_file) : from_file(name_or_file);
+  if (laps != 1) track = track.repeat(laps);
   const LawReport report = track.check_laws();
   for (const auto& breach : report.breaches) {
     if (strict) throw UsageError(track.name() + ": breaks the marathon laws: " + breach);
     if (warnings != nullptr) warnings->push_back(track.name() + ": " + breach);
   }
+  return track;
+}
+
+Track Track::repeat(int laps) const {
+  check_laps(laps);
+  if (laps_ != 1) throw UsageError("--laps: " + name_ + " is already a repeated track");
+  const Pose2 end = pose_at(length_m_);
+  const double turn = std::remainder(end.heading_rad - start_.heading_rad, 2.0 * kPi);
+  if (!closed_ || std::abs(turn) > 1e-6 || finish_s_m_ < length_m_ - 1e-9) {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "--laps: " << name_ << " is not a closed lap (it ends "
+        << std::hypot(end.x_m - start_.x_m, end.y_m - start_.y_m) << " m from its start, turned "
+        << turn / kDeg << " deg"
+        << (finish_s_m_ < length_m_ - 1e-9 ? ", finishing before its end)" : ")");
+    throw UsageError(msg.str());
+  }
+  if (laps == 1) return *this;
+  Spec spec;
+  spec.name = name_ + " x" + std::to_string(laps);
+  spec.line_width_m = line_width_m_;
+  spec.line_rgb = line_rgb_;
+  spec.floor_rgb = floor_rgb_;
+  spec.start = start_;
+  for (int lap = 0; lap < laps; ++lap) {
+    spec.segments.insert(spec.segments.end(), segments_.begin(), segments_.end());
+    spec.gap_markers.insert(spec.gap_markers.end(), markers_.begin(), markers_.end());
+  }
+  Track track = from_spec(spec);
+  track.laps_ = laps;
   return track;
 }
 
@@ -424,7 +553,7 @@ LawReport Track::check_laws() const {
   if (line_width_m_ < kMinLineWidthM - 1e-9 || line_width_m_ > kMaxLineWidthM + 1e-9) {
     add("line width " + std::to_string(line_width_m_) + " m is outside 0.04-0.08 m");
   }
-  for (std::size_t i = 0; i < segments_.size(); ++i) {
+  for (std::size_t i = 0; i < segments_.size() / static_cast<std::size_t>(laps_); ++i) {
     const Segment& seg = segments_[i];
     const std::string where = "segment " + std::to_string(i);
     if (seg.kind == Segment::Kind::kArc && seg.radius_m < kMinTurnRadiusM - 1e-9) {
@@ -442,7 +571,8 @@ LawReport Track::check_laws() const {
   // samples closer than 1 m whose arc-length separation (around the loop, if closed) exceeds
   // 2.5 m (with turns of at least 1 m radius, nearer samples are the same stretch of line).
   const double step = 0.05;
-  const std::size_t n = static_cast<std::size_t>(std::ceil(length_m_ / step)) + 1;
+  const double lap_m = lap_length_m();
+  const std::size_t n = static_cast<std::size_t>(std::ceil(lap_m / step)) + 1;
   std::vector<Pose2> pts(n);
   for (std::size_t k = 0; k < n; ++k) pts[k] = pose_at(static_cast<double>(k) * step);
   std::unordered_map<std::int64_t, std::vector<std::size_t>> grid;
@@ -464,7 +594,7 @@ LawReport Track::check_laws() const {
         for (const std::size_t j : it->second) {
           if (j <= k) continue;
           double sep = static_cast<double>(j - k) * step;
-          if (closed_) sep = std::min(sep, length_m_ - sep);
+          if (closed_) sep = std::min(sep, lap_m - sep);
           if (sep <= 2.5) continue;
           const double d = std::hypot(pts[k].x_m - pts[j].x_m, pts[k].y_m - pts[j].y_m);
           if (d < worst) {

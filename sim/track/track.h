@@ -69,15 +69,24 @@ class Track {
   static Track from_yaml(const std::string& text, const std::string& source);
   /// Reads and parses a track file.
   static Track from_file(const std::string& path);
-  /// A built-in track: "circle" (6.2 m, the paper's test), "straight", "s-curve".
-  /// Throws UsageError for an unknown name.
+  /// A built-in track: "circle" (6.2 m, the paper's test), "straight", "s-curve", "hurocup"
+  /// (a 28.13 m lap within the marathon laws with a gap of each marker direction; 15 laps are
+  /// the full 421.95 m). Throws UsageError for an unknown name.
   static Track builtin(const std::string& name);
   /// The names builtin() knows.
   static std::vector<std::string> builtin_names();
-  /// A built-in name or a file path. The law check runs: breaches go to `warnings` (if given),
-  /// or are thrown as UsageError when `strict`.
+  /// A built-in name or a file path, walked `laps` times (repeat()). The law check runs:
+  /// breaches go to `warnings` (if given), or are thrown as UsageError when `strict`.
+  /// `name_or_file` may also be a with_laps() text, "NAME:laps=N" (a file or built-in of that
+  /// exact name wins); its laps multiply `laps`.
   static Track load(const std::string& name_or_file, bool strict,
-                    std::vector<std::string>* warnings = nullptr);
+                    std::vector<std::string>* warnings = nullptr, int laps = 1);
+  /// The text that makes load() walk `name_or_file` `laps` times ("NAME:laps=N"; the name
+  /// itself for one lap): how `--laps N` reaches a loader that takes only a track name.
+  /// Throws UsageError ("--laps: ...") for laps outside 1..kMaxLaps.
+  static std::string with_laps(const std::string& name_or_file, int laps);
+  /// Most laps repeat() makes: 100 laps of hurocup are 2.8 km, well past the marathon's 421.95 m.
+  static constexpr int kMaxLaps = 100;
 
   /// Builds a track from parts (what the YAML and the built-ins do). `segments` need only
   /// kind, length_m, radius_m, angle_rad and, for gaps, `gap_markers` in the same order.
@@ -108,6 +117,16 @@ class Track {
   double finish_s_m() const { return finish_s_m_; }
   /// True when the end meets the start (a loop such as the circle).
   bool closed() const { return closed_; }
+  /// How many times the lap is walked (repeat()); 1 for a plain track.
+  int laps() const { return laps_; }
+  /// Arc length of one lap (the whole track when laps() is 1).
+  double lap_length_m() const { return length_m_ / laps_; }
+
+  /// The same closed lap walked `laps` times in a row: one track `laps` times as long, its
+  /// gaps and markers repeated, finished at the end of the last lap. Throws UsageError
+  /// ("--laps: ...") for laps outside 1..kMaxLaps, for an open track (its end is not its
+  /// start, heading included) or for a repeated one.
+  Track repeat(int laps) const;
 
   /// Centre-line pose at arc length s (clamped to [0, length]).
   Pose2 pose_at(double s_m) const;
@@ -121,6 +140,7 @@ class Track {
   double lateral_offset_m(double x_m, double y_m, double s_m) const;
 
   /// Checks the laws of method.md §11 (line width, turn radius, corners, gaps, separation).
+  /// A repeated track is checked over one lap: its laps lie on each other by design.
   LawReport check_laws() const;
 
   /// Axis-aligned bounds of the centre line, inflated by `margin_m`: {xmin, ymin, xmax, ymax}.
@@ -137,6 +157,7 @@ class Track {
   double length_m_ = 0.0;
   double finish_s_m_ = 0.0;
   bool closed_ = false;
+  int laps_ = 1;
 };
 
 /// Nearest point of one segment to (x, y): distance and arc length along it (0..length).

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
 
 #include "cli.h"
 
@@ -140,8 +143,142 @@ TEST(Track, ProgressAndFinishOnTheCircle) {
   EXPECT_NEAR(progress.s_m(), 6.2, 0.03);
 }
 
+TEST(Track, HurocupIsALapWithinTheLawsWithAGapOfEachDirection) {
+  const Track t = Track::builtin("hurocup");
+  const LawReport laws = t.check_laws();
+  EXPECT_TRUE(laws.ok()) << (laws.ok() ? "" : laws.breaches[0]);
+  EXPECT_NO_THROW(Track::load("hurocup", true));  // --strict
+  EXPECT_TRUE(t.closed());
+  const Pose2 end = t.pose_at(t.length_m());
+  EXPECT_NEAR(std::remainder(end.heading_rad - t.start().heading_rad, 2 * kPi), 0.0, 1e-9);
+  EXPECT_NEAR(t.length_m(), 421.95 / 15, 1e-9);
+  EXPECT_NEAR(t.finish_s_m(), t.length_m(), 1e-12);
+  EXPECT_EQ(t.laps(), 1);
+  // A kid-size field: a lap of 15-30 m on a patch of at most 12 x 10 m.
+  const auto b = t.bounds(0.0);
+  EXPECT_LT(b[2] - b[0], 12.0);
+  EXPECT_LT(b[3] - b[1], 10.0);
+  int directions[3] = {0, 0, 0};
+  bool dark = false, light = false;
+  for (const Marker& m : t.markers()) {
+    ++directions[static_cast<int>(m.direction)];
+    (m.dark_square ? dark : light) = true;
+  }
+  EXPECT_GE(directions[static_cast<int>(MarkerDirection::kForward)], 1);
+  EXPECT_GE(directions[static_cast<int>(MarkerDirection::kLeft)], 1);
+  EXPECT_GE(directions[static_cast<int>(MarkerDirection::kRight)], 1);
+  EXPECT_TRUE(dark && light);  // both polarities of the laws
+  // Each gap's line resumes `length` m away in the marker's direction; no gap exceeds 2 m; no
+  // arc is tighter than 1 m.
+  std::size_t gap = 0;
+  for (const Segment& seg : t.segments()) {
+    if (seg.kind == Segment::Kind::kArc) {
+      EXPECT_GE(seg.radius_m, 1.0);
+      EXPECT_LE(std::abs(seg.angle_rad), kPi / 2 + 1e-9);
+    }
+    if (seg.kind != Segment::Kind::kGap) continue;
+    EXPECT_LE(seg.length_m, 2.0);
+    const Marker& m = t.markers()[gap++];
+    const double turn = std::remainder(seg.start.heading_rad - m.pose.heading_rad, 2 * kPi);
+    const double want = m.direction == MarkerDirection::kLeft    ? kPi / 2
+                        : m.direction == MarkerDirection::kRight ? -kPi / 2
+                                                                 : 0.0;
+    EXPECT_NEAR(turn, want, 1e-9);
+    EXPECT_GT(t.distance_to_paint_m(m.pose.x_m, m.pose.y_m), 0.05);  // the marker is off paint
+  }
+  EXPECT_EQ(gap, t.markers().size());
+}
+
+TEST(Track, LapsMultiplyTheLength) {
+  const Track one = Track::builtin("hurocup");
+  const Track full = Track::load("hurocup", true, nullptr, 15);
+  EXPECT_NEAR(full.length_m(), 421.95, 1e-9);  // the marathon's distance
+  EXPECT_NEAR(full.finish_s_m(), 421.95, 1e-9);
+  EXPECT_NEAR(full.lap_length_m(), one.length_m(), 1e-9);
+  EXPECT_EQ(full.laps(), 15);
+  EXPECT_EQ(full.markers().size(), 15 * one.markers().size());
+  EXPECT_EQ(full.segments().size(), 15 * one.segments().size());
+  EXPECT_TRUE(full.check_laws().ok());  // the laps lie on each other: one lap is checked
+  for (int lap = 0; lap <= 15; ++lap) {
+    const Pose2 p = full.pose_at(lap * one.length_m());
+    EXPECT_NEAR(p.x_m, one.start().x_m, 1e-6) << lap;
+    EXPECT_NEAR(p.y_m, one.start().y_m, 1e-6) << lap;
+  }
+  // The same markers, lap after lap.
+  for (std::size_t k = 0; k < full.markers().size(); ++k) {
+    const Marker& a = full.markers()[k];
+    const Marker& b = one.markers()[k % one.markers().size()];
+    EXPECT_EQ(a.direction, b.direction);
+    EXPECT_NEAR(a.pose.x_m, b.pose.x_m, 1e-6);
+    EXPECT_NEAR(a.pose.y_m, b.pose.y_m, 1e-6);
+  }
+  // The text form that --laps hands to a loader taking only a name.
+  EXPECT_EQ(Track::with_laps("hurocup", 1), "hurocup");
+  const Track text = Track::load(Track::with_laps("hurocup", 3), true);
+  EXPECT_NEAR(text.length_m(), 3 * one.length_m(), 1e-9);
+  EXPECT_NEAR(Track::load(Track::with_laps("hurocup", 2), true, nullptr, 3).length_m(),
+              6 * one.length_m(), 1e-9);
+  // The circle repeats too (its breach reported once, not once a lap).
+  std::vector<std::string> warnings;
+  EXPECT_NEAR(Track::load("circle", false, &warnings, 4).length_m(), 4 * 6.2, 1e-9);
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
+TEST(Track, ProgressCountsLapAfterLapAndFinishesOnlyAtTheLast) {
+  const Track t = Track::load("hurocup", true, nullptr, 3);
+  ProgressTracker progress(t);
+  const double step = 0.05;
+  for (double s = 0.0; s <= t.length_m() + 1e-9; s += step) {
+    // 3 cm beside the line (across the gaps too, where the centre line is virtual).
+    const Pose2 p = t.pose_at(s);
+    progress.update(p.x_m - 0.03 * std::sin(p.heading_rad), p.y_m + 0.03 * std::cos(p.heading_rad));
+    if (s < t.length_m() - 0.1) {
+      ASSERT_FALSE(progress.finished()) << s;
+      EXPECT_NEAR(progress.s_m(), s, 0.06) << s;
+    }
+  }
+  progress.update(t.start().x_m, t.start().y_m);
+  EXPECT_TRUE(progress.finished());
+  EXPECT_NEAR(progress.s_m(), t.length_m(), 0.06);
+}
+
+TEST(Track, BadLapsAreOneClearError) {
+  const auto message = [](const std::function<void()>& f) {
+    try {
+      f();
+    } catch (const stride::host::UsageError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  for (const int bad : {0, -1, -100, Track::kMaxLaps + 1, 1000000}) {
+    const std::string m = message([&] { (void)Track::load("hurocup", false, nullptr, bad); });
+    EXPECT_EQ(m.rfind("--laps: must be 1..", 0), 0u) << bad << ": " << m;
+    EXPECT_NE(m.find(std::to_string(bad)), std::string::npos) << m;
+    EXPECT_EQ(message([&] { (void)Track::with_laps("hurocup", bad); }).rfind("--laps:", 0), 0u);
+  }
+  for (const char* text : {"hurocup:laps=", "hurocup:laps=x", "hurocup:laps=-2", "hurocup:laps=0",
+                           "hurocup:laps=99999999", "hurocup:laps=2.5"}) {
+    const std::string m = message([&] { (void)Track::load(text, false); });
+    EXPECT_EQ(m.rfind("--laps:", 0), 0u) << text << ": " << m;
+  }
+  // The product of both counts is bounded too.
+  EXPECT_EQ(
+      message([&] { (void)Track::load("hurocup:laps=50", false, nullptr, 3); }).rfind("--laps:", 0),
+      0u);
+  // An open course has no laps.
+  const std::string open = message([&] { (void)Track::load("straight", false, nullptr, 2); });
+  EXPECT_NE(open.find("not a closed lap"), std::string::npos) << open;
+  EXPECT_EQ(open.rfind("--laps:", 0), 0u) << open;
+  EXPECT_NE(message([&] { (void)Track::load("nowhere:laps=2", false); }).find("nowhere"),
+            std::string::npos);
+  EXPECT_NE(message([&] { (void)Track::load("moon", false); }).find("hurocup"),
+            std::string::npos);  // the unknown-name error lists the built-ins
+}
+
 TEST(Track, BuiltinsAreKnown) {
-  EXPECT_EQ(Track::builtin_names().size(), 3u);
+  EXPECT_EQ(Track::builtin_names().size(), 4u);
+  EXPECT_TRUE(Track::builtin("hurocup").check_laws().ok());
   EXPECT_THROW(Track::builtin("moon"), stride::host::UsageError);
   EXPECT_TRUE(Track::builtin("straight").check_laws().ok());
 }
