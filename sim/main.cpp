@@ -385,9 +385,18 @@ int main(int argc, char** argv) {
   marathon->add_option("--video", run.video, "Also write an MJPEG AVI: top view + camera view");
   marathon->add_flag("--strict", run.strict, "Treat a breach of the marathon laws as an error");
   marathon->add_flag("!--no-planner", run.use_planner, "Play the decision's motions directly");
-  marathon->add_option("--tilt-gain", run.tilt_gain, "On-line tilt correction gain (default 0: off)");
+  marathon->add_option("--tilt-gain", run.tilt_gain,
+                       "On-line tilt correction gain (default 0: off)");
   marathon->add_option("--command-period", run.command_period_s,
                        "Servo controller command period, s (default 0.02)");
+  marathon
+      ->add_option("--look-ahead", run.look_ahead_s,
+                   "Look and decide this long before a motion ends, s (default 0: after it)")
+      ->check(CLI::Range(0.0, 2.0));
+  marathon
+      ->add_option("--settle", run.settle_s,
+                   "Stand this long before looking when idle, s (default 0.3)")
+      ->check(CLI::Range(0.0, 2.0));
   marathon->callback([&] {
     run.progress = isatty(STDERR_FILENO) != 0;
     const stride::sim::MarathonResult r = stride::sim::run_marathon(run);

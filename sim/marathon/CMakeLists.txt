@@ -2,5 +2,5 @@
 # -> gait -> HAL -> ODE, with the referee and the outputs.
 add_library(stride_marathon STATIC marathon.cpp top_view.cpp)
 target_include_directories(stride_marathon PUBLIC ${PROJECT_SOURCE_DIR}/sim)
-target_link_libraries(stride_marathon PUBLIC stride_simulation stride_render stride_host
+target_link_libraries(stride_marathon PUBLIC stride_simulation stride_render stride_host stride_hal_linux
                                       PRIVATE stride_warnings)

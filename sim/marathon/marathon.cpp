@@ -13,22 +13,19 @@
 
 #include "camera_config.h"
 #include "cli.h"
-#include "color_config.h"
 #include "marathon/top_view.h"
+#include "marathon_setup.h"
+#include "marathon_telemetry.h"
 #include "motion_library.h"
 #include "render/render.h"
 #include "robot/urdf_loader.h"
 #include "robot_model_urdf.h"
-#include "stride/decision/line_perception.h"
-#include "stride/decision/marathon_controller.h"
-#include "stride/decision_t.hpp"
 #include "stride/gait/energy.h"
-#include "stride/gait/keyframe_player.h"
+#include "stride/hal/linux/monotonic_clock.h"
+#include "stride/hal/marathon_loop.h"
 #include "stride/imu_t.hpp"
-#include "stride/plan_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
-#include "stride/vision_t.hpp"
 #include "telemetry.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
@@ -41,18 +38,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
 constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
 constexpr double kWarningM = 0.30;  // the paper's yellow band, for the referee's marks
-
-// The intent each library motion name carries out (decision::Intent order).
-struct IntentName {
-  decision::Intent intent;
-  const char* motion;
-};
-constexpr IntentName kIntentNames[] = {
-    {decision::Intent::kForward, "forward"},        {decision::Intent::kTurnLeft, "turn_left"},
-    {decision::Intent::kTurnRight, "turn_right"},   {decision::Intent::kSideLeft, "left"},
-    {decision::Intent::kSideRight, "right"},        {decision::Intent::kCurveLeft, "curve_left"},
-    {decision::Intent::kCurveRight, "curve_right"},
-};
 
 double yaw_of(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
@@ -75,129 +60,6 @@ vision::CameraPose calibrate_camera(const Simulation& sim, int camera_frame) {
   robot.position_m = to_robot * offset;
   robot.optical_to_ground = to_robot * world.optical_to_ground;
   return robot;
-}
-
-// The motions the marathon may play, as the planner's table. A motion whose energy has been
-// measured by `stride-sim motion --update` has been walked in the simulator (it refuses to
-// record a motion that fell): only those are played. A library with none measured is played
-// whole, durations standing in for the energies, so the planner picks the quickest sequence.
-struct Library {
-  std::unique_ptr<gait::MotionLibrary> motions;
-  std::vector<planner::BasicMotion> table;
-  std::vector<std::size_t> library_index;  // table entry -> index in `motions`
-  bool energies = false;                   // the table's costs are measured energies
-  const gait::Motion& motion(std::int16_t entry) const {
-    return motions->motions[library_index[static_cast<std::size_t>(entry)]];
-  }
-};
-
-Library load_library(const std::string& path) {
-  Library lib;
-  lib.motions = host::load_motion_library(path);
-  for (std::size_t k = 0; k < lib.motions->count; ++k) {
-    lib.energies = lib.energies || lib.motions->motions[k].has_energy;
-  }
-  for (std::size_t k = 0; k < lib.motions->count; ++k) {
-    const gait::Motion& m = lib.motions->motions[k];
-    if (lib.energies && !m.has_energy) continue;
-    lib.table.push_back({m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                         m.duration_s, lib.energies ? m.energy : m.duration_s});
-    lib.library_index.push_back(k);
-  }
-  return lib;
-}
-
-decision::ControllerConfig make_controller(const Library& lib, bool use_planner,
-                                           const std::string& path) {
-  decision::ControllerConfig config;
-  config.intent_motion.fill(decision::kNoMotion);
-  for (const IntentName& in : kIntentNames) {
-    for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
-      if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, in.motion)) {
-        config.intent_motion[static_cast<std::size_t>(in.intent)] =
-            static_cast<std::int16_t>(entry);
-      }
-    }
-  }
-  // Without curve steps the turns stand in for them.
-  auto& slot = config.intent_motion;
-  const auto at = [](decision::Intent i) { return static_cast<std::size_t>(i); };
-  if (slot[at(decision::Intent::kCurveLeft)] == decision::kNoMotion) {
-    slot[at(decision::Intent::kCurveLeft)] = slot[at(decision::Intent::kTurnLeft)];
-  }
-  if (slot[at(decision::Intent::kCurveRight)] == decision::kNoMotion) {
-    slot[at(decision::Intent::kCurveRight)] = slot[at(decision::Intent::kTurnRight)];
-  }
-  const std::int16_t fwd = slot[at(decision::Intent::kForward)];
-  if (fwd == decision::kNoMotion) {
-    throw UsageError(path + ": has no (measured) 'forward' motion");
-  }
-  const std::int16_t turn = slot[at(decision::Intent::kTurnLeft)];
-  config.decision.forward_step_m = std::max(0.01f, lib.table[static_cast<std::size_t>(fwd)].dx_m);
-  if (turn != decision::kNoMotion) {
-    const float dtheta = std::fabs(lib.table[static_cast<std::size_t>(turn)].dtheta_rad);
-    if (dtheta > 0.01f) {
-      config.decision.gap_turn_cycles =
-          static_cast<std::uint16_t>(std::lround(0.5 * kPi / static_cast<double>(dtheta)));
-      // A lost line is searched for over at most ~75 deg of turning: more, and the robot could
-      // find the line again facing back the way it came.
-      config.decision.search_cycles_max = static_cast<std::uint16_t>(
-          std::max(1L, std::lround(75.0 * kPi / 180.0 / static_cast<double>(dtheta))));
-    }
-  }
-  config.use_planner = use_planner;
-  config.plan.horizon = 3;
-  // Aim about one long motion ahead along the line.
-  config.decision.lookahead_m = std::max(0.2f, lib.table[static_cast<std::size_t>(fwd)].dx_m);
-  config.plan.pos_tol_m = 0.05f;
-  config.plan.angle_tol_rad = static_cast<float>(12.0 * kPi / 180.0);
-  return config;
-}
-
-std::int8_t lcm_action(decision::Intent intent, decision::Mode mode) {
-  if (mode == decision::Mode::kSearch) return decision_t::ACTION_SEARCH;
-  switch (intent) {
-    case decision::Intent::kForward: return decision_t::ACTION_FORWARD;
-    case decision::Intent::kTurnLeft: return decision_t::ACTION_TURN_LEFT;
-    case decision::Intent::kTurnRight: return decision_t::ACTION_TURN_RIGHT;
-    case decision::Intent::kSideLeft: return decision_t::ACTION_SIDE_LEFT;
-    case decision::Intent::kSideRight: return decision_t::ACTION_SIDE_RIGHT;
-    case decision::Intent::kCurveLeft: return decision_t::ACTION_CURVE_LEFT;
-    case decision::Intent::kCurveRight: return decision_t::ACTION_CURVE_RIGHT;
-    case decision::Intent::kStop: return decision_t::ACTION_STOP;
-  }
-  return decision_t::ACTION_STOP;
-}
-
-vision_t vision_message(const Simulation& sim, int frame, double process_ms,
-                        const decision::Perception& p, const vision::BlobList& blobs) {
-  vision_t m{};
-  m.utime = utime(sim);
-  m.frame_number = frame;
-  m.process_time_ms = static_cast<float>(process_ms);
-  m.line_found = p.line.found;
-  m.line_offset_m = p.line.offset_m;
-  m.line_angle_rad = p.line.heading_rad;
-  m.curve_angle_rad = p.line.curve_rad;
-  m.finish_seen = false;
-  m.blob_count = static_cast<std::int16_t>(blobs.count);
-  const std::size_t used = std::min<std::size_t>(blobs.count, 8);
-  m.blob_used = static_cast<std::int16_t>(used);
-  for (std::size_t k = 0; k < used; ++k) {
-    const vision::Blob& b = blobs.blobs[k];
-    m.blob_color[k] = static_cast<std::int8_t>(b.color);
-    m.blob_n_high_px[k] = static_cast<std::int32_t>(b.n_high);
-    m.blob_n_low_px[k] = static_cast<std::int32_t>(b.n_low);
-    m.blob_lambda[k] = b.lambda;
-    m.blob_accepted[k] = b.accepted;
-    const std::int16_t box[4] = {static_cast<std::int16_t>(b.x0), static_cast<std::int16_t>(b.y0),
-                                 static_cast<std::int16_t>(b.x1), static_cast<std::int16_t>(b.y1)};
-    for (int c = 0; c < 4; ++c) m.blob_box_px[k][c] = box[c];
-    m.blob_centroid_px[k][0] = b.cx_px;
-    m.blob_centroid_px[k][1] = b.cy_px;
-    m.blob_orientation_rad[k] = b.orientation_rad;
-  }
-  return m;
 }
 
 // Bodies of the feet: the children of the ankle-roll joints.
@@ -238,20 +100,10 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   }
   const int camera_frame = model.find_frame("camera_link");
   if (camera_frame < 0) throw UsageError(options.robot + ": has no camera_link");
-  const Library lib = load_library(options.motions);
+  const host::MarathonLibrary lib = host::load_marathon_library(options.motions);
   const decision::ControllerConfig controller =
-      make_controller(lib, options.use_planner, options.motions);
-  const planner::MotionTable table{lib.table.data(), lib.table.size()};
+      host::make_marathon_controller(lib, options.use_planner, options.motions);
   result.measured_energies = lib.energies;
-  if (decision::validate(controller, table) != Status::kOk) {
-    throw UsageError(options.motions + ": motions unusable by the marathon controller");
-  }
-  const host::ColorConfigFile colors = host::load_color_config(options.colors);
-  const std::size_t line_color = colors.index_of("line", "--colors");
-  auto color_table = std::make_unique<vision::ColorTable>();
-  if (vision::build_color_table(colors.config, *color_table) != Status::kOk) {
-    throw UsageError(options.colors + ": colour configuration rejected by the core");
-  }
   const host::CameraConfig camera = host::load_camera_config(options.camera);
   const vision::CameraIntrinsics intrinsics =
       camera.scaled_to(options.camera_width_px, options.camera_height_px);
@@ -261,7 +113,8 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   world.seed = options.seed;
   world.servo.command_period_s = options.command_period_s;
   Simulation sim(model, world);
-  const gait::Motion& forward = lib.motion(controller.intent_motion[0]);
+  const gait::Motion& forward =
+      lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
   JointArray<float> pose0 = forward.keyframes[0].angle_rad;
   std::vector<double> q0(model.joints.size(), 0.0);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
@@ -278,40 +131,34 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   SimTiltSensor tilt_sensor(sim);
   SimCamera head_camera(sim, renderer, intrinsics);
 
-  decision::PerceptionConfig perception;
-  perception.table = color_table.get();
-  perception.colors = &colors.config;
-  perception.line_color = static_cast<std::uint8_t>(line_color);
-  perception.intrinsics = intrinsics;
-  perception.camera = calibrate_camera(sim, camera_frame);
-  perception.detect_markers = !track.markers().empty();
-  if (perception.detect_markers) {
-    perception.marker.dark_color =
-        static_cast<std::uint8_t>(colors.index_of("marker_dark", "--colors"));
-    perception.marker.light_color =
-        static_cast<std::uint8_t>(colors.index_of("marker_light", "--colors"));
-  }
-  if (decision::validate(perception) != Status::kOk) {
-    throw UsageError(options.camera + ": camera model unusable for the line perception");
-  }
+  const auto vision_setup =
+      host::make_marathon_vision(options.colors, intrinsics, calibrate_camera(sim, camera_frame),
+                                 !track.markers().empty(), options.camera);
+  hal::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
+      lib, controller, *vision_setup, kControlPeriodS, options.motions);
+  loop_config.settle_s = static_cast<float>(options.settle_s);
+  loop_config.look_ahead_s = static_cast<float>(options.look_ahead_s);
+  loop_config.tilt_correction.gain_pitch = loop_config.tilt_correction.gain_roll =
+      static_cast<float>(options.tilt_gain);
   auto work = std::make_unique<decision::PerceptionWork>();
   std::vector<std::uint8_t> frame_bytes(
       static_cast<std::size_t>(intrinsics.width_px * intrinsics.height_px * 3));
+  const hal::FrameBuffer frame_buffer{frame_bytes.data(), frame_bytes.size()};
+  hal::MonotonicClock wall_clock;
+  hal::MarathonLoop loop(gait_model, loop_config, head_camera, tilt_sensor, servos, wall_clock,
+                         frame_buffer, *work);
+  if (loop.validate() != Status::kOk) {
+    throw UsageError(options.motions + ": motions unusable by the marathon loop");
+  }
+  loop.reset(pose0);
 
   make_directory(options.out_dir);
   host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
                                                     : options.lcm_url);
   VideoRecorder video(options.video, track, intrinsics);
 
-  gait::PlayerParams player_params;
-  player_params.control_period_s = kControlPeriodS;
-  gait::KeyframePlayer player(gait_model, player_params);
-  player.reset(pose0);
   gait::EnergyMeter meter;
-  gait::TiltCorrection tilt_correction;
-  tilt_correction.gain_pitch = tilt_correction.gain_roll = static_cast<float>(options.tilt_gain);
   ProgressTracker referee(track);
-  decision::MarathonState state;
   const auto feet = foot_bodies(model);
   std::array<bool, 2> foot_down{true, true};
   const double weight_n = 9.81 * model.total_mass_kg();
@@ -320,7 +167,6 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const double t0 = sim.time_s();
   int frame = 0;
   double next_progress = 0.0, next_sample = 0.0, finish_time = -1.0;
-  double idle_since = -1.0;  // when the player last ran out of motion
   bool running = true;
   cv::Mat last_view;
   while (running && sim.time_s() - t0 < options.max_seconds) {
@@ -349,94 +195,28 @@ MarathonResult run_marathon(const MarathonOptions& options) {
       break;
     }
 
-    // A decision when the last motion has been played out: look, decide, plan, play.
-    if (!player.busy() && idle_since < 0.0) idle_since = t;
-    if (!player.busy() && t - idle_since >= options.settle_s - 1e-9) {
-      idle_since = -1.0;
-      const bool finish = referee.finished();
-      hal::FrameBuffer fb{frame_bytes.data(), frame_bytes.size()};
-      hal::Tilt tilt;
-      decision::Perception seen;
-      const auto vision_start = std::chrono::steady_clock::now();
-      if (head_camera.grab(fb) == Status::kOk) {
-        const vision::ImageView view{fb.data, fb.width, fb.height, fb.width * 3,
-                                     vision::PixelFormat::kRgb24};
-        if (decision::perceive_line(perception, view, *work, seen) != Status::kOk) {
-          seen = decision::Perception{};
-        }
-      }
-      const double vision_ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - vision_start)
-              .count();
-      if (tilt_sensor.read(tilt) != Status::kOk) tilt = hal::Tilt{};
-      decision::ControllerStep step;
-      const decision::TiltCue tilt_cue{tilt.roll_rad, tilt.pitch_rad};
-      (void)decision::control_step(controller, table, state, seen.line, seen.marker, tilt_cue,
-                                   finish, step);
-      telemetry.publish(host::kChannelVision,
-                        vision_message(sim, frame, vision_ms, seen, work->vision.blobs));
-      decision_t dm{};
-      dm.utime = utime(sim);
-      dm.cycle = static_cast<std::int32_t>(state.cycles);
-      dm.action = lcm_action(step.decision.intent, step.decision.mode);
-      dm.line_offset_m = seen.line.offset_m;
-      dm.curve_angle_rad = seen.line.curve_rad;
-      dm.correction_threshold_m = controller.decision.correction_offset_m;
-      dm.warning = step.decision.warning;
-      dm.off_track = step.decision.violation;
-      dm.finished = step.decision.mode == decision::Mode::kFinished;
-      dm.line_lost = !seen.line.found;
-      telemetry.publish(host::kChannelDecision, dm);
-      if (step.planned) {
-        plan_t pm{};
-        pm.utime = dm.utime;
-        pm.cycle = dm.cycle;
-        pm.planner = plan_t::PLANNER_EXACT;
-        pm.goal_x_m = step.decision.goal_x_m;
-        pm.goal_y_m = step.decision.goal_y_m;
-        pm.goal_theta_rad = step.decision.goal_theta_rad;
-        pm.length = static_cast<std::int8_t>(step.plan.count);
-        for (std::size_t k = 0; k < step.plan.count && k < 8; ++k) {
-          pm.motion_id[k] = static_cast<std::int8_t>(step.plan.motion[k]);
-          pm.motion_energy[k] = lib.table[step.plan.motion[k]].energy;
-        }
-        pm.total_energy = step.plan.energy;
-        pm.reaches_goal = step.plan.reached;
-        pm.end_x_m = step.plan.end_pose.x_m;
-        pm.end_y_m = step.plan.end_pose.y_m;
-        pm.end_theta_rad = step.plan.end_pose.theta_rad;
-        telemetry.publish(host::kChannelPlan, pm);
-        ++result.planned_cycles;
-      }
-      if (step.decision.warning) ++result.warnings;
-      if (!seen.line.found) ++result.lost_cycles;
-      result.end_mode = decision::to_string(step.decision.mode);
+    // One control period of the loop: when a motion nears its end, look, decide, plan and
+    // queue the next; the player's targets go through the HAL's servo bus.
+    hal::LoopTick tick;
+    loop.tick(static_cast<float>(t), referee.finished(), tick);
+    if (tick.looked) {
+      host::publish_look(telemetry, utime(sim), frame, loop, loop_config, *work, tick);
+      if (tick.step.decision.warning) ++result.warnings;
+      if (!tick.seen.line.found) ++result.lost_cycles;
+      if (tick.step.planned) ++result.planned_cycles;
+      if (tick.queued) ++result.steps;
+      result.end_mode = decision::to_string(tick.step.decision.mode);
       if (video.enabled()) last_view = head_camera.last_image().clone();
       ++frame;
-      if (step.motion == decision::kNoMotion) {
-        result.finished = step.decision.mode == decision::Mode::kFinished;
-        break;
-      }
-      if (player.enqueue(lib.motion(step.motion)) != Status::kOk) {
-        throw UsageError(options.motions + ": a motion was refused by the keyframe player");
-      }
-      ++result.steps;
     }
-
-    // One control period: the gait player's targets through the HAL's servo bus.
-    JointArray<float> targets{};
-    player.tick(targets);
-    hal::Tilt balance;
-    if (options.tilt_gain != 0.0 && tilt_sensor.read(balance) == Status::kOk) {
-      std::size_t limited = 0;
-      (void)gait::apply_tilt_correction(gait_model, tilt_correction, balance.pitch_rad,
-                                        balance.roll_rad, targets, limited);
+    if (loop.stopped() && !loop.player().busy()) {
+      result.finished = loop.state().mode == decision::Mode::kFinished;
+      break;
     }
-    (void)servos.set_targets(targets, static_cast<std::uint16_t>(kControlPeriodS * 1000.0f));
     servo_cmd_t cmd{};
     cmd.utime = utime(sim);
     for (std::size_t i = 0; i < kNumJoints; ++i) {
-      cmd.target_rad[i] = targets[i];
+      cmd.target_rad[i] = tick.targets_rad[i];
       cmd.measured_rad[i] =
           static_cast<float>(sim.joint_angle(static_cast<std::size_t>(joint_map[i])));
       cmd.responding[i] = true;

@@ -43,8 +43,10 @@ struct MarathonOptions {
   // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
   // in the short-course tests (see the issue 8 note).
   double tilt_gain = 0.0;
-  // Time the robot stands between two motions before it looks and decides: lets the sway of
-  // the last motion die out (and the camera see from a still head).
+  // When the robot looks and decides (hal::MarathonLoopConfig): this long before the playing
+  // motion ends, in its final double support, so the next motion follows without a stop; and,
+  // when it stands idle (at the start), after standing this long.
+  double look_ahead_s = 0.0;
   double settle_s = 0.3;
 };
 

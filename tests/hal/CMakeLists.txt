@@ -5,6 +5,7 @@ stride_add_test(frame_test SOURCES frame_test.cpp LIBS stride_hal)
 stride_add_test(messages_test SOURCES messages_test.cpp LIBS stride_hal)
 stride_add_test(streaming_link_test SOURCES streaming_link_test.cpp LIBS stride_hal)
 stride_add_test(motion_code_link_test SOURCES motion_code_link_test.cpp LIBS stride_hal)
+stride_add_test(marathon_loop_test SOURCES marathon_loop_test.cpp LIBS stride_hal)
 
 # stride_hal_linux keeps the core's promises too: the same symbol gate on its archive.
 add_test(NAME hal_linux_symbols_no_heap_no_exceptions

@@ -1,0 +1,123 @@
+#include "stride/hal/marathon_loop.h"
+
+#include <cmath>
+
+namespace stride::hal {
+namespace {
+
+bool to_vision_format(PixelFormat format, vision::PixelFormat& out) {
+  switch (format) {
+    case PixelFormat::kRgb24: out = vision::PixelFormat::kRgb24; return true;
+    case PixelFormat::kBgr24: out = vision::PixelFormat::kBgr24; return true;
+    case PixelFormat::kYuyv: out = vision::PixelFormat::kYuyv; return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config,
+                           Camera& camera, TiltSensor& tilt_sensor, ServoBus& servos,
+                           const Clock& clock, FrameBuffer frame, decision::PerceptionWork& work)
+    : model_(model),
+      config_(config),
+      camera_(camera),
+      tilt_sensor_(tilt_sensor),
+      servos_(servos),
+      clock_(clock),
+      frame_(frame),
+      work_(work),
+      player_(model, config.player) {}
+
+Status MarathonLoop::validate() const {
+  const bool times_ok = std::isfinite(config_.look_ahead_s) && config_.look_ahead_s >= 0.0f &&
+                        std::isfinite(config_.settle_s) && config_.settle_s >= 0.0f;
+  if (!times_ok || frame_.data == nullptr) {
+    return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+  }
+  if (decision::validate(config_.controller, config_.table) != Status::kOk ||
+      decision::validate(config_.perception) != Status::kOk) {
+    return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+  }
+  for (std::size_t k = 0; k < config_.table.count; ++k) {
+    if (config_.motions[k] == nullptr || !ok(gait::validate(*config_.motions[k]))) {
+      return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+    }
+  }
+  return Status::kOk;
+}
+
+void MarathonLoop::reset(const JointArray<float>& pose_rad) {
+  player_.reset(pose_rad);
+  state_ = decision::MarathonState{};
+  looked_during_ = kNotLooked;
+  idle_since_s_ = -1.0f;
+  stopped_ = false;
+  cycles_ = 0;
+}
+
+bool MarathonLoop::time_to_look(float time_s) {
+  if (stopped_) return false;
+  const gait::Motion* playing = player_.current();
+  if (playing != nullptr) {
+    idle_since_s_ = -1.0f;
+    if (looked_during_ == player_.motions_completed()) return false;
+    return playing->duration_s - player_.motion_time_s() <= config_.look_ahead_s + 1e-4f;
+  }
+  if (idle_since_s_ < 0.0f) idle_since_s_ = time_s;
+  return time_s - idle_since_s_ >= config_.settle_s - 1e-4f;
+}
+
+void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
+  out.looked = true;
+  out.seen = decision::Perception{};
+  FrameBuffer frame = frame_;
+  out.frame_ok = camera_.grab(frame) == Status::kOk;
+  vision::PixelFormat format = vision::PixelFormat::kRgb24;
+  if (out.frame_ok && to_vision_format(frame.format, format)) {
+    const vision::ImageView view{frame.data, frame.width, frame.height,
+                                 static_cast<int>(row_bytes(frame.format, frame.width)), format};
+    const std::uint64_t start_us = clock_.now_us();
+    out.perception_status = decision::perceive_line(config_.perception, view, work_, out.seen);
+    out.perception_us = clock_.now_us() - start_us;
+    if (out.perception_status != Status::kOk) out.seen = decision::Perception{};
+  } else {
+    out.frame_ok = false;
+  }
+  if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = Tilt{};
+  const decision::TiltCue tilt_cue{out.tilt.roll_rad, out.tilt.pitch_rad};
+  out.plan_status = decision::control_step(config_.controller, config_.table, state_, out.seen.line,
+                                           out.seen.marker, tilt_cue, finish_crossed, out.step);
+  ++cycles_;
+  looked_during_ = player_.current() != nullptr ? player_.motions_completed() : kNotLooked;
+  idle_since_s_ = -1.0f;
+  if (out.step.motion == decision::kNoMotion) {
+    stopped_ = true;
+    return;
+  }
+  const auto entry = static_cast<std::size_t>(out.step.motion);
+  out.queued = entry < config_.table.count && config_.motions[entry] != nullptr &&
+               player_.enqueue(*config_.motions[entry]) == Status::kOk;
+  // A motion the player refuses cannot be walked: stand rather than guess.
+  if (!out.queued) stopped_ = true;
+}
+
+void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
+  out = LoopTick{};
+  if (time_to_look(time_s)) look(finish_crossed, out);
+  out.stopped = stopped_;
+  player_.tick(out.targets_rad);
+  const bool correcting =
+      config_.tilt_correction.gain_pitch != 0.0f || config_.tilt_correction.gain_roll != 0.0f;
+  Tilt balance;
+  if (correcting && tilt_sensor_.read(balance) == Status::kOk) {
+    std::size_t limited = 0;
+    (void)gait::apply_tilt_correction(model_, config_.tilt_correction, balance.pitch_rad,
+                                      balance.roll_rad, out.targets_rad, limited);
+  }
+  const auto move_ms =
+      static_cast<std::uint16_t>(std::lround(config_.player.control_period_s * 1000.0f));
+  out.servo_status = servos_.set_targets(out.targets_rad, move_ms);
+}
+
+}  // namespace stride::hal
