@@ -257,94 +257,217 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
                          static_cast<float>(lighting_.cast[1]),
                          static_cast<float>(lighting_.cast[2])};
 
-  for (int v = 0; v < h; ++v) {
-    auto* row = rgb.ptr<std::uint8_t>(v);
-    const float vf = static_cast<float>(v);
-    const Eigen::Vector3f rowray = B * vf + C;
-    for (int u = 0; u < w; ++u) {
-      const float uf = static_cast<float>(u);
-      const float rx = A.x() * uf + rowray.x();
-      const float ry = A.y() * uf + rowray.y();
-      const float rz = A.z() * uf + rowray.z();
-      float col[3];
-      bool floor_hit = false;
-      float gx = 0.0f, gy = 0.0f, fp = 0.0f;
-      if (rz < -1e-6f) {
-        const float t = -P.z() / rz;
-        gx = P.x() + t * rx;
-        gy = P.y() + t * ry;
-        const float r2 = rx * rx + ry * ry + rz * rz;
-        const float range = t * std::sqrt(r2);
-        if (range <= max_range) {
-          floor_hit = true;
-          // Ground footprint of one pixel (along the steepest direction).
-          fp = t * r2 / (f * -rz);
+  // The ground point, range and footprint of pixel (u, v); false above the horizon or beyond
+  // the range.
+  const auto ground_of = [&](float uf, float vf, float& gx, float& gy, float& fp) {
+    const float rx = A.x() * uf + (B.x() * vf + C.x());
+    const float ry = A.y() * uf + (B.y() * vf + C.y());
+    const float rz = A.z() * uf + (B.z() * vf + C.z());
+    if (!(rz < -1e-6f)) return false;
+    const float t = -P.z() / rz;
+    gx = P.x() + t * rx;
+    gy = P.y() + t * ry;
+    const float r2 = rx * rx + ry * ry + rz * rz;
+    if (t * std::sqrt(r2) > max_range) return false;
+    fp = t * r2 / (f * -rz);  // ground footprint of one pixel (along the steepest direction)
+    return true;
+  };
+
+  // Shading, tile by tile: a tile whose four corners see the floor sees a convex patch of it
+  // (the rays are linear in u, v), inside the circle of radius `reach` about its corners' mean.
+  // A piece, marker or patch farther than that plus its own reach cannot touch any of the
+  // tile's pixels, so it is left out of their tests; the image is the same as testing them all
+  // (RenderOptions::tile_culling = false, kept as the benchmark's and the test's reference).
+  std::vector<const PaintPiece*> tile_pieces;
+  std::vector<const MarkerPrep*> tile_markers;
+  std::vector<const Distractor*> tile_near;
+  constexpr int kTile = 16;
+  for (int v0 = 0; v0 < h; v0 += kTile) {
+    const int v1 = std::min(h, v0 + kTile);
+    for (int u0 = 0; u0 < w; u0 += kTile) {
+      const int u1 = std::min(w, u0 + kTile);
+      tile_pieces.clear();
+      tile_markers.clear();
+      tile_near.clear();
+      bool cull = options_.tile_culling;
+      float cx = 0.0f, cy = 0.0f, fp_max = 0.0f, range_max = 0.0f;
+      std::array<std::array<float, 2>, 4> corner{};
+      if (cull) {
+        const float cu[4] = {static_cast<float>(u0), static_cast<float>(u1 - 1),
+                             static_cast<float>(u0), static_cast<float>(u1 - 1)};
+        const float cv[4] = {static_cast<float>(v0), static_cast<float>(v0),
+                             static_cast<float>(v1 - 1), static_cast<float>(v1 - 1)};
+        for (std::size_t k = 0; k < 4 && cull; ++k) {
+          // Beyond the range counts as seen here: only the bound matters.
+          const float rz = A.z() * cu[k] + B.z() * cv[k] + C.z();
+          if (!(rz < -1e-6f)) {
+            cull = false;
+            break;
+          }
+          const float t = -P.z() / rz;
+          const float rx = A.x() * cu[k] + B.x() * cv[k] + C.x();
+          const float ry = A.y() * cu[k] + B.y() * cv[k] + C.y();
+          corner[k] = {P.x() + t * rx, P.y() + t * ry};
+          const float r2 = rx * rx + ry * ry + rz * rz;
+          fp_max = std::max(fp_max, t * r2 / (f * -rz));
+          range_max = std::max(range_max, t * std::sqrt(r2));
+          cx += 0.25f * corner[k][0];
+          cy += 0.25f * corner[k][1];
         }
       }
-      if (!floor_hit) {
-        col[0] = bg[0];
-        col[1] = bg[1];
-        col[2] = bg[2];
-      } else {
-        col[0] = fr[0];
-        col[1] = fr[1];
-        col[2] = fr[2];
-        for (const auto& d : near) {
-          const float ex = gx - static_cast<float>(d.x_m), ey = gy - static_cast<float>(d.y_m);
-          const float reach_d = static_cast<float>(d.radius_m) + fp;
-          if (std::abs(ex) > reach_d || std::abs(ey) > reach_d) continue;
-          const float sd = std::sqrt(ex * ex + ey * ey) - static_cast<float>(d.radius_m);
-          const float a = coverage(sd, fp);
-          if (a > 0.0f) {
-            for (int c = 0; c < 3; ++c) col[c] += a * (d.rgb[static_cast<std::size_t>(c)] - col[c]);
-          }
+      float reach_tile = 0.0f;
+      if (cull) {
+        for (const auto& c : corner) {
+          reach_tile = std::max(reach_tile, std::hypot(c[0] - cx, c[1] - cy));
         }
-        float line_cov = 0.0f;
-        for (const auto& p : pieces) {
-          const float band = half_w + fp;
-          if (gx < p.bx0 - band || gx > p.bx1 + band || gy < p.by0 - band || gy > p.by1 + band) {
-            continue;
-          }
-          const float d = piece_distance(p, gx, gy, band);
-          line_cov = std::max(line_cov, coverage(d - half_w, fp));
-          if (line_cov >= 1.0f) break;
-        }
-        if (line_cov > 0.0f) {
-          for (int c = 0; c < 3; ++c) col[c] += line_cov * (lr[c] - col[c]);
-        }
-        for (const auto& m : markers) {
-          const float ex = gx - m.x, ey = gy - m.y;
-          if (std::abs(ex) > 0.08f + fp || std::abs(ey) > 0.08f + fp) continue;
-          const float a = ex * m.c + ey * m.s;   // along the marker's heading
-          const float b = -ex * m.s + ey * m.c;  // to its left
-          const float sq = std::max(std::abs(a), std::abs(b)) - m.half;
-          const float sq_cov = coverage(sq, fp);
-          if (sq_cov <= 0.0f) continue;
-          float ap = a, aq = b;  // the arrow's own frame
-          if (m.dir == static_cast<int>(MarkerDirection::kLeft)) {
-            ap = b;
-            aq = -a;
-          } else if (m.dir == static_cast<int>(MarkerDirection::kRight)) {
-            ap = -b;
-            aq = a;
-          }
-          const float ar_cov = coverage(arrow_sd(ap, aq, m.half / 0.05f), fp);
-          const float square = m.dark ? 20.0f : 235.0f, arrow = m.dark ? 235.0f : 20.0f;
-          const float value = square + ar_cov * (arrow - square);
-          for (int c = 0; c < 3; ++c) col[c] += sq_cov * (value - col[c]);
-        }
-        for (const auto& s : shadows) {
-          const float off = std::abs((gx - s.x) * s.nx + (gy - s.y) * s.ny);
-          const float k = std::clamp((s.half - off) / 0.05f + 0.5f, 0.0f, 1.0f);
-          const float g = 1.0f + k * (s.gain - 1.0f);
-          for (float& c : col) c *= g;
+        // The footprint grows with distance, so a corner holds its tile's largest; a margin
+        // covers the float rounding of both bounds.
+        fp_max *= 1.01f;
+        reach_tile += 1e-4f;
+      }
+      for (const auto& p : pieces) {
+        if (!cull ||
+            piece_distance(p, cx, cy, std::numeric_limits<float>::infinity()) - reach_tile <=
+                half_w + fp_max) {
+          tile_pieces.push_back(&p);
         }
       }
-      const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
-                                  gv * (vf - 0.5f * static_cast<float>(h)));
-      for (int c = 0; c < 3; ++c) {
-        const float value = col[c] * gain * cast[c];
-        row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+      for (const auto& m : markers) {
+        const float near_m = 0.08f + fp_max + reach_tile;
+        if (!cull || (std::abs(cx - m.x) <= near_m && std::abs(cy - m.y) <= near_m)) {
+          tile_markers.push_back(&m);
+        }
+      }
+      for (const auto& d : near) {
+        const float near_d = static_cast<float>(d.radius_m) + fp_max + reach_tile;
+        if (!cull || (std::abs(cx - static_cast<float>(d.x_m)) <= near_d &&
+                      std::abs(cy - static_cast<float>(d.y_m)) <= near_d)) {
+          tile_near.push_back(&d);
+        }
+      }
+
+      // A tile of plain floor (nothing painted near it, all of it in range, each shadow's edge
+      // clear of it) has one floor colour: only the light's gradient varies over it. The
+      // range is convex over the patch and a shadow's signed offset linear, so the corners
+      // bound both.
+      bool plain = cull && tile_pieces.empty() && tile_markers.empty() && tile_near.empty() &&
+                   range_max < max_range * 0.9999f;
+      float plain_col[3] = {fr[0], fr[1], fr[2]};
+      for (std::size_t i = 0; plain && i < shadows.size(); ++i) {
+        const ShadowPrep& sh = shadows[i];
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (const auto& c : corner) {
+          const float signed_off = (c[0] - sh.x) * sh.nx + (c[1] - sh.y) * sh.ny;
+          lo = std::min(lo, signed_off);
+          hi = std::max(hi, signed_off);
+        }
+        const float edge = 0.025f + 1e-4f;
+        float k = 0.0f;
+        if (lo > sh.half + edge || hi < -(sh.half + edge)) {
+          k = 0.0f;  // wholly outside the shadow
+        } else if (lo > -(sh.half - edge) && hi < sh.half - edge) {
+          k = 1.0f;  // wholly inside
+        } else {
+          plain = false;
+          break;
+        }
+        const float g = 1.0f + k * (sh.gain - 1.0f);
+        for (float& c : plain_col) c *= g;
+      }
+      if (plain) {
+        for (int v = v0; v < v1; ++v) {
+          auto* row = rgb.ptr<std::uint8_t>(v);
+          const float vf = static_cast<float>(v);
+          for (int u = u0; u < u1; ++u) {
+            const float uf = static_cast<float>(u);
+            const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
+                                        gv * (vf - 0.5f * static_cast<float>(h)));
+            for (int c = 0; c < 3; ++c) {
+              const float value = plain_col[c] * gain * cast[c];
+              row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+            }
+          }
+        }
+        continue;
+      }
+
+      for (int v = v0; v < v1; ++v) {
+        auto* row = rgb.ptr<std::uint8_t>(v);
+        const float vf = static_cast<float>(v);
+        for (int u = u0; u < u1; ++u) {
+          const float uf = static_cast<float>(u);
+          float col[3];
+          float gx = 0.0f, gy = 0.0f, fp = 0.0f;
+          if (!ground_of(uf, vf, gx, gy, fp)) {
+            col[0] = bg[0];
+            col[1] = bg[1];
+            col[2] = bg[2];
+          } else {
+            col[0] = fr[0];
+            col[1] = fr[1];
+            col[2] = fr[2];
+            for (const Distractor* d : tile_near) {
+              const float ex = gx - static_cast<float>(d->x_m);
+              const float ey = gy - static_cast<float>(d->y_m);
+              const float reach_d = static_cast<float>(d->radius_m) + fp;
+              if (std::abs(ex) > reach_d || std::abs(ey) > reach_d) continue;
+              const float sd = std::sqrt(ex * ex + ey * ey) - static_cast<float>(d->radius_m);
+              const float a = coverage(sd, fp);
+              if (a > 0.0f) {
+                for (int c = 0; c < 3; ++c) {
+                  col[c] += a * (d->rgb[static_cast<std::size_t>(c)] - col[c]);
+                }
+              }
+            }
+            float line_cov = 0.0f;
+            for (const PaintPiece* p : tile_pieces) {
+              const float band = half_w + fp;
+              if (gx < p->bx0 - band || gx > p->bx1 + band || gy < p->by0 - band ||
+                  gy > p->by1 + band) {
+                continue;
+              }
+              const float d = piece_distance(*p, gx, gy, band);
+              line_cov = std::max(line_cov, coverage(d - half_w, fp));
+              if (line_cov >= 1.0f) break;
+            }
+            if (line_cov > 0.0f) {
+              for (int c = 0; c < 3; ++c) col[c] += line_cov * (lr[c] - col[c]);
+            }
+            for (const MarkerPrep* m : tile_markers) {
+              const float ex = gx - m->x, ey = gy - m->y;
+              if (std::abs(ex) > 0.08f + fp || std::abs(ey) > 0.08f + fp) continue;
+              const float a = ex * m->c + ey * m->s;   // along the marker's heading
+              const float b = -ex * m->s + ey * m->c;  // to its left
+              const float sq = std::max(std::abs(a), std::abs(b)) - m->half;
+              const float sq_cov = coverage(sq, fp);
+              if (sq_cov <= 0.0f) continue;
+              float ap = a, aq = b;  // the arrow's own frame
+              if (m->dir == static_cast<int>(MarkerDirection::kLeft)) {
+                ap = b;
+                aq = -a;
+              } else if (m->dir == static_cast<int>(MarkerDirection::kRight)) {
+                ap = -b;
+                aq = a;
+              }
+              const float ar_cov = coverage(arrow_sd(ap, aq, m->half / 0.05f), fp);
+              const float square = m->dark ? 20.0f : 235.0f, arrow = m->dark ? 235.0f : 20.0f;
+              const float value = square + ar_cov * (arrow - square);
+              for (int c = 0; c < 3; ++c) col[c] += sq_cov * (value - col[c]);
+            }
+            for (const auto& sh : shadows) {
+              const float off = std::abs((gx - sh.x) * sh.nx + (gy - sh.y) * sh.ny);
+              const float k = std::clamp((sh.half - off) / 0.05f + 0.5f, 0.0f, 1.0f);
+              const float g = 1.0f + k * (sh.gain - 1.0f);
+              for (float& c : col) c *= g;
+            }
+          }
+          const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
+                                      gv * (vf - 0.5f * static_cast<float>(h)));
+          for (int c = 0; c < 3; ++c) {
+            const float value = col[c] * gain * cast[c];
+            row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+          }
+        }
       }
     }
   }
@@ -358,10 +481,17 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
     std::size_t at = static_cast<std::size_t>(key) & mask;
     for (int v = 0; v < h; ++v) {
       auto* row = rgb.ptr<std::uint8_t>(v);
-      for (int i = 0; i < 3 * w; ++i) {
-        const int value = row[i] + noise_[at];
-        at = (at + 1) & mask;
-        row[i] = static_cast<std::uint8_t>(value < 0 ? 0 : value > 255 ? 255 : value);
+      // In runs that do not wrap around the table, so the compiler can vectorise them.
+      for (std::size_t i = 0, n = 3 * static_cast<std::size_t>(w); i < n;) {
+        const std::size_t run = std::min(n - i, noise_.size() - at);
+        std::uint8_t* out = row + i;
+        const std::int16_t* add = noise_.data() + at;
+        for (std::size_t j = 0; j < run; ++j) {
+          const int value = out[j] + add[j];
+          out[j] = static_cast<std::uint8_t>(value < 0 ? 0 : value > 255 ? 255 : value);
+        }
+        i += run;
+        at = (at + run) & mask;
       }
     }
   }

@@ -55,6 +55,9 @@ struct RenderOptions {
   std::uint64_t distractor_seed = 1;
   double max_range_m = 8.0;  // floor farther than this is drawn as background
   std::array<std::uint8_t, 3> background_rgb{120, 120, 125};  // above the horizon
+  // Test only the line pieces, markers and patches near each 16x16 tile's patch of floor (the
+  // same image, faster); false tests every one at every pixel (the reference).
+  bool tile_culling = true;
 };
 
 /// Renders one track's floor for any camera. Construction draws the scene (lighting,

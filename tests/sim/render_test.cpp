@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 namespace {
 
@@ -107,6 +108,47 @@ TEST(Render, LightSeedsVaryAndRepeat) {
   EXPECT_GE(l.brightness, 0.65);
   EXPECT_LE(l.brightness, 1.3);
   EXPECT_GT(l.noise_sigma, 0.0);
+}
+
+// Tile culling only leaves out tests that cannot change a pixel: the image equals the one that
+// tests every piece, marker, patch and shadow at every pixel, exactly, for poses along tracks
+// with arcs, gaps, markers of both polarities, shadows and distractors, and looking up to the
+// horizon.
+TEST(Render, TileCullingGivesTheSameImageAsTestingEverything) {
+  for (const char* name : {"circle", "s-curve", "hurocup"}) {
+    const Track track = Track::builtin(name);
+    for (const int width : {320, 640}) {
+      const auto in = head_camera_intrinsics(width, width * 3 / 4);
+      for (const std::uint64_t seed : {0u, 3u, 7u}) {
+        RenderOptions culled;
+        culled.light_seed = seed;
+        culled.distractors = seed != 0 ? 12 : 0;
+        RenderOptions every = culled;
+        every.tile_culling = false;
+        const FloorRenderer fast(track, culled), reference(track, every);
+        // Along the track, then 0.3 m before each marker, looking at it.
+        std::vector<Pose2> views;
+        for (int k = 0; k < 12; ++k) views.push_back(track.pose_at(track.length_m() * k / 12.0));
+        for (const Marker& m : track.markers()) {
+          views.push_back({m.pose.x_m - 0.3 * std::cos(m.pose.heading_rad),
+                           m.pose.y_m - 0.3 * std::sin(m.pose.heading_rad), m.pose.heading_rad});
+        }
+        for (int k = 0; k < static_cast<int>(views.size()); ++k) {
+          const Pose2& at = views[static_cast<std::size_t>(k)];
+          const float pitch = k % 3 == 0 ? 0.25f : 1.0f;  // some frames see the horizon
+          const auto pose = stride::vision::make_camera_pose(
+              static_cast<float>(at.x_m), static_cast<float>(at.y_m), 0.40f,
+              static_cast<float>(at.heading_rad) + 0.1f * static_cast<float>(k % 5 - 2), pitch,
+              0.0f);
+          cv::Mat a, b;
+          fast.render(in, pose, a, static_cast<std::uint64_t>(k));
+          reference.render(in, pose, b, static_cast<std::uint64_t>(k));
+          ASSERT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0)
+              << name << " " << width << " seed " << seed << " frame " << k;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ void BM_Render(benchmark::State& state) {
   RenderOptions options;
   options.light_seed = static_cast<std::uint64_t>(state.range(2));
   options.distractors = state.range(2) != 0 ? 10 : 0;
+  options.tile_culling = state.range(3) != 0;
   FloorRenderer renderer(track, options);
   const auto intr =
       head_camera_intrinsics(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
@@ -89,11 +90,16 @@ void BM_Render(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
+// Arguments: width, height, light seed, tile culling (0: the every-piece-at-every-pixel
+// baseline, 1: ours).
 BENCHMARK(BM_Render)
-    ->Args({320, 240, 0})
-    ->Args({320, 240, 7})
-    ->Args({640, 480, 0})
-    ->Args({640, 480, 7})
+    ->ArgNames({"w", "h", "light", "cull"})
+    ->Args({320, 240, 0, 0})
+    ->Args({320, 240, 0, 1})
+    ->Args({320, 240, 7, 0})
+    ->Args({320, 240, 7, 1})
+    ->Args({640, 480, 7, 0})
+    ->Args({640, 480, 7, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
