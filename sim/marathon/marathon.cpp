@@ -37,6 +37,7 @@ using host::UsageError;
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
 constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
+constexpr double kPlayOutS = 6.0;   // longest wait for the last motion after the decision stops
 constexpr double kWarningM = 0.30;  // the paper's yellow band, for the referee's marks
 
 double yaw_of(const Eigen::Isometry3d& pose) {
@@ -166,7 +167,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double t0 = sim.time_s();
   int frame = 0;
-  double next_progress = 0.0, next_sample = 0.0, finish_time = -1.0;
+  double next_progress = 0.0, next_sample = 0.0, finish_time = -1.0, stopped_at = -1.0;
   bool running = true;
   cv::Mat last_view;
   while (running && sim.time_s() - t0 < options.max_seconds) {
@@ -209,7 +210,9 @@ MarathonResult run_marathon(const MarathonOptions& options) {
       if (video.enabled()) last_view = head_camera.last_image().clone();
       ++frame;
     }
-    if (loop.stopped() && !loop.player().busy()) {
+    // Stopped: the motion under way is played out (a few seconds at most) before the end.
+    if (loop.stopped() && stopped_at < 0.0) stopped_at = t;
+    if (loop.stopped() && (!loop.player().busy() || t - stopped_at > kPlayOutS)) {
       result.finished = loop.state().mode == decision::Mode::kFinished;
       break;
     }
