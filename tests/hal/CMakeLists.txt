@@ -19,12 +19,22 @@ stride_add_test(termios_serial_port_test SOURCES termios_serial_port_test.cpp
 stride_add_test(c3024_pty_test SOURCES c3024_pty_test.cpp
                 LIBS stride_hal_linux stride_c3024_host HOST_ONLY TIMEOUT 60)
 stride_add_test(c3024_config_test SOURCES c3024_config_test.cpp LIBS stride_c3024_host HOST_ONLY)
-# stride-robot (skeleton) run as a child process against the in-process emulator.
+# stride-robot run as a child process against the in-process emulator, on rendered frames.
 stride_add_test(stride_robot_test SOURCES stride_robot_test.cpp
-                LIBS stride_c3024_host stride_lcm_types nlohmann_json::nlohmann_json HOST_ONLY
-                TIMEOUT 90)
+                LIBS stride_c3024_host stride_host stride_lcm_types nlohmann_json::nlohmann_json
+                HOST_ONLY TIMEOUT 90)
 if(TARGET stride_robot_test)
   target_compile_definitions(stride_robot_test PRIVATE
                              STRIDE_ROBOT_BIN="$<TARGET_FILE:stride-robot>")
   add_dependencies(stride_robot_test stride-robot)
+endif()
+# stride-robot's image-sequence camera (its source compiled in; PNG through OpenCV).
+stride_add_test(image_sequence_camera_test
+                SOURCES image_sequence_camera_test.cpp
+                        ${PROJECT_SOURCE_DIR}/tools/stride-robot/image_sequence_camera.cpp
+                LIBS stride_host HOST_ONLY)
+if(TARGET image_sequence_camera_test)
+  target_include_directories(image_sequence_camera_test PRIVATE
+                             ${PROJECT_SOURCE_DIR}/tools/stride-robot)
+  target_compile_definitions(image_sequence_camera_test PRIVATE STRIDE_ROBOT_WITH_OPENCV=1)
 endif()

@@ -1,0 +1,51 @@
+// stride-robot's run: the marathon on the real robot, in real time.
+//
+//   camera (V4L2 webcam, or an image sequence) -> hal::MarathonLoop (perceive_line -> decision
+//   and exact local planner -> keyframe player) -> C3024 board (streaming link: the player's
+//   targets every control period; motion-code link: the number of each basic motion as it
+//   starts) -> LCM telemetry, and a JSON summary at the end.
+//
+// The loop and its set-up are the simulator's (hal::MarathonLoop, tools/common/marathon_setup.h),
+// configured from the same files: motion library, colours, camera model, URDF; plus the C3024
+// link config.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace stride::robot {
+
+/// Everything stride-robot takes (flags in main.cpp; docs/robot.md).
+struct RobotOptions {
+  std::string c3024_path = "data/hal/c3024.yaml";
+  std::string device;  // "" = the config's
+  std::string link;    // "" = the config's
+  std::string motions_path = "data/motions/hit2.yaml";
+  std::string urdf_path = "data/robots/hit2.urdf";
+  std::string colors_path = "data/colors/marathon.yaml";
+  std::string camera_model_path = "data/cameras/pro5000.yaml";
+  std::string camera_device;  // V4L2, e.g. /dev/video0
+  std::string images;         // directory or glob of frames (instead of the webcam)
+  bool images_loop = false;
+  std::string frame_size = "320x240";  // the webcam's capture size
+  std::string replay_motion;           // replay this motion over and over (no camera, no decision)
+  std::string lcm_url;
+  std::string summary_path;  // also write the summary here (atomically)
+  double rate_hz = 50.0;
+  double duration_s = 0.0;  // 0: until SIGINT/SIGTERM, the decision stops, or the frames end
+  int status_every = 10;    // READ_STATUS every N ticks (streaming link; 0 never)
+  double stand_s = 1.0;     // time to move to the start pose before walking
+  bool use_planner = true;
+  bool markers = true;
+  double tilt_gain = 0.0;
+  double look_ahead_s = 0.0;  // look this long before a motion ends (stride-sim's default)
+  double settle_s = 0.3;      // stand this long before looking when idle (stride-sim's default)
+  bool keep_torque = false;   // leave the servos powered at exit (streaming link)
+};
+
+/// Runs until a stop condition and returns the summary. Throws host::UsageError (one line,
+/// naming the file, flag or device) for bad configuration, devices or frames.
+nlohmann::ordered_json run_robot(const RobotOptions& options);
+
+}  // namespace stride::robot
