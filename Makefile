@@ -1,6 +1,6 @@
 # The two commands of the README, and the developer's others. Each installs what is missing
 # (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
-.PHONY: sim test bench cross format tidy deps host armel armhf clean
+.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf clean
 
 JOBS ?= $(shell nproc)
 ARMEL_SIZE = arm-linux-gnueabi-size
@@ -31,9 +31,25 @@ test: host armel
 	@echo "== stride_core size, armel (text data bss dec hex)"
 	@$(ARMEL_SIZE) -t build/armel/src/libstride_core.a | tail -n 1
 
-cross: armel armhf
+# make cross: both ARM trees with stride-robot (STRIDE_BUILD_ROBOT) against the ARM sysroot that
+# deps.sh --cross-sysroot unpacks into build/sysroot; the armhf suite (qemu-arm), then the core's
+# and stride-robot's sizes. docs/robot.md.
+SYSROOT = $(CURDIR)/build/sysroot
+CROSS_ROBOT = -DSTRIDE_BUILD_ROBOT=ON
+
+cross-deps:
+	@bash scripts/deps.sh --cross-sysroot $(SYSROOT)
+
+cross: cross-deps
+	@cmake --preset armel $(CROSS_ROBOT) -DSTRIDE_SYSROOT=$(SYSROOT)/armel >/dev/null
+	@cmake --build --preset armel -j $(JOBS)
+	@cmake --preset armhf $(CROSS_ROBOT) -DSTRIDE_SYSROOT=$(SYSROOT)/armhf >/dev/null
+	@cmake --build --preset armhf -j $(JOBS)
 	@ctest --preset armhf
-	@for a in armel armhf; do echo "== $$a"; arm-linux-gnueabi-size -t build/$$a/src/libstride_core.a | tail -n 1; done
+	@for a in armel armhf; do echo "== $$a"; \
+	  arm-linux-gnueabi-size -t build/$$a/src/libstride_core.a | tail -n 1; \
+	  ls -l build/$$a/bin/stride-robot | awk '{print $$5, $$9}'; \
+	  file -b build/$$a/bin/stride-robot; done
 
 bench: host
 	@bash scripts/run-bench.sh

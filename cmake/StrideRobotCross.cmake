@@ -57,9 +57,11 @@ endfunction()
 stride_sysroot_library(yaml-cpp libyaml-cpp.a)
 stride_sysroot_headers(nlohmann_json::nlohmann_json)
 stride_sysroot_headers(CLI11::CLI11)
-# urdfdom's model parser only (parseURDF); its TinyXML and console_bridge are found through
-# -rpath-link at link time and on the board's library path at run time.
-stride_sysroot_library(PkgConfig::URDFDOM liburdfdom_model.so)
+# urdfdom's model parser only (parseURDF), and console_bridge (robot_model_urdf.cpp silences its
+# logging); TinyXML is found through -rpath-link at link time, on the board's library path at
+# run time.
+stride_sysroot_library(stride_console_bridge libconsole_bridge.so)
+stride_sysroot_library(PkgConfig::URDFDOM liburdfdom_model.so stride_console_bridge)
 string(REPLACE ";" ":" stride_rpath_link "${stride_sysroot_libdirs}")
 add_link_options(-Wl,-rpath-link,${stride_rpath_link})
 

@@ -38,3 +38,5 @@ endif()
 target_compile_definitions(stride-robot PRIVATE STRIDE_ROBOT_WITH_LCM=${with_lcm}
                                                 STRIDE_ROBOT_WITH_OPENCV=0 _FILE_OFFSET_BITS=64)
 target_link_options(stride-robot PRIVATE -static-libstdc++ -static-libgcc)
+# No build-tree RPATH into the sysroot: on the board the libraries are the system's.
+set_target_properties(stride-robot PROPERTIES SKIP_BUILD_RPATH ON)
