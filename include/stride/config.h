@@ -20,7 +20,7 @@ inline constexpr std::size_t kNumJoints = 24;
 inline constexpr std::size_t kNumLegJoints = 12;
 
 // Gait and motion library (paper §3.1-3.3).
-inline constexpr std::size_t kMaxKeyframes = 192;  // 3.84 s of keyframes at 20 ms (gait)
+inline constexpr std::size_t kMaxKeyframes = 320;  // 6.4 s of keyframes at 20 ms (gait)
 inline constexpr std::size_t kMaxMotions = 16;
 
 // Local planner (paper §3.3).

@@ -66,6 +66,23 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
   return Status::kOk;
 }
 
+GaitParams basic_motion_gait(BasicMotion motion, const LibraryParams& library,
+                             const GaitParams& gait) {
+  GaitParams params = gait;
+  switch (motion) {
+    case BasicMotion::kLeft:
+    case BasicMotion::kRight:
+    case BasicMotion::kTurnLeft:
+    case BasicMotion::kTurnRight:
+    case BasicMotion::kStepForward:
+      params.double_support_ratio = library.step_double_support_ratio;
+      params.zmp_outward_m = library.step_zmp_outward_m;
+      break;
+    default: break;
+  }
+  return params;
+}
+
 Status build_motion_library(const RobotModel& model, const GaitParams& gait,
                             const LibraryParams& params, const PreviewGains& gains,
                             LibraryScratch& scratch, MotionLibrary& library,
@@ -79,13 +96,15 @@ Status build_motion_library(const RobotModel& model, const GaitParams& gait,
     Side first = Side::kLeft;
     std::array<StepCommand, kMaxFootsteps> steps{};
     std::size_t count = 0;
-    status = basic_motion_steps(static_cast<BasicMotion>(i), params, gait, first, steps, count);
+    const auto motion = static_cast<BasicMotion>(i);
+    const GaitParams motion_gait = basic_motion_gait(motion, params, gait);
+    status = basic_motion_steps(motion, params, motion_gait, first, steps, count);
     if (ok(status))
-      status = plan_walk(model, gait, gains, first, steps.data(), count, scratch.pattern);
+      status = plan_walk(model, motion_gait, gains, first, steps.data(), count, scratch.pattern);
     MotionReport report;
     if (ok(status)) {
-      status = pattern_to_motion(model, gait, scratch.pattern, kBasicMotionNames[i], scratch.motion,
-                                 report);
+      status = pattern_to_motion(model, motion_gait, scratch.pattern, kBasicMotionNames[i],
+                                 scratch.motion, report);
     }
     if (ok(status) && !(report.zmp_margin_m > 0.0f)) status = Status::kOutOfRange;
     if (ok(status)) status = add_motion(library, scratch.motion);

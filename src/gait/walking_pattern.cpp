@@ -26,6 +26,8 @@ bool params_valid(const GaitParams& p) {
          std::fabs(ratio - std::round(ratio)) < 1e-3f && p.step_time_s > 0.0f &&
          p.double_support_ratio >= 0.05f && p.double_support_ratio <= 0.9f &&
          p.start_time_s > 0.0f && p.settle_time_s > 0.0f && p.step_height_m >= 0.0f &&
+         p.swing_lift_fraction >= 0.0f && p.swing_lift_fraction <= 0.4f &&
+         p.zmp_outward_m >= 0.0f && p.zmp_outward_m <= 0.5f * p.foot_separation_m &&
          p.pelvis_height_m > 0.0f && p.foot_separation_m > 0.0f && p.speed_margin > 0.0f &&
          p.speed_margin <= 1.0f;
 }
@@ -132,6 +134,15 @@ Status plan_walk(const RobotModel& model, const GaitParams& params, const Previe
     if (i == 0) return initial[side_index(other(first_swing))];
     return footsteps.steps[i - 1];
   };
+  // Where the ZMP reference sits under a supporting foot: its centre, moved outward (away from
+  // the other foot) by zmp_outward_m, so the body sways far enough over the stance foot.
+  auto zmp_under = [&](const Footstep& f) -> Footstep {
+    const float s = f.side == Side::kLeft ? params.zmp_outward_m : -params.zmp_outward_m;
+    Footstep z = f;
+    z.x_m -= std::sin(f.yaw_rad) * s;
+    z.y_m += std::cos(f.yaw_rad) * s;
+    return z;
+  };
   std::array<Footstep, 2> final_feet = initial;
   for (std::size_t i = 0; i < count; ++i)
     final_feet[side_index(footsteps.steps[i].side)] = footsteps.steps[i];
@@ -147,7 +158,7 @@ Status plan_walk(const RobotModel& model, const GaitParams& params, const Previe
     s.support = {true, true};
     float zx = 0.0f, zy = 0.0f;
     if (k < start_n) {
-      const Footstep stance = stance_of(0);
+      const Footstep stance = zmp_under(stance_of(0));
       // Hold the ZMP centred for the first half, then shift it to the stance foot.
       const float phase = 2.0f * static_cast<float>(k) / static_cast<float>(start_n) - 1.0f;
       const float a = count > 0 ? smooth01(phase) : 0.0f;
@@ -158,13 +169,14 @@ Status plan_walk(const RobotModel& model, const GaitParams& params, const Previe
       const std::size_t u = (k - start_n) % step_n;
       for (std::size_t j = 0; j < i; ++j)
         s.feet[side_index(footsteps.steps[j].side)] = footsteps.steps[j];
-      const Footstep stance = stance_of(i);
+      const Footstep stance = zmp_under(stance_of(i));
       const Footstep target = footsteps.steps[i];
       const std::size_t swing = side_index(target.side);
       if (u < ss_n) {  // single support: the swing foot lifts, travels, lands
         const float tau = static_cast<float>(u) / static_cast<float>(ss_n);
         const Footstep from = previous_of(i);
-        const float h = smooth01((tau - 0.1f) / 0.8f);  // lift first, land flat
+        const float lift = params.swing_lift_fraction;  // lift first, land flat
+        const float h = smooth01((tau - lift) / (1.0f - 2.0f * lift));
         s.feet[swing] =
             Footstep{target.side, lerp(from.x_m, target.x_m, h), lerp(from.y_m, target.y_m, h),
                      lerp(from.yaw_rad, target.yaw_rad, h)};
@@ -175,8 +187,9 @@ Status plan_walk(const RobotModel& model, const GaitParams& params, const Previe
       } else {  // double support: the ZMP moves to the next stance foot (or the middle)
         s.feet[swing] = target;
         const float a = static_cast<float>(u - ss_n) / static_cast<float>(ds_n);
-        const float nx = i + 1 < count ? target.x_m : mid_x;
-        const float ny = i + 1 < count ? target.y_m : mid_y;
+        const Footstep next = zmp_under(target);
+        const float nx = i + 1 < count ? next.x_m : mid_x;
+        const float ny = i + 1 < count ? next.y_m : mid_y;
         zx = lerp(stance.x_m, nx, a);
         zy = lerp(stance.y_m, ny, a);
       }

@@ -64,16 +64,19 @@ TEST_F(WalkingPatternTest, EveryBasicMotionIsBalancedWithinLimitsAndComposable) 
   ASSERT_EQ(standing_pose(kModel, gait, stand), Status::kOk);
   for (std::size_t i = 0; i < kNumBasicMotions; ++i) {
     const char* name = kBasicMotionNames[i];
+    const GaitParams motion_gait = basic_motion_gait(static_cast<BasicMotion>(i), params, gait);
     Side first = Side::kLeft;
     std::array<StepCommand, kMaxFootsteps> steps{};
     std::size_t count = 0;
-    ASSERT_EQ(basic_motion_steps(static_cast<BasicMotion>(i), params, gait, first, steps, count),
-              Status::kOk);
-    ASSERT_EQ(plan_walk(kModel, gait, gains, first, steps.data(), count, *pattern), Status::kOk)
+    ASSERT_EQ(
+        basic_motion_steps(static_cast<BasicMotion>(i), params, motion_gait, first, steps, count),
+        Status::kOk);
+    ASSERT_EQ(plan_walk(kModel, motion_gait, gains, first, steps.data(), count, *pattern),
+              Status::kOk)
         << name;
     EXPECT_EQ(pattern->clipped_steps, 0u) << name;
     MotionReport report;
-    ASSERT_EQ(pattern_to_motion(kModel, gait, *pattern, name, *motion, report), Status::kOk)
+    ASSERT_EQ(pattern_to_motion(kModel, motion_gait, *pattern, name, *motion, report), Status::kOk)
         << name;
     EXPECT_GE(report.zmp_margin_m, kMinMarginM) << name;
     expect_single_support_zmp_inside(*pattern, name);
@@ -115,8 +118,9 @@ TEST_F(WalkingPatternTest, DisplacementsPointTheRightWay) {
   EXPECT_EQ(failed, kNumBasicMotions);
   ASSERT_EQ(library->count, kNumBasicMotions);
   auto d = [&](const char* name) { return find_motion(*library, name)->displacement; };
-  // Forward: 6 full steps of the 7 (the last closes the stance).
-  EXPECT_NEAR(d("forward").dx_m, 6.0f * params.step_length_m, 1e-5f);
+  // Forward: every step but the last (which closes the stance) advances a full step length.
+  const auto full_steps = static_cast<float>(params.forward_steps - 1);
+  EXPECT_NEAR(d("forward").dx_m, full_steps * params.step_length_m, 1e-5f);
   EXPECT_NEAR(d("forward").dy_m, 0.0f, 1e-6f);
   EXPECT_NEAR(d("backward").dx_m, -3.0f * params.back_step_m, 1e-5f);
   EXPECT_NEAR(d("left").dy_m, params.side_step_m, 1e-5f);
@@ -131,9 +135,10 @@ TEST_F(WalkingPatternTest, DisplacementsPointTheRightWay) {
       std::hypot(curve.dx_m, curve.dy_m) / (2.0f * std::sin(curve.dtheta_rad / 2.0f));
   EXPECT_NEAR(radius, params.curve_radius_m, 0.1f * params.curve_radius_m);
   EXPECT_NEAR(d("curve_right").dy_m, -curve.dy_m, 1e-5f);
-  // The marathon's pace: at least 0.1 m/s walking forward.
+  // The marathon's pace: at least 0.12 m/s walking forward (nominal; the simulator measures
+  // within a few per cent of it).
   const Motion* forward = find_motion(*library, "forward");
-  EXPECT_GE(forward->displacement.dx_m / forward->duration_s, 0.1f);
+  EXPECT_GE(forward->displacement.dx_m / forward->duration_s, 0.12f);
 }
 
 TEST_F(WalkingPatternTest, PlansWithoutTheHeap) {
@@ -168,7 +173,7 @@ TEST_F(WalkingPatternTest, BadInputsAreRejectedNotPlanned) {
   for (auto& s : many) s = {0.05f, 0.074f, 0.0f};
   EXPECT_EQ(plan_walk(kModel, gait, gains, Side::kLeft, many, kMaxFootsteps, *pattern),
             Status::kCapacityExceeded)
-      << "32 steps do not fit in 5.12 s";
+      << "32 steps do not fit in 6.4 s";
   // A step too long for the legs is reported by IK, not clamped.
   const StepCommand huge[2] = {{0.14f, 0.074f, 0.0f}, {0.0f, 0.074f, 0.0f}};
   FootDistanceLimits wide{0.05f, 0.5f};

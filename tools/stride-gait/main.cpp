@@ -66,11 +66,12 @@ void generate(Options o) {
       Side first = Side::kLeft;
       std::array<StepCommand, kMaxFootsteps> steps{};
       std::size_t count = 0;
-      if (ok(basic_motion_steps(static_cast<BasicMotion>(i), o.library, o.gait, first, steps,
-                                count)) &&
-          ok(plan_walk(model, o.gait, gains, first, steps.data(), count, scratch->pattern))) {
+      const auto basic = static_cast<BasicMotion>(i);
+      const GaitParams gait = basic_motion_gait(basic, o.library, o.gait);
+      if (ok(basic_motion_steps(basic, o.library, gait, first, steps, count)) &&
+          ok(plan_walk(model, gait, gains, first, steps.data(), count, scratch->pattern))) {
         multibody = rounded(static_cast<float>(
-            host::multibody_zmp_margin(*mass, model, scratch->pattern, o.gait, motion)));
+            host::multibody_zmp_margin(*mass, model, scratch->pattern, gait, motion)));
       }
     }
     const Displacement& d = motion.displacement;
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
   gen->add_option("--step-length", o.library.step_length_m, "forward/curve step length, m")
       ->check(CLI::Range(0.001f, 0.12f));
   gen->add_option("--forward-steps", o.library.forward_steps, "steps of forward and curve motions")
-      ->check(CLI::Range(std::size_t{2}, std::size_t{12}));
+      ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->add_option("--back-step", o.library.back_step_m, "backward step length, m")
       ->check(CLI::Range(0.001f, 0.08f));
   gen->add_option("--side-step", o.library.side_step_m, "left/right step, m")
@@ -180,6 +181,30 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.05f, 0.9f));
   gen->add_option("--step-height", o.gait.step_height_m, "swing-foot lift, m")
       ->check(CLI::Range(0.0f, 0.06f));
+  gen->add_option("--swing-lift", o.gait.swing_lift_fraction,
+                  "fraction of single support at each end of a swing without travel")
+      ->check(CLI::Range(0.0f, 0.4f));
+  gen->add_option("--start-time", o.gait.start_time_s, "first double support, s")
+      ->check(CLI::Range(0.05f, 2.0f));
+  gen->add_option("--settle-time", o.gait.settle_time_s, "last double support, s")
+      ->check(CLI::Range(0.05f, 2.0f));
+  gen->add_option("--foot-separation", o.gait.foot_separation_m, "feet centre to centre, m")
+      ->check(CLI::Range(0.06f, 0.12f));
+  gen->add_option("--speed-margin", o.gait.speed_margin, "fraction of the servo speed allowed")
+      ->check(CLI::Range(0.1f, 1.0f));
+  gen->add_option("--zmp-outward", o.gait.zmp_outward_m,
+                  "ZMP reference moved outward under a stance foot, m")
+      ->check(CLI::Range(0.0f, 0.03f));
+  gen->add_option("--step-double-support", o.library.step_double_support_ratio,
+                  "double-support fraction of the two-step motions")
+      ->check(CLI::Range(0.05f, 0.9f));
+  gen->add_option("--step-zmp-outward", o.library.step_zmp_outward_m,
+                  "ZMP outward shift of the two-step motions, m")
+      ->check(CLI::Range(0.0f, 0.03f));
+  gen->add_option("--zmp-weight", o.gait.zmp_weight, "ZMP preview weight q")
+      ->check(CLI::Range(1e-6f, 1e6f));
+  gen->add_option("--jerk-weight", o.gait.jerk_weight, "ZMP preview jerk weight r")
+      ->check(CLI::Range(1e-12f, 1.0f));
   gen->add_option("--pelvis-height", o.gait.pelvis_height_m, "pelvis above the floor, m")
       ->check(CLI::Range(0.15f, 0.265f));
   gen->add_option("--neck-pitch", o.gait.neck_pitch_rad, "camera tilt down, rad")

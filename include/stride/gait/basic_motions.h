@@ -14,14 +14,20 @@ namespace stride::gait {
 
 /// Step sizes of the basic motions.
 struct LibraryParams {
-  float step_length_m = 0.065f;   // forward and curve steps (foot to foot, along x)
-  std::size_t forward_steps = 7;  // steps in forward / curve motions (first and last are half)
+  float step_length_m = 0.075f;   // forward and curve steps (foot to foot, along x)
+  std::size_t forward_steps = 6;  // steps in forward / curve motions (the last closes the stance)
   float back_step_m = 0.04f;
   std::size_t backward_steps = 4;
   float side_step_m = 0.04f;    // left / right
   float turn_rad = 0.349066f;   // turn_left / turn_right (20 deg)
   float curve_radius_m = 1.0f;  // curve_left / curve_right
   float short_step_m = 0.04f;   // step_forward
+  // The two-step motions (left, right, turn_left, turn_right, step_forward) are corrections:
+  // they take these instead of the gait's double-support ratio and ZMP outward shift (a turn on
+  // the spot twists the stance foot, and slips less with a longer double support and the ZMP
+  // at the foot's centre).
+  float step_double_support_ratio = 0.20f;
+  float step_zmp_outward_m = 0.0f;
 };
 
 /// The basic motions, in library order.
@@ -50,6 +56,11 @@ inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
 Status basic_motion_steps(BasicMotion motion, const LibraryParams& library, const GaitParams& gait,
                           Side& first_swing, std::array<StepCommand, kMaxFootsteps>& steps,
                           std::size_t& count);
+
+/// The gait parameters `motion` is planned with: `gait`, with the two-step motions' overrides
+/// of `library` applied to them.
+GaitParams basic_motion_gait(BasicMotion motion, const LibraryParams& library,
+                             const GaitParams& gait);
 
 /// Scratch memory for build_motion_library (one pattern; large, so the caller owns it).
 struct LibraryScratch {

@@ -16,29 +16,36 @@
 
 namespace stride::gait {
 
-/// Most samples of one pattern at the control period (5.12 s at 10 ms).
-inline constexpr std::size_t kMaxPatternSamples = 512;
+/// Most samples of one pattern at the control period (6.4 s at 10 ms).
+inline constexpr std::size_t kMaxPatternSamples = 640;
 
 /// Gait parameters. Units in the names; all times > 0.
 struct GaitParams {
   float control_period_s = 0.01f;      // pattern sampling = the player's control period
   float keyframe_period_s = 0.02f;     // keyframe spacing in the motion (a multiple of the above)
   float step_time_s = 0.40f;           // one step: single support + double support
-  float double_support_ratio = 0.20f;  // fraction of step_time_s on both feet, in [0.05, 0.9]
-  float start_time_s = 0.30f;          // first double support: the ZMP shifts to the stance foot
-  float settle_time_s = 0.50f;         // last double support: the COM comes to rest, centred
+  float double_support_ratio = 0.12f;  // fraction of step_time_s on both feet, in [0.05, 0.9]
+  float start_time_s = 0.25f;          // first double support: the ZMP shifts to the stance foot
+  float settle_time_s = 0.35f;         // last double support: the COM comes to rest, centred
   float step_height_m = 0.020f;        // swing-foot lift
-  float pelvis_height_m = 0.235f;      // pelvis origin above the floor (0.265 = straight legs)
-  float foot_separation_m = 0.074f;    // feet centre to centre when standing
-  float preview_time_s = 1.0f;         // ZMP preview horizon
-  float zmp_weight = 1.0f;             // preview-control weights (Kajita: q = 1, r = 1e-6)
+  // Fraction of single support at each end of a swing in which the foot only lifts or lands
+  // (no travel), in [0, 0.4]: guards against scuffing; the travel takes the rest.
+  float swing_lift_fraction = 0.10f;
+  float pelvis_height_m = 0.245f;    // pelvis origin above the floor (0.265 = straight legs)
+  float foot_separation_m = 0.074f;  // feet centre to centre when standing
+  // ZMP reference under a stance foot, moved outward from its centre (m, >= 0): the cart-table
+  // model sways only the upper body, the legs stay at the feet, so the whole robot sways less
+  // than planned; this makes up for it.
+  float zmp_outward_m = 0.005f;
+  float preview_time_s = 1.0f;  // ZMP preview horizon
+  float zmp_weight = 1.0f;      // preview-control weights (Kajita: q = 1, r = 1e-6)
   float jerk_weight = 1e-6f;
   // Camera looking down at the floor ahead, every motion: 1.0 rad puts the near edge of the
   // view ~0.15 m ahead of the feet, so the 1 m-radius arcs of the marathon stay in view (at 0.7
   // the line left the 50 deg field of view on the paper's circle).
   float neck_pitch_rad = 1.0f;
-  float arm_roll_rad = 0.12f;   // arms held out from the body (left +, right -)
-  float speed_margin = 0.8f;    // fraction of the servo speed a motion may use
+  float arm_roll_rad = 0.12f;  // arms held out from the body (left +, right -)
+  float speed_margin = 0.8f;   // fraction of the servo speed a motion may use
   FootDistanceLimits foot_distance = {};
 };
 

@@ -1,0 +1,174 @@
+// The basic motions' footsteps and the library built from them: each left-hand motion is the
+// exact mirror (y -> -y) of its right-hand twin, joint by joint, so a motion that walks on one
+// side and falls on the other points at the simulator or the robot, not at the generator.
+#include "stride/gait/basic_motions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "core_errors.h"
+
+namespace stride::gait {
+namespace {
+
+class BasicMotionsTest : public test::CoreTest {};
+
+constexpr RobotModel kModel = hit2_fixture();
+
+// The joint a joint mirrors to (left <-> right) and the sign its angle takes: rotations about
+// x (roll) and z (yaw) flip under y -> -y, rotations about y (pitch, knee, elbow) do not.
+struct MirroredJoint {
+  Joint joint;
+  float sign;
+};
+
+MirroredJoint mirror_of(Joint joint) {
+  switch (joint) {
+    case Joint::kRightHipYaw: return {Joint::kLeftHipYaw, -1.0f};
+    case Joint::kRightHipRoll: return {Joint::kLeftHipRoll, -1.0f};
+    case Joint::kRightHipPitch: return {Joint::kLeftHipPitch, 1.0f};
+    case Joint::kRightKnee: return {Joint::kLeftKnee, 1.0f};
+    case Joint::kRightAnklePitch: return {Joint::kLeftAnklePitch, 1.0f};
+    case Joint::kRightAnkleRoll: return {Joint::kLeftAnkleRoll, -1.0f};
+    case Joint::kLeftHipYaw: return {Joint::kRightHipYaw, -1.0f};
+    case Joint::kLeftHipRoll: return {Joint::kRightHipRoll, -1.0f};
+    case Joint::kLeftHipPitch: return {Joint::kRightHipPitch, 1.0f};
+    case Joint::kLeftKnee: return {Joint::kRightKnee, 1.0f};
+    case Joint::kLeftAnklePitch: return {Joint::kRightAnklePitch, 1.0f};
+    case Joint::kLeftAnkleRoll: return {Joint::kRightAnkleRoll, -1.0f};
+    case Joint::kRightShoulderPitch: return {Joint::kLeftShoulderPitch, 1.0f};
+    case Joint::kRightShoulderRoll: return {Joint::kLeftShoulderRoll, -1.0f};
+    case Joint::kRightUpperArmYaw: return {Joint::kLeftUpperArmYaw, -1.0f};
+    case Joint::kRightElbow: return {Joint::kLeftElbow, 1.0f};
+    case Joint::kLeftShoulderPitch: return {Joint::kRightShoulderPitch, 1.0f};
+    case Joint::kLeftShoulderRoll: return {Joint::kRightShoulderRoll, -1.0f};
+    case Joint::kLeftUpperArmYaw: return {Joint::kRightUpperArmYaw, -1.0f};
+    case Joint::kLeftElbow: return {Joint::kRightElbow, 1.0f};
+    case Joint::kWaistYaw: return {Joint::kWaistYaw, -1.0f};
+    case Joint::kWaistPitch: return {Joint::kWaistPitch, 1.0f};
+    case Joint::kNeckYaw: return {Joint::kNeckYaw, -1.0f};
+    case Joint::kNeckPitch: return {Joint::kNeckPitch, 1.0f};
+  }
+  return {joint, 1.0f};
+}
+
+class MirroredLibrary : public BasicMotionsTest {
+ protected:
+  void SetUp() override {
+    BasicMotionsTest::SetUp();
+    PreviewGains gains;
+    ASSERT_EQ(compute_preview_gains(gait_.control_period_s, com_height_m(kModel, gait_),
+                                    gait_.zmp_weight, gait_.jerk_weight, 100, gains),
+              Status::kOk);
+    std::array<MotionReport, kNumBasicMotions> reports{};
+    std::size_t failed = 0;
+    ASSERT_EQ(build_motion_library(kModel, gait_, LibraryParams{}, gains, *scratch_, *library_,
+                                   reports, failed),
+              Status::kOk);
+  }
+
+  // Asserts that `a`, mirrored, is `b`: the same keyframe times, every joint angle mirrored.
+  void expect_mirror(const char* a, const char* b) const {
+    const Motion* left = find_motion(*library_, a);
+    const Motion* right = find_motion(*library_, b);
+    ASSERT_NE(left, nullptr) << a;
+    ASSERT_NE(right, nullptr) << b;
+    ASSERT_EQ(left->keyframe_count, right->keyframe_count) << a;
+    EXPECT_FLOAT_EQ(left->duration_s, right->duration_s) << a;
+    EXPECT_NEAR(left->displacement.dx_m, right->displacement.dx_m, 1e-6f) << a;
+    EXPECT_NEAR(left->displacement.dy_m, -right->displacement.dy_m, 1e-6f) << a;
+    EXPECT_NEAR(left->displacement.dtheta_rad, -right->displacement.dtheta_rad, 1e-6f) << a;
+    float worst = 0.0f;
+    for (std::size_t k = 0; k < left->keyframe_count; ++k) {
+      ASSERT_EQ(left->keyframes[k].time_s, right->keyframes[k].time_s) << a << " " << k;
+      for (std::size_t j = 0; j < kNumJoints; ++j) {
+        const MirroredJoint m = mirror_of(static_cast<Joint>(j));
+        const float mirrored = m.sign * left->keyframes[k].angle_rad[index(m.joint)];
+        const float error = std::fabs(mirrored - right->keyframes[k].angle_rad[j]);
+        if (error > worst) worst = error;
+        ASSERT_LE(error, 1e-5f) << a << " keyframe " << k << " " << kJointNames[j];
+      }
+    }
+    EXPECT_LE(worst, 1e-5f) << a;
+  }
+
+  GaitParams gait_;
+  std::unique_ptr<LibraryScratch> scratch_ = std::make_unique<LibraryScratch>();
+  std::unique_ptr<MotionLibrary> library_ = std::make_unique<MotionLibrary>();
+};
+
+TEST_F(MirroredLibrary, CurveLeftIsTheMirrorOfCurveRight) {
+  expect_mirror("curve_left", "curve_right");
+}
+
+TEST_F(MirroredLibrary, TurnLeftIsTheMirrorOfTurnRight) {
+  expect_mirror("turn_left", "turn_right");
+}
+
+TEST_F(MirroredLibrary, LeftIsTheMirrorOfRight) { expect_mirror("left", "right"); }
+
+TEST_F(MirroredLibrary, TheMirrorTestSeesAnAsymmetry) {
+  // The oracle is not blind: forward starts with the left foot, so it is not its own mirror.
+  const Motion* forward = find_motion(*library_, "forward");
+  ASSERT_NE(forward, nullptr);
+  float worst = 0.0f;
+  for (std::size_t k = 0; k < forward->keyframe_count; ++k) {
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      const MirroredJoint m = mirror_of(static_cast<Joint>(j));
+      worst = std::fmax(worst, std::fabs(m.sign * forward->keyframes[k].angle_rad[index(m.joint)] -
+                                         forward->keyframes[k].angle_rad[j]));
+    }
+  }
+  EXPECT_GT(worst, 0.05f);
+}
+
+TEST_F(BasicMotionsTest, MirroredMotionsSwingOppositeFeetFirstWithMirroredSteps) {
+  const LibraryParams library;
+  const GaitParams gait;
+  const BasicMotion pairs[3][2] = {{BasicMotion::kCurveLeft, BasicMotion::kCurveRight},
+                                   {BasicMotion::kTurnLeft, BasicMotion::kTurnRight},
+                                   {BasicMotion::kLeft, BasicMotion::kRight}};
+  for (const auto& pair : pairs) {
+    Side first_a = Side::kRight, first_b = Side::kRight;
+    std::array<StepCommand, kMaxFootsteps> a{}, b{};
+    std::size_t count_a = 0, count_b = 0;
+    ASSERT_EQ(basic_motion_steps(pair[0], library, gait, first_a, a, count_a), Status::kOk);
+    ASSERT_EQ(basic_motion_steps(pair[1], library, gait, first_b, b, count_b), Status::kOk);
+    EXPECT_EQ(first_a, Side::kLeft);
+    EXPECT_EQ(first_b, Side::kRight);
+    ASSERT_EQ(count_a, count_b);
+    for (std::size_t i = 0; i < count_a; ++i) {
+      // s_y is a magnitude towards the swing foot's side, so it stays; the turn flips.
+      EXPECT_EQ(a[i].s_x_m, b[i].s_x_m) << i;
+      EXPECT_EQ(a[i].s_y_m, b[i].s_y_m) << i;
+      EXPECT_EQ(a[i].turn_rad, -b[i].turn_rad) << i;
+    }
+  }
+}
+
+TEST_F(BasicMotionsTest, TwoStepMotionsTakeTheirOwnDoubleSupportAndZmpShift) {
+  LibraryParams library;
+  library.step_double_support_ratio = 0.3f;
+  library.step_zmp_outward_m = 0.002f;
+  GaitParams gait;
+  gait.double_support_ratio = 0.1f;
+  gait.zmp_outward_m = 0.004f;
+  for (BasicMotion m : {BasicMotion::kLeft, BasicMotion::kRight, BasicMotion::kTurnLeft,
+                        BasicMotion::kTurnRight, BasicMotion::kStepForward}) {
+    const GaitParams p = basic_motion_gait(m, library, gait);
+    EXPECT_EQ(p.double_support_ratio, 0.3f);
+    EXPECT_EQ(p.zmp_outward_m, 0.002f);
+    EXPECT_EQ(p.step_time_s, gait.step_time_s);
+  }
+  for (BasicMotion m : {BasicMotion::kForward, BasicMotion::kBackward, BasicMotion::kCurveLeft,
+                        BasicMotion::kCurveRight}) {
+    const GaitParams p = basic_motion_gait(m, library, gait);
+    EXPECT_EQ(p.double_support_ratio, 0.1f);
+    EXPECT_EQ(p.zmp_outward_m, 0.004f);
+  }
+}
+
+}  // namespace
+}  // namespace stride::gait
