@@ -42,6 +42,10 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
       step.motion = static_cast<std::int16_t>(step.plan.motion[0]);
     }
   }
+  if (step.motion != kNoMotion && static_cast<std::size_t>(step.motion) < table.count) {
+    const planner::BasicMotion& m = table.motions[step.motion];
+    note_motion(state, m.dx_m, m.dy_m, m.dtheta_rad);  // the decision's dead reckoning
+  }
   out = step;
   return status;
 }

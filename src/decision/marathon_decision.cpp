@@ -5,6 +5,124 @@
 namespace stride::decision {
 namespace {
 
+constexpr float kPi = 3.14159265f;
+// The marker stands this far past the end of the painted line, where the course turns
+// (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m on).
+constexpr float kMarkerPastCornerM = 0.10f;
+// A side step's nominal reach, when the controller does not say (note_motion).
+constexpr float kSideStepM = 0.04f;
+// Across a gap the robot steers for the course this far on.
+constexpr float kPursuitM = 1.0f;
+// Learning rate of the odometry's corrections, and the bounds of what is believable.
+constexpr float kLearnRate = 0.3f;
+constexpr float kMaxForwardYawRad = 0.35f;
+constexpr float kMinTurnGain = 0.7f, kMaxTurnGain = 1.3f;
+// A motion turning less than this is a walk (its yaw is the gait's drift), more is a turn.
+constexpr float kTurnClassRad = 0.05f;
+// A motion advancing less than this has no forward drift to learn.
+constexpr float kWalkClassM = 0.05f;
+
+// A running mean over the first samples, then an exponential one (the gait may change).
+float learn_rate(std::uint16_t& samples) {
+  if (samples < 1000) ++samples;
+  const float mean = 1.0f / static_cast<float>(samples);
+  return mean > kLearnRate ? mean : kLearnRate;
+}
+
+float wrap(float a) {
+  while (a > kPi) a -= 2.0f * kPi;
+  while (a < -kPi) a += 2.0f * kPi;
+  return a;
+}
+
+// The nominal turn of one turning motion, as far as the parameters tell.
+float turn_step_rad(const MarathonParams& params) {
+  return 0.5f * kPi / static_cast<float>(params.gap_turn_cycles > 0 ? params.gap_turn_cycles : 1);
+}
+
+// Accounts for last cycle's motion: learns the gait's drift from how the line moved in view
+// (both sightings on a straight stretch), then carries the course heading and the marker's
+// distance along with the robot.
+void dead_reckon(const MarathonParams& params, MarathonState& state, const LineCue& line) {
+  Odometry& o = state.odometry;
+  if (o.pending) {
+    const bool turning = std::fabs(o.dtheta_rad) > kTurnClassRad;
+    const bool walking = !turning && o.dx_m > kWalkClassM;
+    if (line.found && o.line_seen && std::fabs(line.curve_rad) < params.curve_threshold_rad &&
+        std::fabs(o.line_curve_rad) < params.curve_threshold_rad) {
+      // A straight line's heading in view turns by minus the robot's own turn.
+      const float observed = wrap(o.line_heading_rad - line.heading_rad);
+      if (turning) {
+        const float gain = observed / o.dtheta_rad;
+        if (gain > kMinTurnGain && gain < kMaxTurnGain)
+          o.turn_gain += learn_rate(o.turn_samples) * (gain - o.turn_gain);
+      } else if (walking) {
+        const float drift = observed - o.dtheta_rad;
+        if (std::fabs(drift) < kMaxForwardYawRad) {
+          o.forward_yaw_rad += learn_rate(o.walk_samples) * (drift - o.forward_yaw_rad);
+        }
+      }
+    }
+    const float turned = turning ? o.dtheta_rad * o.turn_gain : o.dtheta_rad;
+    // The course (a line n . p = offset in the robot frame, n = (-sin h, cos h)) seen from
+    // where the motion took the robot: moved by (dx, dy), then turned.
+    const float h = state.course_heading_rad;
+    state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
+    state.course_heading_rad = wrap(h - turned);
+    state.marker_ahead_m -= o.dx_m;
+    if (state.crossing) state.gap_walked_m += o.dx_m;
+    o.pending = false;
+  }
+}
+
+// Past a gap's corner, a line far off the course's dead-reckoned direction is the one the robot
+// came along (its end, back in view as the robot turns), not the one it is looking for.
+bool is_course_line(const MarathonState& state, const LineCue& line) {
+  return line.found &&
+         !(state.crossing && state.gap_turned &&
+           std::fabs(wrap(line.heading_rad - state.course_heading_rad)) > 0.25f * kPi);
+}
+
+// Takes this cycle's line as the reference of the dead reckoning.
+void see_line(MarathonState& state, const LineCue& line) {
+  Odometry& o = state.odometry;
+  o.line_seen = line.found;
+  if (line.found) {
+    o.line_heading_rad = line.heading_rad;
+    o.line_curve_rad = line.curve_rad;
+    state.course_heading_rad = line.heading_rad;
+    state.course_offset_m = line.offset_m;
+  }
+  state.line_streak =
+      line.found ? static_cast<std::uint8_t>(state.line_streak < 255 ? state.line_streak + 1 : 255)
+                 : 0;
+}
+
+// What the intent's motion would do, until note_motion() says what was really chosen.
+void expect_motion(const MarathonParams& params, MarathonState& state, Intent intent) {
+  Odometry& o = state.odometry;
+  o.pending = intent != Intent::kStop;
+  o.dx_m = 0.0f;
+  o.dy_m = 0.0f;
+  o.dtheta_rad = 0.0f;
+  switch (intent) {
+    case Intent::kForward: o.dx_m = params.forward_step_m; break;
+    case Intent::kSideLeft: o.dy_m = kSideStepM; break;
+    case Intent::kSideRight: o.dy_m = -kSideStepM; break;
+    case Intent::kTurnLeft: o.dtheta_rad = turn_step_rad(params); break;
+    case Intent::kTurnRight: o.dtheta_rad = -turn_step_rad(params); break;
+    case Intent::kCurveLeft:
+      o.dx_m = params.forward_step_m;
+      o.dtheta_rad = turn_step_rad(params);
+      break;
+    case Intent::kCurveRight:
+      o.dx_m = params.forward_step_m;
+      o.dtheta_rad = -turn_step_rad(params);
+      break;
+    default: break;
+  }
+}
+
 bool is_final(Mode mode) {
   return mode == Mode::kLost || mode == Mode::kFallen || mode == Mode::kFinished;
 }
@@ -59,28 +177,64 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
   state.last_offset_m = d.goal_y_m;
   state.search_cycles = 0;
   state.blind_walked_m = 0.0f;
-  // Line found again after a gap or a search: that marker is spent.
-  if (state.mode == Mode::kCrossGap || state.mode == Mode::kSearch) {
+  // Line found again after a search, or seen three times in a row after a gap (a glimpse of its tip
+  // at the edge of the view may vanish again as the robot turns to it): that marker is spent.
+  if (state.mode == Mode::kSearch || (state.crossing && state.line_streak >= 3)) {
     state.marker = MarkerDirection::kNone;
+    state.crossing = false;
+    state.gap_turned = false;
+    state.gap_cycles = 0;
   }
-  state.gap_cycles = 0;
+  if (!state.crossing) state.gap_cycles = 0;
   return d;
 }
 
 Decision without_line(const MarathonParams& params, MarathonState& state) {
+  if (state.marker != MarkerDirection::kNone && state.crossing &&
+      (state.gap_cycles >= params.gap_cycles_max || state.gap_walked_m > params.gap_max_m)) {
+    // Walked farther than a gap can be (the laws: 2 m) without the line: the crossing missed
+    // it. Search from here, toward the marker's side.
+    state.crossing = false;
+    state.gap_turned = false;
+    state.search_cycles = 0;
+    state.blind_walked_m = params.blind_forward_m;
+    const MarkerDirection side = state.marker;
+    state.marker = MarkerDirection::kNone;
+    state.last_offset_m = side == MarkerDirection::kRight  ? -1.0f
+                          : side == MarkerDirection::kLeft ? 1.0f
+                                                           : state.last_offset_m;
+  }
   if (state.marker != MarkerDirection::kNone && state.gap_cycles < params.gap_cycles_max) {
     // An arrow marker said where the line goes on (FIRA: a corner of 0 or 90 deg at the marker,
     // then up to 2 m of gap): walk on to the marker, turn its way, then walk across until the
     // line is in view again.
     ++state.gap_cycles;
+    if (!state.crossing) state.gap_walked_m = 0.0f;
+    state.crossing = true;
     Decision d;
     d.mode = Mode::kCrossGap;
-    const bool turning = state.marker != MarkerDirection::kForward;
-    if (state.marker_ahead_m > 0.0f || !turning || state.gap_turns >= params.gap_turn_cycles) {
-      d.intent = Intent::kForward;
-      state.marker_ahead_m -= params.forward_step_m;
-    } else {
-      d.intent = state.marker == MarkerDirection::kLeft ? Intent::kTurnLeft : Intent::kTurnRight;
+    d.intent = Intent::kForward;
+    const bool cornering = state.marker != MarkerDirection::kForward;
+    if (cornering && !state.gap_turned) {
+      // Walk on while the corner (just before the marker) is more than half a motion ahead,
+      // then take it: the course now runs a quarter turn to the marker's side.
+      if (state.marker_ahead_m - kMarkerPastCornerM > 0.5f * params.forward_step_m) return d;
+      // The new course runs from the corner, on the old line, a quarter turn to the side.
+      const float ahead = state.marker_ahead_m - kMarkerPastCornerM;
+      const float h = state.course_heading_rad;
+      const float cx = ahead, cy = state.course_offset_m / std::cos(h) + ahead * std::tan(h);
+      const float h2 = wrap(h + (state.marker == MarkerDirection::kLeft ? 0.5f : -0.5f) * kPi);
+      state.gap_turned = true;
+      state.course_heading_rad = h2;
+      state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
+    }
+    // Keep to the course: steer for a point on it a metre on (pure pursuit), turning when that
+    // is off by more than the heading tolerance, else walking on.
+    const float aim =
+        state.course_heading_rad +
+        std::atan2(state.course_offset_m * std::cos(state.course_heading_rad), kPursuitM);
+    if (std::fabs(aim) > params.heading_tolerance_rad) {
+      d.intent = aim > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
     }
     return d;
@@ -113,7 +267,7 @@ Status validate(const MarathonParams& p) {
   const bool positive = p.correction_offset_m > 0.0f && p.heading_tolerance_rad > 0.0f &&
                         p.curve_threshold_rad > 0.0f && p.lookahead_m > 0.0f &&
                         p.fall_tilt_rad > 0.0f && p.search_cycles_max > 0 &&
-                        p.forward_step_m > 0.0f;
+                        p.forward_step_m > 0.0f && p.gap_max_m > 0.0f;
   const bool ordered =
       p.correction_offset_m < p.warning_offset_m && p.warning_offset_m < p.violation_offset_m;
   if (!positive || !ordered) return report_error(Status::kInvalidArgument, "MarathonParams");
@@ -131,15 +285,28 @@ Decision decide(const MarathonParams& params, MarathonState& state, const LineCu
              std::fabs(tilt.pitch_rad) > params.fall_tilt_rad) {
     d = stopped(Mode::kFallen);
   } else {
-    if (marker.found && marker.direction != MarkerDirection::kNone) {
+    dead_reckon(params, state, line);
+    LineCue seen = line;
+    seen.found = is_course_line(state, line);
+    see_line(state, seen);
+    // A marker seen before its gap (not the one being crossed, if it shows again).
+    if (marker.found && marker.direction != MarkerDirection::kNone && !state.crossing) {
       state.marker = marker.direction;
       state.marker_ahead_m = marker.distance_m;
       state.gap_turns = 0;
     }
-    d = line.found ? follow_line(params, state, line) : without_line(params, state);
+    d = seen.found ? follow_line(params, state, seen) : without_line(params, state);
   }
   state.mode = d.mode;
+  expect_motion(params, state, d.intent);
   return d;
+}
+
+void note_motion(MarathonState& state, float dx_m, float dy_m, float dtheta_rad) {
+  state.odometry.pending = true;
+  state.odometry.dy_m = dy_m;
+  state.odometry.dx_m = dx_m;
+  state.odometry.dtheta_rad = dtheta_rad;
 }
 
 const char* to_string(Mode mode) {

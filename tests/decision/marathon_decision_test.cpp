@@ -108,33 +108,153 @@ TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgai
     ASSERT_EQ(d.intent, Intent::kForward);
   }
   EXPECT_EQ(step(on_line(-0.02f, -0.3f)).mode, Mode::kCorrect);
+  EXPECT_EQ(state_.marker, MarkerDirection::kForward) << "one glimpse does not end a crossing";
+  step(on_line(-0.02f, -0.1f));
+  step(on_line(-0.02f, 0.0f));
   EXPECT_EQ(state_.marker, MarkerDirection::kNone) << "the marker is spent once the line is back";
+  EXPECT_FALSE(state_.crossing);
   EXPECT_EQ(step(LineCue{}).mode, Mode::kSearch) << "a later gap without a marker is a search";
+}
+
+TEST_F(MarathonDecisionTest, AGlimpseOfTheNewLineThatVanishesAgainKeepsTheCrossingGoing) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kForward;
+  step(on_line(0.0f), marker);
+  for (int n = 0; n < 3; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
+  step(on_line(0.0f, 0.05f));  // its tip at the top of the view
+  const Decision d = step(LineCue{});
+  EXPECT_EQ(d.mode, Mode::kCrossGap);
+  EXPECT_EQ(d.intent, Intent::kForward);
 }
 
 TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
   MarkerCue marker;
   marker.found = true;
   marker.direction = MarkerDirection::kLeft;
-  marker.distance_m = 3.5f * params_.forward_step_m;
+  marker.distance_m = 3.5f * params_.forward_step_m + 0.10f;  // the corner is 0.1 m before it
   step(on_line(0.0f), marker);
-  for (int n = 0; n < 4; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
+  // Forward while the corner is more than half a step ahead: 3.5 -> 2.5 -> 1.5 -> 0.5 steps.
+  for (int n = 0; n < 3; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
   for (int n = 0; n < params_.gap_turn_cycles; ++n) {
     ASSERT_EQ(step(LineCue{}).intent, Intent::kTurnLeft) << n;
   }
   for (int n = 0; n < 10; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
   EXPECT_EQ(state_.mode, Mode::kCrossGap);
+  EXPECT_TRUE(state_.gap_turned);
+}
+
+TEST_F(MarathonDecisionTest, ARightMarkerTurnsRightAtTheCornerTheControllerReports) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kRight;
+  marker.distance_m = 0.50f;
+  step(on_line(0.0f), marker);
+  note_motion(state_, 0.30f, 0.0f, 0.0f);  // the planner chose a 0.3 m forward motion
+  // The corner is now 0.1 m ahead: under half of a 0.3 m motion, so it turns here.
+  params_.forward_step_m = 0.30f;
+  int turns = 0;
+  for (int n = 0; n < 20; ++n) {
+    const Decision d = step(LineCue{});
+    ASSERT_EQ(d.mode, Mode::kCrossGap);
+    if (d.intent == Intent::kForward) break;
+    ASSERT_EQ(d.intent, Intent::kTurnRight) << n;
+    note_motion(state_, 0.0f, 0.0f, -0.5f * 3.14159265f / 5.0f);  // 18 deg a turn
+    ++turns;
+  }
+  EXPECT_EQ(turns, 5);  // 5 x 18 = 90 deg
+  EXPECT_NEAR(state_.course_heading_rad, 0.0f, params_.heading_tolerance_rad);
+}
+
+TEST_F(MarathonDecisionTest, TheCrossingKeepsToTheLastDirectionOfTheLine) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kForward;
+  step(on_line(0.0f, 0.4f), marker);      // the line ran off 23 deg to the left
+  note_motion(state_, 0.3f, 0.0f, 0.0f);  // and the planner walked on (its end in view)
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);
+  // The course now passes sin(0.4) x 0.3 m to the left.
+  EXPECT_NEAR(state_.course_offset_m, std::sin(0.4f) * 0.3f, 1e-5f);
+  note_motion(state_, 0.0f, 0.0f, 0.35f);
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kForward);
+  EXPECT_NEAR(state_.course_heading_rad, 0.05f, 1e-5f);
+}
+
+TEST_F(MarathonDecisionTest, TurnsLearnTheirRealAngleFromTheLine) {
+  // Each reported 20 deg turn moves the straight line in view by only 16 deg.
+  const float nominal = 20.0f * 3.14159265f / 180.0f, real = 16.0f * 3.14159265f / 180.0f;
+  float heading = 0.5f;
+  step(on_line(0.0f, heading));
+  for (int n = 0; n < 4; ++n) {
+    note_motion(state_, 0.0f, 0.0f, nominal);
+    heading -= real;
+    step(on_line(0.0f, heading));
+  }
+  EXPECT_NEAR(state_.odometry.turn_gain, 0.8f, 0.01f);
+  // A forward motion that yaws the robot 5 deg right is measured (not applied).
+  note_motion(state_, 0.3f, 0.0f, 0.0f);
+  step(on_line(0.0f, heading + 0.087f));
+  EXPECT_NEAR(state_.odometry.forward_yaw_rad, -0.087f, 1e-3f);
+}
+
+TEST_F(MarathonDecisionTest, TheOldLineBackInViewPastTheCornerIsNotFollowed) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  step(on_line(0.0f), marker);
+  ASSERT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);  // at the corner already
+  // Turned 15 deg: the line it came along now runs 15 deg to its right; the course, 75 deg left.
+  const Decision d = step(on_line(0.0f, -0.26f));
+  EXPECT_EQ(d.mode, Mode::kCrossGap);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  // The new line, near where the dead reckoning puts the course, is taken.
+  EXPECT_NE(step(on_line(0.0f, 1.2f)).mode, Mode::kCrossGap);
+}
+
+TEST_F(MarathonDecisionTest, AMarkerSeenAgainWhileCrossingDoesNotRestartTheCrossing) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  step(on_line(0.0f), marker);
+  step(LineCue{});  // turns at the corner
+  ASSERT_TRUE(state_.gap_turned);
+  marker.direction = MarkerDirection::kRight;
+  marker.distance_m = 0.3f;
+  step(LineCue{}, marker);
+  EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
+  EXPECT_TRUE(state_.gap_turned);
 }
 
 TEST_F(MarathonDecisionTest, AGapLongerThanTheBoundTurnsIntoASearchTowardTheMarker) {
   MarkerCue marker;
   marker.found = true;
   marker.direction = MarkerDirection::kForward;
+  params_.gap_max_m = 100.0f;  // the bound on cycles comes first
   step(on_line(-0.08f), marker);
   for (int n = 0; n < params_.gap_cycles_max; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
   const Decision d = step(LineCue{});
   EXPECT_EQ(d.mode, Mode::kSearch);
   EXPECT_EQ(d.intent, Intent::kTurnRight) << "a forward marker leaves the side to the last offset";
+}
+
+TEST_F(MarathonDecisionTest, ACrossingThatWalksFartherThanAGapCanBeSearchesTheMarkersSide) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  step(on_line(0.0f), marker);
+  int forwards = 0;
+  Decision d;
+  for (int n = 0; n < 40; ++n) {
+    d = step(LineCue{});
+    if (d.mode != Mode::kCrossGap) break;
+    if (d.intent == Intent::kForward) {
+      note_motion(state_, 0.3f, 0.0f, 0.0f);
+      ++forwards;
+    }
+  }
+  EXPECT_EQ(d.mode, Mode::kSearch);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  EXPECT_EQ(forwards, static_cast<int>(std::ceil(params_.gap_max_m / 0.3f)));
 }
 
 TEST_F(MarathonDecisionTest, ATiltBeyondTheThresholdIsAFallAndFinal) {
@@ -166,6 +286,7 @@ TEST_F(MarathonDecisionTest, ContradictoryBandsAreRejected) {
 TEST_F(MarathonDecisionTest, ADecisionCycleDoesNotAllocate) {
   STRIDE_EXPECT_NO_ALLOCATION(step(on_line(0.2f, 0.1f, 0.3f)));
   STRIDE_EXPECT_NO_ALLOCATION(step(LineCue{}));
+  STRIDE_EXPECT_NO_ALLOCATION(note_motion(state_, 0.3f, 0.0f, 0.1f));
 }
 
 TEST(AllocationGuard, SeesAnAllocation) {

@@ -47,7 +47,9 @@ struct MarathonParams {
   std::uint16_t search_cycles_max = 12;  // bounded search for a lost line, then stop
   std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
   std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
-  float forward_step_m = 0.04f;          // one forward motion's advance, for dead reckoning
+  float gap_max_m = 2.6f;        // a crossing that walks this far blind has missed the line: search
+                                 // (the laws: gaps up to 2 m; the camera sees some 0.5 m ahead)
+  float forward_step_m = 0.04f;  // one forward motion's advance, for dead reckoning
   float blind_forward_m = 0.30f;  // a line lost straight ahead (its end, as the camera sees from
                                   // ahead of the feet) is walked on this far before a search
 };
@@ -92,6 +94,26 @@ struct Decision {
   float goal_theta_rad = 0.0f;
 };
 
+/// Dead reckoning between decisions: the motion chosen last cycle and what the line has shown
+/// of how the robot really moves (its gait drifts: a forward motion of the HIT-2 yaws a few
+/// degrees, a turn falls short of its nominal angle). Across a gap it is all the robot has.
+struct Odometry {
+  bool pending = false;     // a motion was chosen last cycle and is not yet accounted for
+  float dx_m = 0.0f;        // its nominal displacement in the robot frame (forward, ...
+  float dy_m = 0.0f;        // ... and to the left)
+  float dtheta_rad = 0.0f;  // its nominal turn (+: left)
+  // Learnt: mean yaw a forward motion adds to its nominal turn. Measured, not applied: the
+  // HIT-2's forward motion yaws some +-5 deg from one motion to the next with a mean that
+  // changes sign along a run, and taking the mean off made the blind crossings worse.
+  float forward_yaw_rad = 0.0f;
+  float turn_gain = 1.0f;          // learnt: real over nominal angle of a turning motion
+  std::uint16_t walk_samples = 0;  // observations behind forward_yaw_rad ...
+  std::uint16_t turn_samples = 0;  // ... and turn_gain
+  bool line_seen = false;          // the line was in view at the last decision ...
+  float line_heading_rad = 0.0f;   // ... with this heading ...
+  float line_curve_rad = 0.0f;     // ... and bend
+};
+
 /// Mutable state carried between cycles; start from a default-constructed one.
 struct MarathonState {
   Mode mode = Mode::kFollow;
@@ -103,6 +125,15 @@ struct MarathonState {
   std::uint16_t gap_turns = 0;  // turn motions made at the current marker
   float blind_walked_m = 0.0f;  // walked on since the line was lost straight ahead
   std::uint32_t cycles = 0;
+  // Crossing a gap: the course's direction relative to the robot, dead-reckoned from the line's
+  // last heading (turned by the marker's 90 deg at the corner), so the robot keeps to it blind.
+  bool crossing = false;            // in a crossing since the marker (until the line is back)
+  bool gap_turned = false;          // the marker's corner has been taken
+  float course_heading_rad = 0.0f;  // where the course runs, relative to the robot's heading,
+  float course_offset_m = 0.0f;     // and where it passes beside the robot (+: left), as LineCue
+  std::uint8_t line_streak = 0;     // decisions in a row with the line in view
+  float gap_walked_m = 0.0f;        // walked since the crossing began
+  Odometry odometry{};
 };
 
 /// One decision cycle. `finish_crossed` comes from outside (the referee, or the simulator's
@@ -110,6 +141,12 @@ struct MarathonState {
 /// are final and keep answering kStop.
 Decision decide(const MarathonParams& params, MarathonState& state, const LineCue& line,
                 const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed);
+
+/// Tells the decision which motion the controller chose this cycle (its nominal displacement
+/// in the robot frame at the motion's start, as in the motion library), for the dead reckoning
+/// of the next cycle. Without it, the next cycle assumes the intent's motion: forward_step_m
+/// ahead, or a turn of a quarter turn over gap_turn_cycles.
+void note_motion(MarathonState& state, float dx_m, float dy_m, float dtheta_rad);
 
 /// Short stable names for telemetry and JSON.
 const char* to_string(Mode mode);
