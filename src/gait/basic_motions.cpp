@@ -11,7 +11,8 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
   if (!(p.step_length_m > 0.0f) || !(p.back_step_m > 0.0f) || !(p.side_step_m > 0.0f) ||
       !(p.turn_rad > 0.0f) || !(p.curve_radius_m > 0.0f) || !(p.short_step_m > 0.0f) ||
       p.forward_steps < 2 || p.forward_steps > kMaxFootsteps || p.backward_steps < 2 ||
-      p.backward_steps > kMaxFootsteps || !(w > 0.0f)) {
+      p.backward_steps > kMaxFootsteps || p.long_steps < 2 || p.long_steps > kMaxFootsteps ||
+      !(w > 0.0f)) {
     return Status::kInvalidArgument;
   }
   std::array<StepCommand, kMaxFootsteps> s{};
@@ -24,6 +25,7 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
   };
   switch (motion) {
     case BasicMotion::kForward: straight(p.step_length_m, p.forward_steps); break;
+    case BasicMotion::kForwardLong: straight(p.step_length_m, p.long_steps); break;
     case BasicMotion::kBackward: straight(-p.back_step_m, p.backward_steps); break;
     case BasicMotion::kStepForward: straight(p.short_step_m, 2); break;
     case BasicMotion::kLeft:
@@ -47,16 +49,22 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
       break;
     }
     case BasicMotion::kCurveLeft:
-    case BasicMotion::kCurveRight: {
+    case BasicMotion::kCurveRight:
+    case BasicMotion::kCurveLeftLong:
+    case BasicMotion::kCurveRightLong: {
       // Forward steps whose heading turns by step / R each (an arc of radius R, eq. 5).
-      const float sign = motion == BasicMotion::kCurveLeft ? 1.0f : -1.0f;
-      first = motion == BasicMotion::kCurveLeft ? Side::kLeft : Side::kRight;
+      const bool left = motion == BasicMotion::kCurveLeft || motion == BasicMotion::kCurveLeftLong;
+      const bool long_walk =
+          motion == BasicMotion::kCurveLeftLong || motion == BasicMotion::kCurveRightLong;
+      const std::size_t steps_n = long_walk ? p.long_steps : p.forward_steps;
+      const float sign = left ? 1.0f : -1.0f;
+      first = left ? Side::kLeft : Side::kRight;
       const float turn = sign * p.step_length_m / p.curve_radius_m;
-      for (std::size_t i = 0; i < p.forward_steps; ++i) {
-        const bool last = i + 1 == p.forward_steps;
+      for (std::size_t i = 0; i < steps_n; ++i) {
+        const bool last = i + 1 == steps_n;
         s[i] = {last ? 0.0f : p.step_length_m, w, last ? 0.0f : turn};
       }
-      n = p.forward_steps;
+      n = steps_n;
       break;
     }
   }

@@ -103,6 +103,10 @@ TEST_F(MirroredLibrary, CurveLeftIsTheMirrorOfCurveRight) {
   expect_mirror("curve_left", "curve_right");
 }
 
+TEST_F(MirroredLibrary, LongCurveLeftIsTheMirrorOfLongCurveRight) {
+  expect_mirror("curve_left_long", "curve_right_long");
+}
+
 TEST_F(MirroredLibrary, TurnLeftIsTheMirrorOfTurnRight) {
   expect_mirror("turn_left", "turn_right");
 }
@@ -127,7 +131,8 @@ TEST_F(MirroredLibrary, TheMirrorTestSeesAnAsymmetry) {
 TEST_F(BasicMotionsTest, MirroredMotionsSwingOppositeFeetFirstWithMirroredSteps) {
   const LibraryParams library;
   const GaitParams gait;
-  const BasicMotion pairs[3][2] = {{BasicMotion::kCurveLeft, BasicMotion::kCurveRight},
+  const BasicMotion pairs[4][2] = {{BasicMotion::kCurveLeft, BasicMotion::kCurveRight},
+                                   {BasicMotion::kCurveLeftLong, BasicMotion::kCurveRightLong},
                                    {BasicMotion::kTurnLeft, BasicMotion::kTurnRight},
                                    {BasicMotion::kLeft, BasicMotion::kRight}};
   for (const auto& pair : pairs) {
@@ -163,7 +168,8 @@ TEST_F(BasicMotionsTest, TwoStepMotionsTakeTheirOwnDoubleSupportAndZmpShift) {
     EXPECT_EQ(p.step_time_s, gait.step_time_s);
   }
   for (BasicMotion m : {BasicMotion::kForward, BasicMotion::kBackward, BasicMotion::kCurveLeft,
-                        BasicMotion::kCurveRight}) {
+                        BasicMotion::kCurveRight, BasicMotion::kForwardLong,
+                        BasicMotion::kCurveLeftLong, BasicMotion::kCurveRightLong}) {
     const GaitParams p = basic_motion_gait(m, library, gait);
     EXPECT_EQ(p.double_support_ratio, 0.1f);
     EXPECT_EQ(p.zmp_outward_m, 0.004f);

@@ -168,6 +168,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.001f, 0.12f));
   gen->add_option("--forward-steps", o.library.forward_steps, "steps of forward and curve motions")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
+  gen->add_option("--long-steps", o.library.long_steps, "steps of forward_long and the long curves")
+      ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->add_option("--back-step", o.library.back_step_m, "backward step length, m")
       ->check(CLI::Range(0.001f, 0.08f));
   gen->add_option("--side-step", o.library.side_step_m, "left/right step, m")

@@ -1,6 +1,7 @@
 // The basic motions of the HIT-2 library (method.md §8) as footstep commands, and the whole
 // library built from them with the walking-pattern generator: forward, backward, left, right,
-// turn_left, turn_right, curve_left, curve_right (arcs for the marathon) and step_forward.
+// turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, and the
+// long walks forward_long, curve_left_long and curve_right_long.
 #pragma once
 
 #include <array>
@@ -22,6 +23,7 @@ struct LibraryParams {
   float turn_rad = 0.349066f;   // turn_left / turn_right (20 deg)
   float curve_radius_m = 1.0f;  // curve_left / curve_right
   float short_step_m = 0.04f;   // step_forward
+  std::size_t long_steps = 12;  // steps in forward_long / curve_left_long / curve_right_long
   // The two-step motions (left, right, turn_left, turn_right, step_forward) are corrections:
   // they take these instead of the gait's double-support ratio and ZMP outward shift (a turn on
   // the spot twists the stance foot, and slips less with a longer double support and the ZMP
@@ -41,15 +43,19 @@ enum class BasicMotion : std::uint8_t {
   kCurveLeft,
   kCurveRight,
   kStepForward,
+  kForwardLong,  // forward and the curves over long_steps: fewer starts and stops
+  kCurveLeftLong,
+  kCurveRightLong,
 };
 
 /// How many basic motions there are.
-inline constexpr std::size_t kNumBasicMotions = 9;
+inline constexpr std::size_t kNumBasicMotions = 12;
 
 /// Their names in the motion library.
 inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
-    "forward",    "backward",   "left",        "right",       "turn_left",
-    "turn_right", "curve_left", "curve_right", "step_forward"};
+    "forward",         "backward",        "left",        "right",        "turn_left",
+    "turn_right",      "curve_left",      "curve_right", "step_forward", "forward_long",
+    "curve_left_long", "curve_right_long"};
 
 /// The footstep commands of `motion`: which foot swings first and the steps (eq. 4/5).
 /// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps].
