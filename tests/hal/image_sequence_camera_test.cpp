@@ -139,6 +139,28 @@ TEST_F(ImageSequenceCameraTest, PngFramesMatchOpenCv) {
   }
 }
 
+TEST_F(ImageSequenceCameraTest, EncodesFramesAsPpm) {
+  // YUYV (what the webcam gives) against OpenCV's own conversion, pixel by pixel.
+  std::vector<std::uint8_t> yuyv(8 * 4 * 2);
+  for (std::size_t i = 0; i < yuyv.size(); ++i) yuyv[i] = static_cast<std::uint8_t>(i * 37 + 11);
+  hal::FrameBuffer frame{yuyv.data(), yuyv.size(), 8, 4, hal::PixelFormat::kYuyv, 0};
+  const RgbImage got = parse_ppm(encode_ppm(frame), "yuyv");
+  ASSERT_EQ(got.width, 8);
+  ASSERT_EQ(got.height, 4);
+  cv::Mat rgb;
+  cv::cvtColor(cv::Mat(4, 8, CV_8UC2, yuyv.data()), rgb, cv::COLOR_YUV2RGB_YUYV);
+  for (std::size_t i = 0; i < got.rgb.size(); ++i) {
+    EXPECT_NEAR(got.rgb[i], rgb.data[i], 1) << i;
+  }
+  // RGB as it is, BGR swapped.
+  std::vector<std::uint8_t> bgr = {1, 2, 3, 4, 5, 6};
+  hal::FrameBuffer bgr_frame{bgr.data(), bgr.size(), 2, 1, hal::PixelFormat::kBgr24, 0};
+  EXPECT_EQ(parse_ppm(encode_ppm(bgr_frame), "bgr").rgb,
+            (std::vector<std::uint8_t>{3, 2, 1, 6, 5, 4}));
+  hal::FrameBuffer rgb_frame{bgr.data(), bgr.size(), 2, 1, hal::PixelFormat::kRgb24, 0};
+  EXPECT_EQ(parse_ppm(encode_ppm(rgb_frame), "rgb").rgb, bgr);
+}
+
 TEST_F(ImageSequenceCameraTest, ErrorsNameTheFlagOrFile) {
   const auto message = [](const std::string& source) {
     try {

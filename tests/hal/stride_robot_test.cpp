@@ -14,6 +14,8 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <vector>
 
@@ -67,15 +69,15 @@ Message decode(const std::vector<std::uint8_t>& bytes) {
   return m;
 }
 
-// data/motions/hit2.yaml with its 1.6 s step_forward as the forward motion (the 3.6 s forward
-// left out), so a walk of two motions takes seconds.
+// data/motions/hit2.yaml without its motions longer than 2 s, its short step_forward standing in
+// for forward (turns stand in for the curves), so a walk of two motions takes a few seconds.
 std::string short_library() {
   static const std::string path = [] {
     YAML::Node root = YAML::LoadFile(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2.yaml");
     YAML::Node motions(YAML::NodeType::Sequence);
     for (YAML::Node m : root["motions"]) {
       const std::string name = m["name"].as<std::string>();
-      if (name == "forward") continue;
+      if (m["duration_s"].as<double>() > 2.0) continue;  // forward, the curves, the long ones
       if (name == "step_forward") m["name"] = "forward";
       motions.push_back(m);
     }
@@ -107,10 +109,12 @@ TEST(StrideRobot, StreamingLinkWalksOnTheFrames) {
   emulator.start();
   const std::string log = temp_path("streaming.lcm");
   const std::string summary = temp_path("summary.json");
-  const ToolRun r =
-      run_robot("--device " + emulator.device_path() + " --link streaming --images '" + kFrames +
-                "/frame_0[0-1].png' --stand-s 0.2 --settle 0.1 --motions " + short_library() +
-                " --summary " + summary + " --lcm-url 'file://" + log + "?mode=w'");
+  const std::string record = temp_path("record");
+  ASSERT_EQ(std::system(("rm -rf " + record + " && mkdir -p " + record).c_str()), 0);
+  const ToolRun r = run_robot(
+      "--device " + emulator.device_path() + " --link streaming --images '" + kFrames +
+      "/frame_0[0-1].png' --stand-s 0.2 --settle 0.1 --motions " + short_library() + " --summary " +
+      summary + " --record " + record + " --lcm-url 'file://" + log + "?mode=w'");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["mode"], "marathon");
@@ -120,7 +124,7 @@ TEST(StrideRobot, StreamingLinkWalksOnTheFrames) {
   EXPECT_EQ(j["lines_seen"], 2);  // stride-vision finds the line in each (tests/data/robot)
   EXPECT_EQ(j["motions_started"], 2);
   EXPECT_EQ(j["commands_failed"], 0);
-  EXPECT_GT(j["ticks"].get<int>(), 100);  // two 1.6 s motions at 50 Hz, give or take
+  EXPECT_GT(j["ticks"].get<int>(), 100);  // two 1.4-1.6 s motions at 50 Hz
 
   // Every command reported as sent was executed by the board, and nothing else.
   const std::vector<stride::emu::Executed> executed = emulator.executed();
@@ -179,6 +183,17 @@ TEST(StrideRobot, StreamingLinkWalksOnTheFrames) {
   const auto last = decode<stride::servo_cmd_t>(events["STRIDE_SERVO_CMD"].back());
   EXPECT_EQ(last.link, stride::servo_cmd_t::LINK_STREAMING);
   EXPECT_EQ(last.failures, 0);
+
+  // --record wrote the frames it looked at, exactly as they were (OpenCV's decode of the PNGs).
+  EXPECT_EQ(j["recorded"], 2);
+  for (int k = 0; k < 2; ++k) {
+    const cv::Mat png = cv::imread(kFrames + "/frame_0" + std::to_string(k) + ".png");
+    const cv::Mat ppm = cv::imread(record + "/frame_0000" + std::to_string(k) + ".ppm");
+    ASSERT_FALSE(png.empty());
+    ASSERT_FALSE(ppm.empty()) << k;
+    EXPECT_EQ(cv::norm(png, ppm, cv::NORM_INF), 0.0) << k;
+  }
+  (void)std::system(("rm -rf " + record).c_str());
 
   // --summary holds what stdout printed.
   std::ifstream in(summary);

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "file_io.h"
 #include "stride/config.h"
+#include "stride/vision/color_table.h"
 #if STRIDE_ROBOT_WITH_OPENCV
 #include "image_io.h"
 #endif
@@ -116,6 +117,30 @@ RgbImage parse_ppm(const std::string& bytes, const std::string& where) {
   image.rgb.assign(bytes.begin() + static_cast<std::ptrdiff_t>(pos),
                    bytes.begin() + static_cast<std::ptrdiff_t>(pos + want));
   return image;
+}
+
+std::string encode_ppm(const hal::FrameBuffer& frame) {
+  std::string out =
+      "P6\n" + std::to_string(frame.width) + " " + std::to_string(frame.height) + "\n255\n";
+  const std::size_t header = out.size();
+  out.resize(header + static_cast<std::size_t>(frame.width) * frame.height * 3u);
+  auto* rgb = reinterpret_cast<std::uint8_t*>(&out[header]);
+  const std::size_t pixels = static_cast<std::size_t>(frame.width) * frame.height;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    std::uint8_t* o = rgb + 3 * i;
+    switch (frame.format) {
+      case hal::PixelFormat::kRgb24: std::memcpy(o, frame.data + 3 * i, 3); break;
+      case hal::PixelFormat::kBgr24:
+        o[0] = frame.data[3 * i + 2], o[1] = frame.data[3 * i + 1], o[2] = frame.data[3 * i];
+        break;
+      case hal::PixelFormat::kYuyv: {
+        const std::uint8_t* p = frame.data + 4 * (i / 2);
+        vision::yuv_to_rgb(p[(i % 2) * 2], p[1], p[3], o);
+        break;
+      }
+    }
+  }
+  return out;
 }
 
 RgbImage load_frame(const std::string& path) {

@@ -24,6 +24,10 @@ struct RgbImage {
 /// file in errors. Throws host::UsageError ("WHERE: not a binary PPM (...)").
 RgbImage parse_ppm(const std::string& bytes, const std::string& where);
 
+/// A frame as binary PPM (P6) bytes: RGB24 and BGR24 as they are, YUYV converted (the core's
+/// vision::yuv_to_rgb), so a recorded run plays back through --images.
+std::string encode_ppm(const hal::FrameBuffer& frame);
+
 /// Loads one frame file: .ppm always; .png/.jpg/.jpeg when the build has OpenCV.
 RgbImage load_frame(const std::string& path);
 

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
                  "replay this motion over and over (servo bring-up: no camera, no decision)");
   app.add_option("--lcm-url", o.lcm_url, "LCM URL for telemetry (default $LCM_DEFAULT_URL)");
   app.add_option("--summary", o.summary_path, "also write the JSON summary to this file");
+  app.add_option("--record", o.record_dir,
+                 "write each frame looked at to this directory as PPM (replay with --images)");
   app.add_option("--rate-hz", o.rate_hz, "control rate (default 50)")
       ->check(CLI::Range(1.0, 200.0));
   app.add_option("--duration-s", o.duration_s, "stop after this long (0: until stopped)")

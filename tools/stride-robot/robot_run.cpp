@@ -1,5 +1,8 @@
 #include "robot_run.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -35,6 +38,11 @@ namespace c3024 = hal::c3024;
 
 volatile std::sig_atomic_t g_stop = 0;
 void on_signal(int) { g_stop = 1; }
+
+bool is_writable_directory(const std::string& dir) {
+  struct stat st {};
+  return ::stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode) && ::access(dir.c_str(), W_OK) == 0;
+}
 
 // Parses "WIDTHxHEIGHT" for --frame-size.
 void parse_frame_size(const std::string& text, int& width, int& height) {
@@ -81,12 +89,29 @@ void open_camera(const RobotOptions& o, CameraSource& source) {
   source.name = "v4l2:" + o.camera_device;
 }
 
+// Writes the frame the loop just looked at (in `bytes`, as the camera delivers it) to
+// DIR/frame_NNNNN.ppm. A failed write is reported and the run goes on (the robot keeps walking).
+void record_frame(const std::string& dir, std::int32_t number, const CameraSource& camera,
+                  std::vector<std::uint8_t>& bytes) {
+  hal::FrameBuffer frame{bytes.data(), bytes.size()};
+  frame.width = static_cast<std::uint16_t>(camera.width);
+  frame.height = static_cast<std::uint16_t>(camera.height);
+  frame.format = camera.images ? hal::PixelFormat::kRgb24 : hal::PixelFormat::kYuyv;
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%05d.ppm", static_cast<int>(number));
+  try {
+    host::write_file_atomically(dir + name, encode_ppm(frame));
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "stride-robot: --record: %s\n", e.what());
+  }
+}
+
 // Per-look and per-tick tallies for the summary.
 struct Tally {
   std::uint64_t ticks = 0, looks = 0, frames = 0, camera_errors = 0, lines_seen = 0;
   std::uint64_t planned = 0, plan_errors = 0, warnings = 0, motions_started = 0;
   std::uint64_t commands_sent = 0, commands_failed = 0, codes_sent = 0, codes_failed = 0;
-  std::uint64_t status_reads = 0, tilt_reads = 0, overruns = 0;
+  std::uint64_t status_reads = 0, tilt_reads = 0, overruns = 0, recorded = 0;
   double max_tick_ms = 0.0, perception_ms_sum = 0.0, perception_ms_max = 0.0;
   std::map<std::string, std::uint64_t> motions;  // motions started, by name
   std::string end_mode = "none";
@@ -116,11 +141,18 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
     throw UsageError("--images: give either --camera DEVICE or --images DIR, not both");
   }
   const bool replay = !o.replay_motion.empty();
+  if (replay && (!o.images.empty() || !o.camera_device.empty())) {
+    throw UsageError("--motion: replays one motion without a camera (drop --camera/--images)");
+  }
   if (!replay && o.images.empty() && o.camera_device.empty()) {
     throw UsageError(
         "--camera: the marathon needs --camera DEVICE (V4L2) or --images DIR "
         "(or --motion NAME to replay one motion without a camera)");
   }
+
+  // The camera first: a bad frame or device is reported before the (slower) configs load.
+  CameraSource camera;
+  if (!replay) open_camera(o, camera);
 
   // Configuration: the same files as the simulator, loaded by the same code.
   const host::C3024Settings settings = host::load_c3024_settings(o.c3024_path, o.link);
@@ -145,13 +177,11 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
       lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
   const JointArray<float> pose0 = (replay ? *replay_motion : forward).keyframes[0].angle_rad;
 
-  CameraSource camera;
   std::unique_ptr<host::MarathonVision> vision;
   hal::MarathonLoopConfig loop_config;
   auto work = std::make_unique<decision::PerceptionWork>();
   std::vector<std::uint8_t> frame_bytes;
   if (!replay) {
-    open_camera(o, camera);
     const vision::CameraIntrinsics intrinsics = camera_model.scaled_to(camera.width, camera.height);
     vision = host::make_marathon_vision(o.colors_path, intrinsics, camera_model.pose(), o.markers,
                                         o.camera_model_path);
@@ -165,8 +195,17 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
                        static_cast<std::size_t>(camera.height) * 3u);
   }
 
-  if (!o.summary_path.empty()) {  // found out now, not after the run
-    host::write_file_atomically(o.summary_path, "{}\n");
+  if (!o.record_dir.empty() && !is_writable_directory(o.record_dir)) {
+    throw UsageError("--record: " + o.record_dir + ": not a writable directory");
+  }
+  if (!o.summary_path.empty()) {  // an unwritable --summary is found out now, not after the run
+    const std::string probe = o.summary_path + ".tmp";
+    if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
+      std::fclose(f);
+      std::remove(probe.c_str());
+    } else {
+      throw UsageError(o.summary_path + ": cannot open for writing");
+    }
   }
   RobotTelemetry telemetry(o.lcm_url);
 
@@ -271,6 +310,10 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
         tally.perception_ms_sum += ms;
         tally.perception_ms_max = std::max(tally.perception_ms_max, ms);
         tally.end_mode = decision::to_string(tick.step.decision.mode);
+        if (!o.record_dir.empty() && tick.frame_ok) {
+          record_frame(o.record_dir, frame_number, camera, frame_bytes);
+          ++tally.recorded;
+        }
         telemetry.look(sample.utime, frame_number++, *loop, loop_config, *work, tick);
         if (streaming) {
           telemetry.imu(sample.utime, tick.tilt);
@@ -357,6 +400,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   j["looks"] = tally.looks;
   j["frames"] = tally.frames;
   j["camera_errors"] = tally.camera_errors;
+  if (!o.record_dir.empty()) j["recorded"] = tally.recorded;
   j["lines_seen"] = tally.lines_seen;
   j["planned"] = tally.planned;
   j["plan_errors"] = tally.plan_errors;

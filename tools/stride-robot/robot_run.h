@@ -32,6 +32,7 @@ struct RobotOptions {
   std::string replay_motion;           // replay this motion over and over (no camera, no decision)
   std::string lcm_url;
   std::string summary_path;  // also write the summary here (atomically)
+  std::string record_dir;    // write every frame looked at here, as PPM (for --images later)
   double rate_hz = 50.0;
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM, the decision stops, or the frames end
   int status_every = 10;    // READ_STATUS every N ticks (streaming link; 0 never)
