@@ -92,6 +92,47 @@ bool pixel_rgb(const ImageView& im, int x, int y, std::uint8_t rgb[3]) {
   return true;
 }
 
+// Least difference of mean intensity between arrow and square (8-bit levels).
+constexpr float kMinContrast = 40.0f;
+
+// Otsu's threshold of a histogram of `total` samples: levels <= split are one class; the means
+// of both classes.
+void otsu(const std::uint16_t histogram[256], int total, int& split, float& low_mean,
+          float& high_mean) {
+  float sum = 0.0f;
+  for (int i = 0; i < 256; ++i) sum += static_cast<float>(i) * histogram[i];
+  float low_sum = 0.0f, best = -1.0f;
+  int low_count = 0;
+  for (int t = 0; t < 255; ++t) {
+    low_count += histogram[t];
+    low_sum += static_cast<float>(t) * histogram[t];
+    const int high_count = total - low_count;
+    if (low_count == 0 || high_count == 0) continue;
+    const float ml = low_sum / static_cast<float>(low_count);
+    const float mh = (sum - low_sum) / static_cast<float>(high_count);
+    const float between =
+        static_cast<float>(low_count) * static_cast<float>(high_count) * (mh - ml) * (mh - ml);
+    if (between > best) {
+      best = between;
+      split = t;
+      low_mean = ml;
+      high_mean = mh;
+    }
+  }
+}
+
+// Area of the quadrilateral ul, ur, lr, ll (shoelace), px^2.
+float quad_area(const float corner[4][2]) {
+  const int order[4] = {0, 1, 3, 2};  // ul, ur, lr, ll: round the outline
+  float twice = 0.0f;
+  for (int k = 0; k < 4; ++k) {
+    const float* a = corner[order[k]];
+    const float* b = corner[order[(k + 1) % 4]];
+    twice += a[0] * b[1] - b[0] * a[1];
+  }
+  return 0.5f * std::fabs(twice);
+}
+
 }  // namespace
 
 namespace {
@@ -127,6 +168,11 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     if (sq.n_high < params.min_square_px) continue;
     const int w = sq.x1 - sq.x0 + 1, h = sq.y1 - sq.y0 + 1;
     if (w < 10 || h < 10 || w > 3 * h || h > 3 * w) continue;
+    // A square cut by the frame's edge shows part of its arrow: a part of a turn arrow reads as
+    // a straight one (and the reverse), so it is left for a later frame.
+    if (sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1) {
+      continue;
+    }
     const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
     const std::uint32_t square_bit = grow_bit(sq.color);
     // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
@@ -154,31 +200,48 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
         }
       }
     }
-    const float area = static_cast<float>(w * h);
-    const float arrow_share = static_cast<float>(arrow_px) / area;
+    // Shares of the square's own area (its four corners', not its box's: a square turned by
+    // 20 deg and seen in perspective fills only some 55 % of its box).
+    const float area = quad_area(corner);
+    if (!(area >= 0.25f * static_cast<float>(w * h))) continue;  // corners that make no square
     const float solid = static_cast<float>(arrow_px + square_px) / area;
-    if (arrow_share < 0.08f || arrow_share > 0.6f || solid < 0.6f) continue;
-    float grid[kCells] = {};
+    if (solid < 0.6f) continue;
+    // The square's inside, sampled 3 x 3 per cell of the grid in the square's own frame through
+    // the bilinear map of the unit square onto the corners (rotation and perspective). The arrow
+    // is told from the square by intensity, split where Otsu's rule puts it for this square:
+    // under dim, bright or uneven light a white arrow on black may fall out of the light
+    // colour's box while it still stands well apart from its square.
     constexpr int kSub = 3;
-    for (int c = 0; c < kCells; ++c) {
-      int hits = 0;
-      for (int sub = 0; sub < kSub * kSub; ++sub) {
-        const float u =
-            (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) /
-            kGrid;
-        const float v =
-            (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) /
-            kGrid;
-        const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
-        float px = 0.0f, py = 0.0f;
-        for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
-        const int ix = static_cast<int>(std::lround(px)), iy = static_cast<int>(std::lround(py));
-        std::uint8_t rgb[3];
-        if (!pixel_rgb(image, ix, iy, rgb)) continue;
-        hits += (classify_rgb(table, rgb[0], rgb[1], rgb[2]) & arrow_bit) != 0 ? 1 : 0;
-      }
-      grid[c] = static_cast<float>(hits) / (kSub * kSub);
+    constexpr int kSamples = kCells * kSub * kSub;
+    std::uint8_t level[kSamples];
+    std::uint16_t histogram[256] = {};
+    for (int n = 0; n < kSamples; ++n) {
+      const int c = n / (kSub * kSub), sub = n % (kSub * kSub);
+      const float u =
+          (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) / kGrid;
+      const float v =
+          (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) / kGrid;
+      const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
+      float px = 0.0f, py = 0.0f;
+      for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
+      std::uint8_t rgb[3] = {0, 0, 0};
+      (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
+                      rgb);  // the corners lie inside the image
+      level[n] = static_cast<std::uint8_t>((rgb[0] + rgb[1] + rgb[2]) / 3);
+      ++histogram[level[n]];
     }
+    int split = 0;
+    float low_mean = 0.0f, high_mean = 0.0f;
+    otsu(histogram, kSamples, split, low_mean, high_mean);
+    if (high_mean - low_mean < kMinContrast) continue;  // one tone: no arrow inside
+    float grid[kCells] = {};
+    float arrow_share = 0.0f;
+    for (int n = 0; n < kSamples; ++n) {
+      const bool arrow = dark_square ? level[n] > split : level[n] <= split;
+      if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
+      arrow_share += arrow ? 1.0f / kSamples : 0.0f;
+    }
+    if (arrow_share < 0.08f || arrow_share > 0.6f) continue;
     for (Shape s : kShapes) {
       const float score = correlate(grid, s);
       if (score > best.confidence) {

@@ -11,3 +11,5 @@ if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   target_compile_definitions(stride_sim_cli_test PRIVATE
     STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
 endif()
+stride_add_test(marker_render_test SOURCES marker_render_test.cpp LIBS stride_render stride_host stride_vision
+                HOST_ONLY)
