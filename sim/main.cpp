@@ -2,8 +2,8 @@
 //   stand   [--seconds N] [--robot URDF]
 //   motion  --name NAME [--repeat N] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
-//   marathon [--track NAME|FILE] [--light-seed K] [--seed K] [--max-seconds N] [--out DIR]
-//            [--lcm-url URL] [--robot URDF] [--video FILE]
+//   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
+//            [--out DIR] [--lcm-url URL] [--robot URDF] [--video FILE]
 #include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -352,6 +352,8 @@ int main(int argc, char** argv) {
   bool strict = false;
   auto* render = app.add_subcommand("render", "Write the head camera's image at a pose");
   render->add_option("--track", track, "Built-in name or track YAML")->required();
+  int laps = 1;  // --laps N: the track walked N times (Track::with_laps), e.g. hurocup x15
+  render->add_option("--laps", laps, "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
   render->add_option("--pose", pose, "X,Y,HEADING_DEG of the robot")->required();
   render->add_option("--out", out, "Output PNG")->required();
   render->add_option("--light-seed", light_seed, "Lighting variation seed (0: clean)");
@@ -362,8 +364,8 @@ int main(int argc, char** argv) {
   render->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
   render->add_flag("--strict", strict, "Treat a breach of the marathon laws as an error");
   render->callback([&] {
-    result = cmd_render(track, pose, out, light_seed, width, height, distractors, neck_pitch_deg,
-                        strict, robot);
+    result = cmd_render(Track::with_laps(track, laps), pose, out, light_seed, width, height,
+                        distractors, neck_pitch_deg, strict, robot);
   });
 
   stride::sim::MarathonOptions run;
@@ -373,6 +375,8 @@ int main(int argc, char** argv) {
   run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
   auto* marathon = app.add_subcommand("marathon", "Walk a track following its line (issue 8)");
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
+  marathon->add_option("--laps", laps,
+                       "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
   marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)");
   marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)");
   marathon->add_option("--max-seconds", run.max_seconds, "Simulated time limit (default 600)");
@@ -398,6 +402,7 @@ int main(int argc, char** argv) {
                    "Stand this long before looking when idle, s (default 0.3)")
       ->check(CLI::Range(0.0, 2.0));
   marathon->callback([&] {
+    run.track = Track::with_laps(run.track, laps);
     run.progress = isatty(STDERR_FILENO) != 0;
     const stride::sim::MarathonResult r = stride::sim::run_marathon(run);
     print_warnings(r.track_warnings);
