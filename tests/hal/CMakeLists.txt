@@ -39,10 +39,11 @@ if(TARGET image_sequence_camera_test)
   target_compile_definitions(image_sequence_camera_test PRIVATE STRIDE_ROBOT_WITH_OPENCV=1)
 endif()
 # Cross trees with stride-robot (make cross): the ARM binary under qemu-arm with the sysroot's
-# libraries loads every config and gives its one-line errors.
+# libraries, a pty standing in for the board: it loads every config and gives its one-line errors.
 if(CMAKE_CROSSCOMPILING AND TARGET stride-robot)
   add_test(NAME stride_robot_cross_smoke
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/stride_robot_cross_smoke.sh /usr/bin/qemu-arm
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/stride_robot_cross_smoke.py
+                   /usr/bin/qemu-arm
                    ${STRIDE_CROSS_TRIPLE} ${STRIDE_SYSROOT} $<TARGET_FILE:stride-robot>
                    ${PROJECT_SOURCE_DIR})
   set_tests_properties(stride_robot_cross_smoke PROPERTIES LABELS "robot" TIMEOUT 120)

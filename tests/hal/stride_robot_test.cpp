@@ -5,7 +5,10 @@
 // configuration, devices and frames give one line on stderr and a non-zero exit.
 #include <gtest/gtest.h>
 #include <lcm/eventlog.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <yaml-cpp/yaml.h>
 #include <algorithm>
@@ -230,20 +233,51 @@ TEST(StrideRobot, MotionCodeLinkSendsTheChosenMotions) {
   emulator.stop();
 }
 
-TEST(StrideRobot, ReplayDrivesTheServosWithoutACamera) {
+// --motion replays one motion without camera or decision (servo bring-up); Ctrl-C ends it.
+TEST(StrideRobot, ReplayDrivesTheServosUntilCtrlC) {
   C3024Emulator emulator(LinkKind::kStreaming, 115200, true, {});
   emulator.start();
-  const ToolRun r = run_robot("--device " + emulator.device_path() +
-                              " --link streaming --motion step_forward --stand-s 0 "
-                              "--duration-s 1.2 --lcm-url memq://");
-  ASSERT_EQ(r.status, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  // SIGINT once the servos are being driven, as Ctrl-C on the robot's console; --duration-s
+  // only as a safety net.
+  int out[2];
+  ASSERT_EQ(pipe(out), 0);
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    dup2(out[1], 1);
+    close(out[0]);
+    close(out[1]);
+    if (chdir(STRIDE_SOURCE_DIR) != 0) _exit(126);
+    const std::string device = emulator.device_path();
+    execl(STRIDE_ROBOT_BIN, STRIDE_ROBOT_BIN, "--device", device.c_str(), "--link", "streaming",
+          "--motion", "left", "--stand-s", "0", "--duration-s", "20", "--lcm-url", "memq://",
+          static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(out[1]);
+  for (int k = 0; k < 1000 && emulator.executed().size() < 20; ++k) usleep(10000);
+  EXPECT_GE(emulator.executed().size(), 20u);
+  kill(pid, SIGINT);
+  std::string text;
+  char buffer[4096];
+  for (ssize_t n; (n = read(out[0], buffer, sizeof buffer)) > 0;) {
+    text.append(buffer, static_cast<std::size_t>(n));
+  }
+  close(out[0]);
+  int status = -1;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  const auto j = nlohmann::json::parse(text);
   EXPECT_EQ(j["mode"], "replay");
-  EXPECT_EQ(j["end"], "duration");
   EXPECT_EQ(j["camera"], "none");
+  EXPECT_EQ(j["end"], "signal");
+  EXPECT_LT(j["elapsed_s"].get<double>(), 10.0);
+  EXPECT_GE(j["commands_sent"].get<int>(), 20);
   EXPECT_EQ(j["commands_failed"], 0);
+  EXPECT_GE(j["motions_started"].get<int>(), 1);
   EXPECT_EQ(static_cast<int>(emulator.executed().size()), j["commands_sent"].get<int>());
-  EXPECT_GT(j["commands_sent"].get<int>(), 40);
+  EXPECT_FALSE(emulator.torque_on());  // the servos are switched off on the way out
   emulator.stop();
 }
 
@@ -299,29 +333,32 @@ TEST(StrideRobot, BadFramesAreOneLine) {
 }
 
 TEST(StrideRobot, BadConfigIsOneLine) {
+  // A pty for the device (the port opens before the configs load; nothing is sent before they
+  // have all loaded).
+  C3024Emulator board(LinkKind::kStreaming, 115200, false, {});
+  board.start();
+  const std::string device = " --device " + board.device_path();
   const std::string colors = temp_path("colors.yaml");
   std::ofstream(colors) << "colors:\n  - name: floor\n    box: {h: [0, 255], s: [0, 40], "
                            "i: [0, 255]}\n";
-  expect_one_line_error(run_robot("--colors " + colors + " --images " + kFrames +
-                                  " --device /dev/stride-no-such-tty"),
-                        "line");
+  expect_one_line_error(run_robot("--colors " + colors + " --images " + kFrames + device), "line");
   std::remove(colors.c_str());
   const std::string c3024 = temp_path("c3024.yaml");
   std::ofstream(c3024) << "device: /dev/ttyUSB0\nlink: carrier_pigeon\n";
   expect_one_line_error(run_robot("--c3024 " + c3024 + " --images " + kFrames), c3024);
   std::remove(c3024.c_str());
-  expect_one_line_error(
-      run_robot("--motions " + std::string(STRIDE_TEST_DATA_DIR) + "/planner/malformed.yaml" +
-                " --images " + kFrames + " --device /dev/stride-no-such-tty"),
-      "malformed.yaml");
+  expect_one_line_error(run_robot("--motions " + std::string(STRIDE_TEST_DATA_DIR) +
+                                  "/planner/malformed.yaml" + " --images " + kFrames + device),
+                        "malformed.yaml");
   expect_one_line_error(run_robot("--images " + kFrames + " --summary /no/such/dir/s.json"),
                         "/no/such/dir/s.json");
-  expect_one_line_error(run_robot("--motion moonwalk --device /dev/null"),
-                        "--motion: 'moonwalk' is not in");
+  expect_one_line_error(run_robot("--motion moonwalk" + device), "--motion: 'moonwalk' is not in");
   const ToolRun range = run_robot("--rate-hz 0 --images " + kFrames);
   EXPECT_NE(range.status, 0);
   EXPECT_NE(range.err.find("--rate-hz"), std::string::npos) << range.err;
   EXPECT_EQ(lines(range.err), 1u) << range.err;
+  EXPECT_EQ(board.stats().requests, 0u);  // nothing reached the board
+  board.stop();
 }
 
 }  // namespace

@@ -140,6 +140,10 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   if (!o.images.empty() && !o.camera_device.empty()) {
     throw UsageError("--images: give either --camera DEVICE or --images DIR, not both");
   }
+  // Ctrl-C (or SIGTERM) from here on ends the run at the next tick, with its summary.
+  g_stop = 0;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
   const bool replay = !o.replay_motion.empty();
   if (replay && (!o.images.empty() || !o.camera_device.empty())) {
     throw UsageError("--motion: replays one motion without a camera (drop --camera/--images)");
@@ -150,18 +154,44 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
         "(or --motion NAME to replay one motion without a camera)");
   }
 
-  // The camera first: a bad frame or device is reported before the (slower) configs load.
+  // Cheap checks and devices first, so a bad frame, device or path is reported before the
+  // (slower) motion library and URDF load.
   CameraSource camera;
   if (!replay) open_camera(o, camera);
-
-  // Configuration: the same files as the simulator, loaded by the same code.
+  if (!o.record_dir.empty() && !is_writable_directory(o.record_dir)) {
+    throw UsageError("--record: " + o.record_dir + ": not a writable directory");
+  }
+  if (!o.summary_path.empty()) {  // an unwritable --summary is found out now, not after the run
+    const std::string probe = o.summary_path + ".tmp";
+    if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
+      std::fclose(f);
+      std::remove(probe.c_str());
+    } else {
+      throw UsageError(o.summary_path + ": cannot open for writing");
+    }
+  }
   const host::C3024Settings settings = host::load_c3024_settings(o.c3024_path, o.link);
   const std::string device = o.device.empty() ? settings.device : o.device;
+  hal::MonotonicClock clock;
+  hal::TermiosSerialPort port;
+  const Status opened = port.open(device.c_str(), settings.link.baud);
+  if (opened != Status::kOk) {
+    throw UsageError(device + ": cannot open serial port (" + to_string(opened) + ", " +
+                     std::strerror(port.last_errno()) + ")");
+  }
+
+  // Configuration: the same files as the simulator, loaded by the same code.
+  const host::CameraConfig camera_model = host::load_camera_config(o.camera_model_path);
+  std::unique_ptr<host::MarathonVision> vision;
+  if (!replay) {
+    vision = host::make_marathon_vision(o.colors_path,
+                                        camera_model.scaled_to(camera.width, camera.height),
+                                        camera_model.pose(), o.markers, o.camera_model_path);
+  }
   const host::MarathonLibrary lib = host::load_marathon_library(o.motions_path);
   const decision::ControllerConfig controller =
       host::make_marathon_controller(lib, o.use_planner, o.motions_path);
   const gait::RobotModel model = host::load_robot_model_urdf(o.urdf_path);
-  const host::CameraConfig camera_model = host::load_camera_config(o.camera_model_path);
   const float period_s = static_cast<float>(1.0 / o.rate_hz);
   const auto move_ms = static_cast<std::uint16_t>(std::lround(static_cast<double>(period_s) * 1e3));
 
@@ -177,14 +207,10 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
       lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
   const JointArray<float> pose0 = (replay ? *replay_motion : forward).keyframes[0].angle_rad;
 
-  std::unique_ptr<host::MarathonVision> vision;
   hal::MarathonLoopConfig loop_config;
   auto work = std::make_unique<decision::PerceptionWork>();
   std::vector<std::uint8_t> frame_bytes;
   if (!replay) {
-    const vision::CameraIntrinsics intrinsics = camera_model.scaled_to(camera.width, camera.height);
-    vision = host::make_marathon_vision(o.colors_path, intrinsics, camera_model.pose(), o.markers,
-                                        o.camera_model_path);
     loop_config =
         host::make_marathon_loop_config(lib, controller, *vision, period_s, o.motions_path);
     loop_config.tilt_correction.gain_pitch = static_cast<float>(o.tilt_gain);
@@ -194,29 +220,9 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
     frame_bytes.resize(static_cast<std::size_t>(camera.width) *
                        static_cast<std::size_t>(camera.height) * 3u);
   }
-
-  if (!o.record_dir.empty() && !is_writable_directory(o.record_dir)) {
-    throw UsageError("--record: " + o.record_dir + ": not a writable directory");
-  }
-  if (!o.summary_path.empty()) {  // an unwritable --summary is found out now, not after the run
-    const std::string probe = o.summary_path + ".tmp";
-    if (std::FILE* f = std::fopen(probe.c_str(), "w")) {
-      std::fclose(f);
-      std::remove(probe.c_str());
-    } else {
-      throw UsageError(o.summary_path + ": cannot open for writing");
-    }
-  }
   RobotTelemetry telemetry(o.lcm_url);
 
   // The C3024 board.
-  hal::MonotonicClock clock;
-  hal::TermiosSerialPort port;
-  const Status opened = port.open(device.c_str(), settings.link.baud);
-  if (opened != Status::kOk) {
-    throw UsageError(device + ": cannot open serial port (" + to_string(opened) + ", " +
-                     std::strerror(port.last_errno()) + ")");
-  }
   c3024::C3024Bus bus(port, clock, settings.link);
   c3024::C3024TiltSensor tilt_sensor(bus);
   const bool streaming = bus.supports_targets();
@@ -256,9 +262,6 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
     }
   }
 
-  g_stop = 0;
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
   const auto period = std::chrono::duration_cast<SteadyClock::duration>(
       std::chrono::duration<double>(static_cast<double>(period_s)));
   const auto start = SteadyClock::now();
