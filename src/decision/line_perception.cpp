@@ -45,6 +45,7 @@ LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& f
   if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
       x_far - x_near > 0.05f) {
     const float curvature = cue.curve_rad / (x_far - x_near);
+    cue.curvature_per_m = curvature;
     cue.offset_m += 0.5f * curvature * x_near * x_near;
     cue.heading_rad -= curvature * x_near;
   }

@@ -134,14 +134,28 @@ Decision stopped(Mode mode) {
   return d;
 }
 
-// Where the planner should aim: the point `lookahead` metres along the line's near part, facing
-// along the line, turned by half the bend when the line curves (the arc's mean direction).
+// Where the planner should aim: the point `lookahead` metres along the line, facing along it.
+// When the line curves and vision measured its curvature, the point lies on that arc (a
+// straight tangent would put it outside the bend, and the robot would drift out and side-step
+// back); without a curvature, on the tangent, turned by half the bend.
 void set_goal_on_line(const MarathonParams& params, const LineCue& line, bool curving,
                       Decision& d) {
   const float along = params.lookahead_m;
-  d.goal_x_m = along * std::cos(line.heading_rad);
-  d.goal_y_m = line.offset_m + along * std::sin(line.heading_rad);
-  d.goal_theta_rad = line.heading_rad + (curving ? 0.5f * line.curve_rad : 0.0f);
+  const float bend = line.curvature_per_m * along;
+  if (curving && std::fabs(bend) > 1e-3f) {
+    // The arc in the line's own frame, turned by the line's heading, from the line's point
+    // beside the robot.
+    const float ax = std::sin(bend) / line.curvature_per_m;
+    const float ay = (1.0f - std::cos(bend)) / line.curvature_per_m;
+    const float c = std::cos(line.heading_rad), s = std::sin(line.heading_rad);
+    d.goal_x_m = c * ax - s * ay;
+    d.goal_y_m = line.offset_m + s * ax + c * ay;
+    d.goal_theta_rad = line.heading_rad + bend;
+  } else {
+    d.goal_x_m = along * std::cos(line.heading_rad);
+    d.goal_y_m = line.offset_m + along * std::sin(line.heading_rad);
+    d.goal_theta_rad = line.heading_rad + (curving ? 0.5f * line.curve_rad : 0.0f);
+  }
   d.plan = true;
 }
 

@@ -58,6 +58,28 @@ TEST_F(MarathonDecisionTest, ABendingLineUsesTheCurveGaitAndAimsAlongTheArc) {
   EXPECT_EQ(step(on_line(0.0f, 0.0f, -0.5f)).intent, Intent::kCurveRight);
 }
 
+// With the curvature measured, the goal is the point `lookahead` along the arc itself: on a
+// 1 m circle bending left, from a robot on it facing along it, (sin L, 1 - cos L) facing L.
+TEST_F(MarathonDecisionTest, AMeasuredCurvaturePutsTheGoalOnTheArcNotItsTangent) {
+  LineCue arc = on_line(0.0f, 0.0f, 0.3f);
+  arc.curvature_per_m = 1.0f;
+  const float l = params_.lookahead_m;
+  const Decision d = step(arc);
+  EXPECT_EQ(d.intent, Intent::kCurveLeft);
+  EXPECT_NEAR(d.goal_x_m, std::sin(l), 1e-5f);
+  EXPECT_NEAR(d.goal_y_m, 1.0f - std::cos(l), 1e-5f);
+  EXPECT_NEAR(d.goal_theta_rad, l, 1e-5f);
+  // Beside the line and turned from it: the same arc point, seen from the robot.
+  arc = on_line(0.1f, 0.2f, 0.3f);
+  arc.curvature_per_m = -2.0f;  // bending right
+  arc.curve_rad = -0.3f;
+  const Decision r = step(arc);
+  const float ax = std::sin(-2.0f * l) / -2.0f, ay = (1.0f - std::cos(-2.0f * l)) / -2.0f;
+  EXPECT_NEAR(r.goal_x_m, std::cos(0.2f) * ax - std::sin(0.2f) * ay, 1e-5f);
+  EXPECT_NEAR(r.goal_y_m, 0.1f + std::sin(0.2f) * ax + std::cos(0.2f) * ay, 1e-5f);
+  EXPECT_NEAR(r.goal_theta_rad, 0.2f - 2.0f * l, 1e-5f);
+}
+
 TEST_F(MarathonDecisionTest, OnABendAHeadingErrorTheBendsWayIsLeftToTheCurveGait) {
   EXPECT_EQ(step(on_line(0.0f, 0.4f, 0.5f)).intent, Intent::kCurveLeft);
   EXPECT_EQ(step(on_line(0.0f, -0.4f, 0.5f)).intent, Intent::kTurnRight)

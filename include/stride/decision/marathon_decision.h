@@ -18,6 +18,7 @@ struct LineCue {
   float offset_m = 0.0f;     // lateral position of the line's centre beside the robot (+: left)
   float heading_rad = 0.0f;  // direction of the line's near part relative to the robot's heading
   float curve_rad = 0.0f;    // alpha: far part's direction minus near part's (+: bends left)
+  float curvature_per_m = 0.0f;  // the bend per metre along the line (+: left; 0: unknown)
 };
 
 enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
