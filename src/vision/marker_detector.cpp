@@ -92,6 +92,9 @@ bool pixel_rgb(const ImageView& im, int x, int y, std::uint8_t rgb[3]) {
   return true;
 }
 
+// Least template correlation of a square cut by the frame's edge.
+constexpr float kCutMinConfidence = 0.8f;
+
 // Least difference of mean intensity between arrow and square (8-bit levels).
 constexpr float kMinContrast = 40.0f;
 
@@ -168,11 +171,12 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     if (sq.n_high < params.min_square_px) continue;
     const int w = sq.x1 - sq.x0 + 1, h = sq.y1 - sq.y0 + 1;
     if (w < 10 || h < 10 || w > 3 * h || h > 3 * w) continue;
-    // A square cut by the frame's edge shows part of its arrow: a part of a turn arrow reads as
-    // a straight one (and the reverse), so it is left for a later frame.
-    if (sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1) {
-      continue;
-    }
+    // A square cut by the frame's edge may show only part of its arrow, and part of a turn
+    // arrow reads as a straight one (and the reverse): such a square must match its arrow
+    // closely. (Not left for a later frame: a walking robot looks once a motion, some 0.37 m,
+    // and sees a marker whole over only about 0.28 m.)
+    const bool cut =
+        sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
     const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
     const std::uint32_t square_bit = grow_bit(sq.color);
     // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
@@ -244,6 +248,7 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     if (arrow_share < 0.08f || arrow_share > 0.6f) continue;
     for (Shape s : kShapes) {
       const float score = correlate(grid, s);
+      if (cut && score < kCutMinConfidence) continue;
       if (score > best.confidence) {
         best.confidence = score;
         best.direction = direction_of(s);
