@@ -210,8 +210,12 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
   if (update && !fell && done > 0) {
     std::size_t index = 0;
     if (stride::gait::find_motion_index(*library, name.c_str(), index) == stride::Status::kOk) {
-      library->motions[index].has_energy = true;
-      library->motions[index].energy = static_cast<float>(e);
+      stride::gait::Motion& measured = library->motions[index];
+      measured.has_energy = true;
+      measured.energy = static_cast<float>(e);
+      measured.has_measured = true;
+      measured.measured = {static_cast<float>(sum_dx / n), static_cast<float>(sum_dy / n),
+                           static_cast<float>(sum_dth / n)};
       stride::host::save_motion_library(library_path, *library);
       updated = true;
     }
@@ -242,8 +246,8 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
        {"max_torque_ratio", sim.max_torque_ratio()},
        {"updated", updated}});
   if (update && !updated) {
-    std::cerr << "stride-sim: motion '" << name << "' fell; energy not written to " << library_path
-              << "\n";
+    std::cerr << "stride-sim: motion '" << name << "' fell; energy and displacement not written to "
+              << library_path << "\n";
     return 1;
   }
   return 0;
@@ -340,7 +344,8 @@ int main(int argc, char** argv) {
   motion->add_option("--repeat", repeat, "Repetitions in a row (default 1)");
   motion->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
   motion->add_option("--library", library, "Motion library (default data/motions/hit2.yaml)");
-  motion->add_flag("--update", update, "Write the measured energy into the library");
+  motion->add_flag("--update", update,
+                   "Write the measured energy and displacement into the library");
   std::string trace;
   motion->add_option("--trace", trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
   motion->callback([&] { result = cmd_motion(name, repeat, robot, update, library, trace); });

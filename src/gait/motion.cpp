@@ -50,9 +50,14 @@ Status validate(const Motion& motion) {
   if (motion.keyframe_count == 0 || motion.keyframe_count > motion.keyframes.size()) {
     return Status::kInvalidArgument;
   }
-  const Displacement& d = motion.displacement;
-  if (!finite(d.dx_m) || !finite(d.dy_m) || !finite(d.dtheta_rad)) return Status::kInvalidArgument;
+  const auto finite_displacement = [](const Displacement& d) {
+    return finite(d.dx_m) && finite(d.dy_m) && finite(d.dtheta_rad);
+  };
+  if (!finite_displacement(motion.displacement)) return Status::kInvalidArgument;
   if (motion.has_energy && !finite(motion.energy)) return Status::kInvalidArgument;
+  if (motion.has_measured && !finite_displacement(motion.measured)) {
+    return Status::kInvalidArgument;
+  }
   if (std::fabs(motion.keyframes[0].time_s) > kTimeTolerance_s) return Status::kInvalidArgument;
   const float last_s = motion.keyframes[motion.keyframe_count - 1].time_s;
   if (std::fabs(last_s - motion.duration_s) > kTimeTolerance_s) return Status::kInvalidArgument;

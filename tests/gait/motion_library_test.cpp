@@ -35,6 +35,8 @@ std::unique_ptr<gait::MotionLibrary> random_library(unsigned seed) {
     motion.displacement = {angle(rng) * 0.1f, angle(rng) * 0.1f, angle(rng) * 0.3f};
     motion.has_energy = library->count == 1;
     motion.energy = motion.has_energy ? 12.345678f : 0.0f;
+    motion.has_measured = library->count == 2;
+    if (motion.has_measured) motion.measured = {0.0297f, -0.0031f, -0.0628f};
     EXPECT_EQ(gait::add_motion(*library, motion), Status::kOk);
   }
   return library;
@@ -81,6 +83,10 @@ TEST(MotionLibrary, RoundTripIsExact) {
     EXPECT_NEAR(a.displacement.dtheta_rad, b.displacement.dtheta_rad, 1e-6);
     EXPECT_EQ(a.has_energy, b.has_energy);
     EXPECT_EQ(a.energy, b.energy);
+    EXPECT_EQ(a.has_measured, b.has_measured);
+    EXPECT_EQ(a.measured.dx_m, b.measured.dx_m);
+    EXPECT_EQ(a.measured.dy_m, b.measured.dy_m);
+    EXPECT_NEAR(a.measured.dtheta_rad, b.measured.dtheta_rad, 1e-6);
     ASSERT_EQ(a.keyframe_count, b.keyframe_count);
     for (std::size_t k = 0; k < a.keyframe_count; ++k) {
       EXPECT_EQ(a.keyframes[k].time_s, b.keyframes[k].time_s);
@@ -136,6 +142,27 @@ TEST(MotionLibrary, MeasuredEnergyIsRead) {
   EXPECT_TRUE(library->motions[0].has_energy);
   EXPECT_FLOAT_EQ(library->motions[0].energy, 3.5f);
   EXPECT_NEAR(library->motions[0].displacement.dtheta_rad, 10.0 * M_PI / 180.0, 1e-7);
+}
+
+TEST(MotionLibrary, MeasuredDisplacementIsReadAndOptional) {
+  std::string yaml = std::string(kHeader) + motion("forward") + motion("turn");
+  yaml.replace(yaml.find("energy: null"), 12,
+               "measured: {dx: 0.031, dy: -0.002, dtheta_deg: -3.5}\n    energy: 3.5");
+  const auto library = parse_motion_library(yaml, "mem");
+  const gait::Motion& walked = library->motions[0];
+  ASSERT_TRUE(walked.has_measured);
+  EXPECT_FLOAT_EQ(walked.measured.dx_m, 0.031f);
+  EXPECT_FLOAT_EQ(walked.measured.dy_m, -0.002f);
+  EXPECT_NEAR(walked.measured.dtheta_rad, -3.5 * M_PI / 180.0, 1e-7);
+  EXPECT_FLOAT_EQ(walked.displacement.dx_m, 0.05f) << "the nominal displacement stays";
+  EXPECT_FALSE(library->motions[1].has_measured) << "a missing measurement is not measured";
+  std::string bad = yaml;
+  bad.replace(bad.find("dx: 0.031"), 9, "dx: far");
+  EXPECT_EQ(error_of(bad), "lib.yaml: motions[0].measured.dx: expected a number, got 'far'");
+  bad = yaml;
+  bad.replace(bad.find("measured: {"), 11, "measured: [");
+  bad.replace(bad.find("-3.5}"), 5, "-3.5]");
+  EXPECT_EQ(error_of(bad), "lib.yaml: motions[0].measured: expected {dx, dy, dtheta_deg}");
 }
 
 TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {

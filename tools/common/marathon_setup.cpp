@@ -34,8 +34,10 @@ MarathonLibrary load_marathon_library(const std::string& path) {
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
     const gait::Motion& m = lib.motions->motions[k];
     if (lib.energies && !m.has_energy) continue;
-    lib.table.push_back({m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                         m.duration_s, lib.energies ? m.energy : m.duration_s});
+    // The planner plans with what the motion really does, where that has been measured.
+    const gait::Displacement& d = m.has_measured ? m.measured : m.displacement;
+    lib.table.push_back(
+        {d.dx_m, d.dy_m, d.dtheta_rad, m.duration_s, lib.energies ? m.energy : m.duration_s});
     lib.library_index.push_back(k);
   }
   if (lib.table.empty()) throw UsageError(path + ": has no motions");

@@ -21,6 +21,7 @@ namespace stride::host {
 /// measured by `stride-sim motion --update` has been walked in the simulator (which refuses to
 /// record a motion that fell): only those are played. A library with none measured is played
 /// whole, durations standing in for the energies, so the planner picks the quickest sequence.
+/// The table's displacements are the measured ones where the library has them.
 struct MarathonLibrary {
   std::unique_ptr<gait::MotionLibrary> motions;
   std::vector<planner::BasicMotion> table;

@@ -86,6 +86,17 @@ std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
   return order;
 }
 
+gait::Displacement read_displacement(const YAML::Node& node, const std::string& source,
+                                     const std::string& at) {
+  if (!node.IsMap()) fail(source, at, "expected {dx, dy, dtheta_deg}");
+  gait::Displacement d;
+  d.dx_m = read_float(node["dx"], source, at + ".dx");
+  d.dy_m = read_float(node["dy"], source, at + ".dy");
+  d.dtheta_rad =
+      static_cast<float>(read_number(node["dtheta_deg"], source, at + ".dtheta_deg") * kPi / 180.0);
+  return d;
+}
+
 void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string& source,
                  const std::string& at, const std::array<std::size_t, kNumJoints>& order) {
   if (!node.IsMap()) fail(source, at, "expected a map");
@@ -96,12 +107,10 @@ void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string
 
   const YAML::Node displacement = node["displacement"];
   if (!displacement || displacement.IsNull()) fail(source, at + ".displacement", "missing");
-  if (!displacement.IsMap()) fail(source, at + ".displacement", "expected {dx, dy, dtheta_deg}");
-  motion.displacement.dx_m = read_float(displacement["dx"], source, at + ".displacement.dx");
-  motion.displacement.dy_m = read_float(displacement["dy"], source, at + ".displacement.dy");
-  motion.displacement.dtheta_rad = static_cast<float>(
-      read_number(displacement["dtheta_deg"], source, at + ".displacement.dtheta_deg") * kPi /
-      180.0);
+  motion.displacement = read_displacement(displacement, source, at + ".displacement");
+  const YAML::Node measured = node["measured"];
+  motion.has_measured = measured && !measured.IsNull();
+  if (motion.has_measured) motion.measured = read_displacement(measured, source, at + ".measured");
 
   const YAML::Node energy = node["energy"];
   if (!energy || energy.IsNull()) {
@@ -165,6 +174,15 @@ std::string number(float value) {
   return std::string(buffer, result.ptr);
 }
 
+void write_displacement(YAML::Emitter& out, const gait::Displacement& d) {
+  out << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "dx" << YAML::Value << number(d.dx_m);
+  out << YAML::Key << "dy" << YAML::Value << number(d.dy_m);
+  out << YAML::Key << "dtheta_deg" << YAML::Value
+      << number(static_cast<float>(static_cast<double>(d.dtheta_rad) * 180.0 / kPi));
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yaml_text,
@@ -224,13 +242,14 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << motion.name.data();
     out << YAML::Key << "duration_s" << YAML::Value << number(motion.duration_s);
-    out << YAML::Key << "displacement" << YAML::Value << YAML::Flow << YAML::BeginMap;
-    out << YAML::Key << "dx" << YAML::Value << number(motion.displacement.dx_m);
-    out << YAML::Key << "dy" << YAML::Value << number(motion.displacement.dy_m);
-    out << YAML::Key << "dtheta_deg" << YAML::Value
-        << number(static_cast<float>(static_cast<double>(motion.displacement.dtheta_rad) * 180.0 /
-                                     kPi));
-    out << YAML::EndMap;
+    out << YAML::Key << "displacement" << YAML::Value;
+    write_displacement(out, motion.displacement);
+    out << YAML::Key << "measured" << YAML::Value;
+    if (motion.has_measured) {
+      write_displacement(out, motion.measured);
+    } else {
+      out << YAML::Null << YAML::Comment("not yet measured (stride-sim motion fills it)");
+    }
     out << YAML::Key << "energy" << YAML::Value;
     if (motion.has_energy) {
       out << number(motion.energy);
