@@ -160,8 +160,8 @@ RgbImage load_frame(const std::string& path) {
   return image;
 #else
   throw UsageError(path +
-                   ": this build reads PPM frames only (no OpenCV); convert with e.g. "
-                   "'convert IN.png OUT.ppm'");
+                   ": this build reads PPM frames only (no OpenCV); convert them to binary "
+                   "PPM (P6), e.g. ffmpeg -i IN.png OUT.ppm");
 #endif
 }
 
