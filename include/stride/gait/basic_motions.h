@@ -28,7 +28,7 @@ struct LibraryParams {
   // they take these instead of the gait's double-support ratio and ZMP outward shift (a turn on
   // the spot twists the stance foot, and slips less with a longer double support and the ZMP
   // at the foot's centre).
-  float step_double_support_ratio = 0.20f;
+  float step_double_support_ratio = 0.30f;
   float step_zmp_outward_m = 0.0f;
 };
 
