@@ -56,21 +56,31 @@ MirroredJoint mirror_of(Joint joint) {
 
 class MirroredLibrary : public BasicMotionsTest {
  protected:
-  void SetUp() override {
-    BasicMotionsTest::SetUp();
+  // Built once for the suite: twelve motions take seconds under qemu-arm.
+  static void SetUpTestSuite() {
+    GaitParams gait;
     PreviewGains gains;
-    ASSERT_EQ(compute_preview_gains(gait_.control_period_s, com_height_m(kModel, gait_),
-                                    gait_.zmp_weight, gait_.jerk_weight, 100, gains),
+    ASSERT_EQ(compute_preview_gains(gait.control_period_s, com_height_m(kModel, gait),
+                                    gait.zmp_weight, gait.jerk_weight, 100, gains),
               Status::kOk);
+    auto scratch = std::make_unique<LibraryScratch>();
+    library_ = std::make_unique<MotionLibrary>();
     std::array<MotionReport, kNumBasicMotions> reports{};
     std::size_t failed = 0;
-    ASSERT_EQ(build_motion_library(kModel, gait_, LibraryParams{}, gains, *scratch_, *library_,
+    ASSERT_EQ(build_motion_library(kModel, gait, LibraryParams{}, gains, *scratch, *library_,
                                    reports, failed),
               Status::kOk);
   }
+  static void TearDownTestSuite() { library_.reset(); }
+
+  void SetUp() override {
+    BasicMotionsTest::SetUp();
+    ASSERT_NE(library_, nullptr);
+    ASSERT_EQ(library_->count, kNumBasicMotions);
+  }
 
   // Asserts that `a`, mirrored, is `b`: the same keyframe times, every joint angle mirrored.
-  void expect_mirror(const char* a, const char* b) const {
+  static void expect_mirror(const char* a, const char* b) {
     const Motion* left = find_motion(*library_, a);
     const Motion* right = find_motion(*library_, b);
     ASSERT_NE(left, nullptr) << a;
@@ -94,10 +104,10 @@ class MirroredLibrary : public BasicMotionsTest {
     EXPECT_LE(worst, 1e-5f) << a;
   }
 
-  GaitParams gait_;
-  std::unique_ptr<LibraryScratch> scratch_ = std::make_unique<LibraryScratch>();
-  std::unique_ptr<MotionLibrary> library_ = std::make_unique<MotionLibrary>();
+  static std::unique_ptr<MotionLibrary> library_;
 };
+
+std::unique_ptr<MotionLibrary> MirroredLibrary::library_;
 
 TEST_F(MirroredLibrary, CurveLeftIsTheMirrorOfCurveRight) {
   expect_mirror("curve_left", "curve_right");
