@@ -10,6 +10,7 @@ namespace stride::host {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr float kLookaheadM = 0.5f;
 
 // The intent each library motion name carries out.
 struct IntentName {
@@ -84,8 +85,11 @@ decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib, 
   }
   config.use_planner = use_planner;
   config.plan.horizon = 3;
-  // Aim about one long motion ahead along the line.
-  config.decision.lookahead_m = std::max(0.2f, lib.table[static_cast<std::size_t>(fwd)].dx_m);
+  // Aim at the far end of the line in view: the head camera sees the floor from about 0.11 to
+  // 0.49 m ahead. Nearer (one forward motion, 0.37 m) the 12 deg tolerance let a curve gait
+  // that lags the bend be chosen cycle after cycle, and the robot drifted out of the circle
+  // (76 s); at 0.5 m it is 64 s on the circle, light seeds 0-9 all finished.
+  config.decision.lookahead_m = kLookaheadM;
   config.plan.pos_tol_m = 0.05f;
   config.plan.angle_tol_rad = static_cast<float>(12.0 * kPi / 180.0);
   return config;
