@@ -37,6 +37,7 @@ void draw_track(const Track& track, const Mapping& m, cv::Mat& img) {
   const cv::Scalar line_bgr(track.line_rgb()[2], track.line_rgb()[1], track.line_rgb()[0]);
   const int width_px = std::max(1, static_cast<int>(std::lround(track.line_width_m() * m.scale)));
   const int corridor_px = std::max(1, static_cast<int>(std::lround(1.0 * m.scale)));
+  std::vector<std::vector<cv::Point>> pieces;
   for (const Segment& seg : track.segments()) {
     std::vector<cv::Point> pts;
     const int n = std::max(2, static_cast<int>(seg.length_m / 0.02));
@@ -44,8 +45,16 @@ void draw_track(const Track& track, const Mapping& m, cv::Mat& img) {
       const Pose2 p = track.pose_at(seg.s_start_m + seg.length_m * k / n);
       pts.push_back(m.to_px(p.x_m, p.y_m));
     }
-    // The 0.50 m band either side (the rule), then the line itself (dashed over gaps).
+    pieces.push_back(std::move(pts));
+  }
+  // The 0.50 m band either side (the rule) of every segment first, so no band paints over a
+  // neighbour's line; then the line itself (dashed over gaps).
+  for (const auto& pts : pieces) {
     cv::polylines(img, pts, false, cv::Scalar(225, 235, 225), corridor_px, cv::LINE_AA);
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const Segment& seg = track.segments()[i];
+    const std::vector<cv::Point>& pts = pieces[i];
     if (seg.painted()) {
       cv::polylines(img, pts, false, line_bgr, width_px, cv::LINE_AA);
     } else {
