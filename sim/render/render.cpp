@@ -259,7 +259,9 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
 
   // The ground point, range and footprint of pixel (u, v); false above the horizon or beyond
   // the range.
-  const auto ground_of = [&](float uf, float vf, float& gx, float& gy, float& fp) {
+  // Where pixel (u, v)'s ray meets the floor, how far from the camera, and the ground
+  // footprint of one pixel there (along the steepest direction); false above the horizon.
+  const auto cast_ray = [&](float uf, float vf, float& gx, float& gy, float& range, float& fp) {
     const float rx = A.x() * uf + (B.x() * vf + C.x());
     const float ry = A.y() * uf + (B.y() * vf + C.y());
     const float rz = A.z() * uf + (B.z() * vf + C.z());
@@ -268,9 +270,14 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
     gx = P.x() + t * rx;
     gy = P.y() + t * ry;
     const float r2 = rx * rx + ry * ry + rz * rz;
-    if (t * std::sqrt(r2) > max_range) return false;
-    fp = t * r2 / (f * -rz);  // ground footprint of one pixel (along the steepest direction)
+    range = t * std::sqrt(r2);
+    fp = t * r2 / (f * -rz);
     return true;
+  };
+  // The same, false also beyond the range: the pixel shows the background.
+  const auto ground_of = [&](float uf, float vf, float& gx, float& gy, float& fp) {
+    float range = 0.0f;
+    return cast_ray(uf, vf, gx, gy, range, fp) && range <= max_range;
   };
 
   // Shading, tile by tile: a tile whose four corners see the floor sees a convex patch of it
@@ -299,18 +306,13 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
                              static_cast<float>(v1 - 1), static_cast<float>(v1 - 1)};
         for (std::size_t k = 0; k < 4 && cull; ++k) {
           // Beyond the range counts as seen here: only the bound matters.
-          const float rz = A.z() * cu[k] + B.z() * cv[k] + C.z();
-          if (!(rz < -1e-6f)) {
+          float range = 0.0f, fp = 0.0f;
+          if (!cast_ray(cu[k], cv[k], corner[k][0], corner[k][1], range, fp)) {
             cull = false;
             break;
           }
-          const float t = -P.z() / rz;
-          const float rx = A.x() * cu[k] + B.x() * cv[k] + C.x();
-          const float ry = A.y() * cu[k] + B.y() * cv[k] + C.y();
-          corner[k] = {P.x() + t * rx, P.y() + t * ry};
-          const float r2 = rx * rx + ry * ry + rz * rz;
-          fp_max = std::max(fp_max, t * r2 / (f * -rz));
-          range_max = std::max(range_max, t * std::sqrt(r2));
+          fp_max = std::max(fp_max, fp);
+          range_max = std::max(range_max, range);
           cx += 0.25f * corner[k][0];
           cy += 0.25f * corner[k][1];
         }
