@@ -141,9 +141,6 @@ hal::MarathonLoopConfig make_marathon_loop_config(const MarathonLibrary& lib,
     config.motions[k] = &lib.motion(static_cast<std::int16_t>(k));
   }
   config.player.control_period_s = control_period_s;
-  if (decision::validate(config.controller, config.table) != Status::kOk) {
-    throw UsageError(motions_path + ": motions unusable by the marathon controller");
-  }
   return config;
 }
 

@@ -59,7 +59,8 @@ std::unique_ptr<MarathonVision> make_marathon_vision(const std::string& colors_p
                                                      const std::string& camera_path);
 
 /// The loop's configuration for `lib`, `controller` and `vision` (which must outlive it).
-/// UsageError naming `motions_path` when the core refuses the motions.
+/// UsageError naming `motions_path` when the library holds more motions than the core's table;
+/// the rest is checked by hal::MarathonLoop::validate() once the loop is made.
 hal::MarathonLoopConfig make_marathon_loop_config(const MarathonLibrary& lib,
                                                   const decision::ControllerConfig& controller,
                                                   const MarathonVision& vision,
