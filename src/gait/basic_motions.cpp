@@ -12,7 +12,7 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
       !(p.turn_rad > 0.0f) || !(p.curve_radius_m > 0.0f) || !(p.short_step_m > 0.0f) ||
       p.forward_steps < 2 || p.forward_steps > kMaxFootsteps || p.backward_steps < 2 ||
       p.backward_steps > kMaxFootsteps || p.long_steps < 2 || p.long_steps > kMaxFootsteps ||
-      !(w > 0.0f)) {
+      p.short_steps < 2 || p.short_steps > kMaxFootsteps || !(w > 0.0f)) {
     return Status::kInvalidArgument;
   }
   std::array<StepCommand, kMaxFootsteps> s{};
@@ -26,6 +26,7 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
   switch (motion) {
     case BasicMotion::kForward: straight(p.step_length_m, p.forward_steps); break;
     case BasicMotion::kForwardLong: straight(p.step_length_m, p.long_steps); break;
+    case BasicMotion::kForwardShort: straight(p.step_length_m, p.short_steps); break;
     case BasicMotion::kBackward: straight(-p.back_step_m, p.backward_steps); break;
     case BasicMotion::kStepForward: straight(p.short_step_m, 2); break;
     case BasicMotion::kLeft:

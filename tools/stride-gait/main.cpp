@@ -213,6 +213,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(-0.4f, 1.3f));
   gen->add_option("--short-step", o.library.short_step_m, "step_forward length, m")
       ->check(CLI::Range(0.001f, 0.08f));
+  gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
+      ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->callback([&]() { generate(o); });
   std::string library_path = "data/motions/hit2.yaml";
   CLI::App* chk = app.add_subcommand("check", "check a motion library against the robot");

@@ -1,7 +1,7 @@
 // The basic motions of the HIT-2 library (method.md §8) as footstep commands, and the whole
 // library built from them with the walking-pattern generator: forward, backward, left, right,
-// turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, and the
-// long walks forward_long, curve_left_long and curve_right_long.
+// turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, the
+// long walks forward_long, curve_left_long and curve_right_long, and forward_short.
 #pragma once
 
 #include <array>
@@ -24,6 +24,7 @@ struct LibraryParams {
   float curve_radius_m = 1.0f;  // curve_left / curve_right
   float short_step_m = 0.04f;   // step_forward
   std::size_t long_steps = 12;  // steps in forward_long / curve_left_long / curve_right_long
+  std::size_t short_steps = 3;  // steps in forward_short (closing in on a point, e.g. a marker)
   // The two-step motions (left, right, turn_left, turn_right, step_forward) are corrections:
   // they take these instead of the gait's double-support ratio and ZMP outward shift (a turn on
   // the spot twists the stance foot, and slips less with a longer double support and the ZMP
@@ -46,16 +47,17 @@ enum class BasicMotion : std::uint8_t {
   kForwardLong,  // forward and the curves over long_steps: fewer starts and stops
   kCurveLeftLong,
   kCurveRightLong,
+  kForwardShort,  // two strides: between step_forward and forward, to close in on a point
 };
 
 /// How many basic motions there are.
-inline constexpr std::size_t kNumBasicMotions = 12;
+inline constexpr std::size_t kNumBasicMotions = 13;
 
 /// Their names in the motion library.
 inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
-    "forward",         "backward",        "left",        "right",        "turn_left",
-    "turn_right",      "curve_left",      "curve_right", "step_forward", "forward_long",
-    "curve_left_long", "curve_right_long"};
+    "forward",         "backward",         "left",         "right",        "turn_left",
+    "turn_right",      "curve_left",       "curve_right",  "step_forward", "forward_long",
+    "curve_left_long", "curve_right_long", "forward_short"};
 
 /// The footstep commands of `motion`: which foot swings first and the steps (eq. 4/5).
 /// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps].
