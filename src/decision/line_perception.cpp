@@ -52,6 +52,32 @@ LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& f
   return cue;
 }
 
+// Floor distance ahead of the far fit's top row: where the line ends in view.
+float far_end_m(const PerceptionConfig& config, const vision::LineResult& fit) {
+  const vision::ImageLineFit& far = fit.far_fit;
+  Eigen::Vector2f ground;
+  if (!vision::pixel_to_ground(config.intrinsics, config.camera,
+                               far.u0_px + far.du_dv * far.v_min_px, far.v_min_px, ground)) {
+    return 0.0f;
+  }
+  return ground.x();
+}
+
+// Whether the line's far end leaves the image (its top edge, or a side in the blob's upper
+// half): then it goes on past the view; else its end is in view.
+bool runs_out_of_view(const vision::ImageView& image, const vision::Blob& blob,
+                      const PerceptionWork& work) {
+  if (blob.y0 == 0) return true;
+  const int right = image.width_px - 1;
+  if (blob.x0 > 0 && blob.x1 < right) return false;
+  const auto width = static_cast<std::size_t>(image.width_px);
+  for (int y = blob.y0; y <= (blob.y0 + blob.y1) / 2; ++y) {
+    const std::uint8_t* row = work.line_mask.data() + static_cast<std::size_t>(y) * width;
+    if ((blob.x0 == 0 && row[0] != 0) || (blob.x1 == right && row[right] != 0)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 Status validate(const PerceptionConfig& config) {
@@ -94,6 +120,8 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     if (vision::extract_line(mask, blob, config.line, camera, p.fit) == Status::kOk &&
         p.fit.found && p.fit.on_ground) {
       p.line = cue_at_robot(config, p.fit);
+      p.line.runs_out_of_view = runs_out_of_view(image, blob, work);
+      if (!p.line.runs_out_of_view) p.line.end_m = far_end_m(config, p.fit);
     }
   }
   if (config.detect_markers) {

@@ -9,6 +9,9 @@ constexpr float kPi = 3.14159265f;
 // The marker stands this far past the end of the painted line, where the course turns
 // (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m on).
 constexpr float kMarkerPastCornerM = 0.10f;
+// A line end closer than this to where its marker would be in sight is reached: a marker not
+// seen by then is not there (or not seen in this light), and the robot walks on.
+constexpr float kMinApproachM = 0.03f;
 // A side step's nominal reach, when the controller does not say (note_motion).
 constexpr float kSideStepM = 0.04f;
 // Across a gap the robot steers for the course this far on.
@@ -70,6 +73,8 @@ void dead_reckon(const MarathonParams& params, MarathonState& state, const LineC
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
     state.course_heading_rad = wrap(h - turned);
     state.marker_ahead_m -= o.dx_m;
+    state.line_end_ahead_m -= o.dx_m;
+    if (state.line_end_ahead_m < 0.0f) state.line_end_ahead = false;  // walked past it
     if (state.crossing) state.gap_walked_m += o.dx_m;
     o.pending = false;
   }
@@ -134,15 +139,34 @@ Decision stopped(Mode mode) {
   return d;
 }
 
-// Where the planner should aim: the point `lookahead` metres along the line, facing along it.
-// When the line curves and vision measured its curvature, the point lies on that arc (a
-// straight tangent would put it outside the bend, and the robot would drift out and side-step
-// back); without a curvature, on the tangent, turned by half the bend.
-void set_goal_on_line(const MarathonParams& params, const LineCue& line, bool curving,
-                      Decision& d) {
-  const float along = params.lookahead_m;
+// How far along the line the planner should aim: the lookahead, or farther when the line runs
+// on out of view (a goal past the view lets the planner take the long motions). Where its end
+// has been seen a gap may follow, its marker just past the end: until a marker is seen the goal
+// stops where that marker would come whole into view, so the robot does not stride past it.
+float goal_distance_m(const MarathonParams& params, MarathonState& state, const LineCue& line) {
+  if (!line.runs_out_of_view && line.end_m > 0.0f) {
+    state.line_end_ahead = true;
+    state.line_end_ahead_m = line.end_m;
+  }
+  const bool no_marker = state.marker == MarkerDirection::kNone;
+  if (line.runs_out_of_view && !state.line_end_ahead && no_marker) {
+    return params.lookahead_open_m > 0.0f ? params.lookahead_open_m : params.lookahead_m;
+  }
+  const float to_sight = state.line_end_ahead_m + kMarkerPastCornerM - params.marker_sight_m;
+  if (params.marker_sight_m > 0.0f && state.line_end_ahead && no_marker &&
+      to_sight > kMinApproachM) {
+    return std::fmin(params.lookahead_m, to_sight);
+  }
+  return params.lookahead_m;
+}
+
+// Where the planner should aim: the point `along` metres along the line, facing along it.
+// Where vision measured a curvature the point lies on that arc (a straight tangent would put it
+// outside the bend, and the robot would drift out and side-step back); without one, on the
+// tangent, turned by half the bend when curving.
+void set_goal_on_line(const LineCue& line, bool curving, float along, Decision& d) {
   const float bend = line.curvature_per_m * along;
-  if (curving && std::fabs(bend) > 1e-3f) {
+  if (std::fabs(bend) > 1e-3f) {
     // The arc in the line's own frame, turned by the line's heading, from the line's point
     // beside the robot.
     const float ax = std::sin(bend) / line.curvature_per_m;
@@ -185,7 +209,7 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
     d.mode = Mode::kFollow;  // step 7
     d.intent = Intent::kForward;
   }
-  set_goal_on_line(params, line, curving, d);
+  set_goal_on_line(line, curving, goal_distance_m(params, state, line), d);
   // Where the line leads: the local goal's side, which counts its heading and bend, not only
   // where it passed beside the robot.
   state.last_offset_m = d.goal_y_m;
@@ -280,6 +304,7 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
 Status validate(const MarathonParams& p) {
   const bool positive = p.correction_offset_m > 0.0f && p.heading_tolerance_rad > 0.0f &&
                         p.curve_threshold_rad > 0.0f && p.lookahead_m > 0.0f &&
+                        p.lookahead_open_m >= 0.0f && p.marker_sight_m >= 0.0f &&
                         p.fall_tilt_rad > 0.0f && p.search_cycles_max > 0 &&
                         p.forward_step_m > 0.0f && p.gap_max_m > 0.0f;
   const bool ordered =

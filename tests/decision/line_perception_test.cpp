@@ -27,7 +27,8 @@ vision::CameraIntrinsics small_camera() {
 // A grey floor with a 4 cm red line y = offset + tan(heading) x, seen from `pose`.
 std::vector<std::uint8_t> draw_floor(const vision::CameraIntrinsics& in,
                                      const vision::CameraPose& pose, float offset_m,
-                                     float heading_rad, bool with_line = true) {
+                                     float heading_rad, bool with_line = true,
+                                     float end_x_m = 1e9f) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(kWidth * kHeight * 3), 0);
   for (int v = 0; v < kHeight; ++v) {
     for (int u = 0; u < kWidth; ++u) {
@@ -39,7 +40,7 @@ std::vector<std::uint8_t> draw_floor(const vision::CameraIntrinsics& in,
       }
       const float dist =
           std::fabs((g.y() - offset_m) * std::cos(heading_rad) - g.x() * std::sin(heading_rad));
-      const bool on_line = with_line && dist < 0.02f;
+      const bool on_line = with_line && dist < 0.02f && g.x() < end_x_m;
       px[0] = on_line ? 200 : 150;
       px[1] = on_line ? 30 : 150;
       px[2] = on_line ? 35 : 145;
@@ -93,6 +94,24 @@ TEST_F(LinePerceptionTest, RecoversOffsetAndHeadingOfAKnownLine) {
       EXPECT_NEAR(p.line.heading_rad, heading, 3.0f * kPi / 180.0f) << offset << " " << heading_deg;
       EXPECT_NEAR(p.line.curve_rad, 0.0f, 4.0f * kPi / 180.0f) << "a straight line has no bend";
     }
+  }
+}
+
+// The camera here sees the floor from about 0.25 to 1.9 m ahead.
+TEST_F(LinePerceptionTest, TellsALineThatRunsOutOfViewFromOneThatEndsInIt) {
+  Perception p;
+  ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f), p), Status::kOk);
+  ASSERT_TRUE(p.line.found);
+  EXPECT_TRUE(p.line.runs_out_of_view) << "through the top edge";
+  ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, -0.1f, 0.8f), p), Status::kOk);
+  ASSERT_TRUE(p.line.found);
+  EXPECT_TRUE(p.line.runs_out_of_view) << "through the left edge";
+  for (const float end : {0.7f, 1.0f}) {
+    ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f, true, end), p),
+              Status::kOk);
+    ASSERT_TRUE(p.line.found) << end;
+    EXPECT_FALSE(p.line.runs_out_of_view) << end;
+    EXPECT_NEAR(p.line.end_m, end, 0.05f) << end;
   }
 }
 

@@ -80,6 +80,71 @@ TEST_F(MarathonDecisionTest, AMeasuredCurvaturePutsTheGoalOnTheArcNotItsTangent)
   EXPECT_NEAR(r.goal_theta_rad, 0.2f - 2.0f * l, 1e-5f);
 }
 
+// A bend too slight for the curve gait still bends the goal: far along the line (the long
+// lookahead below) the tangent would miss the arc by k L^2 / 2.
+TEST_F(MarathonDecisionTest, ASlightMeasuredBendStillPutsTheGoalOnTheArc) {
+  LineCue slight = on_line(0.0f, 0.0f, 0.5f * params_.curve_threshold_rad);
+  slight.curvature_per_m = 0.5f;
+  const float l = params_.lookahead_m;
+  const Decision d = step(slight);
+  EXPECT_EQ(d.mode, Mode::kFollow);
+  EXPECT_NEAR(d.goal_y_m, (1.0f - std::cos(0.5f * l)) / 0.5f, 1e-5f);
+  EXPECT_GT(d.goal_y_m, 1e-3f) << "not on the tangent";
+}
+
+TEST_F(MarathonDecisionTest, ALineRunningOutOfViewIsAimedAtFartherAlong) {
+  params_.lookahead_open_m = 0.8f;
+  LineCue open = on_line(0.0f);
+  open.runs_out_of_view = true;
+  EXPECT_NEAR(step(open).goal_x_m, 0.8f, 1e-6f);
+  LineCue ending = on_line(0.0f);
+  ending.end_m = 0.4f;
+  EXPECT_NEAR(step(ending).goal_x_m, params_.lookahead_m, 1e-6f) << "its end is in view";
+  params_.lookahead_open_m = 0.0f;
+  EXPECT_NEAR(step(open).goal_x_m, params_.lookahead_m, 1e-6f) << "0: the one lookahead";
+}
+
+// A line ending in view may be a gap's start: the robot closes in until a marker 0.10 m past
+// the end would be `marker_sight_m` ahead, then walks on if it is not there.
+TEST_F(MarathonDecisionTest, ALineEndingInViewIsApproachedUntilItsMarkerWouldShow) {
+  params_.lookahead_m = 0.5f;
+  params_.marker_sight_m = 0.3f;
+  LineCue ending = on_line(0.0f);
+  ending.end_m = 0.45f;
+  EXPECT_NEAR(step(ending).goal_x_m, 0.45f + 0.10f - 0.3f, 1e-5f);
+  ending.end_m = 0.22f;  // the marker would be in sight now: none there
+  EXPECT_NEAR(step(ending).goal_x_m, 0.5f, 1e-6f);
+  ending.end_m = 0.45f;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kForward;
+  marker.distance_m = 0.55f;
+  EXPECT_NEAR(step(ending, marker).goal_x_m, 0.5f, 1e-6f) << "the marker is seen: on to it";
+  state_ = MarathonState{};
+  params_.marker_sight_m = 0.0f;
+  EXPECT_NEAR(step(ending).goal_x_m, 0.5f, 1e-6f) << "0: no approach";
+}
+
+// The end seen is remembered: stepped back from it, the line seems to run on past the view's
+// edge, but no long stride is taken until the robot has walked past where it ended.
+TEST_F(MarathonDecisionTest, ALineEndOnceSeenHoldsTheGoalShortUntilWalkedPast) {
+  params_.lookahead_m = 0.5f;
+  params_.lookahead_open_m = 0.8f;
+  params_.marker_sight_m = 0.3f;
+  LineCue ending = on_line(0.0f);
+  ending.end_m = 0.45f;
+  step(ending);
+  note_motion(state_, -0.24f, 0.0f, 0.0f);
+  LineCue open = on_line(0.0f);
+  open.runs_out_of_view = true;
+  EXPECT_NEAR(step(open).goal_x_m, 0.69f + 0.1f - 0.3f, 1e-5f) << "the end is 0.69 m ahead";
+  note_motion(state_, 0.6f, 0.0f, 0.0f);
+  EXPECT_NEAR(step(open).goal_x_m, 0.5f, 1e-5f)
+      << "0.09 m to the end: its marker would be in sight, none is: the plain lookahead";
+  note_motion(state_, 0.2f, 0.0f, 0.0f);
+  EXPECT_NEAR(step(open).goal_x_m, 0.8f, 1e-5f) << "past the end";
+}
+
 TEST_F(MarathonDecisionTest, OnABendAHeadingErrorTheBendsWayIsLeftToTheCurveGait) {
   EXPECT_EQ(step(on_line(0.0f, 0.4f, 0.5f)).intent, Intent::kCurveLeft);
   EXPECT_EQ(step(on_line(0.0f, -0.4f, 0.5f)).intent, Intent::kTurnRight)

@@ -1,5 +1,5 @@
 // The closed loop across a gap (issue 8): `stride-sim marathon` on a short course whose line
-// breaks for 0.5 m after a forward arrow marker. The robot must see the marker, cross the gap
+// breaks for 1.0 m after a forward arrow marker. The robot must see the marker, cross the gap
 // blind and pick the line up again: finished, no fall, never far from the centre line.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ TEST(GapCrossing, AForwardGapIsCrossedAndTheLineFollowedToTheFinish) {
   EXPECT_EQ(j["falls"].get<int>(), 0) << r.out;
   EXPECT_FALSE(j["left_track"].get<bool>()) << r.out;
   EXPECT_LT(j["max_deviation_m"].get<double>(), 0.25) << r.out;
-  EXPECT_GE(j["distance_m"].get<double>(), 2.68) << r.out;
+  EXPECT_GE(j["distance_m"].get<double>(), 3.18) << r.out;
   EXPECT_LT(j["time_s"].get<double>(), 90.0) << r.out;
   EXPECT_GT(j["lost_cycles"].get<int>(), 0) << "the gap must have hidden the line: " << r.out;
   EXPECT_TRUE(std::filesystem::exists(out + "/summary.json"));

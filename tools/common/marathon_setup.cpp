@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kLookaheadM = 0.5f;
+constexpr float kLookaheadOpenM = 0.8f;
+constexpr float kMarkerSightM = 0.30f;
 
 // The intent each library motion name carries out.
 struct IntentName {
@@ -88,8 +90,13 @@ decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib, 
   // Aim at the far end of the line in view: the head camera sees the floor from about 0.11 to
   // 0.49 m ahead. Nearer (one forward motion, 0.37 m) the 12 deg tolerance let a curve gait
   // that lags the bend be chosen cycle after cycle, and the robot drifted out of the circle
-  // (76 s); at 0.5 m it is 64 s on the circle, light seeds 0-9 all finished.
+  // (76 s); at 0.5 m it is 64 s on the circle. A line that runs on out of view is aimed at
+  // 0.8 m along its arc, where the long motions (0.82 m straight, 0.75 m on a 1 m radius) end:
+  // the circle in 51-59 s on light seeds 0-9. A line ending in view is closed in on until a
+  // gap's marker past its end would be 0.3 m ahead, mid-view.
   config.decision.lookahead_m = kLookaheadM;
+  config.decision.lookahead_open_m = kLookaheadOpenM;
+  config.decision.marker_sight_m = kMarkerSightM;
   config.plan.pos_tol_m = 0.05f;
   config.plan.angle_tol_rad = static_cast<float>(12.0 * kPi / 180.0);
   return config;

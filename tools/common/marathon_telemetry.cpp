@@ -24,6 +24,31 @@ std::int8_t lcm_action(decision::Intent intent, decision::Mode mode) {
   return decision_t::ACTION_STOP;
 }
 
+std::int8_t lcm_marker(const decision::MarkerCue& marker) {
+  if (!marker.found) return vision_t::MARKER_NONE;
+  switch (marker.direction) {
+    case decision::MarkerDirection::kForward: return vision_t::MARKER_FORWARD;
+    case decision::MarkerDirection::kLeft: return vision_t::MARKER_LEFT;
+    case decision::MarkerDirection::kRight: return vision_t::MARKER_RIGHT;
+    case decision::MarkerDirection::kNone: break;
+  }
+  return vision_t::MARKER_NONE;
+}
+
+std::int8_t lcm_mode(decision::Mode mode) {
+  switch (mode) {
+    case decision::Mode::kFollow: return decision_t::MODE_FOLLOW;
+    case decision::Mode::kCorrect: return decision_t::MODE_CORRECT;
+    case decision::Mode::kCurve: return decision_t::MODE_CURVE;
+    case decision::Mode::kSearch: return decision_t::MODE_SEARCH;
+    case decision::Mode::kCrossGap: return decision_t::MODE_CROSS_GAP;
+    case decision::Mode::kLost: return decision_t::MODE_LOST;
+    case decision::Mode::kFallen: return decision_t::MODE_FALLEN;
+    case decision::Mode::kFinished: return decision_t::MODE_FINISHED;
+  }
+  return decision_t::MODE_LOST;
+}
+
 vision_t vision_message(std::int64_t utime, std::int32_t frame, const hal::LoopTick& tick,
                         const vision::BlobList& blobs) {
   const decision::Perception& p = tick.seen;
@@ -36,6 +61,11 @@ vision_t vision_message(std::int64_t utime, std::int32_t frame, const hal::LoopT
   m.line_angle_rad = p.line.heading_rad;
   m.curve_angle_rad = p.line.curve_rad;
   m.finish_seen = false;
+  m.line_curvature_per_m = p.line.curvature_per_m;
+  m.line_runs_out_of_view = p.line.runs_out_of_view;
+  m.line_end_m = p.line.end_m;
+  m.marker_direction = lcm_marker(p.marker);
+  m.marker_distance_m = p.marker.found ? p.marker.distance_m : 0.0f;
   m.blob_count = static_cast<std::int16_t>(tick.frame_ok ? blobs.count : 0);
   const std::size_t used = tick.frame_ok ? std::min<std::size_t>(blobs.count, 8) : 0;
   m.blob_used = static_cast<std::int16_t>(used);
@@ -68,6 +98,7 @@ void publish_look(Telemetry& telemetry, std::int64_t utime, std::int32_t frame,
   dm.utime = utime;
   dm.cycle = static_cast<std::int32_t>(loop.cycles());
   dm.action = lcm_action(step.decision.intent, step.decision.mode);
+  dm.mode = lcm_mode(step.decision.mode);
   dm.line_offset_m = tick.seen.line.offset_m;
   dm.curve_angle_rad = tick.seen.line.curve_rad;
   dm.correction_threshold_m = config.controller.decision.correction_offset_m;

@@ -46,26 +46,32 @@ const std::map<std::string, TypeColumns>& table() {
   static const std::map<std::string, TypeColumns> kTable = {
       {host::kChannelVision,
        {{"utime", "frame_number", "process_time_ms", "line_found", "line_offset_m",
-         "line_angle_rad", "curve_angle_rad", "finish_seen", "blob_count", "blob_used"},
+         "line_angle_rad", "curve_angle_rad", "finish_seen", "line_curvature_per_m",
+         "line_runs_out_of_view", "line_end_m", "marker_direction", "marker_distance_m",
+         "blob_count", "blob_used"},
         [](const Event& e, Row& r) {
           vision_t m;
           if (!decode(e, m)) return false;
-          r.values = {double(m.utime),      double(m.frame_number), m.process_time_ms,
-                      double(m.line_found), m.line_offset_m,        m.line_angle_rad,
-                      m.curve_angle_rad,    double(m.finish_seen),  double(m.blob_count),
+          r.values = {double(m.utime),        double(m.frame_number),
+                      m.process_time_ms,      double(m.line_found),
+                      m.line_offset_m,        m.line_angle_rad,
+                      m.curve_angle_rad,      double(m.finish_seen),
+                      m.line_curvature_per_m, double(m.line_runs_out_of_view),
+                      m.line_end_m,           double(m.marker_direction),
+                      m.marker_distance_m,    double(m.blob_count),
                       double(m.blob_used)};
           return true;
         }}},
       {host::kChannelDecision,
-       {{"utime", "cycle", "action", "line_offset_m", "curve_angle_rad", "correction_threshold_m",
-         "warning", "off_track", "finished", "line_lost"},
+       {{"utime", "cycle", "action", "mode", "line_offset_m", "curve_angle_rad",
+         "correction_threshold_m", "warning", "off_track", "finished", "line_lost"},
         [](const Event& e, Row& r) {
           decision_t m;
           if (!decode(e, m)) return false;
-          r.values = {double(m.utime),    double(m.cycle),     double(m.action),
-                      m.line_offset_m,    m.curve_angle_rad,   m.correction_threshold_m,
-                      double(m.warning),  double(m.off_track), double(m.finished),
-                      double(m.line_lost)};
+          r.values = {double(m.utime),          double(m.cycle),    double(m.action),
+                      double(m.mode),           m.line_offset_m,    m.curve_angle_rad,
+                      m.correction_threshold_m, double(m.warning),  double(m.off_track),
+                      double(m.finished),       double(m.line_lost)};
           return true;
         }}},
       {host::kChannelPlan,

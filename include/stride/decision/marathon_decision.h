@@ -18,7 +18,9 @@ struct LineCue {
   float offset_m = 0.0f;     // lateral position of the line's centre beside the robot (+: left)
   float heading_rad = 0.0f;  // direction of the line's near part relative to the robot's heading
   float curve_rad = 0.0f;    // alpha: far part's direction minus near part's (+: bends left)
-  float curvature_per_m = 0.0f;  // the bend per metre along the line (+: left; 0: unknown)
+  float curvature_per_m = 0.0f;   // the bend per metre along the line (+: left; 0: unknown)
+  bool runs_out_of_view = false;  // its far end leaves the camera's view: it goes on beyond ...
+  float end_m = 0.0f;             // ... else it ends in view this far ahead (0: unknown)
 };
 
 enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
@@ -38,13 +40,14 @@ struct TiltCue {
 
 /// Constant parameters of the decision; every distance in metres, every angle in radians.
 struct MarathonParams {
-  float correction_offset_m = 0.05f;     // |offset| above this: correct toward the line (step 5)
-  float heading_tolerance_rad = 0.17f;   // |heading| above this: turn to the line's direction
-  float curve_threshold_rad = 0.20f;     // |alpha| above this: the curve gait (step 6)
-  float warning_offset_m = 0.30f;        // the paper's yellow positions: warn in telemetry
-  float violation_offset_m = 0.50f;      // the rule: leaving the track
-  float lookahead_m = 0.20f;             // local goal this far along the line
-  float fall_tilt_rad = 0.70f;           // |roll| or |pitch| above this: fallen
+  float correction_offset_m = 0.05f;    // |offset| above this: correct toward the line (step 5)
+  float heading_tolerance_rad = 0.17f;  // |heading| above this: turn to the line's direction
+  float curve_threshold_rad = 0.20f;    // |alpha| above this: the curve gait (step 6)
+  float warning_offset_m = 0.30f;       // the paper's yellow positions: warn in telemetry
+  float violation_offset_m = 0.50f;     // the rule: leaving the track
+  float lookahead_m = 0.20f;            // local goal this far along the line ...
+  float lookahead_open_m = 0.0f;  // ... or this far when it runs on out of view (0: lookahead_m)
+  float fall_tilt_rad = 0.70f;    // |roll| or |pitch| above this: fallen
   std::uint16_t search_cycles_max = 12;  // bounded search for a lost line, then stop
   std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
   std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
@@ -53,6 +56,10 @@ struct MarathonParams {
   float forward_step_m = 0.04f;  // one forward motion's advance, for dead reckoning
   float blind_forward_m = 0.30f;  // a line lost straight ahead (its end, as the camera sees from
                                   // ahead of the feet) is walked on this far before a search
+  // Where an arrow marker's centre shows whole in the camera's view (0: off). A line that ends
+  // in view may be a gap's start with its marker just past the end: the robot closes in until
+  // the marker would be this far ahead, instead of striding past it unseen.
+  float marker_sight_m = 0.0f;
 };
 
 /// Check of the parameters' consistency: kInvalidArgument when a band or bound is not positive
@@ -134,6 +141,10 @@ struct MarathonState {
   float course_offset_m = 0.0f;     // and where it passes beside the robot (+: left), as LineCue
   std::uint8_t line_streak = 0;     // decisions in a row with the line in view
   float gap_walked_m = 0.0f;        // walked since the crossing began
+  // The line's end last seen in view, dead-reckoned: where a gap may start. A step back can put
+  // it just past the view's edge, where the line seems to run on.
+  bool line_end_ahead = false;
+  float line_end_ahead_m = 0.0f;
   Odometry odometry{};
 };
 
