@@ -406,6 +406,10 @@ int main(int argc, char** argv) {
       ->add_option("--settle", run.settle_s,
                    "Stand this long before looking when idle, s (default 0.3)")
       ->check(CLI::Range(0.0, 2.0));
+  marathon
+      ->add_option("--watch-period", run.watch_period_s,
+                   "Look for gap markers this often while walking, s (default 0.25; 0: never)")
+      ->check(CLI::Range(0.0, 5.0));
   marathon->callback([&] {
     run.track = Track::with_laps(run.track, laps);
     run.progress = isatty(STDERR_FILENO) != 0;

@@ -139,6 +139,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
       lib, controller, *vision_setup, kControlPeriodS, options.motions);
   loop_config.settle_s = static_cast<float>(options.settle_s);
   loop_config.look_ahead_s = static_cast<float>(options.look_ahead_s);
+  loop_config.watch_period_s = static_cast<float>(options.watch_period_s);
   loop_config.tilt_correction.gain_pitch = loop_config.tilt_correction.gain_roll =
       static_cast<float>(options.tilt_gain);
   auto work = std::make_unique<decision::PerceptionWork>();

@@ -48,6 +48,7 @@ struct MarathonOptions {
   // when it stands idle (at the start), after standing this long.
   double look_ahead_s = 0.0;
   double settle_s = 0.3;
+  double watch_period_s = 0.25;  // while walking, look for gap markers this often (0: never)
 };
 
 /// A point of the run for the outputs (ground truth).

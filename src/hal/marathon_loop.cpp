@@ -31,7 +31,8 @@ MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConf
 
 Status MarathonLoop::validate() const {
   const bool times_ok = std::isfinite(config_.look_ahead_s) && config_.look_ahead_s >= 0.0f &&
-                        std::isfinite(config_.settle_s) && config_.settle_s >= 0.0f;
+                        std::isfinite(config_.settle_s) && config_.settle_s >= 0.0f &&
+                        std::isfinite(config_.watch_period_s) && config_.watch_period_s >= 0.0f;
   if (!times_ok || frame_.data == nullptr) {
     return report_error(Status::kInvalidArgument, "marathon_loop.validate");
   }
@@ -54,6 +55,49 @@ void MarathonLoop::reset(const JointArray<float>& pose_rad) {
   idle_since_s_ = -1.0f;
   stopped_ = false;
   cycles_ = 0;
+  watched_at_s_ = -1.0f;
+  watch_motion_ = kNotLooked;
+  watched_marker_ = decision::MarkerCue{};
+  watched_during_ = kNotLooked;
+}
+
+float MarathonLoop::remaining_forward_m() const {
+  const gait::Motion* playing = player_.current();
+  if (playing == nullptr || !(playing->duration_s > 0.0f)) return 0.0f;
+  const float left = 1.0f - player_.motion_time_s() / playing->duration_s;
+  return playing->displacement.dx_m * (left > 0.0f ? left : 0.0f);
+}
+
+bool MarathonLoop::perceive(LoopTick& out) {
+  out.seen = decision::Perception{};
+  FrameBuffer frame = frame_;
+  vision::PixelFormat format = vision::PixelFormat::kRgb24;
+  if (camera_.grab(frame) != Status::kOk || !to_vision_format(frame.format, format)) return false;
+  const vision::ImageView view{frame.data, frame.width, frame.height,
+                               static_cast<int>(row_bytes(frame.format, frame.width)), format};
+  const std::uint64_t start_us = clock_.now_us();
+  out.perception_status = decision::perceive_line(config_.perception, view, work_, out.seen);
+  out.perception_us = clock_.now_us() - start_us;
+  if (out.perception_status != Status::kOk) out.seen = decision::Perception{};
+  return true;
+}
+
+void MarathonLoop::watch(float time_s, LoopTick& out) {
+  if (stopped_ || !(config_.watch_period_s > 0.0f) || !config_.perception.detect_markers ||
+      player_.current() == nullptr) {
+    return;
+  }
+  if (watch_motion_ != player_.motions_completed()) {  // a new motion: watch from its start
+    watch_motion_ = player_.motions_completed();
+    watched_at_s_ = -1.0f;
+  }
+  if (watched_at_s_ >= 0.0f && time_s - watched_at_s_ < config_.watch_period_s - 1e-4f) return;
+  watched_at_s_ = time_s;
+  out.watched = true;
+  if (!perceive(out) || !out.seen.marker.found) return;
+  watched_marker_ = out.seen.marker;
+  watched_remaining_m_ = remaining_forward_m();
+  watched_during_ = player_.motions_completed();
 }
 
 bool MarathonLoop::time_to_look(float time_s) {
@@ -70,24 +114,20 @@ bool MarathonLoop::time_to_look(float time_s) {
 
 void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
   out.looked = true;
-  out.seen = decision::Perception{};
-  FrameBuffer frame = frame_;
-  out.frame_ok = camera_.grab(frame) == Status::kOk;
-  vision::PixelFormat format = vision::PixelFormat::kRgb24;
-  if (out.frame_ok && to_vision_format(frame.format, format)) {
-    const vision::ImageView view{frame.data, frame.width, frame.height,
-                                 static_cast<int>(row_bytes(frame.format, frame.width)), format};
-    const std::uint64_t start_us = clock_.now_us();
-    out.perception_status = decision::perceive_line(config_.perception, view, work_, out.seen);
-    out.perception_us = clock_.now_us() - start_us;
-    if (out.perception_status != Status::kOk) out.seen = decision::Perception{};
-  } else {
-    out.frame_ok = false;
+  out.frame_ok = perceive(out);
+  out.marker = out.seen.marker;
+  if (!out.marker.found && watched_marker_.found) {
+    // Seen while walking: it has come nearer by what the motion walked since.
+    const float remaining =
+        watched_during_ == player_.motions_completed() ? remaining_forward_m() : 0.0f;
+    out.marker = watched_marker_;
+    out.marker.distance_m -= watched_remaining_m_ - remaining;
   }
+  watched_marker_ = decision::MarkerCue{};
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = Tilt{};
   const decision::TiltCue tilt_cue{out.tilt.roll_rad, out.tilt.pitch_rad};
   out.plan_status = decision::control_step(config_.controller, config_.table, state_, out.seen.line,
-                                           out.seen.marker, tilt_cue, finish_crossed, out.step);
+                                           out.marker, tilt_cue, finish_crossed, out.step);
   ++cycles_;
   looked_during_ = player_.current() != nullptr ? player_.motions_completed() : kNotLooked;
   idle_since_s_ = -1.0f;
@@ -104,7 +144,11 @@ void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
 
 void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
   out = LoopTick{};
-  if (time_to_look(time_s)) look(finish_crossed, out);
+  if (time_to_look(time_s)) {
+    look(finish_crossed, out);
+  } else {
+    watch(time_s, out);
+  }
   out.stopped = stopped_;
   player_.tick(out.targets_rad);
   const bool correcting =

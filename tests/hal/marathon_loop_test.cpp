@@ -17,8 +17,15 @@ constexpr float kPi = 3.14159265f;
 constexpr float kPeriodS = 0.01f;
 constexpr int kWidth = 160, kHeight = 120;
 
+// Inside a forward arrow marker's unit square (u across, v down the image): its light arrow.
+bool in_up_arrow(float u, float v) {
+  if (v >= 0.15f && v <= 0.45f && std::fabs(u - 0.5f) <= 0.28f * (v - 0.15f) / 0.3f) return true;
+  return v > 0.45f && v <= 0.85f && std::fabs(u - 0.5f) <= 0.09f;
+}
+
 // A grey floor with a red band down the image's middle: seen from a camera with no roll or
-// yaw, a line straight ahead of the robot. `fail` makes grab() refuse.
+// yaw, a line straight ahead of the robot. `fail` makes grab() refuse; grab number
+// `marker_on_grab` also shows a forward arrow marker (a dark square) left of the line.
 class FakeCamera : public Camera {
  public:
   Status grab(FrameBuffer& frame) override {
@@ -33,6 +40,10 @@ class FakeCamera : public Camera {
         px[0] = line ? 200 : 150;
         px[1] = line ? 30 : 150;
         px[2] = line ? 35 : 145;
+        const float mu = static_cast<float>(u - 3) / 70.0f, mv = static_cast<float>(v - 10) / 70.0f;
+        if (grabs == marker_on_grab && mu >= 0.0f && mu <= 1.0f && mv >= 0.0f && mv <= 1.0f) {
+          px[0] = px[1] = px[2] = in_up_arrow(mu, mv) ? 214 : 36;
+        }
       }
     }
     frame.width = kWidth;
@@ -42,6 +53,7 @@ class FakeCamera : public Camera {
   }
   bool fail = false;
   int grabs = 0;
+  int marker_on_grab = 0;
 };
 
 class FakeTilt : public TiltSensor {
@@ -98,9 +110,18 @@ class MarathonLoopTest : public test::CoreTest {
     colors_.color_count = 1;
     colors_.colors[0].seed = {245, 5, 120, 255, 40, 255};
     colors_.colors[0].grow = {235, 12, 80, 255, 30, 255};
+    // The marker's dark square and light arrow, as the marker detector's own test has them.
+    colors_.colors[1] = {vision::HsiBox{0, 255, 0, 30, 0, 55}, vision::HsiBox{0, 255, 0, 45, 0, 75},
+                         vision::ColorKind::kAchromatic, false, 0};
+    colors_.colors[2] = {vision::HsiBox{0, 255, 0, 20, 178, 255},
+                         vision::HsiBox{0, 255, 0, 30, 160, 255}, vision::ColorKind::kAchromatic,
+                         true, 600};
+    colors_.color_count = 3;
     vision::set_paper_lambda_table(colors_);
     ASSERT_EQ(vision::build_color_table(colors_, table_), Status::kOk);
     decision::PerceptionConfig& p = config_.perception;
+    p.marker.dark_color = 1;
+    p.marker.light_color = 2;
     p.table = &table_;
     p.colors = &colors_;
     p.intrinsics.width_px = kWidth;
@@ -237,6 +258,53 @@ TEST_F(MarathonLoopTest, ACameraThatFailsIsNoLineNotACrash) {
   EXPECT_EQ(tick.perception_us, 0u);
 }
 
+// A marker seen only while the robot walked (a long motion can walk past one the look before
+// could not see yet) reaches the next decision, nearer by what the motion walked after it.
+TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
+  config_.settle_s = 0.2f;
+  config_.watch_period_s = 0.25f;
+  config_.perception.detect_markers = true;
+  camera_.marker_on_grab = 3;  // the second watch of the first motion
+  MarathonLoop loop = make_loop();
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  int looks = 0, watches = 0;
+  for (int i = 0; i < 200 && looks < 2; ++i) {
+    loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+    looks += tick.looked ? 1 : 0;
+    watches += tick.watched ? 1 : 0;
+  }
+  ASSERT_EQ(looks, 2);
+  EXPECT_EQ(watches, 3) << "at the 0.6 s motion's start, 0.25 s and 0.5 s into it";
+  EXPECT_FALSE(tick.seen.marker.found) << "the look's own frame shows none";
+  ASSERT_TRUE(tick.marker.found);
+  EXPECT_EQ(tick.marker.direction, decision::MarkerDirection::kForward);
+  // Where that frame put it, less what the 0.06 m motion still walked after 0.25 s of its 0.6.
+  camera_.grabs = 2;
+  FrameBuffer frame{frame_.data(), frame_.size()};
+  ASSERT_EQ(camera_.grab(frame), Status::kOk);
+  const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
+                               vision::PixelFormat::kRgb24};
+  decision::Perception seen;
+  ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+  ASSERT_TRUE(seen.marker.found);
+  EXPECT_NEAR(tick.marker.distance_m, seen.marker.distance_m - 0.06f * (1.0f - 0.25f / 0.6f),
+              0.004f);
+  EXPECT_EQ(loop.state().marker, decision::MarkerDirection::kForward) << "the decision took it";
+}
+
+TEST_F(MarathonLoopTest, WithoutWatchingTheCameraIsReadOnlyToLook) {
+  config_.settle_s = 0.2f;
+  config_.watch_period_s = 0.0f;
+  config_.perception.detect_markers = true;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  std::array<int, 64> at{};
+  const std::size_t looks = run(loop, 300, false, at);
+  EXPECT_EQ(static_cast<std::size_t>(camera_.grabs), looks);
+}
+
 TEST_F(MarathonLoopTest, ValidateRefusesMissingMotionsAndNegativeTimes) {
   config_.motions[1] = nullptr;
   {
@@ -246,6 +314,13 @@ TEST_F(MarathonLoopTest, ValidateRefusesMissingMotionsAndNegativeTimes) {
   }
   config_.motions[1] = &motions_[1];
   config_.look_ahead_s = -0.1f;
+  {
+    MarathonLoop loop = make_loop();
+    expect_core_error(Status::kInvalidArgument);
+    EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+  }
+  config_.look_ahead_s = 0.0f;
+  config_.watch_period_s = -0.25f;
   MarathonLoop loop = make_loop();
   expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(loop.validate(), Status::kInvalidArgument);

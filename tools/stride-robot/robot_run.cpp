@@ -217,6 +217,9 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
     loop_config.tilt_correction.gain_roll = static_cast<float>(o.tilt_gain);
     loop_config.look_ahead_s = static_cast<float>(o.look_ahead_s);
     loop_config.settle_s = static_cast<float>(o.settle_s);
+    // Recorded frames are the looks' (--record): watching while walking would take them out of
+    // turn.
+    if (camera.images) loop_config.watch_period_s = 0.0f;
     frame_bytes.resize(static_cast<std::size_t>(camera.width) *
                        static_cast<std::size_t>(camera.height) * 3u);
   }

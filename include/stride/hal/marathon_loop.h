@@ -40,6 +40,10 @@ struct MarathonLoopConfig {
   float look_ahead_s = 0.0f;
   /// When idle (at the start, or after a motion), stand this long before looking.
   float settle_s = 0.3f;
+  /// While a motion plays, look this often for a gap's arrow marker (0: never). A long motion
+  /// walks farther than the camera sees ahead, past a marker the look before it could not see
+  /// yet; one seen on the way is handed to the next decision, carried to where the robot is.
+  float watch_period_s = 0.25f;
   /// On-line tilt correction of the player's targets (gains 0: off).
   gait::TiltCorrection tilt_correction{0.0f, 0.0f, 0.08f};
 };
@@ -52,9 +56,13 @@ struct LoopTick {
   decision::Perception seen{};      // when looked
   std::uint64_t perception_us = 0;  // when looked: time perceive_line took (the loop's clock)
   decision::ControllerStep step{};  // when looked
-  hal::Tilt tilt{};                 // when looked: the tilt the decision was given
-  bool queued = false;              // when looked: step.motion was queued
-  bool stopped = false;             // the decision stands the robot still for good
+  /// When looked: the marker the decision was given, this frame's or, when it shows none, one
+  /// watched for while the last motion played (distance carried to now; found: false if none).
+  decision::MarkerCue marker{};
+  bool watched = false;  // a frame was read this tick to watch for a marker while walking
+  hal::Tilt tilt{};      // when looked: the tilt the decision was given
+  bool queued = false;   // when looked: step.motion was queued
+  bool stopped = false;  // the decision stands the robot still for good
   JointArray<float> targets_rad{};  // what went to the servo bus
   /// Status of the perception (kOk when looked and fine), the plan (a planner error falls
   /// back to the intent's motion), and the servo bus write.
@@ -93,6 +101,11 @@ class MarathonLoop {
  private:
   bool time_to_look(float time_s);
   void look(bool finish_crossed, LoopTick& out);
+  void watch(float time_s, LoopTick& out);
+  // Reads a frame and perceives it into out.seen; false when there is no usable frame.
+  bool perceive(LoopTick& out);
+  // How far the playing motion has still to take the robot forward (0 when none plays).
+  float remaining_forward_m() const;
 
   const gait::RobotModel& model_;
   const MarathonLoopConfig& config_;
@@ -109,6 +122,11 @@ class MarathonLoop {
   std::size_t looked_during_ = kNotLooked;
   static constexpr std::size_t kNotLooked = ~std::size_t{0};
   float idle_since_s_ = -1.0f;
+  float watched_at_s_ = -1.0f;               // last watch's time (-1: none in this motion) ...
+  std::size_t watch_motion_ = kNotLooked;    // ... and its motion (motions_completed())
+  decision::MarkerCue watched_marker_{};     // the last marker watched for since the last look ...
+  float watched_remaining_m_ = 0.0f;         // ... what its motion had still to walk then ...
+  std::size_t watched_during_ = kNotLooked;  // ... and that motion (motions_completed())
   bool stopped_ = false;
   std::uint32_t cycles_ = 0;
 };
