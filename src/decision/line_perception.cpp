@@ -4,6 +4,10 @@ namespace stride::decision {
 namespace {
 
 constexpr float kRadPerDeg = 3.14159265f / 180.0f;
+// The near and far fits' middles must lie this far apart on the floor for their bend to give
+// a curvature: a line's end close ahead leaves two short fits whose bend is noise (on the
+// HIT-2's view, 0.11-0.49 m, a whole line's fits lie some 0.15 m apart).
+constexpr float kMinBendSpanM = 0.10f;
 
 // Grow mask of one colour inside the blob's box (the only part extract_line reads).
 void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& image,
@@ -43,7 +47,7 @@ LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& f
   cue.curve_rad = fit.alpha_deg * kRadPerDeg;
   float x_near = 0.0f, x_far = 0.0f;
   if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
-      x_far - x_near > 0.05f) {
+      x_far - x_near > kMinBendSpanM) {
     const float curvature = cue.curve_rad / (x_far - x_near);
     cue.curvature_per_m = curvature;
     cue.offset_m += 0.5f * curvature * x_near * x_near;

@@ -14,8 +14,10 @@ constexpr float kMarkerPastCornerM = 0.10f;
 constexpr float kMinApproachM = 0.03f;
 // A side step's nominal reach, when the controller does not say (note_motion).
 constexpr float kSideStepM = 0.04f;
-// Across a gap the robot steers for the course this far on.
-constexpr float kPursuitM = 1.0f;
+// Across a gap the robot steers for the course this far on: where the line resumes (gaps are
+// up to 2 m), not a point in the gap, which made it cut across at an angle and pass the line's
+// start beside it.
+constexpr float kPursuitM = 2.0f;
 // Learning rate of the odometry's corrections, and the bounds of what is believable.
 constexpr float kLearnRate = 0.3f;
 constexpr float kMaxForwardYawRad = 0.35f;
