@@ -1,6 +1,6 @@
 // stride-sim: the simulator's command line (contracts.md "stride-sim").
 //   stand   [--seconds N] [--robot URDF]
-//   motion  --name NAME [--repeat N] [--robot URDF] [--update] [--library LIB]
+//   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
 //   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
 //            [--out DIR] [--lcm-url URL] [--robot URDF] [--video FILE]
@@ -100,8 +100,8 @@ int cmd_stand(double seconds, const std::string& robot) {
   return 0;
 }
 
-int cmd_motion(const std::string& name, int repeat, const std::string& robot, bool update,
-               const std::string& library_path, const std::string& trace_path) {
+int cmd_motion(const std::string& name, int repeat, double rest_s, const std::string& robot,
+               bool update, const std::string& library_path, const std::string& trace_path) {
   if (repeat < 1 || repeat > 10000) throw UsageError("--repeat: must be in 1..10000");
   auto library = stride::host::load_motion_library(library_path);
   const stride::gait::Motion* motion = stride::gait::find_motion(*library, name.c_str());
@@ -155,8 +155,12 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
   std::ostringstream trace;
   trace << "t_s,roll_deg,pitch_deg,com_x_m,com_y_m,com_z_m,l_foot_n,r_foot_n\n";
   const auto l_foot = model.find_body("l_foot"), r_foot = model.find_body("r_foot");
+  // With a rest, each repetition is measured from its start to the rest's end (as the marathon
+  // loop stands settle_s before its next look): the robot may still turn or slide meanwhile.
+  bool resting = false;
+  double rest_until_s = 0.0;
   while (done < repeat && !fell) {
-    if (done + 1 < repeat) (void)player.enqueue(*motion);  // kCapacityExceeded while one waits
+    if (rest_s <= 0.0 && done + 1 < repeat) (void)player.enqueue(*motion);  // one may wait
     player.tick(targets);
     for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
       target[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
@@ -169,7 +173,7 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
         torque[i] = static_cast<float>(sim.joint_torque(j));
         velocity[i] = static_cast<float>(sim.joint_velocity(j));
       }
-      (void)meter.add(torque, velocity);
+      if (!resting) (void)meter.add(torque, velocity);  // the motion's energy, not the rest's
       fell = sim.fallen();
       if (!trace_path.empty() && sim.steps() % 10 == 0) {
         const TiltReading tilt = sim.true_tilt();
@@ -181,7 +185,16 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
       }
     }
     if (fell) break;
+    if (sim.time_s() > 0.5 + 3.0 * (duration + rest_s) * repeat + 10.0) break;  // never ends
+    if (player.motions_completed() > static_cast<std::size_t>(done) && rest_s > 0.0 && !resting) {
+      resting = true;
+      rest_until_s = sim.time_s() + rest_s;
+      sum_time += sim.time_s() - t_start;
+    }
+    if (resting && sim.time_s() < rest_until_s - 1e-9) continue;
     if (player.motions_completed() > static_cast<std::size_t>(done)) {
+      if (resting && done + 1 < repeat) (void)player.play_now(*motion);
+      resting = false;
       const Eigen::Vector3d end = planar_pose(sim);
       const double c = std::cos(start.z()), s = std::sin(start.z());
       const double ex = end.x() - start.x(), ey = end.y() - start.y();
@@ -195,13 +208,12 @@ int cmd_motion(const std::string& name, int repeat, const std::string& robot, bo
         sum_pl += static_cast<double>(m.p_l_nm2);
         sum_e += static_cast<double>(m.e);
       }
-      sum_time += sim.time_s() - t_start;
+      if (rest_s <= 0.0) sum_time += sim.time_s() - t_start;
       meter.reset();
       start = end;
       t_start = sim.time_s();
       ++done;
     }
-    if (sim.time_s() > 0.5 + 3.0 * duration * repeat + 10.0) break;  // a player that never ends
   }
   if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trace.str());
   const double n = std::max(done, 1);
@@ -338,17 +350,24 @@ int main(int argc, char** argv) {
 
   std::string name, library = kDefaultLibrary;
   int repeat = 1;
+  double rest_s = 0.0;
   bool update = false;
   auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
   motion->add_option("--name", name, "Motion name")->required();
   motion->add_option("--repeat", repeat, "Repetitions in a row (default 1)");
+  motion
+      ->add_option("--rest", rest_s,
+                   "Stand this long after each repetition, measured with it, s (default 0; the "
+                   "marathon stands 0.3)")
+      ->check(CLI::Range(0.0, 5.0));
   motion->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
   motion->add_option("--library", library, "Motion library (default data/motions/hit2.yaml)");
   motion->add_flag("--update", update,
                    "Write the measured energy and displacement into the library");
   std::string trace;
   motion->add_option("--trace", trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
-  motion->callback([&] { result = cmd_motion(name, repeat, robot, update, library, trace); });
+  motion->callback(
+      [&] { result = cmd_motion(name, repeat, rest_s, robot, update, library, trace); });
 
   std::string track, pose, out;
   std::uint64_t light_seed = 0;

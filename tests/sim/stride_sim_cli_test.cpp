@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace {
@@ -32,6 +33,18 @@ TEST(StrideSimCli, StandPrintsTheContractsFields) {
   for (const char* field : {"\"fell\":false", "\"com_drift_m\"", "\"min_com_height_m\""}) {
     EXPECT_NE(r.out.find(field), std::string::npos) << r.out;
   }
+}
+
+// A rest between repetitions is stood but not timed or metered as the motion: each repetition
+// still takes the motion's duration and still advances by its steps.
+TEST(StrideSimCli, MotionWithARestMeasuresEachRepetitionToTheRestsEnd) {
+  const Result r = run("motion --name step_forward --repeat 2 --rest 0.3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["completed"].get<int>(), 2) << r.out;
+  EXPECT_NEAR(j["duration_s"].get<double>(), j["nominal_duration_s"].get<double>(), 0.05) << r.out;
+  EXPECT_NEAR(j["dx"].get<double>(), 0.04, 0.015) << r.out;
+  EXPECT_FALSE(j["fell"].get<bool>()) << r.out;
 }
 
 TEST(StrideSimCli, RenderWritesAPng) {
@@ -72,6 +85,7 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
       {std::string("motion --name forward --robot ") + STRIDE_TEST_DATA_DIR + "/sim/kid20.urdf",
        "kid20.urdf"},
       {"motion --name forward --repeat 0", "--repeat"},
+      {"motion --name forward --rest -1", "--rest"},
   };
   for (const auto& [args, expect] : cases) {
     const Result r = run(args);
