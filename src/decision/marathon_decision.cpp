@@ -12,6 +12,9 @@ constexpr float kMarkerPastCornerM = 0.10f;
 // A line end closer than this to where its marker would be in sight is reached: a marker not
 // seen by then is not there (or not seen in this light), and the robot walks on.
 constexpr float kMinApproachM = 0.03f;
+// The laws' tightest bend (1 m radius) turns the line by 0.4 rad over the camera's 0.4 m of
+// floor; a fit bent much more is not the course.
+constexpr float kMaxCourseBendRad = 0.6f;
 // A side step's nominal reach, when the controller does not say (note_motion).
 constexpr float kSideStepM = 0.04f;
 // Across a gap the robot steers for the course this far on: where the line resumes (gaps are
@@ -83,11 +86,14 @@ void dead_reckon(const MarathonParams& params, MarathonState& state, const LineC
 }
 
 // Past a gap's corner, a line far off the course's dead-reckoned direction is the one the robot
-// came along (its end, back in view as the robot turns), not the one it is looking for.
+// came along (its end, back in view as the robot turns), not the one it is looking for; so is
+// a piece bent more than the course can bend in view (a stub at the view's edge).
 bool is_course_line(const MarathonState& state, const LineCue& line) {
+  const bool past_corner = state.crossing && state.gap_turned;
   return line.found &&
-         !(state.crossing && state.gap_turned &&
-           std::fabs(wrap(line.heading_rad - state.course_heading_rad)) > 0.25f * kPi);
+         !(past_corner &&
+           (std::fabs(wrap(line.heading_rad - state.course_heading_rad)) > 0.25f * kPi ||
+            std::fabs(line.curve_rad) > kMaxCourseBendRad));
 }
 
 // Takes this cycle's line as the reference of the dead reckoning.

@@ -294,6 +294,8 @@ TEST_F(MarathonDecisionTest, TheOldLineBackInViewPastTheCornerIsNotFollowed) {
   const Decision d = step(on_line(0.0f, -0.26f));
   EXPECT_EQ(d.mode, Mode::kCrossGap);
   EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  // A stub of it at the view's edge, in the course's direction but bent as no course bends.
+  EXPECT_EQ(step(on_line(0.0f, 1.2f, -1.0f)).mode, Mode::kCrossGap);
   // The new line, near where the dead reckoning puts the course, is taken.
   EXPECT_NE(step(on_line(0.0f, 1.2f)).mode, Mode::kCrossGap);
 }
