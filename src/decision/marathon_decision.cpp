@@ -295,12 +295,15 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
     d.intent = Intent::kForward;
     return d;
   }
-  if (state.search_cycles >= params.search_cycles_max) return stopped(Mode::kLost);
+  if (state.search_cycles >= 3 * params.search_cycles_max) return stopped(Mode::kLost);
   ++state.search_cycles;
-  // Turn toward where the line was last seen (or where the marker pointed).
+  // Turn toward where the line was last seen (or where the marker pointed); not there, back
+  // the other way as far past where the search began (a bend taken too far, or a line that
+  // straightens past the view, leaves it on the other side).
   bool left = state.last_offset_m >= 0.0f;
   if (state.marker == MarkerDirection::kLeft) left = true;
   if (state.marker == MarkerDirection::kRight) left = false;
+  if (state.search_cycles > params.search_cycles_max) left = !left;
   Decision d;
   d.mode = Mode::kSearch;
   d.intent = left ? Intent::kTurnLeft : Intent::kTurnRight;

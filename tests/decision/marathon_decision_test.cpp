@@ -172,13 +172,18 @@ TEST_F(MarathonDecisionTest, ALineLostStraightAheadIsWalkedOnBeforeTheSearch) {
   EXPECT_EQ(state_.mode, Mode::kSearch);
 }
 
-TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenStops) {
+TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenTheOtherWayThenStops) {
   step(on_line(-0.08f));
   LineCue none;
   for (int n = 0; n < params_.search_cycles_max; ++n) {
     const Decision d = step(none);
     ASSERT_EQ(d.mode, Mode::kSearch);
     ASSERT_EQ(d.intent, Intent::kTurnRight);
+  }
+  for (int n = 0; n < 2 * params_.search_cycles_max; ++n) {
+    const Decision d = step(none);
+    ASSERT_EQ(d.mode, Mode::kSearch);
+    ASSERT_EQ(d.intent, Intent::kTurnLeft) << "back past the start";
   }
   EXPECT_EQ(step(none).mode, Mode::kLost);
   EXPECT_EQ(step(on_line(0.0f)).intent, Intent::kStop) << "stopping is final";

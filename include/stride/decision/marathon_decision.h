@@ -48,7 +48,8 @@ struct MarathonParams {
   float lookahead_m = 0.20f;            // local goal this far along the line ...
   float lookahead_open_m = 0.0f;  // ... or this far when it runs on out of view (0: lookahead_m)
   float fall_tilt_rad = 0.70f;    // |roll| or |pitch| above this: fallen
-  std::uint16_t search_cycles_max = 12;  // bounded search for a lost line, then stop
+  std::uint16_t search_cycles_max = 12;  // a lost line: turns searched toward where it was,
+                                         // then twice as many back the other way, then stop
   std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
   std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
   float gap_max_m = 2.6f;        // a crossing that walks this far blind has missed the line: search
