@@ -98,6 +98,11 @@ constexpr float kCutMinConfidence = 0.8f;
 // Least difference of mean intensity between arrow and square (8-bit levels).
 constexpr float kMinContrast = 40.0f;
 
+// A light square inferred from its dark arrow: the arrow's least size and the share of the
+// square's side its box spans (the templates' 0.68-0.76).
+constexpr std::uint32_t kMinArrowPx = 40;
+constexpr float kArrowSpan = 0.72f;
+
 // Otsu's threshold of a histogram of `total` samples: levels <= split are one class; the means
 // of both classes.
 void otsu(const std::uint16_t histogram[256], int total, int& split, float& low_mean,
@@ -134,6 +139,61 @@ float quad_area(const float corner[4][2]) {
     twice += a[0] * b[1] - b[0] * a[1];
   }
   return 0.5f * std::fabs(twice);
+}
+
+// Scores the square with corners `corner` (ul, ur, ll, lr; inside the image) against the arrow
+// templates and keeps the best in `best`. `surround`: for a square inferred from its arrow, the
+// darkest of the floor just outside it, which must fall on the square's (light) side of the
+// split, so that the arrow stands alone on light floor (negative: no such check).
+void score_square(const ImageView& image, const float corner[4][2], bool dark_square, bool cut,
+                  const std::uint16_t box[4], float surround, MarkerResult& best) {
+  // The square's inside, sampled 3 x 3 per cell of the grid in the square's own frame through
+  // the bilinear map of the unit square onto the corners (rotation and perspective). The arrow
+  // is told from the square by intensity, split where Otsu's rule puts it for this square:
+  // under dim, bright or uneven light a white arrow on black may fall out of the light
+  // colour's box while it still stands well apart from its square.
+  constexpr int kSub = 3;
+  constexpr int kSamples = kCells * kSub * kSub;
+  std::uint8_t level[kSamples];
+  std::uint16_t histogram[256] = {};
+  for (int n = 0; n < kSamples; ++n) {
+    const int c = n / (kSub * kSub), sub = n % (kSub * kSub);
+    const float u =
+        (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) / kGrid;
+    const float v =
+        (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) / kGrid;
+    const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
+    float px = 0.0f, py = 0.0f;
+    for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
+    std::uint8_t rgb[3] = {0, 0, 0};
+    (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
+                    rgb);  // the corners lie inside the image
+    level[n] = static_cast<std::uint8_t>((rgb[0] + rgb[1] + rgb[2]) / 3);
+    ++histogram[level[n]];
+  }
+  int split = 0;
+  float low_mean = 0.0f, high_mean = 0.0f;
+  otsu(histogram, kSamples, split, low_mean, high_mean);
+  if (high_mean - low_mean < kMinContrast) return;  // one tone: no arrow inside
+  if (surround >= 0.0f && surround <= static_cast<float>(split)) return;
+  float grid[kCells] = {};
+  float arrow_share = 0.0f;
+  for (int n = 0; n < kSamples; ++n) {
+    const bool arrow = dark_square ? level[n] > split : level[n] <= split;
+    if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
+    arrow_share += arrow ? 1.0f / kSamples : 0.0f;
+  }
+  if (arrow_share < 0.08f || arrow_share > 0.6f) return;
+  for (Shape s : kShapes) {
+    const float score = correlate(grid, s);
+    if (cut && score < kCutMinConfidence) continue;
+    if (score > best.confidence) {
+      best.confidence = score;
+      best.direction = direction_of(s);
+      best.light_arrow = dark_square;
+      best.x0 = box[0], best.y0 = box[1], best.x1 = box[2], best.y1 = box[3];
+    }
+  }
 }
 
 }  // namespace
@@ -210,52 +270,40 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     if (!(area >= 0.25f * static_cast<float>(w * h))) continue;  // corners that make no square
     const float solid = static_cast<float>(arrow_px + square_px) / area;
     if (solid < 0.6f) continue;
-    // The square's inside, sampled 3 x 3 per cell of the grid in the square's own frame through
-    // the bilinear map of the unit square onto the corners (rotation and perspective). The arrow
-    // is told from the square by intensity, split where Otsu's rule puts it for this square:
-    // under dim, bright or uneven light a white arrow on black may fall out of the light
-    // colour's box while it still stands well apart from its square.
-    constexpr int kSub = 3;
-    constexpr int kSamples = kCells * kSub * kSub;
-    std::uint8_t level[kSamples];
-    std::uint16_t histogram[256] = {};
-    for (int n = 0; n < kSamples; ++n) {
-      const int c = n / (kSub * kSub), sub = n % (kSub * kSub);
-      const float u =
-          (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) / kGrid;
-      const float v =
-          (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) / kGrid;
-      const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
-      float px = 0.0f, py = 0.0f;
-      for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
+    const std::uint16_t box[4] = {sq.x0, sq.y0, sq.x1, sq.y1};
+    score_square(image, corner, dark_square, cut, box, -1.0f, best);
+  }
+  // A light square may not be its colour at all in bright light (the floor turns as light and
+  // they fill one blob) or dim light (it falls out of the box); its dark arrow stays dark. The
+  // square is inferred around a dark blob (an arrow spans some 0.72 of its square's side), on
+  // light floor all round, and must match its arrow as closely as a square cut by the frame.
+  for (std::size_t k = 0; k < work.blobs.count; ++k) {
+    const Blob& arrow = work.blobs.blobs[k];
+    if (arrow.color != params.dark_color || arrow.n_high < kMinArrowPx) continue;
+    const float cx = 0.5f * static_cast<float>(arrow.x0 + arrow.x1);
+    const float cy = 0.5f * static_cast<float>(arrow.y0 + arrow.y1);
+    const float hx = 0.5f * static_cast<float>(arrow.x1 - arrow.x0 + 1) / kArrowSpan;
+    const float hy = 0.5f * static_cast<float>(arrow.y1 - arrow.y0 + 1) / kArrowSpan;
+    // The floor's samples, a fifth of the square beyond each side, must lie in the image.
+    const float rx = 1.4f * hx, ry = 1.4f * hy;
+    if (cx - rx < 0.0f || cy - ry < 0.0f || cx + rx > static_cast<float>(image.width_px - 1) ||
+        cy + ry > static_cast<float>(image.height_px - 1)) {
+      continue;
+    }
+    const float ring[4][2] = {{cx - rx, cy}, {cx + rx, cy}, {cx, cy - ry}, {cx, cy + ry}};
+    float floor_min = 255.0f;
+    for (const auto& at : ring) {
       std::uint8_t rgb[3] = {0, 0, 0};
-      (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
-                      rgb);  // the corners lie inside the image
-      level[n] = static_cast<std::uint8_t>((rgb[0] + rgb[1] + rgb[2]) / 3);
-      ++histogram[level[n]];
+      (void)pixel_rgb(image, static_cast<int>(std::lround(at[0])),
+                      static_cast<int>(std::lround(at[1])), rgb);
+      floor_min = std::fmin(floor_min, static_cast<float>(rgb[0] + rgb[1] + rgb[2]) / 3.0f);
     }
-    int split = 0;
-    float low_mean = 0.0f, high_mean = 0.0f;
-    otsu(histogram, kSamples, split, low_mean, high_mean);
-    if (high_mean - low_mean < kMinContrast) continue;  // one tone: no arrow inside
-    float grid[kCells] = {};
-    float arrow_share = 0.0f;
-    for (int n = 0; n < kSamples; ++n) {
-      const bool arrow = dark_square ? level[n] > split : level[n] <= split;
-      if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
-      arrow_share += arrow ? 1.0f / kSamples : 0.0f;
-    }
-    if (arrow_share < 0.08f || arrow_share > 0.6f) continue;
-    for (Shape s : kShapes) {
-      const float score = correlate(grid, s);
-      if (cut && score < kCutMinConfidence) continue;
-      if (score > best.confidence) {
-        best.confidence = score;
-        best.direction = direction_of(s);
-        best.light_arrow = dark_square;
-        best.x0 = sq.x0, best.y0 = sq.y0, best.x1 = sq.x1, best.y1 = sq.y1;
-      }
-    }
+    const float corner[4][2] = {
+        {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
+    const std::uint16_t box[4] = {
+        static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
+        static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
+    score_square(image, corner, false, true, box, floor_min, best);
   }
   best.found = best.confidence >= params.min_confidence;
   if (best.confidence < 0.0f) best.confidence = 0.0f;

@@ -41,7 +41,7 @@ bool arrow_at(Arrow a, float u, float v) {
 constexpr int kW = 200, kH = 150;
 
 std::vector<std::uint8_t> render(Arrow arrow, bool dark_square, float angle_deg, float squash,
-                                 std::uint32_t seed) {
+                                 std::uint32_t seed, int floor_level = 142) {
   std::vector<std::uint8_t> rgb(kW * kH * 3);
   const float th = angle_deg * 3.14159265f / 180.0f, c = std::cos(th), s = std::sin(th);
   const float side = 64.0f, cx = 97.3f, cy = 76.1f;
@@ -51,7 +51,7 @@ std::vector<std::uint8_t> render(Arrow arrow, bool dark_square, float angle_deg,
       const int noise = static_cast<int>(seed >> 29) - 4;  // -4..3
       const float dx = static_cast<float>(x) - cx, dy = (static_cast<float>(y) - cy) / squash;
       const float u = (c * dx + s * dy) / side + 0.5f, v = (-s * dx + c * dy) / side + 0.5f;
-      int r = 142, g = 139, b = 134;  // concrete
+      int r = floor_level, g = floor_level - 3, b = floor_level - 8;  // concrete
       if (u >= 0.0f && u <= 1.0f && v >= 0.0f && v <= 1.0f) {
         const bool in_arrow = arrow_at(arrow, u, v);
         const bool dark = dark_square != in_arrow;
@@ -142,8 +142,24 @@ TEST_F(MarkerDetectorTest, OnBlobsAlreadyFoundItAnswersAsTheWholeDetector) {
   EXPECT_EQ(given.confidence, whole.confidence);
 }
 
+// In bright light the floor is as light as a white square: they make one blob, and the marker
+// is found from its dark arrow alone.
+TEST_F(MarkerDetectorTest, AWhiteSquareOnAFloorAsLightIsReadFromItsArrow) {
+  std::uint32_t seed = 11;
+  for (const Arrow arrow : {Arrow::kUp, Arrow::kLeft, Arrow::kRight, Arrow::kBentLeft}) {
+    const MarkerResult r = detect(render(arrow, false, 0.0f, 0.75f, seed++, 214));
+    ASSERT_TRUE(r.found) << static_cast<int>(arrow);
+    EXPECT_EQ(r.direction, arrow == Arrow::kUp      ? MarkerDirection::kForward
+                           : arrow == Arrow::kRight ? MarkerDirection::kRight
+                                                    : MarkerDirection::kLeft)
+        << static_cast<int>(arrow);
+    EXPECT_FALSE(r.light_arrow);
+  }
+}
+
 TEST_F(MarkerDetectorTest, NoArrowNoMarker) {
   EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 3)).found);  // a plain dark square
+  EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 4, 214)).found) << "on light floor";
   std::vector<std::uint8_t> floor(kW * kH * 3, 140);
   EXPECT_FALSE(detect(floor).found);
 }
