@@ -23,9 +23,9 @@ void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& ima
   }
 }
 
-// Floor distance ahead of the middle row of an image fit.
-bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit, float& x_m) {
-  const float v = 0.5f * (fit.v_min_px + fit.v_max_px);
+// Floor distance ahead of an image fit's point on row `v`.
+bool fit_range_at_m(const PerceptionConfig& config, const vision::ImageLineFit& fit, float v,
+                    float& x_m) {
   Eigen::Vector2f ground;
   if (!vision::pixel_to_ground(config.intrinsics, config.camera, fit.u0_px + fit.du_dv * v, v,
                                ground)) {
@@ -33,6 +33,11 @@ bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit
   }
   x_m = ground.x();
   return true;
+}
+
+// Floor distance ahead of the middle row of an image fit.
+bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit, float& x_m) {
+  return fit_range_at_m(config, fit, 0.5f * (fit.v_min_px + fit.v_max_px), x_m);
 }
 
 // The line where the robot stands. The camera sees the line from some 0.3 m ahead, and a
@@ -56,15 +61,10 @@ LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& f
   return cue;
 }
 
-// Floor distance ahead of the far fit's top row: where the line ends in view.
+// Floor distance ahead of the far fit's top row: where the line ends in view (0: off the floor).
 float far_end_m(const PerceptionConfig& config, const vision::LineResult& fit) {
-  const vision::ImageLineFit& far = fit.far_fit;
-  Eigen::Vector2f ground;
-  if (!vision::pixel_to_ground(config.intrinsics, config.camera,
-                               far.u0_px + far.du_dv * far.v_min_px, far.v_min_px, ground)) {
-    return 0.0f;
-  }
-  return ground.x();
+  float x_m = 0.0f;
+  return fit_range_at_m(config, fit.far_fit, fit.far_fit.v_min_px, x_m) ? x_m : 0.0f;
 }
 
 // Whether the line's far end leaves the image (its top edge, or a side in the blob's upper
