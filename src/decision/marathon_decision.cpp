@@ -105,6 +105,10 @@ void see_line(MarathonState& state, const LineCue& line) {
     o.line_curve_rad = line.curve_rad;
     state.course_heading_rad = line.heading_rad;
     state.course_offset_m = line.offset_m;
+    if (!line.runs_out_of_view && line.end_m > 0.0f) {
+      state.line_end_ahead = true;
+      state.line_end_ahead_m = line.end_m;
+    }
   }
   state.line_streak =
       line.found ? static_cast<std::uint8_t>(state.line_streak < 255 ? state.line_streak + 1 : 255)
@@ -151,11 +155,8 @@ Decision stopped(Mode mode) {
 // on out of view (a goal past the view lets the planner take the long motions). Where its end
 // has been seen a gap may follow, its marker just past the end: until a marker is seen the goal
 // stops where that marker would come whole into view, so the robot does not stride past it.
-float goal_distance_m(const MarathonParams& params, MarathonState& state, const LineCue& line) {
-  if (!line.runs_out_of_view && line.end_m > 0.0f) {
-    state.line_end_ahead = true;
-    state.line_end_ahead_m = line.end_m;
-  }
+float goal_distance_m(const MarathonParams& params, const MarathonState& state,
+                      const LineCue& line) {
   const bool no_marker = state.marker == MarkerDirection::kNone;
   if (line.runs_out_of_view && !state.line_end_ahead && no_marker) {
     return params.lookahead_open_m > 0.0f ? params.lookahead_open_m : params.lookahead_m;
