@@ -96,7 +96,7 @@ void MarathonLoop::watch(float time_s, LoopTick& out) {
   out.watched = true;
   if (!perceive(out) || !out.seen.marker.found) return;
   watched_marker_ = out.seen.marker;
-  watched_remaining_m_ = remaining_forward_m();
+  watched_marker_.distance_m -= remaining_forward_m();  // where it will be at the motion's end
   watched_during_ = player_.motions_completed();
 }
 
@@ -117,11 +117,12 @@ void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
   out.frame_ok = perceive(out);
   out.marker = out.seen.marker;
   if (!out.marker.found && watched_marker_.found) {
-    // Seen while walking: it has come nearer by what the motion walked since.
-    const float remaining =
-        watched_during_ == player_.motions_completed() ? remaining_forward_m() : 0.0f;
+    // Seen while walking: it has come nearer by what the motion walked since (its motion may
+    // still be playing when the loop looks ahead).
     out.marker = watched_marker_;
-    out.marker.distance_m -= watched_remaining_m_ - remaining;
+    if (watched_during_ == player_.motions_completed()) {
+      out.marker.distance_m += remaining_forward_m();
+    }
   }
   watched_marker_ = decision::MarkerCue{};
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = Tilt{};

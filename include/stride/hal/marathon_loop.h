@@ -2,8 +2,9 @@
 // the robot (V4L2 camera, C3024 servos) and the simulator (rendered camera, ODE servos) run:
 // every control period the keyframe player's targets go to the servo bus; when the motion being
 // played nears its end, the camera is read, the line perceived, the decision and the planner
-// choose the next motion, and the player queues it so it follows without a stop. The loop
-// reports what it saw and chose each tick; the application publishes that as telemetry.
+// choose the next motion, and the player queues it so it follows without a stop; while it plays,
+// the camera is also watched for gap markers. The loop reports what it saw and chose each tick;
+// the application publishes that as telemetry.
 #pragma once
 
 #include <array>
@@ -53,8 +54,8 @@ struct LoopTick {
   bool looked = false;  // a frame was read and a decision made this tick
   /// When looked: whether the camera gave a frame (false: the decision ran on "no line").
   bool frame_ok = false;
-  decision::Perception seen{};      // when looked
-  std::uint64_t perception_us = 0;  // when looked: time perceive_line took (the loop's clock)
+  decision::Perception seen{};      // when looked or watched
+  std::uint64_t perception_us = 0;  // when looked or watched: perceive_line's time (loop's clock)
   decision::ControllerStep step{};  // when looked
   /// When looked: the marker the decision was given, this frame's or, when it shows none, one
   /// watched for while the last motion played (distance carried to now; found: false if none).
@@ -122,11 +123,12 @@ class MarathonLoop {
   std::size_t looked_during_ = kNotLooked;
   static constexpr std::size_t kNotLooked = ~std::size_t{0};
   float idle_since_s_ = -1.0f;
-  float watched_at_s_ = -1.0f;               // last watch's time (-1: none in this motion) ...
-  std::size_t watch_motion_ = kNotLooked;    // ... and its motion (motions_completed())
-  decision::MarkerCue watched_marker_{};     // the last marker watched for since the last look ...
-  float watched_remaining_m_ = 0.0f;         // ... what its motion had still to walk then ...
-  std::size_t watched_during_ = kNotLooked;  // ... and that motion (motions_completed())
+  float watched_at_s_ = -1.0f;             // last watch's time (-1: none in this motion) ...
+  std::size_t watch_motion_ = kNotLooked;  // ... and its motion (motions_completed())
+  // The last marker watched for since the last look, its distance carried to the end of the
+  // motion it was seen in, and that motion (motions_completed()).
+  decision::MarkerCue watched_marker_{};
+  std::size_t watched_during_ = kNotLooked;
   bool stopped_ = false;
   std::uint32_t cycles_ = 0;
 };
