@@ -233,8 +233,8 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     if (w < 10 || h < 10 || w > 3 * h || h > 3 * w) continue;
     // A square cut by the frame's edge may show only part of its arrow, and part of a turn
     // arrow reads as a straight one (and the reverse): such a square must match its arrow
-    // closely. (Not left for a later frame: a walking robot looks once a motion, some 0.37 m,
-    // and sees a marker whole over only about 0.28 m.)
+    // closely. (Not left for a later frame: a robot sees a marker whole over only about 0.28 m
+    // of its walk, and may walk up to 0.82 m between two looks.)
     const bool cut =
         sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
     const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
