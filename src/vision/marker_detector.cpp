@@ -98,7 +98,7 @@ constexpr float kCutMinConfidence = 0.8f;
 // Least difference of mean intensity between arrow and square (8-bit levels).
 constexpr float kMinContrast = 40.0f;
 
-// A light square inferred from its dark arrow: the arrow's least size and the share of the
+// A square inferred from its arrow: the arrow's least size and the share of the
 // square's side its box spans (the templates' 0.68-0.76).
 constexpr std::uint32_t kMinArrowPx = 40;
 constexpr float kArrowSpan = 0.72f;
@@ -273,13 +273,16 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     const std::uint16_t box[4] = {sq.x0, sq.y0, sq.x1, sq.y1};
     score_square(image, corner, dark_square, cut, box, -1.0f, best);
   }
-  // A light square may not be its colour at all in bright light (the floor turns as light and
-  // they fill one blob) or dim light (it falls out of the box); its dark arrow stays dark. The
-  // square is inferred around a dark blob (an arrow spans some 0.72 of its square's side), on
-  // light floor all round, and must match its arrow as closely as a square cut by the frame.
+  // A square may not be its colour at all. In bright light a light square and the floor fill
+  // one blob, in dim light it falls out of its box; in a shadow a black square and the floor
+  // fill one dark blob and its white arrow turns floor-grey. Its arrow still stands apart: the
+  // square is inferred around a dark blob (a light square) or an accepted blob of any other
+  // colour (a black one), as an arrow spans some 0.72 of its square's side, and must match its
+  // arrow as closely as a square cut by the frame.
   for (std::size_t k = 0; k < work.blobs.count; ++k) {
     const Blob& arrow = work.blobs.blobs[k];
-    if (arrow.color != params.dark_color || arrow.n_high < kMinArrowPx) continue;
+    const bool dark_square = arrow.color != params.dark_color;
+    if (arrow.n_high < kMinArrowPx || (dark_square && !arrow.accepted)) continue;
     const float cx = 0.5f * static_cast<float>(arrow.x0 + arrow.x1);
     const float cy = 0.5f * static_cast<float>(arrow.y0 + arrow.y1);
     const float hx = 0.5f * static_cast<float>(arrow.x1 - arrow.x0 + 1) / kArrowSpan;
@@ -290,20 +293,25 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
         cy + ry > static_cast<float>(image.height_px - 1)) {
       continue;
     }
-    const float ring[4][2] = {{cx - rx, cy}, {cx + rx, cy}, {cx, cy - ry}, {cx, cy + ry}};
-    float floor_min = 255.0f;
-    for (const auto& at : ring) {
-      std::uint8_t rgb[3] = {0, 0, 0};
-      (void)pixel_rgb(image, static_cast<int>(std::lround(at[0])),
-                      static_cast<int>(std::lround(at[1])), rgb);
-      floor_min = std::fmin(floor_min, static_cast<float>(rgb[0] + rgb[1] + rgb[2]) / 3.0f);
+    // A light square must stand on light floor all round (a black one's floor may be as dark
+    // as it, in a shadow).
+    float floor_min = -1.0f;
+    if (!dark_square) {
+      const float ring[4][2] = {{cx - rx, cy}, {cx + rx, cy}, {cx, cy - ry}, {cx, cy + ry}};
+      floor_min = 255.0f;
+      for (const auto& at : ring) {
+        std::uint8_t rgb[3] = {0, 0, 0};
+        (void)pixel_rgb(image, static_cast<int>(std::lround(at[0])),
+                        static_cast<int>(std::lround(at[1])), rgb);
+        floor_min = std::fmin(floor_min, static_cast<float>(rgb[0] + rgb[1] + rgb[2]) / 3.0f);
+      }
     }
     const float corner[4][2] = {
         {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
     const std::uint16_t box[4] = {
         static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
         static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
-    score_square(image, corner, false, true, box, floor_min, best);
+    score_square(image, corner, dark_square, true, box, floor_min, best);
   }
   best.found = best.confidence >= params.min_confidence;
   if (best.confidence < 0.0f) best.confidence = 0.0f;

@@ -38,10 +38,19 @@ bool arrow_at(Arrow a, float u, float v) {
   return false;
 }
 
+MarkerDirection direction_of(Arrow a) {
+  if (a == Arrow::kUp) return MarkerDirection::kForward;
+  return a == Arrow::kLeft || a == Arrow::kBentLeft ? MarkerDirection::kLeft
+                                                    : MarkerDirection::kRight;
+}
+
+constexpr Arrow kArrows[] = {Arrow::kUp, Arrow::kRight, Arrow::kLeft, Arrow::kBentRight,
+                             Arrow::kBentLeft};
+
 constexpr int kW = 200, kH = 150;
 
 std::vector<std::uint8_t> render(Arrow arrow, bool dark_square, float angle_deg, float squash,
-                                 std::uint32_t seed, int floor_level = 142) {
+                                 std::uint32_t seed, int floor_level = 142, int light_level = 214) {
   std::vector<std::uint8_t> rgb(kW * kH * 3);
   const float th = angle_deg * 3.14159265f / 180.0f, c = std::cos(th), s = std::sin(th);
   const float side = 64.0f, cx = 97.3f, cy = 76.1f;
@@ -55,7 +64,7 @@ std::vector<std::uint8_t> render(Arrow arrow, bool dark_square, float angle_deg,
       if (u >= 0.0f && u <= 1.0f && v >= 0.0f && v <= 1.0f) {
         const bool in_arrow = arrow_at(arrow, u, v);
         const bool dark = dark_square != in_arrow;
-        r = g = b = dark ? 36 : 214;
+        r = g = b = dark ? 36 : light_level;
       }
       std::uint8_t* p = &rgb[static_cast<std::size_t>((y * kW + x) * 3)];
       p[0] = static_cast<std::uint8_t>(r + noise);
@@ -73,7 +82,9 @@ ColorConfig marker_colors() {
                    ColorKind::kAchromatic, false, 0};
   cfg.colors[1] = {HsiBox{0, 255, 0, 20, 178, 255}, HsiBox{0, 255, 0, 30, 160, 255},
                    ColorKind::kAchromatic, true, 600};
-  cfg.color_count = 2;
+  cfg.colors[2] = {HsiBox{0, 255, 0, 18, 115, 200}, HsiBox{0, 255, 0, 40, 85, 235},
+                   ColorKind::kAchromatic, false, 0};  // grey floor
+  cfg.color_count = 3;
   return cfg;
 }
 
@@ -89,30 +100,35 @@ class MarkerDetectorTest : public test::CoreTest {
     EXPECT_EQ(detect_marker(table_, cfg_, view, MarkerParams{}, *work_, r), Status::kOk);
     return r;
   }
+  // Every arrow, upright and squashed as seen from the robot, on a floor of `floor_level` with
+  // light parts of `light_level`: found, with its direction and polarity.
+  void expect_read_from_arrows(bool dark_square, int floor_level, int light_level,
+                               std::uint32_t seed) {
+    for (const Arrow arrow : kArrows) {
+      const MarkerResult r =
+          detect(render(arrow, dark_square, 0.0f, 0.75f, seed++, floor_level, light_level));
+      ASSERT_TRUE(r.found) << static_cast<int>(arrow);
+      EXPECT_EQ(r.direction, direction_of(arrow)) << static_cast<int>(arrow);
+      EXPECT_EQ(r.light_arrow, dark_square) << static_cast<int>(arrow);
+    }
+  }
   ColorConfig cfg_ = marker_colors();
   ColorTable table_;
   std::unique_ptr<MarkerWork> work_ = std::make_unique<MarkerWork>();
 };
 
 TEST_F(MarkerDetectorTest, DirectionOfBothPolaritiesAtSeveralAngles) {
-  const struct {
-    Arrow arrow;
-    MarkerDirection want;
-  } cases[] = {{Arrow::kUp, MarkerDirection::kForward},
-               {Arrow::kRight, MarkerDirection::kRight},
-               {Arrow::kLeft, MarkerDirection::kLeft},
-               {Arrow::kBentRight, MarkerDirection::kRight},
-               {Arrow::kBentLeft, MarkerDirection::kLeft}};
   std::uint32_t seed = 1;
-  for (const auto& c : cases) {
+  for (const Arrow arrow : kArrows) {
     for (bool dark_square : {true, false}) {
       for (float angle : {-12.0f, 0.0f, 12.0f}) {
         for (float squash : {1.0f, 0.75f}) {
-          const MarkerResult r = detect(render(c.arrow, dark_square, angle, squash, seed++));
-          ASSERT_TRUE(r.found) << static_cast<int>(c.arrow) << " dark " << dark_square << " angle "
+          const MarkerResult r = detect(render(arrow, dark_square, angle, squash, seed++));
+          ASSERT_TRUE(r.found) << static_cast<int>(arrow) << " dark " << dark_square << " angle "
                                << angle << " squash " << squash << " conf " << r.confidence;
-          EXPECT_EQ(r.direction, c.want) << static_cast<int>(c.arrow) << " dark " << dark_square
-                                         << " angle " << angle << " squash " << squash;
+          EXPECT_EQ(r.direction, direction_of(arrow))
+              << static_cast<int>(arrow) << " dark " << dark_square << " angle " << angle
+              << " squash " << squash;
           EXPECT_EQ(r.light_arrow, dark_square);
           EXPECT_LE(r.x0, 97);
           EXPECT_GE(r.x1, 97);
@@ -145,21 +161,19 @@ TEST_F(MarkerDetectorTest, OnBlobsAlreadyFoundItAnswersAsTheWholeDetector) {
 // In bright light the floor is as light as a white square: they make one blob, and the marker
 // is found from its dark arrow alone.
 TEST_F(MarkerDetectorTest, AWhiteSquareOnAFloorAsLightIsReadFromItsArrow) {
-  std::uint32_t seed = 11;
-  for (const Arrow arrow : {Arrow::kUp, Arrow::kLeft, Arrow::kRight, Arrow::kBentLeft}) {
-    const MarkerResult r = detect(render(arrow, false, 0.0f, 0.75f, seed++, 214));
-    ASSERT_TRUE(r.found) << static_cast<int>(arrow);
-    EXPECT_EQ(r.direction, arrow == Arrow::kUp      ? MarkerDirection::kForward
-                           : arrow == Arrow::kRight ? MarkerDirection::kRight
-                                                    : MarkerDirection::kLeft)
-        << static_cast<int>(arrow);
-    EXPECT_FALSE(r.light_arrow);
-  }
+  expect_read_from_arrows(false, 214, 214, 11);
+}
+
+// In a shadow the floor is as dark as a black square (one blob) and the white arrow is only
+// floor-grey: the marker is found from its arrow, whatever colour that arrow's blob has.
+TEST_F(MarkerDetectorTest, ABlackSquareInShadowIsReadFromItsArrow) {
+  expect_read_from_arrows(true, 40, 140, 21);
 }
 
 TEST_F(MarkerDetectorTest, NoArrowNoMarker) {
   EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 3)).found);  // a plain dark square
   EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 4, 214)).found) << "on light floor";
+  EXPECT_FALSE(detect(render(Arrow::kNone, true, 0.0f, 1.0f, 5, 40)).found) << "in shadow";
   std::vector<std::uint8_t> floor(kW * kH * 3, 140);
   EXPECT_FALSE(detect(floor).found);
 }

@@ -3,7 +3,9 @@
 // (up = forward).
 //
 // Candidates are the seed fill's accepted blobs of the dark and the light colour that are
-// roughly square and solid once their opposite-colour inside is counted. The inside is sampled
+// roughly square and solid once their opposite-colour inside is counted, and squares inferred
+// around an arrow-sized blob, for a square that lost its colour to the light (one blob with a
+// floor as bright, or as shadowed, as it). The inside is sampled
 // on a 16 x 16 grid over the square's box (fraction of arrow-coloured pixels per cell) and
 // compared, by normalised cross-correlation, with arrow templates: straight arrows up, left and
 // right, and the bent "turn" arrows (up, then left or right). The best template gives the
