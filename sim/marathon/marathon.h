@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/hal/marathon_loop.h"
 #include "track/track.h"
 
 namespace stride::sim {
@@ -43,12 +44,13 @@ struct MarathonOptions {
   // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
   // in the short-course tests (see the issue 8 note).
   double tilt_gain = 0.0;
-  // When the robot looks and decides (hal::MarathonLoopConfig): this long before the playing
-  // motion ends, in its final double support, so the next motion follows without a stop; and,
-  // when it stands idle (at the start), after standing this long.
-  double look_ahead_s = 0.0;
-  double settle_s = 0.3;
-  double watch_period_s = 0.25;  // while walking, look for gap markers this often (0: never)
+  // When the robot looks and decides (hal::MarathonLoopConfig, whose defaults these are): this
+  // long before the playing motion ends, in its final double support, so the next motion
+  // follows without a stop; and, when it stands idle (at the start), after standing this long.
+  // While walking, it looks for gap markers every watch_period_s (0: never).
+  double look_ahead_s = hal::MarathonLoopConfig{}.look_ahead_s;
+  double settle_s = hal::MarathonLoopConfig{}.settle_s;
+  double watch_period_s = hal::MarathonLoopConfig{}.watch_period_s;
 };
 
 /// A point of the run for the outputs (ground truth).
