@@ -9,10 +9,11 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
                           std::size_t& count) {
   const float w = gait.foot_separation_m;
   if (!(p.step_length_m > 0.0f) || !(p.back_step_m > 0.0f) || !(p.side_step_m > 0.0f) ||
-      !(p.turn_rad > 0.0f) || !(p.curve_radius_m > 0.0f) || !(p.short_step_m > 0.0f) ||
-      p.forward_steps < 2 || p.forward_steps > kMaxFootsteps || p.backward_steps < 2 ||
-      p.backward_steps > kMaxFootsteps || p.long_steps < 2 || p.long_steps > kMaxFootsteps ||
-      p.short_steps < 2 || p.short_steps > kMaxFootsteps || !(w > 0.0f)) {
+      !(p.turn_rad > 0.0f) || !(p.curve_radius_m > 0.0f) || !(p.veer_radius_m > 0.0f) ||
+      !(p.short_step_m > 0.0f) || p.forward_steps < 2 || p.forward_steps > kMaxFootsteps ||
+      p.backward_steps < 2 || p.backward_steps > kMaxFootsteps || p.long_steps < 2 ||
+      p.long_steps > kMaxFootsteps || p.short_steps < 2 || p.short_steps > kMaxFootsteps ||
+      !(w > 0.0f)) {
     return Status::kInvalidArgument;
   }
   std::array<StepCommand, kMaxFootsteps> s{};
@@ -52,15 +53,21 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
     case BasicMotion::kCurveLeft:
     case BasicMotion::kCurveRight:
     case BasicMotion::kCurveLeftLong:
-    case BasicMotion::kCurveRightLong: {
+    case BasicMotion::kCurveRightLong:
+    case BasicMotion::kVeerLeftLong:
+    case BasicMotion::kVeerRightLong: {
       // Forward steps whose heading turns by step / R each (an arc of radius R, eq. 5).
-      const bool left = motion == BasicMotion::kCurveLeft || motion == BasicMotion::kCurveLeftLong;
+      const bool left = motion == BasicMotion::kCurveLeft ||
+                        motion == BasicMotion::kCurveLeftLong ||
+                        motion == BasicMotion::kVeerLeftLong;
+      const bool veer =
+          motion == BasicMotion::kVeerLeftLong || motion == BasicMotion::kVeerRightLong;
       const bool long_walk =
-          motion == BasicMotion::kCurveLeftLong || motion == BasicMotion::kCurveRightLong;
+          veer || motion == BasicMotion::kCurveLeftLong || motion == BasicMotion::kCurveRightLong;
       const std::size_t steps_n = long_walk ? p.long_steps : p.forward_steps;
       const float sign = left ? 1.0f : -1.0f;
       first = left ? Side::kLeft : Side::kRight;
-      const float turn = sign * p.step_length_m / p.curve_radius_m;
+      const float turn = sign * p.step_length_m / (veer ? p.veer_radius_m : p.curve_radius_m);
       for (std::size_t i = 0; i < steps_n; ++i) {
         const bool last = i + 1 == steps_n;
         s[i] = {last ? 0.0f : p.step_length_m, w, last ? 0.0f : turn};

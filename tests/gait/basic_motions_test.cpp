@@ -56,7 +56,7 @@ MirroredJoint mirror_of(Joint joint) {
 
 class MirroredLibrary : public BasicMotionsTest {
  protected:
-  // Built once for the suite: twelve motions take seconds under qemu-arm.
+  // Built once for the suite: the whole library takes seconds under qemu-arm.
   static void SetUpTestSuite() {
     GaitParams gait;
     PreviewGains gains;
@@ -117,6 +117,10 @@ TEST_F(MirroredLibrary, LongCurveLeftIsTheMirrorOfLongCurveRight) {
   expect_mirror("curve_left_long", "curve_right_long");
 }
 
+TEST_F(MirroredLibrary, VeerLeftIsTheMirrorOfVeerRight) {
+  expect_mirror("veer_left_long", "veer_right_long");
+}
+
 TEST_F(MirroredLibrary, TurnLeftIsTheMirrorOfTurnRight) {
   expect_mirror("turn_left", "turn_right");
 }
@@ -141,8 +145,9 @@ TEST_F(MirroredLibrary, TheMirrorTestSeesAnAsymmetry) {
 TEST_F(BasicMotionsTest, MirroredMotionsSwingOppositeFeetFirstWithMirroredSteps) {
   const LibraryParams library;
   const GaitParams gait;
-  const BasicMotion pairs[4][2] = {{BasicMotion::kCurveLeft, BasicMotion::kCurveRight},
+  const BasicMotion pairs[5][2] = {{BasicMotion::kCurveLeft, BasicMotion::kCurveRight},
                                    {BasicMotion::kCurveLeftLong, BasicMotion::kCurveRightLong},
+                                   {BasicMotion::kVeerLeftLong, BasicMotion::kVeerRightLong},
                                    {BasicMotion::kTurnLeft, BasicMotion::kTurnRight},
                                    {BasicMotion::kLeft, BasicMotion::kRight}};
   for (const auto& pair : pairs) {
@@ -163,6 +168,34 @@ TEST_F(BasicMotionsTest, MirroredMotionsSwingOppositeFeetFirstWithMirroredSteps)
   }
 }
 
+// A veer is forward_long's strides on the wide arc: each stride turns by step / veer radius
+// (all but the closing one), so it takes out a few degrees where a curve takes tens.
+TEST_F(BasicMotionsTest, AVeerTurnsItsStridesByTheVeerRadius) {
+  LibraryParams library;
+  library.veer_radius_m = 4.0f;
+  const GaitParams gait;
+  Side first = Side::kRight;
+  std::array<StepCommand, kMaxFootsteps> veer{}, straight{};
+  std::size_t veer_n = 0, straight_n = 0;
+  ASSERT_EQ(basic_motion_steps(BasicMotion::kVeerLeftLong, library, gait, first, veer, veer_n),
+            Status::kOk);
+  ASSERT_EQ(
+      basic_motion_steps(BasicMotion::kForwardLong, library, gait, first, straight, straight_n),
+      Status::kOk);
+  ASSERT_EQ(veer_n, library.long_steps);
+  ASSERT_EQ(straight_n, veer_n);
+  float turned = 0.0f;
+  for (std::size_t i = 0; i < veer_n; ++i) {
+    EXPECT_EQ(veer[i].s_x_m, straight[i].s_x_m) << i;
+    turned += veer[i].turn_rad;
+  }
+  EXPECT_NEAR(turned, static_cast<float>(library.long_steps - 1) * library.step_length_m / 4.0f,
+              1e-5f);
+  library.veer_radius_m = 0.0f;
+  EXPECT_EQ(basic_motion_steps(BasicMotion::kVeerRightLong, library, gait, first, veer, veer_n),
+            Status::kInvalidArgument);
+}
+
 TEST_F(BasicMotionsTest, TwoStepMotionsTakeTheirOwnDoubleSupportAndZmpShift) {
   LibraryParams library;
   library.step_double_support_ratio = 0.3f;
@@ -177,9 +210,10 @@ TEST_F(BasicMotionsTest, TwoStepMotionsTakeTheirOwnDoubleSupportAndZmpShift) {
     EXPECT_EQ(p.zmp_outward_m, 0.002f);
     EXPECT_EQ(p.step_time_s, gait.step_time_s);
   }
-  for (BasicMotion m : {BasicMotion::kForward, BasicMotion::kBackward, BasicMotion::kCurveLeft,
-                        BasicMotion::kCurveRight, BasicMotion::kForwardLong,
-                        BasicMotion::kCurveLeftLong, BasicMotion::kCurveRightLong}) {
+  for (BasicMotion m :
+       {BasicMotion::kForward, BasicMotion::kBackward, BasicMotion::kCurveLeft,
+        BasicMotion::kCurveRight, BasicMotion::kForwardLong, BasicMotion::kCurveLeftLong,
+        BasicMotion::kCurveRightLong, BasicMotion::kVeerLeftLong, BasicMotion::kVeerRightLong}) {
     const GaitParams p = basic_motion_gait(m, library, gait);
     EXPECT_EQ(p.double_support_ratio, 0.1f);
     EXPECT_EQ(p.zmp_outward_m, 0.004f);

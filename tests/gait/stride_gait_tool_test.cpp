@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "motion_library.h"
+#include "stride/gait/basic_motions.h"
 
 namespace {
 
@@ -47,13 +48,13 @@ TEST(StrideGaitTool, GeneratesTheLibraryAndReportsIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
   EXPECT_GE(json.at("forward_speed_m_s").get<double>(), 0.1);
-  ASSERT_EQ(json.at("motions").size(), 13u);
+  ASSERT_EQ(json.at("motions").size(), stride::gait::kNumBasicMotions);
   for (const auto& motion : json.at("motions")) {
     EXPECT_GT(motion.at("zmp_margin_m").get<double>(), 0.015) << motion.at("name");
     EXPECT_TRUE(motion.at("energy").is_null());
   }
   auto library = stride::host::load_motion_library(out);
-  EXPECT_EQ(library->count, 13u);
+  EXPECT_EQ(library->count, stride::gait::kNumBasicMotions);
   const ToolRun checked = run("check --library " + out + " --robot " + kRobot);
   EXPECT_EQ(checked.exit_code, 0) << checked.err;
   EXPECT_TRUE(nlohmann::json::parse(checked.out).at("ok").get<bool>());

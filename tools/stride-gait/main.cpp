@@ -178,6 +178,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1.0f, 45.0f));
   gen->add_option("--curve-radius", o.library.curve_radius_m, "radius of the curve motions, m")
       ->check(CLI::Range(0.3f, 10.0f));
+  gen->add_option("--veer-radius", o.library.veer_radius_m,
+                  "radius of veer_left_long / veer_right_long, m")
+      ->check(CLI::Range(1.0f, 50.0f));
   gen->add_option("--step-time", o.gait.step_time_s, "one step, s")->check(CLI::Range(0.2f, 1.5f));
   gen->add_option("--double-support", o.gait.double_support_ratio, "double-support fraction")
       ->check(CLI::Range(0.05f, 0.9f));

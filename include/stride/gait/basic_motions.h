@@ -1,7 +1,8 @@
 // The basic motions of the HIT-2 library (method.md §8) as footstep commands, and the whole
 // library built from them with the walking-pattern generator: forward, backward, left, right,
 // turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, the
-// long walks forward_long, curve_left_long and curve_right_long, and forward_short.
+// long walks forward_long, curve_left_long and curve_right_long, forward_short, and the long
+// walks on a wide arc veer_left_long and veer_right_long.
 #pragma once
 
 #include <array>
@@ -22,6 +23,9 @@ struct LibraryParams {
   float side_step_m = 0.04f;    // left / right
   float turn_rad = 0.349066f;   // turn_left / turn_right (20 deg)
   float curve_radius_m = 1.0f;  // curve_left / curve_right
+  // veer_left_long / veer_right_long: a long walk that takes out a heading error of a few
+  // degrees on the way, which the 20 deg turns and the 1 m curves can only overshoot.
+  float veer_radius_m = 5.0f;
   float short_step_m = 0.04f;   // step_forward
   std::size_t long_steps = 12;  // steps in forward_long / curve_left_long / curve_right_long
   std::size_t short_steps = 3;  // steps in forward_short (closing in on a point, e.g. a marker)
@@ -48,16 +52,18 @@ enum class BasicMotion : std::uint8_t {
   kCurveLeftLong,
   kCurveRightLong,
   kForwardShort,  // two strides: between step_forward and forward, to close in on a point
+  kVeerLeftLong,  // forward_long on a wide arc: heading corrections while walking
+  kVeerRightLong,
 };
 
 /// How many basic motions there are.
-inline constexpr std::size_t kNumBasicMotions = 13;
+inline constexpr std::size_t kNumBasicMotions = 15;
 
 /// Their names in the motion library.
 inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
-    "forward",         "backward",         "left",         "right",        "turn_left",
-    "turn_right",      "curve_left",       "curve_right",  "step_forward", "forward_long",
-    "curve_left_long", "curve_right_long", "forward_short"};
+    "forward",         "backward",         "left",          "right",          "turn_left",
+    "turn_right",      "curve_left",       "curve_right",   "step_forward",   "forward_long",
+    "curve_left_long", "curve_right_long", "forward_short", "veer_left_long", "veer_right_long"};
 
 /// The footstep commands of `motion`: which foot swings first and the steps (eq. 4/5).
 /// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps].
