@@ -24,7 +24,6 @@ constexpr float kPursuitM = 2.0f;
 // Learning rate of the odometry's corrections, and the bounds of what is believable.
 constexpr float kLearnRate = 0.3f;
 constexpr float kMaxForwardYawRad = 0.35f;
-constexpr float kMinTurnGain = 0.7f, kMaxTurnGain = 1.3f;
 // A motion turning less than this is a walk (its yaw is the gait's drift), more is a turn.
 constexpr float kTurnClassRad = 0.05f;
 // A motion advancing less than this has no forward drift to learn.
@@ -54,29 +53,21 @@ float turn_step_rad(const MarathonParams& params) {
 void dead_reckon(const MarathonParams& params, MarathonState& state, const LineCue& line) {
   Odometry& o = state.odometry;
   if (o.pending) {
-    const bool turning = std::fabs(o.dtheta_rad) > kTurnClassRad;
-    const bool walking = !turning && o.dx_m > kWalkClassM;
-    if (line.found && o.line_seen && std::fabs(line.curve_rad) < params.curve_threshold_rad &&
+    const bool walking = std::fabs(o.dtheta_rad) <= kTurnClassRad && o.dx_m > kWalkClassM;
+    if (walking && line.found && o.line_seen &&
+        std::fabs(line.curve_rad) < params.curve_threshold_rad &&
         std::fabs(o.line_curve_rad) < params.curve_threshold_rad) {
       // A straight line's heading in view turns by minus the robot's own turn.
-      const float observed = wrap(o.line_heading_rad - line.heading_rad);
-      if (turning) {
-        const float gain = observed / o.dtheta_rad;
-        if (gain > kMinTurnGain && gain < kMaxTurnGain)
-          o.turn_gain += learn_rate(o.turn_samples) * (gain - o.turn_gain);
-      } else if (walking) {
-        const float drift = observed - o.dtheta_rad;
-        if (std::fabs(drift) < kMaxForwardYawRad) {
-          o.forward_yaw_rad += learn_rate(o.walk_samples) * (drift - o.forward_yaw_rad);
-        }
+      const float drift = wrap(o.line_heading_rad - line.heading_rad) - o.dtheta_rad;
+      if (std::fabs(drift) < kMaxForwardYawRad) {
+        o.forward_yaw_rad += learn_rate(o.walk_samples) * (drift - o.forward_yaw_rad);
       }
     }
-    const float turned = turning ? o.dtheta_rad * o.turn_gain : o.dtheta_rad;
     // The course (a line n . p = offset in the robot frame, n = (-sin h, cos h)) seen from
     // where the motion took the robot: moved by (dx, dy), then turned.
     const float h = state.course_heading_rad;
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
-    state.course_heading_rad = wrap(h - turned);
+    state.course_heading_rad = wrap(h - o.dtheta_rad);
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
     if (state.line_end_ahead_m < 0.0f) state.line_end_ahead = false;  // walked past it

@@ -272,8 +272,9 @@ TEST_F(MarathonDecisionTest, TheCrossingKeepsToTheLastDirectionOfTheLine) {
   EXPECT_NEAR(state_.course_heading_rad, 0.05f, 1e-5f);
 }
 
-TEST_F(MarathonDecisionTest, TurnsLearnTheirRealAngleFromTheLine) {
-  // Each reported 20 deg turn moves the straight line in view by only 16 deg.
+TEST_F(MarathonDecisionTest, TurnsAreReckonedAtTheirLibraryAngleWhateverTheLineShows) {
+  // Each reported 20 deg turn moves the straight line in view by only 16 deg; once the line is
+  // out of view, the next turn still counts its 20 deg.
   const float nominal = 20.0f * 3.14159265f / 180.0f, real = 16.0f * 3.14159265f / 180.0f;
   float heading = 0.5f;
   step(on_line(0.0f, heading));
@@ -282,8 +283,11 @@ TEST_F(MarathonDecisionTest, TurnsLearnTheirRealAngleFromTheLine) {
     heading -= real;
     step(on_line(0.0f, heading));
   }
-  EXPECT_NEAR(state_.odometry.turn_gain, 0.8f, 0.01f);
+  note_motion(state_, 0.0f, 0.0f, nominal);
+  step(LineCue{});
+  EXPECT_NEAR(state_.course_heading_rad, heading - nominal, 1e-5f);
   // A forward motion that yaws the robot 5 deg right is measured (not applied).
+  step(on_line(0.0f, heading));
   note_motion(state_, 0.3f, 0.0f, 0.0f);
   step(on_line(0.0f, heading + 0.087f));
   EXPECT_NEAR(state_.odometry.forward_yaw_rad, -0.087f, 1e-3f);

@@ -103,9 +103,11 @@ struct Decision {
   float goal_theta_rad = 0.0f;
 };
 
-/// Dead reckoning between decisions: the motion chosen last cycle and what the line has shown
-/// of how the robot really moves (its gait drifts: a forward motion of the HIT-2 yaws a few
-/// degrees, a turn falls short of its nominal angle). Across a gap it is all the robot has.
+/// Dead reckoning between decisions: the motion chosen last cycle, at its library displacement
+/// (measured in the simulator where the library says so). Across a gap it is all the robot
+/// has. Turns are not corrected by what the line shows: learnt from the line in view, the
+/// turns on the spot came out short of what the robot turned (18 of 34 hurocup laps lost at
+/// a gap), and learnt from all turning motions, the veers' gain spoilt the turns.
 struct Odometry {
   bool pending = false;     // a motion was chosen last cycle and is not yet accounted for
   float dx_m = 0.0f;        // its nominal displacement in the robot frame (forward, ...
@@ -115,9 +117,7 @@ struct Odometry {
   // HIT-2's forward motion yaws some +-5 deg from one motion to the next with a mean that
   // changes sign along a run, and taking the mean off made the blind crossings worse.
   float forward_yaw_rad = 0.0f;
-  float turn_gain = 1.0f;          // learnt: real over nominal angle of a turning motion
-  std::uint16_t walk_samples = 0;  // observations behind forward_yaw_rad ...
-  std::uint16_t turn_samples = 0;  // ... and turn_gain
+  std::uint16_t walk_samples = 0;  // observations behind forward_yaw_rad
   bool line_seen = false;          // the line was in view at the last decision ...
   float line_heading_rad = 0.0f;   // ... with this heading ...
   float line_curve_rad = 0.0f;     // ... and bend
