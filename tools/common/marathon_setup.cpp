@@ -97,8 +97,13 @@ decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib, 
   config.decision.lookahead_m = kLookaheadM;
   config.decision.lookahead_open_m = kLookaheadOpenM;
   config.decision.marker_sight_m = kMarkerSightM;
-  config.plan.pos_tol_m = 0.05f;
-  config.plan.angle_tol_rad = static_cast<float>(12.0 * kPi / 180.0);
+  // The goal is met within 8 cm and 6 deg: it is looked at again after one motion, and a
+  // 5 cm tolerance bought side-steps (1.7 s for 4 cm) the next look would not have needed;
+  // with 12 deg, a veer (7 deg) met a goal straight ahead as well as forward_long did and was
+  // taken for its slightly lower energy, and the robot wove. Circle 55.7-59.9 s -> 45.5-47.4 s,
+  // hurocup lap 265 s -> 264 s (33 of 34 runs).
+  config.plan.pos_tol_m = 0.08f;
+  config.plan.angle_tol_rad = static_cast<float>(6.0 * kPi / 180.0);
   return config;
 }
 
