@@ -24,7 +24,8 @@ constexpr float kPursuitM = 2.0f;
 // Learning rate of the odometry's corrections, and the bounds of what is believable.
 constexpr float kLearnRate = 0.3f;
 constexpr float kMaxForwardYawRad = 0.35f;
-// A motion turning less than this is a walk (its yaw is the gait's drift), more is a turn.
+// A motion turning less than this is a walk, whose yaw is the gait's drift (curves, veers and
+// turns are reckoned at their library angle).
 constexpr float kTurnClassRad = 0.05f;
 // A motion advancing less than this has no forward drift to learn.
 constexpr float kWalkClassM = 0.05f;
