@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "stride/vision/color_space.h"
+
 namespace stride::vision {
 namespace {
 
@@ -168,7 +170,7 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
     std::uint8_t rgb[3] = {0, 0, 0};
     (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
                     rgb);  // the corners lie inside the image
-    level[n] = static_cast<std::uint8_t>((rgb[0] + rgb[1] + rgb[2]) / 3);
+    level[n] = intensity(rgb[0], rgb[1], rgb[2]);
     ++histogram[level[n]];
   }
   int split = 0;
