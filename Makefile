@@ -20,7 +20,10 @@ armhf: deps
 	@cmake --preset armhf >/dev/null
 	@cmake --build --preset armhf -j $(JOBS)
 
-sim: host
+# make sim builds only the simulator it runs.
+sim: deps
+	@cmake --preset host >/dev/null
+	@cmake --build --preset host -j $(JOBS) --target stride-sim
 	@bash scripts/run-sim.sh
 
 test: host armel

@@ -1,15 +1,10 @@
 # The simulator: tracks, the head-camera renderer, the HIT-2 in ODE behind the core's HAL, and
 # the stride-sim command.
 
-# Host headers only (cli.h's UsageError), so the sim libraries do not pull in all of stride_core.
-add_library(stride_sim_host_headers INTERFACE)
-target_include_directories(stride_sim_host_headers INTERFACE ${PROJECT_SOURCE_DIR}/tools/common)
-target_link_libraries(stride_sim_host_headers INTERFACE CLI11::CLI11 nlohmann_json::nlohmann_json)
-
 # Track model (contracts.md track YAML, method.md §11 law checks, geometry queries).
 add_library(stride_track STATIC track/track.cpp)
 target_include_directories(stride_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride_track PUBLIC stride_sim_host_headers yaml-cpp PRIVATE stride_warnings)
+target_link_libraries(stride_track PUBLIC stride_host yaml-cpp PRIVATE stride_warnings)
 
 # Floor renderer of the head camera (used by the simulator and by the vision tests).
 add_library(stride_render STATIC render/render.cpp)
@@ -20,14 +15,15 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 # URDF loader and the ODE world with its servos and sensors.
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(stride_simulation PUBLIC stride_sim_host_headers stride_render stride_core_interface PkgConfig::ODE
+target_link_libraries(stride_simulation PUBLIC stride_host stride_render PkgConfig::ODE
                                                 PkgConfig::URDFDOM
                                         PRIVATE stride_warnings)
 
 add_executable(stride-sim main.cpp)
 target_link_libraries(stride-sim PRIVATE stride_simulation stride_render stride_host
-                                         stride_marathon stride_warnings)
+                                         stride_sim_marathon stride_warnings)
 target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# The marathon loop (sim/marathon, issue 8).
+# The simulated marathon (sim/marathon) and the C3024 board emulator (sim/c3024).
 add_subdirectory(marathon)
+add_subdirectory(c3024)

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
+#include "stride/host/cli.h"
 #include "marathon/marathon.h"
-#include "motion_library.h"
+#include "stride/host/motion_library.h"
 #include "render/render.h"
-#include "robot_model_urdf.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/energy.h"
 #include "stride/gait/keyframe_player.h"
 #include "track/track.h"
@@ -29,7 +29,7 @@
 
 namespace {
 
-using stride::host::UsageError;
+using stride::host::Error;
 using namespace stride::sim;
 
 constexpr double kPi = 3.14159265358979323846;
@@ -71,7 +71,7 @@ Eigen::Vector3d planar_pose(const Simulation& sim) {
 }
 
 int cmd_stand(double seconds, const std::string& robot) {
-  if (!(seconds > 0.0) || seconds > 36000.0) throw UsageError("--seconds: must be in (0, 36000]");
+  if (!(seconds > 0.0) || seconds > 36000.0) throw Error("--seconds: must be in (0, 36000]");
   const RobotModel model = load_urdf(robot);
   Simulation sim(model);
   sim.place(stand_pose(model));
@@ -102,7 +102,7 @@ int cmd_stand(double seconds, const std::string& robot) {
 
 int cmd_motion(const std::string& name, int repeat, double rest_s, const std::string& robot,
                bool update, const std::string& library_path, const std::string& trace_path) {
-  if (repeat < 1 || repeat > 10000) throw UsageError("--repeat: must be in 1..10000");
+  if (repeat < 1 || repeat > 10000) throw Error("--repeat: must be in 1..10000");
   auto library = stride::host::load_motion_library(library_path);
   const stride::gait::Motion* motion = stride::gait::find_motion(*library, name.c_str());
   if (motion == nullptr) {
@@ -110,14 +110,14 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
     for (std::size_t i = 0; i < library->count; ++i) {
       names += (i ? ", " : "") + std::string(library->motions[i].name.data());
     }
-    throw UsageError("--name: no motion '" + name + "' in " + library_path + " (has " + names +
+    throw Error("--name: no motion '" + name + "' in " + library_path + " (has " + names +
                      ")");
   }
   const RobotModel model = load_urdf(robot);
   const auto map = map_joints(model);
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
     if (map[i] < 0) {
-      throw UsageError(robot + ": has no joint '" + std::string(stride::kJointNames[i]) +
+      throw Error(robot + ": has no joint '" + std::string(stride::kJointNames[i]) +
                        "' that the motion library drives");
     }
   }
@@ -146,7 +146,7 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
   int done = 0;
   bool fell = false;
   if (player.play_now(*motion) != stride::Status::kOk) {
-    throw UsageError(library_path + ": motion '" + name + "' is not playable");
+    throw Error(library_path + ": motion '" + name + "' is not playable");
   }
   Eigen::Vector3d start = planar_pose(sim);
   double t_start = sim.time_s();
@@ -276,12 +276,12 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
       if (used != item.size() || !std::isfinite(v)) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (const std::exception&) {
-      throw UsageError(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
+      throw Error(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
                        " comma-separated numbers");
     }
   }
   if (out.size() != count) {
-    throw UsageError(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
+    throw Error(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
                      " comma-separated numbers");
   }
   return out;
@@ -295,17 +295,17 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
                std::uint64_t light_seed, int width, int height, int distractors,
                double neck_pitch_deg, bool strict, const std::string& robot) {
   const auto pose = parse_numbers(pose_text, 3, "--pose");
-  if (!ends_with(out, ".png")) throw UsageError("--out: '" + out + "' must be a .png file");
+  if (!ends_with(out, ".png")) throw Error("--out: '" + out + "' must be a .png file");
   if (width < 16 || height < 16 || width > 4096 || height > 4096) {
-    throw UsageError("--width/--height: must be 16..4096");
+    throw Error("--width/--height: must be 16..4096");
   }
-  if (distractors < 0 || distractors > 1000) throw UsageError("--distractors: must be 0..1000");
+  if (distractors < 0 || distractors > 1000) throw Error("--distractors: must be 0..1000");
   std::vector<std::string> warnings;
   const Track track = Track::load(track_name, strict, &warnings);
   print_warnings(warnings);
   const RobotModel model = load_urdf(robot);
   const int camera = model.find_frame("camera_link");
-  if (camera < 0) throw UsageError(robot + ": has no camera_link");
+  if (camera < 0) throw Error(robot + ": has no camera_link");
   Simulation sim(model);
   sim.place(stand_pose(model, neck_pitch_deg * kPi / 180.0), pose[0], pose[1],
             pose[2] * kPi / 180.0);
@@ -320,7 +320,7 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
   const double ms = (wall_now() - t0) * 1e3;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", bgr, png)) throw UsageError("--out: PNG encoding failed");
+  if (!cv::imencode(".png", bgr, png)) throw Error("--out: PNG encoding failed");
   stride::host::write_file_atomically(out, std::string(png.begin(), png.end()));
   const Eigen::Vector3f axis = cam.optical_to_ground.col(2);
   stride::host::print_json(

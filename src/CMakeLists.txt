@@ -1,5 +1,5 @@
 # stride_core: the allocation-free, exception-free core, one static archive.
-# Each part (vision, gait, planner, decision, hal) is an OBJECT library of its own, so its tests
+# Each part (vision, gait, planner, hal, decision, marathon) is an OBJECT library of its own, so its tests
 # link only what they need; libstride_core.a is the union of all parts' objects.
 
 # Headers and flags every core part compiles with.
@@ -27,8 +27,9 @@ function(stride_add_core_part part)
   set_property(GLOBAL APPEND PROPERTY STRIDE_CORE_PARTS ${part})
 endfunction()
 
-# Dependency order: hal -> decision -> planner -> gait -> vision / math (header-only).
-foreach(part IN ITEMS vision gait planner decision hal)
+# The parts in dependency order: vision, gait, planner and hal are leaves (on math, header-only);
+# decision uses vision and planner; marathon composes decision, gait and hal.
+foreach(part IN ITEMS vision gait planner hal decision marathon)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,2 +1,2 @@
-# Host command-line tools, one folder each (found automatically); tools/common is stride_host.
+# Host command-line tools, one folder each (found automatically); their shared code is host/.
 stride_add_subdirectories()

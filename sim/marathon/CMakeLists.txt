@@ -1,6 +1,6 @@
-# The marathon loop of `stride-sim marathon` (issue 8): camera -> vision -> decision -> planner
-# -> gait -> HAL -> ODE, with the referee and the outputs.
-add_library(stride_marathon STATIC marathon.cpp top_view.cpp)
-target_include_directories(stride_marathon PUBLIC ${PROJECT_SOURCE_DIR}/sim)
-target_link_libraries(stride_marathon PUBLIC stride_simulation stride_render stride_host stride_hal_linux
+# `stride-sim marathon`: the core's marathon loop on the simulated robot (camera -> vision ->
+# decision -> planner -> gait -> HAL -> ODE), with the referee and the outputs.
+add_library(stride_sim_marathon STATIC marathon.cpp top_view.cpp)
+target_include_directories(stride_sim_marathon PUBLIC ${PROJECT_SOURCE_DIR}/sim)
+target_link_libraries(stride_sim_marathon PUBLIC stride_simulation stride_render stride_host stride_hal_linux
                                       PRIVATE stride_warnings)

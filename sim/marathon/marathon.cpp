@@ -11,29 +11,29 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "camera_config.h"
-#include "cli.h"
+#include "stride/host/camera_config.h"
+#include "stride/host/cli.h"
 #include "marathon/top_view.h"
-#include "marathon_setup.h"
-#include "marathon_telemetry.h"
-#include "motion_library.h"
+#include "stride/host/marathon_setup.h"
+#include "stride/host/marathon_telemetry.h"
+#include "stride/host/motion_library.h"
 #include "render/render.h"
 #include "robot/urdf_loader.h"
-#include "robot_model_urdf.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/energy.h"
 #include "stride/hal/linux/monotonic_clock.h"
-#include "stride/hal/marathon_loop.h"
+#include "stride/marathon/marathon_loop.h"
 #include "stride/imu_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
-#include "telemetry.h"
+#include "stride/host/telemetry.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
 
 namespace stride::sim {
 namespace {
 
-using host::UsageError;
+using host::Error;
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
 constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
@@ -80,14 +80,14 @@ std::string default_url(const std::string& out_dir) {
 void make_directory(const std::string& dir) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
-  if (error) throw UsageError(dir + ": cannot create (" + error.message() + ")");
+  if (error) throw Error(dir + ": cannot create (" + error.message() + ")");
 }
 
 }  // namespace
 
 MarathonResult run_marathon(const MarathonOptions& options) {
   if (!(options.max_seconds > 0.0 && options.max_seconds <= 36000.0)) {
-    throw UsageError("--max-seconds: must be in (0, 36000]");
+    throw Error("--max-seconds: must be in (0, 36000]");
   }
   MarathonResult result;
   const Track track = Track::load(options.track, options.strict, &result.track_warnings);
@@ -96,11 +96,11 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const auto joint_map = map_joints(model);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
     if (joint_map[i] < 0) {
-      throw UsageError(options.robot + ": has no joint '" + kJointNames[i] + "'");
+      throw Error(options.robot + ": has no joint '" + kJointNames[i] + "'");
     }
   }
   const int camera_frame = model.find_frame("camera_link");
-  if (camera_frame < 0) throw UsageError(options.robot + ": has no camera_link");
+  if (camera_frame < 0) throw Error(options.robot + ": has no camera_link");
   const host::MarathonLibrary lib = host::load_marathon_library(options.motions);
   const decision::ControllerConfig controller =
       host::make_marathon_controller(lib, options.use_planner, options.motions);
@@ -135,7 +135,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const auto vision_setup =
       host::make_marathon_vision(options.colors, intrinsics, calibrate_camera(sim, camera_frame),
                                  !track.markers().empty(), options.camera);
-  hal::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
+  marathon::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
       lib, controller, *vision_setup, kControlPeriodS, options.motions);
   loop_config.settle_s = static_cast<float>(options.settle_s);
   loop_config.look_ahead_s = static_cast<float>(options.look_ahead_s);
@@ -147,10 +147,10 @@ MarathonResult run_marathon(const MarathonOptions& options) {
       static_cast<std::size_t>(intrinsics.width_px * intrinsics.height_px * 3));
   const hal::FrameBuffer frame_buffer{frame_bytes.data(), frame_bytes.size()};
   hal::MonotonicClock wall_clock;
-  hal::MarathonLoop loop(gait_model, loop_config, head_camera, tilt_sensor, servos, wall_clock,
+  marathon::MarathonLoop loop(gait_model, loop_config, head_camera, tilt_sensor, servos, wall_clock,
                          frame_buffer, *work);
   if (loop.validate() != Status::kOk) {
-    throw UsageError(options.motions + ": motions unusable by the marathon loop");
+    throw Error(options.motions + ": motions unusable by the marathon loop");
   }
   loop.reset(pose0);
 
@@ -199,7 +199,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
 
     // One control period of the loop: when a motion nears its end, look, decide, plan and
     // queue the next; the player's targets go through the HAL's servo bus.
-    hal::LoopTick tick;
+    marathon::LoopTick tick;
     loop.tick(static_cast<float>(t), referee.finished(), tick);
     if (tick.looked) {
       host::publish_look(telemetry, utime(sim), frame, loop, loop_config, *work, tick);

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "stride/hal/marathon_loop.h"
+#include "stride/marathon/marathon_loop.h"
 #include "track/track.h"
 
 namespace stride::sim {
@@ -44,13 +44,13 @@ struct MarathonOptions {
   // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
   // in the short-course tests (see the issue 8 note).
   double tilt_gain = 0.0;
-  // When the robot looks and decides (hal::MarathonLoopConfig, whose defaults these are): this
+  // When the robot looks and decides (marathon::MarathonLoopConfig, whose defaults these are): this
   // long before the playing motion ends, in its final double support, so the next motion
   // follows without a stop; and, when it stands idle (at the start), after standing this long.
   // While walking, it looks for gap markers every watch_period_s (0: never).
-  double look_ahead_s = hal::MarathonLoopConfig{}.look_ahead_s;
-  double settle_s = hal::MarathonLoopConfig{}.settle_s;
-  double watch_period_s = hal::MarathonLoopConfig{}.watch_period_s;
+  double look_ahead_s = marathon::MarathonLoopConfig{}.look_ahead_s;
+  double settle_s = marathon::MarathonLoopConfig{}.settle_s;
+  double watch_period_s = marathon::MarathonLoopConfig{}.watch_period_s;
 };
 
 /// A point of the run for the outputs (ground truth).
@@ -92,7 +92,7 @@ struct MarathonResult {
 
 /// Runs the marathon and writes OUT/summary.json, OUT/trajectory.png (each atomically) and,
 /// unless options.lcm_url says otherwise, OUT/telemetry.lcm, creating OUT. Throws
-/// stride::host::UsageError for bad input (files, flags) or an output that cannot be written.
+/// stride::host::Error for bad input (files, flags) or an output that cannot be written.
 MarathonResult run_marathon(const MarathonOptions& options);
 
 /// The summary of contracts.md as JSON text (one object, fields in the contract's order, then

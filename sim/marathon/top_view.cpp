@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "cli.h"
+#include "stride/host/cli.h"
 
 namespace stride::sim {
 namespace {
@@ -131,7 +131,7 @@ cv::Mat draw_top_view(const Track& track, const MarathonResult& result, int size
 
 void write_png(const std::string& path, const cv::Mat& image) {
   std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes)) throw host::UsageError(path + ": PNG encoding failed");
+  if (!cv::imencode(".png", image, bytes)) throw host::Error(path + ": PNG encoding failed");
   host::write_file_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
@@ -141,7 +141,7 @@ VideoRecorder::VideoRecorder(const std::string& path, const Track& track,
   if (path_.empty()) return;
   writer_.open(path_, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                cv::Size(half_.width * 2, half_.height));
-  if (!writer_.isOpened()) throw host::UsageError(path_ + ": cannot open for video writing");
+  if (!writer_.isOpened()) throw host::Error(path_ + ": cannot open for video writing");
 }
 
 void VideoRecorder::add(double t_s, const MarathonResult& so_far, const cv::Mat& camera_rgb) {

@@ -17,7 +17,7 @@ namespace stride::sim {
 /// Draws the top view of `result` on `track` (BGR, about `size_px` on its longer side).
 cv::Mat draw_top_view(const Track& track, const MarathonResult& result, int size_px = 900);
 
-/// Writes `image` as PNG to `path` atomically. Throws UsageError naming the path.
+/// Writes `image` as PNG to `path` atomically. Throws Error naming the path.
 void write_png(const std::string& path, const cv::Mat& image);
 
 /// An MJPEG AVI of the run: left the top view so far, right the last camera frame; 10 frames

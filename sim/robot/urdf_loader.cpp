@@ -15,12 +15,12 @@
 #include <limits>
 #include <sstream>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::sim {
 namespace {
 
-using host::UsageError;
+using host::Error;
 
 Eigen::Isometry3d to_iso(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -195,7 +195,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
                       const std::string& base_dir) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(xml);
-  if (!urdf || !urdf->getRoot()) throw UsageError(source + ": not a valid URDF");
+  if (!urdf || !urdf->getRoot()) throw Error(source + ": not a valid URDF");
   RobotModel model;
   model.name = urdf->getName();
   model.source = source;
@@ -274,7 +274,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
                 model.warnings.push_back(link->name + ": mesh " + mesh->filename +
                                          " not readable; replaced by an inertia-matched box");
               } else {
-                throw UsageError(source + ": link '" + link->name + "': mesh " + mesh->filename +
+                throw Error(source + ": link '" + link->name + "': mesh " + mesh->filename +
                                  " is unreadable and the link has no inertia "
                                  "to size a box from");
               }
@@ -291,7 +291,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
           local << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
           const std::string why =
               check_inertia(in.mass, local, extent_of(link_geoms, frame.translation()));
-          if (!why.empty()) throw UsageError(source + ": link '" + link->name + "': " + why);
+          if (!why.empty()) throw Error(source + ": link '" + link->name + "': " + why);
           const Eigen::Matrix3d r = frame.linear();
           const Eigen::Vector3d c = frame.translation();
           acc[b].m += in.mass;
@@ -312,7 +312,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
             continue;
           }
           if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS) {
-            throw UsageError(source + ": joint '" + joint->name +
+            throw Error(source + ": joint '" + joint->name +
                              "': only revolute, continuous and fixed joints can be simulated");
           }
           JointSpec j;
@@ -320,7 +320,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
           j.parent = body;
           const Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
           if (!(axis.norm() > 1e-9)) {
-            throw UsageError(source + ": joint '" + joint->name + "': axis is zero");
+            throw Error(source + ": joint '" + joint->name + "': axis is zero");
           }
           j.axis = (child_world.linear() * axis).normalized();
           j.anchor = child_world.translation();
@@ -335,11 +335,11 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
               j.velocity_radps = std::min(joint->limits->velocity, Hsr5990tg::kSpeedRadPerS);
             }
           } else if (j.limited) {
-            throw UsageError(source + ": joint '" + joint->name +
+            throw Error(source + ": joint '" + joint->name +
                              "': revolute joint without limits");
           }
           if (j.limited && !(j.lower_rad <= j.upper_rad)) {
-            throw UsageError(source + ": joint '" + joint->name + "': lower limit above upper");
+            throw Error(source + ": joint '" + joint->name + "': lower limit above upper");
           }
           const int child_body = static_cast<int>(model.bodies.size());
           j.child = child_body;
@@ -361,13 +361,13 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
   visit(urdf->getRoot(), Eigen::Isometry3d::Identity(), 0);
 
   if (model.joints.empty()) {
-    throw UsageError(source + ": the robot has no movable (revolute or continuous) joints");
+    throw Error(source + ": the robot has no movable (revolute or continuous) joints");
   }
   for (std::size_t i = 0; i < model.bodies.size(); ++i) {
     auto& body = model.bodies[i];
     const Acc& a = acc[i];
     if (!(a.m > 0.0)) {
-      throw UsageError(source + ": link '" + body.name +
+      throw Error(source + ": link '" + body.name +
                        "' has no mass (nor any link fixed to it); a moving link needs one");
     }
     body.mass_kg = a.m;
@@ -376,7 +376,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
                                      body.com * body.com.transpose());
     const std::string why = check_inertia(body.mass_kg, body.inertia, 0.0);
     if (!why.empty() && body.links.size() > 1) {
-      throw UsageError(source + ": merged body '" + body.name + "': " + why);
+      throw Error(source + ": merged body '" + body.name + "': " + why);
     }
   }
   return model;
@@ -384,11 +384,11 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source,
 
 RobotModel load_urdf(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw UsageError(path + ": cannot read URDF file");
+  if (!in) throw Error(path + ": cannot read URDF file");
   std::ostringstream text;
   text << in.rdbuf();
   if (text.str().find("<robot") == std::string::npos) {
-    throw UsageError(path + ": not a URDF (no <robot> element)");
+    throw Error(path + ": not a URDF (no <robot> element)");
   }
   return parse_urdf(text.str(), path, dirname_of(path));
 }

@@ -82,7 +82,7 @@ class RobotModel {
   Eigen::Vector3d com() const;  // zero pose
 };
 
-/// Loads and validates a URDF file. Throws stride::host::UsageError with one line naming the
+/// Loads and validates a URDF file. Throws stride::host::Error with one line naming the
 /// file and the link or joint at fault: unreadable or malformed file, no movable joint, a
 /// joint type other than revolute/continuous/fixed, a movable link without mass, a non-physical
 /// inertia (not positive definite, breaking the triangle inequality, implausible for the

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <unordered_map>
 
-#include "cli.h"
-#include "yaml_text.h"
+#include "stride/host/error.h"
+#include "stride/host/yaml_text.h"
 
 namespace stride::sim {
 namespace {
@@ -28,7 +28,7 @@ constexpr double kMinTurnRadiusM = 1.0;
 constexpr double kMaxGapM = 2.0;
 constexpr double kMinSeparationM = 1.0;
 
-using host::UsageError;
+using host::Error;
 
 double wrap_2pi(double a) {
   a = std::fmod(a, 2.0 * kPi);
@@ -53,21 +53,21 @@ Pose2 point_on(const Segment& seg, double t) {
 
 std::array<std::uint8_t, 3> parse_rgb(const YAML::Node& node, const std::string& where) {
   if (!node || !node.IsSequence() || node.size() != 3) {
-    throw UsageError(where + ": expected [R, G, B]");
+    throw Error(where + ": expected [R, G, B]");
   }
   std::array<std::uint8_t, 3> rgb{};
   for (std::size_t i = 0; i < 3; ++i) {
     const int v = node[i].as<int>();
-    if (v < 0 || v > 255) throw UsageError(where + ": colour component out of 0..255");
+    if (v < 0 || v > 255) throw Error(where + ": colour component out of 0..255");
     rgb[i] = static_cast<std::uint8_t>(v);
   }
   return rgb;
 }
 
 double positive(const YAML::Node& node, const std::string& where) {
-  if (!node) throw UsageError(where + " is missing");
+  if (!node) throw Error(where + " is missing");
   const double v = node.as<double>();
-  if (!(v > 0.0) || !std::isfinite(v)) throw UsageError(where + " must be a positive number");
+  if (!(v > 0.0) || !std::isfinite(v)) throw Error(where + " must be a positive number");
   return v;
 }
 
@@ -75,7 +75,7 @@ MarkerDirection parse_direction(const std::string& text, const std::string& wher
   if (text == "forward") return MarkerDirection::kForward;
   if (text == "left") return MarkerDirection::kLeft;
   if (text == "right") return MarkerDirection::kRight;
-  throw UsageError(where + ": marker must be forward, left or right, not '" + text + "'");
+  throw Error(where + ": marker must be forward, left or right, not '" + text + "'");
 }
 
 Track::Spec builtin_circle() {
@@ -204,7 +204,7 @@ std::string builtin_list() {
 
 void check_laps(int laps) {
   if (laps < 1 || laps > Track::kMaxLaps) {
-    throw UsageError("--laps: must be 1.." + std::to_string(Track::kMaxLaps) + ", not " +
+    throw Error("--laps: must be 1.." + std::to_string(Track::kMaxLaps) + ", not " +
                      std::to_string(laps));
   }
 }
@@ -218,7 +218,7 @@ bool split_laps(const std::string& text, std::string& name, int& laps) {
   const std::string digits = text.substr(at + std::string(kLapsSuffix).size());
   if (digits.empty() || digits.size() > 6 ||
       digits.find_first_not_of("0123456789") != std::string::npos) {
-    throw UsageError("--laps: '" + digits + "' in '" + text + "' is not a whole number of laps");
+    throw Error("--laps: '" + digits + "' in '" + text + "' is not a whole number of laps");
   }
   name = text.substr(0, at);
   laps = std::stoi(digits);
@@ -279,19 +279,19 @@ Track Track::from_spec(const Spec& spec) {
   track.line_rgb_ = spec.line_rgb;
   track.floor_rgb_ = spec.floor_rgb;
   track.start_ = spec.start;
-  if (spec.segments.empty()) throw UsageError(spec.name + ": a track needs at least one segment");
+  if (spec.segments.empty()) throw Error(spec.name + ": a track needs at least one segment");
   Pose2 at = spec.start;
   double s = 0.0;
   std::size_t gap_index = 0;
   for (Segment seg : spec.segments) {
     if (seg.kind == Segment::Kind::kArc) {
-      if (!(seg.radius_m > 0.0)) throw UsageError(spec.name + ": arc radius must be positive");
+      if (!(seg.radius_m > 0.0)) throw Error(spec.name + ": arc radius must be positive");
       seg.length_m = seg.radius_m * std::abs(seg.angle_rad);
     }
-    if (!(seg.length_m > 0.0)) throw UsageError(spec.name + ": segment length must be positive");
+    if (!(seg.length_m > 0.0)) throw Error(spec.name + ": segment length must be positive");
     if (seg.kind == Segment::Kind::kGap) {
       if (gap_index >= spec.gap_markers.size()) {
-        throw UsageError(spec.name + ": a gap has no marker");
+        throw Error(spec.name + ": a gap has no marker");
       }
       Marker marker = spec.gap_markers[gap_index++];
       marker.pose = {at.x_m + 0.10 * std::cos(at.heading_rad),
@@ -316,7 +316,7 @@ Track Track::from_spec(const Spec& spec) {
 
 Track Track::from_yaml(const std::string& text, const std::string& source) {
   const YAML::Node root = host::parse_yaml_text(text, source);
-  if (!root.IsMap()) throw UsageError(source + ": a track file is a YAML mapping");
+  if (!root.IsMap()) throw Error(source + ": a track file is a YAML mapping");
   Spec spec;
   spec.name = source;
   try {
@@ -335,13 +335,13 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
     }
     const auto segments = root["segments"];
     if (!segments || !segments.IsSequence() || segments.size() == 0) {
-      throw UsageError(source + ": 'segments' must be a non-empty list");
+      throw Error(source + ": 'segments' must be a non-empty list");
     }
     std::size_t i = 0;
     for (const auto& node : segments) {
       const std::string where = source + ": segments[" + std::to_string(i++) + "]";
       if (!node.IsMap() || node.size() != 1) {
-        throw UsageError(where + ": expected one of straight, arc, gap");
+        throw Error(where + ": expected one of straight, arc, gap");
       }
       const std::string kind = node.begin()->first.as<std::string>();
       const YAML::Node body = node.begin()->second;
@@ -352,10 +352,10 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
       } else if (kind == "arc") {
         seg.kind = Segment::Kind::kArc;
         seg.radius_m = positive(body["radius"], where + ".arc.radius");
-        if (!body["angle_deg"]) throw UsageError(where + ".arc.angle_deg is missing");
+        if (!body["angle_deg"]) throw Error(where + ".arc.angle_deg is missing");
         seg.angle_rad = body["angle_deg"].as<double>() * kDeg;
         if (seg.angle_rad == 0.0 || !std::isfinite(seg.angle_rad)) {
-          throw UsageError(where + ".arc.angle_deg must be non-zero");
+          throw Error(where + ".arc.angle_deg must be non-zero");
         }
       } else if (kind == "gap") {
         seg.kind = Segment::Kind::kGap;
@@ -367,13 +367,13 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
         if (body["style"]) {
           const std::string style = body["style"].as<std::string>();
           if (style != "dark" && style != "light") {
-            throw UsageError(where + ".gap.style must be dark or light");
+            throw Error(where + ".gap.style must be dark or light");
           }
           marker.dark_square = style == "dark";
         }
         spec.gap_markers.push_back(marker);
       } else {
-        throw UsageError(where + ": unknown segment '" + kind + "' (straight, arc, gap)");
+        throw Error(where + ": unknown segment '" + kind + "' (straight, arc, gap)");
       }
       spec.segments.push_back(seg);
     }
@@ -385,14 +385,14 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
       }
     }
   } catch (const YAML::Exception& e) {
-    throw UsageError(source + ": " + e.msg);
+    throw Error(source + ": " + e.msg);
   }
   return from_spec(spec);
 }
 
 Track Track::from_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw UsageError(path + ": cannot read track file");
+  if (!in) throw Error(path + ": cannot read track file");
   std::ostringstream text;
   text << in.rdbuf();
   return from_yaml(text.str(), path);
@@ -400,7 +400,7 @@ Track Track::from_file(const std::string& path) {
 
 Track Track::builtin(const std::string& name) {
   const auto it = builtins().find(name);
-  if (it == builtins().end()) throw UsageError("unknown built-in track '" + name + "'");
+  if (it == builtins().end()) throw Error("unknown built-in track '" + name + "'");
   return from_spec(it->second());
 }
 
@@ -429,7 +429,7 @@ Track Track::load(const std::string& name_or_file, bool strict, std::vector<std:
         if (static_cast<long>(more) * laps > kMaxLaps) check_laps(kMaxLaps + 1);
         return load(base, strict, warnings, more * laps);
       }
-      throw UsageError("--track: '" + name_or_file +
+      throw Error("--track: '" + name_or_file +
                        "' is neither a readable file nor a built-in (" + builtin_list() + ")");
     }
   }
@@ -437,7 +437,7 @@ Track Track::load(const std::string& name_or_file, bool strict, std::vector<std:
   if (laps != 1) track = track.repeat(laps);
   const LawReport report = track.check_laws();
   for (const auto& breach : report.breaches) {
-    if (strict) throw UsageError(track.name() + ": breaks the marathon laws: " + breach);
+    if (strict) throw Error(track.name() + ": breaks the marathon laws: " + breach);
     if (warnings != nullptr) warnings->push_back(track.name() + ": " + breach);
   }
   return track;
@@ -445,7 +445,7 @@ Track Track::load(const std::string& name_or_file, bool strict, std::vector<std:
 
 Track Track::repeat(int laps) const {
   check_laps(laps);
-  if (laps_ != 1) throw UsageError("--laps: " + name_ + " is already a repeated track");
+  if (laps_ != 1) throw Error("--laps: " + name_ + " is already a repeated track");
   const Pose2 end = pose_at(length_m_);
   const double turn = std::remainder(end.heading_rad - start_.heading_rad, 2.0 * kPi);
   if (!closed_ || std::abs(turn) > 1e-6 || finish_s_m_ < length_m_ - 1e-9) {
@@ -455,7 +455,7 @@ Track Track::repeat(int laps) const {
         << std::hypot(end.x_m - start_.x_m, end.y_m - start_.y_m) << " m from its start, turned "
         << turn / kDeg << " deg"
         << (finish_s_m_ < length_m_ - 1e-9 ? ", finishing before its end)" : ")");
-    throw UsageError(msg.str());
+    throw Error(msg.str());
   }
   if (laps == 1) return *this;
   Spec spec;

@@ -65,25 +65,25 @@ struct Projection {
 class Track {
  public:
   /// Parses the YAML text of contracts.md; `source` names the file in error messages.
-  /// Throws stride::host::UsageError ("SOURCE: what is wrong") on malformed input.
+  /// Throws stride::host::Error ("SOURCE: what is wrong") on malformed input.
   static Track from_yaml(const std::string& text, const std::string& source);
   /// Reads and parses a track file.
   static Track from_file(const std::string& path);
   /// A built-in track: "circle" (6.2 m, the paper's test), "straight", "s-curve", "hurocup"
   /// (a 28.13 m lap within the marathon laws with a gap of each marker direction; 15 laps are
-  /// the full 421.95 m). Throws UsageError for an unknown name.
+  /// the full 421.95 m). Throws Error for an unknown name.
   static Track builtin(const std::string& name);
   /// The names builtin() knows.
   static std::vector<std::string> builtin_names();
   /// A built-in name or a file path, walked `laps` times (repeat()). The law check runs:
-  /// breaches go to `warnings` (if given), or are thrown as UsageError when `strict`.
+  /// breaches go to `warnings` (if given), or are thrown as Error when `strict`.
   /// `name_or_file` may also be a with_laps() text, "NAME:laps=N" (a file or built-in of that
   /// exact name wins); its laps multiply `laps`.
   static Track load(const std::string& name_or_file, bool strict,
                     std::vector<std::string>* warnings = nullptr, int laps = 1);
   /// The text that makes load() walk `name_or_file` `laps` times ("NAME:laps=N"; the name
   /// itself for one lap): how `--laps N` reaches a loader that takes only a track name.
-  /// Throws UsageError ("--laps: ...") for laps outside 1..kMaxLaps.
+  /// Throws Error ("--laps: ...") for laps outside 1..kMaxLaps.
   static std::string with_laps(const std::string& name_or_file, int laps);
   /// Most laps repeat() makes: 100 laps of hurocup are 2.8 km, well past the marathon's 421.95 m.
   static constexpr int kMaxLaps = 100;
@@ -123,7 +123,7 @@ class Track {
   double lap_length_m() const { return length_m_ / laps_; }
 
   /// The same closed lap walked `laps` times in a row: one track `laps` times as long, its
-  /// gaps and markers repeated, finished at the end of the last lap. Throws UsageError
+  /// gaps and markers repeated, finished at the end of the last lap. Throws Error
   /// ("--laps: ...") for laps outside 1..kMaxLaps, for an open track (its end is not its
   /// start, heading included) or for a repeated one.
   Track repeat(int laps) const;

@@ -1,10 +1,8 @@
-# The HAL's allocation-free core part: the C3024 frame codec, CRC-16, both link protocols and
-# the C3024 ServoBus, written against hal::SerialPort and hal::Clock (no OS calls), and the
-# marathon loop over the HAL's devices that the robot and the simulator share.
+# The HAL's allocation-free core part, a leaf on math: the device interfaces, the C3024 frame
+# codec, CRC-16, both link protocols and the C3024 ServoBus, written against hal::SerialPort
+# and hal::Clock (no OS calls).
 stride_add_core_part(hal
-  DEPENDS decision gait
   SOURCES
-    marathon_loop.cpp
     c3024/crc16.cpp
     c3024/frame.cpp
     c3024/messages.cpp

@@ -33,3 +33,15 @@ add_test(NAME core_headers_no_host_dependencies
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-core-headers.sh ${PROJECT_SOURCE_DIR}/include)
 set_tests_properties(core_headers_compile_standalone core_headers_no_host_dependencies
                      PROPERTIES LABELS "core;gate")
+
+# The dependency graph (scripts/check-deps.py): no part includes a part it must not use ...
+add_test(NAME dependency_graph
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps.py ${PROJECT_SOURCE_DIR})
+# ... and the gate can fail: a tree whose HAL includes the decision is refused, naming both.
+add_test(NAME dependency_graph_rejects_canary
+         COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/check-deps.py
+                 ${CMAKE_CURRENT_SOURCE_DIR}/canary/deps)
+set_tests_properties(dependency_graph_rejects_canary PROPERTIES
+                     PASS_REGULAR_EXPRESSION "core part 'hal' includes 'stride/decision/")
+set_tests_properties(dependency_graph dependency_graph_rejects_canary PROPERTIES
+                     LABELS "core;gate")

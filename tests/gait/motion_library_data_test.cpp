@@ -6,8 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "motion_library.h"
-#include "robot_model_urdf.h"
+#include "stride/host/motion_library.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
 

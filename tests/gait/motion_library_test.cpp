@@ -1,6 +1,6 @@
-// The motion-library YAML reader/writer (tools/common/motion_library): round trips and one-line
+// The motion-library YAML reader/writer (host/motion_library): round trips and one-line
 // errors that name the file and the field.
-#include "motion_library.h"
+#include "stride/host/motion_library.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::host {
 namespace {
@@ -45,7 +45,7 @@ std::unique_ptr<gait::MotionLibrary> random_library(unsigned seed) {
 std::string error_of(const std::string& yaml) {
   try {
     parse_motion_library(yaml, "lib.yaml");
-  } catch (const UsageError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";
@@ -106,10 +106,10 @@ TEST(MotionLibrary, SaveAndLoadThroughAFile) {
   EXPECT_EQ(back->count, library->count);
   EXPECT_EQ(back->motions[2].keyframes[3].angle_rad, library->motions[2].keyframes[3].angle_rad);
   std::remove(path.c_str());
-  EXPECT_THROW(load_motion_library(path), UsageError);
+  EXPECT_THROW(load_motion_library(path), Error);
   try {
     load_motion_library(path);
-  } catch (const UsageError& e) {
+  } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), path + ": cannot open motion library");
   }
 }
@@ -209,7 +209,7 @@ TEST(MotionLibrary, FailedSaveLeavesTheOldFile) {
   broken.motions[1].duration_s = -1.0f;
   const std::string path = ::testing::TempDir() + "/stride_motion_library_keep.yaml";
   save_motion_library(path, *library);
-  EXPECT_THROW(save_motion_library(path, broken), UsageError);
+  EXPECT_THROW(save_motion_library(path, broken), Error);
   EXPECT_EQ(load_motion_library(path)->count, 3u);
   std::remove(path.c_str());
 }

@@ -1,5 +1,5 @@
 // The URDF reader against notes/hit2.md's numbers, and its one-line errors.
-#include "robot_model_urdf.h"
+#include "stride/host/robot_model_urdf.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::host {
 namespace {
@@ -24,7 +24,7 @@ std::string read(const std::string& path) {
 std::string error_of(const std::string& xml) {
   try {
     parse_robot_model_urdf(xml, "r.urdf");
-  } catch (const UsageError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "(no error)";
@@ -57,7 +57,7 @@ TEST(RobotModelUrdf, Hit2MatchesTheSpec) {
 }
 
 TEST(RobotModelUrdf, BadFilesGiveOneLine) {
-  EXPECT_THROW(load_robot_model_urdf("/nonexistent/x.urdf"), UsageError);
+  EXPECT_THROW(load_robot_model_urdf("/nonexistent/x.urdf"), Error);
   EXPECT_EQ(error_of("not xml at all"), "r.urdf: not a valid URDF (urdfdom could not parse it)");
   const std::string good = read(kUrdf);
   ASSERT_EQ(error_of(good), "(no error)");

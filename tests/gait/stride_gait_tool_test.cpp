@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "motion_library.h"
+#include "stride/host/motion_library.h"
 #include "stride/gait/basic_motions.h"
 
 namespace {

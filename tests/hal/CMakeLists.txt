@@ -5,7 +5,6 @@ stride_add_test(frame_test SOURCES frame_test.cpp LIBS stride_hal)
 stride_add_test(messages_test SOURCES messages_test.cpp LIBS stride_hal)
 stride_add_test(streaming_link_test SOURCES streaming_link_test.cpp LIBS stride_hal)
 stride_add_test(motion_code_link_test SOURCES motion_code_link_test.cpp LIBS stride_hal)
-stride_add_test(marathon_loop_test SOURCES marathon_loop_test.cpp LIBS stride_hal)
 
 # stride_hal_linux keeps the core's promises too: the same symbol gate on its archive.
 add_test(NAME hal_linux_symbols_no_heap_no_exceptions
@@ -17,11 +16,11 @@ stride_add_test(termios_serial_port_test SOURCES termios_serial_port_test.cpp
                 LIBS stride_hal_linux)
 # The termios back-end and the C3024 links against the emulator on a real pty (host only).
 stride_add_test(c3024_pty_test SOURCES c3024_pty_test.cpp
-                LIBS stride_hal_linux stride_c3024_host HOST_ONLY TIMEOUT 60)
-stride_add_test(c3024_config_test SOURCES c3024_config_test.cpp LIBS stride_c3024_host HOST_ONLY)
+                LIBS stride_hal_linux stride_c3024_emulator stride_host HOST_ONLY TIMEOUT 60)
+stride_add_test(c3024_config_test SOURCES c3024_config_test.cpp LIBS stride_host HOST_ONLY)
 # stride-robot run as a child process against the in-process emulator, on rendered frames.
 stride_add_test(stride_robot_test SOURCES stride_robot_test.cpp
-                LIBS stride_c3024_host stride_host stride_lcm_types nlohmann_json::nlohmann_json
+                LIBS stride_c3024_emulator stride_host stride_lcm_types nlohmann_json::nlohmann_json
                 HOST_ONLY TIMEOUT 90)
 if(TARGET stride_robot_test)
   target_compile_definitions(stride_robot_test PRIVATE

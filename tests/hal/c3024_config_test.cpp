@@ -1,6 +1,6 @@
 // The host loader of data/hal/c3024.yaml: the shipped file, both links, and one-line errors that
 // name the file, the section and the key.
-#include "c3024_config.h"
+#include "stride/host/c3024_config.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::host {
 namespace {
@@ -26,7 +26,7 @@ std::string write_temp(const std::string& text) {
 std::string error_of(const std::string& path, const std::string& link = "") {
   try {
     load_c3024_settings(path, link);
-  } catch (const UsageError& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";

@@ -9,7 +9,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "emulator.h"
+#include "c3024/emulator.h"
 #include "stride/hal/c3024/c3024_bus.h"
 #include "stride/hal/c3024/streaming_link.h"
 #include "stride/hal/linux/monotonic_clock.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::robot {
 namespace {
@@ -58,7 +58,7 @@ TEST_F(ImageSequenceCameraTest, RejectsBadPpm) {
   const auto message = [](const std::string& bytes) {
     try {
       (void)parse_ppm(bytes, "f.ppm");
-    } catch (const host::UsageError& e) {
+    } catch (const host::Error& e) {
       return std::string(e.what());
     }
     return std::string("no error");
@@ -165,7 +165,7 @@ TEST_F(ImageSequenceCameraTest, ErrorsNameTheFlagOrFile) {
   const auto message = [](const std::string& source) {
     try {
       ImageSequenceCamera camera(source, false, "--images");
-    } catch (const host::UsageError& e) {
+    } catch (const host::Error& e) {
       return std::string(e.what());
     }
     return std::string("no error");

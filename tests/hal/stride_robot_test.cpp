@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "emulator.h"
-#include "motion_library.h"
+#include "c3024/emulator.h"
+#include "stride/host/motion_library.h"
 #include "stride/decision_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/vision_t.hpp"

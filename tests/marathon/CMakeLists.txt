@@ -1,7 +1,2 @@
-stride_add_test(referee_test SOURCES referee_test.cpp LIBS stride_track HOST_ONLY)
-stride_add_test(marathon_test SOURCES marathon_test.cpp LIBS stride_marathon HOST_ONLY TIMEOUT 600)
-if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
-  stride_add_test(gap_crossing_test SOURCES gap_crossing_test.cpp HOST_ONLY TIMEOUT 120)
-  add_dependencies(gap_crossing_test stride-sim)
-  target_compile_definitions(gap_crossing_test PRIVATE STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
-endif()
+# The core's marathon loop over fake devices (also on armel under qemu).
+stride_add_test(marathon_loop_test SOURCES marathon_loop_test.cpp LIBS stride_marathon)

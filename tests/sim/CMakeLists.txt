@@ -13,3 +13,11 @@ if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
 endif()
 stride_add_test(marker_render_test SOURCES marker_render_test.cpp LIBS stride_render stride_host stride_vision
                 HOST_ONLY)
+# The simulated marathon: the referee, whole runs in-process and through stride-sim.
+stride_add_test(referee_test SOURCES referee_test.cpp LIBS stride_track HOST_ONLY)
+stride_add_test(marathon_test SOURCES marathon_test.cpp LIBS stride_sim_marathon HOST_ONLY TIMEOUT 600)
+if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
+  stride_add_test(gap_crossing_test SOURCES gap_crossing_test.cpp HOST_ONLY TIMEOUT 120)
+  add_dependencies(gap_crossing_test stride-sim)
+  target_compile_definitions(gap_crossing_test PRIVATE STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
+endif()

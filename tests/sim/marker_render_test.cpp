@@ -17,7 +17,7 @@
 #include <memory>
 #include <string>
 
-#include "color_config.h"
+#include "stride/host/color_config.h"
 #include "render/render.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/marker_detector.h"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace {
 
@@ -33,7 +33,7 @@ TEST(Track, CircleIsThePapersSixPointTwoMetres) {
   const LawReport laws = t.check_laws();
   ASSERT_EQ(laws.breaches.size(), 1u);
   EXPECT_NE(laws.breaches[0].find("turn radius"), std::string::npos);
-  EXPECT_THROW(Track::load("circle", true), stride::host::UsageError);
+  EXPECT_THROW(Track::load("circle", true), stride::host::Error);
   std::vector<std::string> warnings;
   EXPECT_NO_THROW(Track::load("circle", false, &warnings));
   EXPECT_EQ(warnings.size(), 1u);
@@ -86,7 +86,7 @@ void expect_error(const std::string& yaml, const std::string& what) {
   try {
     Track::from_yaml(yaml, "bad.yaml");
     FAIL() << "accepted " << what;
-  } catch (const stride::host::UsageError& e) {
+  } catch (const stride::host::Error& e) {
     EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("bad.yaml"), std::string::npos) << e.what();
   }
@@ -100,7 +100,7 @@ TEST(Track, MalformedYamlIsRefusedNamingTheField) {
   expect_error("line: {rgb: [1, 2]}\nsegments: [{straight: 1}]", "line.rgb");
   expect_error("segments: [{arc: {radius: 1}}]", "angle_deg");
   expect_error(": : :", "bad.yaml");
-  EXPECT_THROW(Track::load("/no/such/track.yaml", false), stride::host::UsageError);
+  EXPECT_THROW(Track::load("/no/such/track.yaml", false), stride::host::Error);
 }
 
 TEST(Track, LawBreachesAreFound) {
@@ -246,7 +246,7 @@ TEST(Track, BadLapsAreOneClearError) {
   const auto message = [](const std::function<void()>& f) {
     try {
       f();
-    } catch (const stride::host::UsageError& e) {
+    } catch (const stride::host::Error& e) {
       return std::string(e.what());
     }
     return std::string("(no error)");
@@ -279,7 +279,7 @@ TEST(Track, BadLapsAreOneClearError) {
 TEST(Track, BuiltinsAreKnown) {
   EXPECT_EQ(Track::builtin_names().size(), 4u);
   EXPECT_TRUE(Track::builtin("hurocup").check_laws().ok());
-  EXPECT_THROW(Track::builtin("moon"), stride::host::UsageError);
+  EXPECT_THROW(Track::builtin("moon"), stride::host::Error);
   EXPECT_TRUE(Track::builtin("straight").check_laws().ok());
 }
 

@@ -11,7 +11,7 @@
 #include <regex>
 #include <sstream>
 
-#include "cli.h"
+#include "stride/host/error.h"
 #include "stride/joints.h"
 
 namespace {
@@ -127,7 +127,7 @@ void expect_refused(const std::string& xml, const std::string& what) {
   try {
     parse_urdf(xml, "test.urdf");
     FAIL() << "accepted: " << what;
-  } catch (const stride::host::UsageError& e) {
+  } catch (const stride::host::Error& e) {
     const std::string message = e.what();
     EXPECT_NE(message.find("test.urdf"), std::string::npos) << message;
     EXPECT_NE(message.find(what), std::string::npos) << message;
@@ -173,7 +173,7 @@ TEST(UrdfLoader, RefusesWhatItCannotRepresent) {
   expect_refused(prismatic, "joint 'j'");
   expect_refused("<robot name='t'><link name='a'/><joint name='x' type='revolute'/></robot>",
                  "not a valid URDF");
-  EXPECT_THROW(load_urdf("/nonexistent/robot.urdf"), stride::host::UsageError);
+  EXPECT_THROW(load_urdf("/nonexistent/robot.urdf"), stride::host::Error);
 }
 
 TEST(UrdfLoader, UnreadableMeshBecomesAnInertiaMatchedBox) {

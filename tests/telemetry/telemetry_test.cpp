@@ -1,7 +1,7 @@
 // LCM telemetry: every channel's type round-trips over memq:// (subscribe first, handleTimeout),
 // a file:// log is read back message by message with LCM's own event-log reader, encoding
 // allocates nothing, and a bad URL is one clear error. Never a multicast address.
-#include "telemetry.h"
+#include "stride/host/telemetry.h"
 
 #include <gtest/gtest.h>
 #include <lcm/eventlog.h>
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "allocation_guard.h"
-#include "cli.h"
+#include "stride/host/error.h"
 #include "stride/decision_t.hpp"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
@@ -188,8 +188,8 @@ TEST(Telemetry, FileLogIsReadBackMessageByMessage) {
 TEST(Telemetry, BadUrlIsOneClearError) {
   try {
     Telemetry telemetry("nosuchprovider://");
-    FAIL() << "expected UsageError";
-  } catch (const UsageError& e) {
+    FAIL() << "expected Error";
+  } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("nosuchprovider://"), std::string::npos) << e.what();
   }
 }

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "color_config.h"
+#include "stride/host/color_config.h"
 #include "core_errors.h"
 #include "hsi_reference.h"
 #include "stride/vision/color_space.h"

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "color_config.h"
+#include "stride/host/color_config.h"
 
 namespace {
 

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
-#include "motion_library.h"
+#include "stride/host/cli.h"
+#include "stride/host/motion_library.h"
 #include "multibody.h"
-#include "robot_model_urdf.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
 
@@ -40,7 +40,7 @@ void generate(Options o) {
       static_cast<std::size_t>(std::lround(o.gait.preview_time_s / o.gait.control_period_s));
   if (!ok(compute_preview_gains(o.gait.control_period_s, height_m, o.gait.zmp_weight,
                                 o.gait.jerk_weight, preview_steps, gains))) {
-    throw host::UsageError("--preview-time: preview gains cannot be computed for these values");
+    throw host::Error("--preview-time: preview gains cannot be computed for these values");
   }
   auto library = std::make_unique<MotionLibrary>();
   auto scratch = std::make_unique<LibraryScratch>();
@@ -50,7 +50,7 @@ void generate(Options o) {
       build_motion_library(model, o.gait, o.library, gains, *scratch, *library, reports, failed);
   if (!ok(status)) {
     const std::string name = failed < kNumBasicMotions ? kBasicMotionNames[failed] : "?";
-    throw host::UsageError(
+    throw host::Error(
         "motion '" + name + "': " + to_string(status) +
         " (reach, a joint limit, the servo speed or the ZMP margin); use smaller steps or "
         "longer --step-time");
@@ -110,7 +110,7 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
       for (std::size_t j = 0; j < kNumJoints; ++j) {
         const float q = motion.keyframes[k].angle_rad[j];
         if (!(q >= model.lower_rad[j] && q <= model.upper_rad[j])) {
-          throw host::UsageError(library_path + ": motion '" + name + "' keyframe " +
+          throw host::Error(library_path + ": motion '" + name + "' keyframe " +
                                  std::to_string(k) + ": " + kJointNames[j] + " = " +
                                  std::to_string(q) + " rad is outside its limits");
         }
@@ -119,12 +119,12 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
     KeyframePlayer player(model, PlayerParams{});
     player.reset(motion.keyframes[0].angle_rad);
     if (!ok(player.play_now(motion))) {
-      throw host::UsageError(library_path + ": motion '" + name + "' is invalid");
+      throw host::Error(library_path + ": motion '" + name + "' is invalid");
     }
     JointArray<float> q{};
     while (player.busy()) player.tick(q);
     if (player.speed_limited_ticks() > 0) {
-      throw host::UsageError(library_path + ": motion '" + name + "' asks more than the servo " +
+      throw host::Error(library_path + ": motion '" + name + "' asks more than the servo " +
                              "speed in " + std::to_string(player.speed_limited_ticks()) + " ticks");
     }
     const Displacement& d = motion.displacement;
@@ -142,7 +142,7 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
     if (find_motion(*library, name) == nullptr) missing.push_back(name);
   }
   if (!missing.empty()) {
-    throw host::UsageError(library_path + ": missing motions " + missing.dump());
+    throw host::Error(library_path + ": missing motions " + missing.dump());
   }
   const Motion* forward = find_motion(*library, "forward");
   host::print_json({{"library", library_path},

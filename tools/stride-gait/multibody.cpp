@@ -9,7 +9,7 @@
 #include <functional>
 #include <sstream>
 
-#include "cli.h"
+#include "stride/host/error.h"
 
 namespace stride::host {
 
@@ -28,12 +28,12 @@ Eigen::Matrix4d to_matrix(const urdf::Pose& pose) {
 
 MassModel::MassModel(const std::string& urdf_path) {
   std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) throw UsageError(urdf_path + ": cannot open URDF");
+  if (!in) throw Error(urdf_path + ": cannot open URDF");
   std::ostringstream text;
   text << in.rdbuf();
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) throw UsageError(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
+  if (!model) throw Error(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
   std::function<void(const urdf::LinkConstSharedPtr&, int, const urdf::JointConstSharedPtr&)> add =
       [&](const urdf::LinkConstSharedPtr& link, int parent,
           const urdf::JointConstSharedPtr& joint) {
@@ -65,7 +65,7 @@ MassModel::MassModel(const std::string& urdf_path) {
   for (std::size_t j = 0; j < kNumJoints; ++j) {
     bool found = false;
     for (const Link& link : links_) found = found || link.joint == static_cast<int>(j);
-    if (!found) throw UsageError(urdf_path + ": joint '" + kJointNames[j] + "': missing");
+    if (!found) throw Error(urdf_path + ": joint '" + kJointNames[j] + "': missing");
   }
   for (const Link& link : links_) masses_.push_back(link.mass);
 }

@@ -16,7 +16,7 @@ namespace stride::host {
 /// The links' masses and where their centres sit, as a function of the 24 joint angles.
 class MassModel {
  public:
-  /// Reads `urdf_path`; throws UsageError when it cannot be read or a joint of joints.h is
+  /// Reads `urdf_path`; throws Error when it cannot be read or a joint of joints.h is
   /// missing.
   explicit MassModel(const std::string& urdf_path);
 

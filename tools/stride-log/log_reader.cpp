@@ -6,14 +6,14 @@
 #include <functional>
 #include <map>
 
-#include "cli.h"
+#include "stride/host/error.h"
 #include "stride/decision_t.hpp"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
 #include "stride/vision_t.hpp"
-#include "telemetry.h"
+#include "stride/host/telemetry.h"
 
 namespace stride::log {
 namespace {
@@ -141,15 +141,15 @@ const std::map<std::string, TypeColumns>& table() {
 
 std::vector<Event> read_log(const std::string& path) {
   std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (probe == nullptr) throw host::UsageError(path + ": cannot open log");
+  if (probe == nullptr) throw host::Error(path + ": cannot open log");
   unsigned char magic[4] = {};
   const std::size_t got = std::fread(magic, 1, 4, probe);
   std::fclose(probe);
   if (got != 4 || magic[0] != 0xED || magic[1] != 0xA1 || magic[2] != 0xDA || magic[3] != 0x01) {
-    throw host::UsageError(path + ": not an LCM event log (no 0xEDA1DA01 sync word at the start)");
+    throw host::Error(path + ": not an LCM event log (no 0xEDA1DA01 sync word at the start)");
   }
   lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
-  if (log == nullptr) throw host::UsageError(path + ": cannot open log");
+  if (log == nullptr) throw host::Error(path + ": cannot open log");
   std::vector<Event> events;
   while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log)) {
     Event event;

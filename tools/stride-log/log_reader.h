@@ -15,7 +15,7 @@ struct Event {
   std::vector<std::uint8_t> data;
 };
 
-/// Reads every event of `path`. Throws UsageError naming the file if it cannot be opened or is
+/// Reads every event of `path`. Throws Error naming the file if it cannot be opened or is
 /// not an LCM log (no event at all, or garbage before the first sync word).
 std::vector<Event> read_log(const std::string& path);
 

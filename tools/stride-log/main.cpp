@@ -8,12 +8,12 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "cli.h"
+#include "stride/host/cli.h"
 #include "log_reader.h"
 
 namespace {
 
-using stride::host::UsageError;
+using stride::host::Error;
 using stride::log::Event;
 
 nlohmann::json summarise(const std::string& path, const std::vector<Event>& events,
@@ -69,7 +69,7 @@ nlohmann::json summarise(const std::string& path, const std::vector<Event>& even
 std::string to_csv(const std::string& channel, const std::vector<Event>& events) {
   const auto columns = stride::log::columns_for(channel);
   if (columns.empty()) {
-    throw UsageError("--channel: '" + channel +
+    throw Error("--channel: '" + channel +
                      "' is not a stride channel (STRIDE_VISION, STRIDE_DECISION, STRIDE_PLAN, "
                      "STRIDE_SERVO_CMD, STRIDE_IMU, STRIDE_TRUTH)");
   }
@@ -83,7 +83,7 @@ std::string to_csv(const std::string& channel, const std::vector<Event>& events)
     if (e.channel != channel) continue;
     stride::log::Row row;
     if (!stride::log::decode_row(channel, e, row)) {
-      throw UsageError("event " + std::to_string(e.event_number) + " on " + channel +
+      throw Error("event " + std::to_string(e.event_number) + " on " + channel +
                        " does not decode as its stride type");
     }
     out << e.timestamp_us;
@@ -91,7 +91,7 @@ std::string to_csv(const std::string& channel, const std::vector<Event>& events)
     out << '\n';
     ++rows;
   }
-  if (rows == 0) throw UsageError("--channel: no events on " + channel + " in this log");
+  if (rows == 0) throw Error("--channel: no events on " + channel + " in this log");
   return out.str();
 }
 
@@ -179,7 +179,7 @@ void plot(const std::vector<Event>& events, const std::string& out_path) {
   }
   if (vision.points.empty() && decision.points.empty() && truth.points.empty() &&
       energy.points.empty()) {
-    throw UsageError(
+    throw Error(
         "no STRIDE_VISION, STRIDE_DECISION, STRIDE_TRUTH or STRIDE_PLAN events to plot");
   }
   cv::Mat image(620, 1000, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -188,7 +188,7 @@ void plot(const std::vector<Event>& events, const std::string& out_path) {
   draw_panel(image, {70, 330, 900, 250}, "plan energy E (method.md 7) vs log time", {energy},
              t_max);
   std::vector<unsigned char> png;
-  if (!cv::imencode(".png", image, png)) throw UsageError(out_path + ": PNG encoding failed");
+  if (!cv::imencode(".png", image, png)) throw Error(out_path + ": PNG encoding failed");
   stride::host::write_file_atomically(out_path, std::string(png.begin(), png.end()));
 }
 

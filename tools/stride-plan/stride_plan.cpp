@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "cli.h"
-#include "motion_library.h"
+#include "stride/host/cli.h"
+#include "stride/host/motion_library.h"
 #include "stride/config.h"
 #include "stride/gait/motion.h"
 #include "stride/math/se2.h"
@@ -25,7 +25,7 @@
 
 namespace {
 
-using stride::host::UsageError;
+using stride::host::Error;
 
 constexpr double kPiD = 3.14159265358979323846;
 
@@ -53,11 +53,11 @@ stride::math::Pose2 parse_goal(const std::string& text) {
   double v[3];
   if (parts.size() != 3 || !parse_number(parts[0], v[0]) || !parse_number(parts[1], v[1]) ||
       !parse_number(parts[2], v[2])) {
-    throw UsageError("--goal: expected X,Y,THETA_DEG (three finite numbers), got '" + text + "'");
+    throw Error("--goal: expected X,Y,THETA_DEG (three finite numbers), got '" + text + "'");
   }
   for (double x : v) {
     if (!std::isfinite(static_cast<float>(x))) {
-      throw UsageError("--goal: '" + text + "' is out of the range of a float");
+      throw Error("--goal: '" + text + "' is out of the range of a float");
     }
   }
   return stride::math::Pose2{static_cast<float>(v[0]), static_cast<float>(v[1]),
@@ -80,48 +80,48 @@ struct Options {
 void run(const Options& o) {
   // Flags first (cheap, and the message names the flag), then the library.
   if (o.method != "exact" && o.method != "random") {
-    throw UsageError("--method: expected exact or random, got '" + o.method + "'");
+    throw Error("--method: expected exact or random, got '" + o.method + "'");
   }
   const auto max_horizon = static_cast<long long>(stride::config::kMaxHorizon);
   if (o.horizon < 1 || o.horizon > max_horizon) {
-    throw UsageError("--horizon: must be 1.." + std::to_string(max_horizon) + ", got " +
+    throw Error("--horizon: must be 1.." + std::to_string(max_horizon) + ", got " +
                      std::to_string(o.horizon));
   }
   const stride::math::Pose2 goal = parse_goal(o.goal);
   if (!std::isfinite(static_cast<float>(o.pos_tol_m)) || o.pos_tol_m < 0.0) {
-    throw UsageError("--pos-tol: must be a number >= 0 (metres)");
+    throw Error("--pos-tol: must be a number >= 0 (metres)");
   }
   if (!std::isfinite(static_cast<float>(o.angle_tol_deg)) || o.angle_tol_deg < 0.0) {
-    throw UsageError("--angle-tol: must be a number >= 0 (degrees)");
+    throw Error("--angle-tol: must be a number >= 0 (degrees)");
   }
   if (!std::isfinite(static_cast<float>(o.angle_weight)) || o.angle_weight < 0.0) {
-    throw UsageError("--angle-weight: must be a number >= 0 (metres per radian)");
+    throw Error("--angle-weight: must be a number >= 0 (metres per radian)");
   }
   if (o.samples < 1 || o.samples > 100000000) {
-    throw UsageError("--samples: must be 1..100000000, got " + std::to_string(o.samples));
+    throw Error("--samples: must be 1..100000000, got " + std::to_string(o.samples));
   }
   if (o.max_rejections < 0 || o.max_rejections > 1000000) {
-    throw UsageError("--max-rejections: must be 0..1000000 (0: 4 x motions)");
+    throw Error("--max-rejections: must be 0..1000000 (0: 4 x motions)");
   }
 
   const std::unique_ptr<stride::gait::MotionLibrary> library =
       stride::host::load_motion_library(o.library);
-  if (library->count == 0) throw UsageError(o.library + ": motions: the library has no motion");
+  if (library->count == 0) throw Error(o.library + ": motions: the library has no motion");
   std::vector<stride::planner::BasicMotion> motions(library->count);
   for (std::size_t i = 0; i < library->count; ++i) {
     const stride::gait::Motion& m = library->motions[i];
     const std::string at =
         o.library + ": motions[" + std::to_string(i) + "] (" + m.name.data() + ")";
     if (!m.has_energy) {
-      throw UsageError(at +
+      throw Error(at +
                        ".energy: not measured (null); the planner needs every motion's "
                        "energy (measure it with stride-sim motion)");
     }
     if (!std::isfinite(m.energy) || m.energy < 0.0f) {
-      throw UsageError(at + ".energy: must be a finite number >= 0");
+      throw Error(at + ".energy: must be a finite number >= 0");
     }
     if (std::fabs(m.displacement.dtheta_rad) > stride::math::kPi) {
-      throw UsageError(at + ".displacement.dtheta_deg: must lie in [-180, 180]");
+      throw Error(at + ".displacement.dtheta_deg: must lie in [-180, 180]");
     }
     motions[i] = stride::planner::BasicMotion{m.displacement.dx_m, m.displacement.dy_m,
                                               m.displacement.dtheta_rad, m.duration_s, m.energy};
@@ -149,7 +149,7 @@ void run(const Options& o) {
   }
   const auto stop = std::chrono::steady_clock::now();
   if (!stride::ok(status)) {
-    throw UsageError(o.library + ": the planner refused the library or request (" +
+    throw Error(o.library + ": the planner refused the library or request (" +
                      std::string(stride::to_string(status)) + ")");
   }
 

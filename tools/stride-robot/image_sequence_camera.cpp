@@ -8,18 +8,18 @@
 #include <cctype>
 #include <cstring>
 
-#include "cli.h"
-#include "file_io.h"
+#include "stride/host/error.h"
+#include "stride/host/file_io.h"
 #include "stride/config.h"
 #include "stride/vision/color_table.h"
 #if STRIDE_ROBOT_WITH_OPENCV
-#include "image_io.h"
+#include "stride/host/image_io.h"
 #endif
 
 namespace stride::robot {
 namespace {
 
-using host::UsageError;
+using host::Error;
 
 std::string lower_extension(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
@@ -77,7 +77,7 @@ int header_number(const std::string& bytes, std::size_t& pos, const std::string&
   if (!next_token(bytes, pos, token) || token.size() > 6 ||
       !std::all_of(token.begin(), token.end(),
                    [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; })) {
-    throw UsageError(where + ": not a binary PPM (bad " + what + ")");
+    throw Error(where + ": not a binary PPM (bad " + what + ")");
   }
   return std::stoi(token);
 }
@@ -93,25 +93,25 @@ std::uint64_t monotonic_us() {
 
 RgbImage parse_ppm(const std::string& bytes, const std::string& where) {
   if (bytes.size() < 2 || bytes[0] != 'P' || bytes[1] != '6') {
-    throw UsageError(where + ": not a binary PPM (P6)");
+    throw Error(where + ": not a binary PPM (P6)");
   }
   std::size_t pos = 2;
   RgbImage image;
   image.width = header_number(bytes, pos, where, "width");
   image.height = header_number(bytes, pos, where, "height");
   const int maxval = header_number(bytes, pos, where, "maxval");
-  if (image.width < 1 || image.height < 1) throw UsageError(where + ": PPM of zero size");
+  if (image.width < 1 || image.height < 1) throw Error(where + ": PPM of zero size");
   if (maxval != 255) {
-    throw UsageError(where + ": PPM maxval " + std::to_string(maxval) + " (only 255 is read)");
+    throw Error(where + ": PPM maxval " + std::to_string(maxval) + " (only 255 is read)");
   }
   if (pos >= bytes.size() || std::isspace(static_cast<unsigned char>(bytes[pos])) == 0) {
-    throw UsageError(where + ": not a binary PPM (no whitespace before the pixels)");
+    throw Error(where + ": not a binary PPM (no whitespace before the pixels)");
   }
   ++pos;  // the single whitespace byte before the raster
   const std::size_t want =
       static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3u;
   if (bytes.size() - pos < want) {
-    throw UsageError(where + ": PPM truncated (" + std::to_string(bytes.size() - pos) + " of " +
+    throw Error(where + ": PPM truncated (" + std::to_string(bytes.size() - pos) + " of " +
                      std::to_string(want) + " pixel bytes)");
   }
   image.rgb.assign(bytes.begin() + static_cast<std::ptrdiff_t>(pos),
@@ -159,7 +159,7 @@ RgbImage load_frame(const std::string& path) {
   }
   return image;
 #else
-  throw UsageError(path +
+  throw Error(path +
                    ": this build reads PPM frames only (no OpenCV); convert them to binary "
                    "PPM (P6), e.g. ffmpeg -i IN.png OUT.ppm");
 #endif
@@ -172,20 +172,20 @@ std::vector<std::string> list_frames(const std::string& source, const std::strin
       if (is_frame_file(p) && !is_directory(p)) frames.push_back(p);
     }
     if (frames.empty()) {
-      throw UsageError(flag + ": " + source + ": no .ppm, .png or .jpg frames in the directory");
+      throw Error(flag + ": " + source + ": no .ppm, .png or .jpg frames in the directory");
     }
     return frames;
   }
   if (source.find_first_of("*?[") == std::string::npos) {
     struct stat st {};
     if (::stat(source.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return {source};  // one frame
-    throw UsageError(flag + ": " + source +
+    throw Error(flag + ": " + source +
                      ": no such file or directory (give a frame, a directory or a glob)");
   }
   for (const std::string& p : glob_paths(source)) {
     if (!is_directory(p)) frames.push_back(p);
   }
-  if (frames.empty()) throw UsageError(flag + ": " + source + ": no file matches");
+  if (frames.empty()) throw Error(flag + ": " + source + ": no file matches");
   return frames;
 }
 
@@ -194,14 +194,14 @@ ImageSequenceCamera::ImageSequenceCamera(const std::string& source, bool loop,
     : loop_(loop) {
   const std::vector<std::string> paths = list_frames(source, flag);
   if (paths.size() > kMaxFrames) {
-    throw UsageError(flag + ": " + source + ": " + std::to_string(paths.size()) +
+    throw Error(flag + ": " + source + ": " + std::to_string(paths.size()) +
                      " frames (at most " + std::to_string(kMaxFrames) + ")");
   }
   for (const std::string& path : paths) {
     RgbImage image = load_frame(path);
     if (image.width > static_cast<int>(config::kMaxImageWidth) ||
         image.height > static_cast<int>(config::kMaxImageHeight)) {
-      throw UsageError(path + ": " + std::to_string(image.width) + "x" +
+      throw Error(path + ": " + std::to_string(image.width) + "x" +
                        std::to_string(image.height) + " is larger than the vision's " +
                        std::to_string(config::kMaxImageWidth) + "x" +
                        std::to_string(config::kMaxImageHeight));
@@ -210,7 +210,7 @@ ImageSequenceCamera::ImageSequenceCamera(const std::string& source, bool loop,
       width_ = image.width;
       height_ = image.height;
     } else if (image.width != width_ || image.height != height_) {
-      throw UsageError(path + ": " + std::to_string(image.width) + "x" +
+      throw Error(path + ": " + std::to_string(image.width) + "x" +
                        std::to_string(image.height) + ", but " + paths.front() + " is " +
                        std::to_string(width_) + "x" + std::to_string(height_) +
                        " (one size per sequence)");

@@ -21,7 +21,7 @@ struct RgbImage {
 };
 
 /// Parses a binary PPM (P6, maxval 255, '#' comments allowed in the header). `where` names the
-/// file in errors. Throws host::UsageError ("WHERE: not a binary PPM (...)").
+/// file in errors. Throws host::Error ("WHERE: not a binary PPM (...)").
 RgbImage parse_ppm(const std::string& bytes, const std::string& where);
 
 /// A frame as binary PPM (P6) bytes: RGB24 and BGR24 as they are, YUYV converted (the core's
@@ -32,7 +32,7 @@ std::string encode_ppm(const hal::FrameBuffer& frame);
 RgbImage load_frame(const std::string& path);
 
 /// The frame files a source names: one file, a directory (its .ppm/.png/.jpg/.jpeg files,
-/// sorted by name) or a glob pattern ("frames/*.ppm", sorted). Throws UsageError naming `flag` when
+/// sorted by name) or a glob pattern ("frames/*.ppm", sorted). Throws Error naming `flag` when
 /// nothing matches.
 std::vector<std::string> list_frames(const std::string& source, const std::string& flag);
 
@@ -43,7 +43,7 @@ class ImageSequenceCamera final : public hal::Camera {
 
   /// Loads every frame of `source` up front, so a bad file is reported before the robot moves.
   /// All frames must have one size, at most config::kMaxImageWidth x kMaxImageHeight. `loop`:
-  /// start again after the last frame. Throws UsageError naming `flag` or the file.
+  /// start again after the last frame. Throws Error naming `flag` or the file.
   ImageSequenceCamera(const std::string& source, bool loop, const std::string& flag);
 
   /// Copies the next frame (RGB24) into `frame`. kCapacityExceeded if it does not fit;

@@ -1,7 +1,7 @@
 // stride-robot: the marathon on the real robot (docs/robot.md). Camera (V4L2 webcam, or an image
 // sequence for bench-top runs) -> vision -> decision + planner -> gait player -> C3024 board,
 // configured from the simulator's files, with LCM telemetry and a JSON summary on stdout.
-#include "cli.h"
+#include "stride/host/cli.h"
 #include "robot_run.h"
 
 int main(int argc, char** argv) {

@@ -14,12 +14,12 @@
 #include <thread>
 #include <vector>
 
-#include "c3024_config.h"
-#include "camera_config.h"
-#include "cli.h"
+#include "stride/host/c3024_config.h"
+#include "stride/host/camera_config.h"
+#include "stride/host/cli.h"
 #include "image_sequence_camera.h"
-#include "marathon_setup.h"
-#include "robot_model_urdf.h"
+#include "stride/host/marathon_setup.h"
+#include "stride/host/robot_model_urdf.h"
 #include "robot_telemetry.h"
 #include "stride/decision/marathon_decision.h"
 #include "stride/gait/keyframe_player.h"
@@ -27,12 +27,12 @@
 #include "stride/hal/linux/monotonic_clock.h"
 #include "stride/hal/linux/termios_serial_port.h"
 #include "stride/hal/linux/v4l2_camera.h"
-#include "stride/hal/marathon_loop.h"
+#include "stride/marathon/marathon_loop.h"
 
 namespace stride::robot {
 namespace {
 
-using host::UsageError;
+using host::Error;
 using SteadyClock = std::chrono::steady_clock;
 namespace c3024 = hal::c3024;
 
@@ -51,7 +51,7 @@ void parse_frame_size(const std::string& text, int& width, int& height) {
   if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &rest) != 3 || (x != 'x' && x != 'X') ||
       w < 16 || h < 16 || w > static_cast<int>(config::kMaxImageWidth) ||
       h > static_cast<int>(config::kMaxImageHeight) || w % 2 != 0) {
-    throw UsageError("--frame-size: '" + text + "' is not WIDTHxHEIGHT (even width, 16x16 to " +
+    throw Error("--frame-size: '" + text + "' is not WIDTHxHEIGHT (even width, 16x16 to " +
                      std::to_string(config::kMaxImageWidth) + "x" +
                      std::to_string(config::kMaxImageHeight) + ")");
   }
@@ -80,7 +80,7 @@ void open_camera(const RobotOptions& o, CameraSource& source) {
   parse_frame_size(o.frame_size, source.width, source.height);
   if (source.v4l2.open(o.camera_device.c_str(), static_cast<std::uint16_t>(source.width),
                        static_cast<std::uint16_t>(source.height)) != Status::kOk) {
-    throw UsageError("--camera: " + o.camera_device + ": " + source.v4l2.last_error() +
+    throw Error("--camera: " + o.camera_device + ": " + source.v4l2.last_error() +
                      (source.v4l2.last_errno() != 0
                           ? std::string(" (") + std::strerror(source.v4l2.last_errno()) + ")"
                           : std::string()));
@@ -101,7 +101,7 @@ void record_frame(const std::string& dir, std::int32_t number, const CameraSourc
   std::snprintf(name, sizeof name, "/frame_%05d.ppm", static_cast<int>(number));
   try {
     host::write_file_atomically(dir + name, encode_ppm(frame));
-  } catch (const UsageError& e) {
+  } catch (const Error& e) {
     std::fprintf(stderr, "stride-robot: --record: %s\n", e.what());
   }
 }
@@ -136,9 +136,9 @@ nlohmann::ordered_json link_counters(const c3024::C3024Bus& bus) {
 }  // namespace
 
 nlohmann::ordered_json run_robot(const RobotOptions& o) {
-  if (!(o.rate_hz >= 1.0 && o.rate_hz <= 200.0)) throw UsageError("--rate-hz: must be 1..200");
+  if (!(o.rate_hz >= 1.0 && o.rate_hz <= 200.0)) throw Error("--rate-hz: must be 1..200");
   if (!o.images.empty() && !o.camera_device.empty()) {
-    throw UsageError("--images: give either --camera DEVICE or --images DIR, not both");
+    throw Error("--images: give either --camera DEVICE or --images DIR, not both");
   }
   // Ctrl-C (or SIGTERM) from here on ends the run at the next tick, with its summary.
   g_stop = 0;
@@ -146,10 +146,10 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   std::signal(SIGTERM, on_signal);
   const bool replay = !o.replay_motion.empty();
   if (replay && (!o.images.empty() || !o.camera_device.empty())) {
-    throw UsageError("--motion: replays one motion without a camera (drop --camera/--images)");
+    throw Error("--motion: replays one motion without a camera (drop --camera/--images)");
   }
   if (!replay && o.images.empty() && o.camera_device.empty()) {
-    throw UsageError(
+    throw Error(
         "--camera: the marathon needs --camera DEVICE (V4L2) or --images DIR "
         "(or --motion NAME to replay one motion without a camera)");
   }
@@ -159,7 +159,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   CameraSource camera;
   if (!replay) open_camera(o, camera);
   if (!o.record_dir.empty() && !is_writable_directory(o.record_dir)) {
-    throw UsageError("--record: " + o.record_dir + ": not a writable directory");
+    throw Error("--record: " + o.record_dir + ": not a writable directory");
   }
   if (!o.summary_path.empty()) {  // an unwritable --summary is found out now, not after the run
     const std::string probe = o.summary_path + ".tmp";
@@ -167,7 +167,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
       std::fclose(f);
       std::remove(probe.c_str());
     } else {
-      throw UsageError(o.summary_path + ": cannot open for writing");
+      throw Error(o.summary_path + ": cannot open for writing");
     }
   }
   const host::C3024Settings settings = host::load_c3024_settings(o.c3024_path, o.link);
@@ -176,7 +176,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   hal::TermiosSerialPort port;
   const Status opened = port.open(device.c_str(), settings.link.baud);
   if (opened != Status::kOk) {
-    throw UsageError(device + ": cannot open serial port (" + to_string(opened) + ", " +
+    throw Error(device + ": cannot open serial port (" + to_string(opened) + ", " +
                      std::strerror(port.last_errno()) + ")");
   }
 
@@ -199,7 +199,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   if (replay) {
     std::size_t index = 0;
     if (gait::find_motion_index(*lib.motions, o.replay_motion.c_str(), index) != Status::kOk) {
-      throw UsageError("--motion: '" + o.replay_motion + "' is not in " + o.motions_path);
+      throw Error("--motion: '" + o.replay_motion + "' is not in " + o.motions_path);
     }
     replay_motion = &lib.motions->motions[index];
   }
@@ -207,7 +207,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
       lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
   const JointArray<float> pose0 = (replay ? *replay_motion : forward).keyframes[0].angle_rad;
 
-  hal::MarathonLoopConfig loop_config;
+  marathon::MarathonLoopConfig loop_config;
   auto work = std::make_unique<decision::PerceptionWork>();
   std::vector<std::uint8_t> frame_bytes;
   if (!replay) {
@@ -230,13 +230,13 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   c3024::C3024TiltSensor tilt_sensor(bus);
   const bool streaming = bus.supports_targets();
 
-  std::unique_ptr<hal::MarathonLoop> loop;
+  std::unique_ptr<marathon::MarathonLoop> loop;
   if (!replay) {
-    loop = std::make_unique<hal::MarathonLoop>(
+    loop = std::make_unique<marathon::MarathonLoop>(
         model, loop_config, *camera.camera, tilt_sensor, bus, clock,
         hal::FrameBuffer{frame_bytes.data(), frame_bytes.size()}, *work);
     if (loop->validate() != Status::kOk) {
-      throw UsageError(o.motions_path + ": the marathon loop refuses this configuration");
+      throw Error(o.motions_path + ": the marathon loop refuses this configuration");
     }
     loop->reset(pose0);
   }
@@ -252,7 +252,7 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   if (streaming) {
     const Status torque = bus.set_torque(true);
     if (torque != Status::kOk) {
-      throw UsageError(device + ": the C3024 board does not answer on the streaming link (" +
+      throw Error(device + ": the C3024 board does not answer on the streaming link (" +
                        to_string(torque) + " at " + std::to_string(settings.link.baud) +
                        " baud; check --link and the board's firmware)");
     }
@@ -292,12 +292,12 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
     sample.move_time_ms = move_ms;
     if (replay) {
       if (!replay_player.busy() && replay_player.enqueue(*replay_motion) != Status::kOk) {
-        throw UsageError(o.motions_path + ": '" + o.replay_motion + "' refused by the player");
+        throw Error(o.motions_path + ": '" + o.replay_motion + "' refused by the player");
       }
       replay_player.tick(sample.target_rad);
       sample.status = bus.set_targets(sample.target_rad, move_ms);
     } else {
-      hal::LoopTick tick;
+      marathon::LoopTick tick;
       loop->tick(static_cast<float>(t), false, tick);
       if (tick.looked && !tick.frame_ok && camera.images && camera.images->exhausted()) {
         // The sequence is over: this look saw nothing and is not kept; the tick's servo

@@ -1,11 +1,11 @@
 // stride-robot's run: the marathon on the real robot, in real time.
 //
-//   camera (V4L2 webcam, or an image sequence) -> hal::MarathonLoop (perceive_line -> decision
+//   camera (V4L2 webcam, or an image sequence) -> marathon::MarathonLoop (perceive_line -> decision
 //   and exact local planner -> keyframe player) -> C3024 board (streaming link: the player's
 //   targets every control period; motion-code link: the number of each basic motion as it
 //   starts) -> LCM telemetry, and a JSON summary at the end.
 //
-// The loop and its set-up are the simulator's (hal::MarathonLoop, tools/common/marathon_setup.h),
+// The loop and its set-up are the simulator's (marathon::MarathonLoop, host/include/stride/host/marathon_setup.h),
 // configured from the same files: motion library, colours, camera model, URDF; plus the C3024
 // link config.
 #pragma once
@@ -45,7 +45,7 @@ struct RobotOptions {
   bool keep_torque = false;   // leave the servos powered at exit (streaming link)
 };
 
-/// Runs until a stop condition and returns the summary. Throws host::UsageError (one line,
+/// Runs until a stop condition and returns the summary. Throws host::Error (one line,
 /// naming the file, flag or device) for bad configuration, devices or frames.
 nlohmann::ordered_json run_robot(const RobotOptions& options);
 

@@ -3,12 +3,12 @@
 #include <chrono>
 #include <limits>
 
-#include "cli.h"
+#include "stride/host/error.h"
 #if STRIDE_ROBOT_WITH_LCM
-#include "marathon_telemetry.h"
+#include "stride/host/marathon_telemetry.h"
 #include "stride/imu_t.hpp"
 #include "stride/servo_cmd_t.hpp"
-#include "telemetry.h"
+#include "stride/host/telemetry.h"
 #endif
 
 namespace stride::robot {
@@ -24,9 +24,9 @@ bool RobotTelemetry::enabled() { return true; }
 
 RobotTelemetry::RobotTelemetry(const std::string& url) : impl_(std::make_unique<Impl>(url)) {}
 
-void RobotTelemetry::look(std::int64_t utime, std::int32_t frame, const hal::MarathonLoop& loop,
-                          const hal::MarathonLoopConfig& config,
-                          const decision::PerceptionWork& work, const hal::LoopTick& tick) {
+void RobotTelemetry::look(std::int64_t utime, std::int32_t frame, const marathon::MarathonLoop& loop,
+                          const marathon::MarathonLoopConfig& config,
+                          const decision::PerceptionWork& work, const marathon::LoopTick& tick) {
   host::publish_look(impl_->lcm, utime, frame, loop, config, work, tick);
 }
 
@@ -75,14 +75,14 @@ bool RobotTelemetry::enabled() { return false; }
 
 RobotTelemetry::RobotTelemetry(const std::string& url) {
   if (!url.empty()) {
-    throw host::UsageError(
+    throw host::Error(
         "--lcm-url: this stride-robot was built without LCM (STRIDE_WITH_LCM=OFF)");
   }
 }
 
-void RobotTelemetry::look(std::int64_t, std::int32_t, const hal::MarathonLoop&,
-                          const hal::MarathonLoopConfig&, const decision::PerceptionWork&,
-                          const hal::LoopTick&) {}
+void RobotTelemetry::look(std::int64_t, std::int32_t, const marathon::MarathonLoop&,
+                          const marathon::MarathonLoopConfig&, const decision::PerceptionWork&,
+                          const marathon::LoopTick&) {}
 void RobotTelemetry::servo(const ServoSample&, const hal::c3024::C3024Bus&) {}
 void RobotTelemetry::imu(std::int64_t, const hal::Tilt&) {}
 std::uint64_t RobotTelemetry::published() const { return 0; }

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "stride/hal/c3024/c3024_bus.h"
-#include "stride/hal/marathon_loop.h"
+#include "stride/marathon/marathon_loop.h"
 #include "stride/hal/servo_bus.h"
 #include "stride/hal/tilt_sensor.h"
 #include "stride/joints.h"
@@ -33,7 +33,7 @@ class RobotTelemetry {
   /// The build publishes LCM telemetry (STRIDE_WITH_LCM).
   static bool enabled();
 
-  /// Opens LCM at `url` ("" = $LCM_DEFAULT_URL, else LCM's default). Throws UsageError naming
+  /// Opens LCM at `url` ("" = $LCM_DEFAULT_URL, else LCM's default). Throws Error naming
   /// the URL when LCM cannot start, and (build without LCM) when a URL is given at all.
   explicit RobotTelemetry(const std::string& url);
   ~RobotTelemetry();
@@ -41,9 +41,9 @@ class RobotTelemetry {
   RobotTelemetry& operator=(const RobotTelemetry&) = delete;
 
   /// One look of the loop (tick.looked), as frame number `frame`.
-  void look(std::int64_t utime, std::int32_t frame, const hal::MarathonLoop& loop,
-            const hal::MarathonLoopConfig& config, const decision::PerceptionWork& work,
-            const hal::LoopTick& tick);
+  void look(std::int64_t utime, std::int32_t frame, const marathon::MarathonLoop& loop,
+            const marathon::MarathonLoopConfig& config, const decision::PerceptionWork& work,
+            const marathon::LoopTick& tick);
   /// One tick's servo command with the link's counters.
   void servo(const ServoSample& sample, const hal::c3024::C3024Bus& bus);
   /// A tilt reading.

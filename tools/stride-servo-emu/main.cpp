@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <thread>
 
-#include "c3024_config.h"
-#include "cli.h"
-#include "emulator.h"
-#include "motion_library.h"
+#include "stride/host/c3024_config.h"
+#include "stride/host/cli.h"
+#include "c3024/emulator.h"
+#include "stride/host/motion_library.h"
 
 namespace {
 
@@ -136,14 +136,14 @@ int main(int argc, char** argv) {
     }
     if (baud == 0) baud = config_baud;
     if (!stride::hal::c3024::valid(stride::hal::c3024::LinkConfig{kind, baud})) {
-      throw stride::host::UsageError("--baud: " + std::to_string(baud) + " is not a standard rate");
+      throw stride::host::Error("--baud: " + std::to_string(baud) + " is not a standard rate");
     }
     if (!dead_servo.empty()) {
       for (std::size_t j = 0; j < stride::kNumJoints; ++j) {
         if (dead_servo == stride::kJointNames[j]) faults.dead_servo = static_cast<int>(j);
       }
       if (faults.dead_servo < 0) {
-        throw stride::host::UsageError("--dead-servo: '" + dead_servo + "' is not a joint name");
+        throw stride::host::Error("--dead-servo: '" + dead_servo + "' is not a joint name");
       }
     }
     stride::emu::C3024Emulator emu(kind, baud, !no_pace, faults);
@@ -158,12 +158,12 @@ int main(int argc, char** argv) {
     try {
       emu.start();
     } catch (const std::runtime_error& e) {
-      throw stride::host::UsageError(e.what());
+      throw stride::host::Error(e.what());
     }
     if (!link_path.empty()) {
       ::unlink(link_path.c_str());
       if (::symlink(emu.device_path().c_str(), link_path.c_str()) != 0) {
-        throw stride::host::UsageError("--link-path: cannot create symlink " + link_path);
+        throw stride::host::Error("--link-path: cannot create symlink " + link_path);
       }
     }
     std::signal(SIGINT, on_signal);

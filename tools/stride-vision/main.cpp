@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "camera_config.h"
-#include "cli.h"
-#include "color_config.h"
-#include "image_io.h"
+#include "stride/host/camera_config.h"
+#include "stride/host/cli.h"
+#include "stride/host/color_config.h"
+#include "stride/host/image_io.h"
 #include "stride/vision/color_space.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/goal_finder.h"
@@ -26,7 +26,7 @@
 namespace {
 
 using nlohmann::ordered_json;
-using stride::host::UsageError;
+using stride::host::Error;
 namespace sv = stride::vision;
 
 void print(const ordered_json& j) { std::cout << j.dump() << std::endl; }
@@ -65,7 +65,7 @@ Frame load_frame(const std::string& path, const std::string& yuyv_size) {
   }
   if (static_cast<std::size_t>(f.width) > stride::config::kMaxImageWidth ||
       static_cast<std::size_t>(f.height) > stride::config::kMaxImageHeight) {
-    throw UsageError(path + ": " + std::to_string(f.width) + "x" + std::to_string(f.height) +
+    throw Error(path + ": " + std::to_string(f.width) + "x" + std::to_string(f.height) +
                      " is larger than the vision's " +
                      std::to_string(stride::config::kMaxImageWidth) + "x" +
                      std::to_string(stride::config::kMaxImageHeight));
@@ -90,7 +90,7 @@ cv::Mat frame_rgb(const Frame& f) {
 sv::ColorTable build_table(const stride::host::ColorConfigFile& cfg, const std::string& path) {
   sv::ColorTable table;
   if (!ok(sv::build_color_table(cfg.config, table))) {
-    throw UsageError(path + ": colour configuration rejected by the core");
+    throw Error(path + ": colour configuration rejected by the core");
   }
   return table;
 }
@@ -116,11 +116,11 @@ sv::BlobList segment_frame(const sv::ColorTable& table, const stride::host::Colo
   auto blobs = std::make_unique<sv::BlobList>();
   const stride::Status status = sv::seed_fill(table, cfg.config, f.view, *work, *blobs);
   if (status == stride::Status::kCapacityExceeded) {
-    throw UsageError(image_path + ": too many blobs or runs for the core's capacities (" +
+    throw Error(image_path + ": too many blobs or runs for the core's capacities (" +
                      std::to_string(stride::config::kMaxBlobs) + " blobs, " +
                      std::to_string(stride::config::kMaxRuns) + " runs)");
   }
-  if (!ok(status)) throw UsageError(image_path + ": the seed fill rejected the image");
+  if (!ok(status)) throw Error(image_path + ": the seed fill rejected the image");
   return *blobs;
 }
 
@@ -360,11 +360,11 @@ Roi parse_roi(const std::string& text, const cv::Mat& image) {
   char c1 = 0, c2 = 0, c3 = 0;
   if (!(in >> r.x >> c1 >> r.y >> c2 >> r.w >> c3 >> r.h) || c1 != ',' || c2 != ',' || c3 != ',' ||
       !in.eof()) {
-    throw UsageError("--roi: expected X,Y,W,H (pixels), got '" + text + "'");
+    throw Error("--roi: expected X,Y,W,H (pixels), got '" + text + "'");
   }
   if (r.x < 0 || r.y < 0 || r.w < 1 || r.h < 1 || r.x + r.w > image.cols ||
       r.y + r.h > image.rows) {
-    throw UsageError("--roi: " + text + " does not lie inside the " + std::to_string(image.cols) +
+    throw Error("--roi: " + text + " does not lie inside the " + std::to_string(image.cols) +
                      "x" + std::to_string(image.rows) + " image");
   }
   return r;
@@ -448,7 +448,7 @@ void draw_histogram(cv::Mat& canvas, int top, const std::vector<double>& hist, c
 void run_calibrate(const std::string& image, const std::string& roi_text, const std::string& name,
                    const std::string& plot) {
   if (name.empty() || name.find_first_of(" :#{}[],\n\t") != std::string::npos) {
-    throw UsageError("--name: must be a non-empty word without spaces or YAML punctuation");
+    throw Error("--name: must be a non-empty word without spaces or YAML punctuation");
   }
   const cv::Mat rgb = stride::host::load_image_rgb(image);
   const Roi roi = parse_roi(roi_text, rgb);
@@ -514,9 +514,9 @@ void run_marker(const std::string& colors, const std::string& image) {
   sv::MarkerResult m;
   const stride::Status status = sv::detect_marker(table, cfg.config, f.view, params, *work, m);
   if (status == stride::Status::kCapacityExceeded) {
-    throw UsageError(image + ": too many blobs or runs for the core's capacities");
+    throw Error(image + ": too many blobs or runs for the core's capacities");
   }
-  if (!ok(status)) throw UsageError(image + ": the marker detector rejected the image");
+  if (!ok(status)) throw Error(image + ": the marker detector rejected the image");
   ordered_json j;
   j["found"] = m.found;
   if (m.found) {

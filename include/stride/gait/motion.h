@@ -1,6 +1,6 @@
 // A basic motion of the motion library (method.md §8): joint keyframes for all 24 joints over
 // time, the displacement it makes, its duration and its energy (method.md §7, measured later).
-// Data only, fixed capacity, no heap: the host reads and writes it (tools/common/motion_library),
+// Data only, fixed capacity, no heap: the host reads and writes it (host/motion_library),
 // the core plays it (stride/gait/keyframe_player.h) and plans with it.
 #pragma once
 

@@ -1,5 +1,5 @@
 // What the gait needs to know about the robot: leg geometry, joint and servo limits, mass and
-// centre of mass. Filled from the URDF on the host (tools/common/robot_model_urdf.h); the HIT-2
+// centre of mass. Filled from the URDF on the host (host/include/stride/host/robot_model_urdf.h); the HIT-2
 // numbers of notes/hit2.md are also here as a constexpr fixture for unit tests.
 #pragma once
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "color_config.h"
+#include "stride/host/color_config.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/seed_fill.h"
 

@@ -1,0 +1,37 @@
+# stride_host: the host library that wraps the core for the tools and the simulator: config
+# loaders (colour, camera, C3024 link), motion-library I/O, robot-model reading, marathon setup,
+# telemetry, and the tools' shared CLI and file helpers. Headers in include/stride/host/.
+#
+# The ARM cross trees build it too, for stride-robot (cmake/StrideRobotCross.cmake): there it
+# has no OpenCV (frames are PPM) and LCM only with STRIDE_WITH_LCM.
+set(host_sources
+  cli.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
+  robot_model_urdf.cpp marathon_setup.cpp)
+set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
+set(host_opencv_sources image_io.cpp)
+
+if(CMAKE_CROSSCOMPILING)
+  set(host_with_lcm ${STRIDE_WITH_LCM})
+  set(host_with_opencv OFF)
+else()
+  set(host_with_lcm ON)
+  set(host_with_opencv ON)
+endif()
+if(host_with_lcm)
+  list(APPEND host_sources ${host_lcm_sources})
+endif()
+if(host_with_opencv)
+  list(APPEND host_sources ${host_opencv_sources})
+endif()
+
+add_library(stride_host STATIC ${host_sources})
+target_include_directories(stride_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(stride_host PUBLIC stride_core yaml-cpp nlohmann_json::nlohmann_json
+                                         CLI11::CLI11 PkgConfig::URDFDOM
+                                  PRIVATE stride_warnings)
+if(host_with_lcm)
+  target_link_libraries(stride_host PUBLIC stride_lcm_types)
+endif()
+if(host_with_opencv)
+  target_link_libraries(stride_host PUBLIC stride_opencv)
+endif()

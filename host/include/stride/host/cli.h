@@ -1,0 +1,26 @@
+// What every Stride command-line tool shares: one-line errors with a non-zero exit, and JSON on
+// stdout (contracts.md: "one clear line on stderr that names the file or flag").
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "stride/host/error.h"
+
+namespace stride::host {
+
+/// Parses argv into `app` and runs the selected callbacks. Returns the process exit code: 0 on
+/// success, 1 for bad input (a host::Error or any other exception; one line "TOOL: message" on
+/// stderr), 2 for usage errors (a flag CLI11 refuses).
+int run_tool(CLI::App& app, int argc, char** argv);
+
+/// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
+void print_json(const nlohmann::json& object);
+
+/// Writes `contents` to `path` through a temporary file and a rename, so a failed write never
+/// leaves a half file over a good one. Throws Error naming the path on failure.
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace stride::host

@@ -1,0 +1,70 @@
+// Setting up the core's marathon loop (stride/marathon/marathon_loop.h) from the project's YAML
+// files: the motion library as the planner's table, the controller's intent -> motion map and
+// tuning, and the line perception. One setup for the simulator and the robot, so both walk the
+// same way.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "stride/host/color_config.h"
+#include "stride/decision/line_perception.h"
+#include "stride/gait/motion.h"
+#include "stride/marathon/marathon_loop.h"
+#include "stride/vision/camera_model.h"
+#include "stride/vision/color_table.h"
+
+namespace stride::host {
+
+/// The motions the marathon may play, as the planner's table. A motion whose energy has been
+/// measured by `stride-sim motion --update` has been walked in the simulator (which refuses to
+/// record a motion that fell): only those are played. A library with none measured is played
+/// whole, durations standing in for the energies, so the planner picks the quickest sequence.
+/// The table's displacements are the measured ones where the library has them.
+struct MarathonLibrary {
+  std::unique_ptr<gait::MotionLibrary> motions;
+  std::vector<planner::BasicMotion> table;
+  std::vector<std::size_t> library_index;  // table entry -> index in `motions`
+  bool energies = false;                   // the table's costs are measured energies
+  const gait::Motion& motion(std::int16_t entry) const {
+    return motions->motions[library_index[static_cast<std::size_t>(entry)]];
+  }
+};
+
+/// Loads `path` (Error naming it when unreadable, invalid or without playable motions).
+MarathonLibrary load_marathon_library(const std::string& path);
+
+/// The controller for `lib`: intents mapped to motions by name (turns stand in for missing
+/// curves), forward step, gap turn and search bounds from the motions' displacements, and the
+/// plan's horizon and tolerances. Error naming `path` when it has no forward motion.
+decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib, bool use_planner,
+                                                    const std::string& path);
+
+/// The line perception's colour setup, owning the colours and table the core's config points
+/// to (so it stays where it is made: held by unique_ptr).
+struct MarathonVision {
+  ColorConfigFile colors;
+  std::unique_ptr<vision::ColorTable> table;
+  decision::PerceptionConfig perception;
+};
+
+/// Builds the perception from a colour config (its "line" colour; "marker_dark" and
+/// "marker_light" when `detect_markers`), frames of `intrinsics`, and the camera's calibrated
+/// pose. Error naming the file or flag on any problem.
+std::unique_ptr<MarathonVision> make_marathon_vision(const std::string& colors_path,
+                                                     const vision::CameraIntrinsics& intrinsics,
+                                                     const vision::CameraPose& camera,
+                                                     bool detect_markers,
+                                                     const std::string& camera_path);
+
+/// The loop's configuration for `lib`, `controller` and `vision` (which must outlive it).
+/// Error naming `motions_path` when the library holds more motions than the core's table;
+/// the rest is checked by marathon::MarathonLoop::validate() once the loop is made.
+marathon::MarathonLoopConfig make_marathon_loop_config(const MarathonLibrary& lib,
+                                                  const decision::ControllerConfig& controller,
+                                                  const MarathonVision& vision,
+                                                  float control_period_s,
+                                                  const std::string& motions_path);
+
+}  // namespace stride::host

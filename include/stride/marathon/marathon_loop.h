@@ -1,0 +1,136 @@
+// The marathon's control loop (paper §3.4, Figure 10) over the HAL's devices, the one loop both
+// the robot (V4L2 camera, C3024 servos) and the simulator (rendered camera, ODE servos) run:
+// every control period the keyframe player's targets go to the servo bus; when the motion being
+// played nears its end, the camera is read, the line perceived, the decision and the planner
+// choose the next motion, and the player queues it so it follows without a stop; while it plays,
+// the camera is also watched for gap markers. The loop reports what it saw and chose each tick;
+// the application publishes that as telemetry.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "stride/config.h"
+#include "stride/decision/line_perception.h"
+#include "stride/decision/marathon_controller.h"
+#include "stride/gait/keyframe_player.h"
+#include "stride/gait/motion.h"
+#include "stride/gait/robot_model.h"
+#include "stride/hal/camera.h"
+#include "stride/hal/clock.h"
+#include "stride/hal/servo_bus.h"
+#include "stride/hal/tilt_sensor.h"
+#include "stride/planner/local_planner.h"
+#include "stride/status.h"
+
+namespace stride::marathon {
+
+/// Constant configuration of the loop; every pointer outlives the loop.
+struct MarathonLoopConfig {
+  decision::ControllerConfig controller{};
+  decision::PerceptionConfig perception{};
+  /// The planner's view of the playable motions; entry k is played as motions[k].
+  planner::MotionTable table{};
+  std::array<const gait::Motion*, config::kMaxMotions> motions{};
+  gait::PlayerParams player{};
+  /// Look this long before the playing motion ends (its final double support, when the feet
+  /// are down) and queue the next motion, so it follows without a stop and the decision's
+  /// computing time is hidden. 0: look only once the motion has ended and settle_s has passed
+  /// (the default: in the simulator the HIT-2's motions need the rest; see README).
+  float look_ahead_s = 0.0f;
+  /// When idle (at the start, or after a motion), stand this long before looking.
+  float settle_s = 0.3f;
+  /// While a motion plays, look this often for a gap's arrow marker (0: never). A long motion
+  /// walks farther than the camera sees ahead, past a marker the look before it could not see
+  /// yet; one seen on the way is handed to the next decision, carried to where the robot is.
+  float watch_period_s = 0.25f;
+  /// On-line tilt correction of the player's targets (gains 0: off).
+  gait::TiltCorrection tilt_correction{0.0f, 0.0f, 0.08f};
+};
+
+/// What one tick did.
+struct LoopTick {
+  bool looked = false;  // a frame was read and a decision made this tick
+  /// When looked: whether the camera gave a frame (false: the decision ran on "no line").
+  bool frame_ok = false;
+  decision::Perception seen{};      // when looked or watched
+  std::uint64_t perception_us = 0;  // when looked or watched: perceive_line's time (loop's clock)
+  decision::ControllerStep step{};  // when looked
+  /// When looked: the marker the decision was given, this frame's or, when it shows none, one
+  /// watched for while the last motion played (distance carried to now; found: false if none).
+  decision::MarkerCue marker{};
+  bool watched = false;  // a frame was read this tick to watch for a marker while walking
+  hal::Tilt tilt{};      // when looked: the tilt the decision was given
+  bool queued = false;   // when looked: step.motion was queued
+  bool stopped = false;  // the decision stands the robot still for good
+  JointArray<float> targets_rad{};  // what went to the servo bus
+  /// Status of the perception (kOk when looked and fine), the plan (a planner error falls
+  /// back to the intent's motion), and the servo bus write.
+  Status perception_status = Status::kOk;
+  Status plan_status = Status::kOk;
+  Status servo_status = Status::kOk;
+};
+
+/// The loop. No heap: the frame memory and the perception's work are the caller's.
+class MarathonLoop {
+ public:
+  /// `clock` times the perception (a wall clock, also in the simulator).
+  MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config, hal::Camera& camera,
+               hal::TiltSensor& tilt_sensor, hal::ServoBus& servos, const hal::Clock& clock, hal::FrameBuffer frame,
+               decision::PerceptionWork& work);
+
+  /// Checks the configuration: controller against the table, perception, every table entry's
+  /// motion set and valid for the player, non-negative times. kInvalidArgument otherwise.
+  Status validate() const;
+
+  /// Starts from standing at `pose_rad` (the servos' present positions).
+  void reset(const JointArray<float>& pose_rad);
+
+  /// One control period at `time_s` (monotonic, seconds). `finish_crossed`: the finish line
+  /// has been seen crossed (the decision's step 8). Writes the player's targets to the servo
+  /// bus even after the decision has stopped (holding the last pose).
+  void tick(float time_s, bool finish_crossed, LoopTick& out);
+
+  const decision::MarathonState& state() const { return state_; }
+  const gait::KeyframePlayer& player() const { return player_; }
+  /// The decision stands the robot still for good (finished, fallen or lost).
+  bool stopped() const { return stopped_; }
+  /// Cycles (looks) so far.
+  std::uint32_t cycles() const { return cycles_; }
+
+ private:
+  bool time_to_look(float time_s);
+  void look(bool finish_crossed, LoopTick& out);
+  void watch(float time_s, LoopTick& out);
+  // Reads a frame and perceives it into out.seen; false when there is no usable frame.
+  bool perceive(LoopTick& out);
+  // How far the playing motion has still to take the robot forward (0 when none plays).
+  float remaining_forward_m() const;
+
+  const gait::RobotModel& model_;
+  const MarathonLoopConfig& config_;
+  hal::Camera& camera_;
+  hal::TiltSensor& tilt_sensor_;
+  hal::ServoBus& servos_;
+  const hal::Clock& clock_;
+  hal::FrameBuffer frame_;
+  decision::PerceptionWork& work_;
+  gait::KeyframePlayer player_;
+  decision::MarathonState state_{};
+  // player_.motions_completed() when the playing motion's successor was chosen; a new value
+  // means a new motion is playing.
+  std::size_t looked_during_ = kNotLooked;
+  static constexpr std::size_t kNotLooked = ~std::size_t{0};
+  float idle_since_s_ = -1.0f;
+  float watched_at_s_ = -1.0f;             // last watch's time (-1: none in this motion) ...
+  std::size_t watch_motion_ = kNotLooked;  // ... and its motion (motions_completed())
+  // The last marker watched for since the last look, its distance carried to the end of the
+  // motion it was seen in, and that motion (motions_completed()).
+  decision::MarkerCue watched_marker_{};
+  std::size_t watched_during_ = kNotLooked;
+  bool stopped_ = false;
+  std::uint32_t cycles_ = 0;
+};
+
+}  // namespace stride::marathon

@@ -1,0 +1,168 @@
+#include "stride/marathon/marathon_loop.h"
+
+#include <cmath>
+
+namespace stride::marathon {
+namespace {
+
+bool to_vision_format(hal::PixelFormat format, vision::PixelFormat& out) {
+  switch (format) {
+    case hal::PixelFormat::kRgb24: out = vision::PixelFormat::kRgb24; return true;
+    case hal::PixelFormat::kBgr24: out = vision::PixelFormat::kBgr24; return true;
+    case hal::PixelFormat::kYuyv: out = vision::PixelFormat::kYuyv; return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config,
+                           hal::Camera& camera, hal::TiltSensor& tilt_sensor, hal::ServoBus& servos,
+                           const hal::Clock& clock, hal::FrameBuffer frame, decision::PerceptionWork& work)
+    : model_(model),
+      config_(config),
+      camera_(camera),
+      tilt_sensor_(tilt_sensor),
+      servos_(servos),
+      clock_(clock),
+      frame_(frame),
+      work_(work),
+      player_(model, config.player) {}
+
+Status MarathonLoop::validate() const {
+  const bool times_ok = std::isfinite(config_.look_ahead_s) && config_.look_ahead_s >= 0.0f &&
+                        std::isfinite(config_.settle_s) && config_.settle_s >= 0.0f &&
+                        std::isfinite(config_.watch_period_s) && config_.watch_period_s >= 0.0f;
+  if (!times_ok || frame_.data == nullptr) {
+    return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+  }
+  if (decision::validate(config_.controller, config_.table) != Status::kOk ||
+      decision::validate(config_.perception) != Status::kOk) {
+    return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+  }
+  for (std::size_t k = 0; k < config_.table.count; ++k) {
+    if (config_.motions[k] == nullptr || !ok(gait::validate(*config_.motions[k]))) {
+      return report_error(Status::kInvalidArgument, "marathon_loop.validate");
+    }
+  }
+  return Status::kOk;
+}
+
+void MarathonLoop::reset(const JointArray<float>& pose_rad) {
+  player_.reset(pose_rad);
+  state_ = decision::MarathonState{};
+  looked_during_ = kNotLooked;
+  idle_since_s_ = -1.0f;
+  stopped_ = false;
+  cycles_ = 0;
+  watched_at_s_ = -1.0f;
+  watch_motion_ = kNotLooked;
+  watched_marker_ = decision::MarkerCue{};
+  watched_during_ = kNotLooked;
+}
+
+float MarathonLoop::remaining_forward_m() const {
+  const gait::Motion* playing = player_.current();
+  if (playing == nullptr || !(playing->duration_s > 0.0f)) return 0.0f;
+  const float left = 1.0f - player_.motion_time_s() / playing->duration_s;
+  return playing->displacement.dx_m * (left > 0.0f ? left : 0.0f);
+}
+
+bool MarathonLoop::perceive(LoopTick& out) {
+  out.seen = decision::Perception{};
+  hal::FrameBuffer frame = frame_;
+  vision::PixelFormat format = vision::PixelFormat::kRgb24;
+  if (camera_.grab(frame) != Status::kOk || !to_vision_format(frame.format, format)) return false;
+  const vision::ImageView view{frame.data, frame.width, frame.height,
+                               static_cast<int>(row_bytes(frame.format, frame.width)), format};
+  const std::uint64_t start_us = clock_.now_us();
+  out.perception_status = decision::perceive_line(config_.perception, view, work_, out.seen);
+  out.perception_us = clock_.now_us() - start_us;
+  if (out.perception_status != Status::kOk) out.seen = decision::Perception{};
+  return true;
+}
+
+void MarathonLoop::watch(float time_s, LoopTick& out) {
+  if (stopped_ || !(config_.watch_period_s > 0.0f) || !config_.perception.detect_markers ||
+      player_.current() == nullptr) {
+    return;
+  }
+  if (watch_motion_ != player_.motions_completed()) {  // a new motion: watch from its start
+    watch_motion_ = player_.motions_completed();
+    watched_at_s_ = -1.0f;
+  }
+  if (watched_at_s_ >= 0.0f && time_s - watched_at_s_ < config_.watch_period_s - 1e-4f) return;
+  watched_at_s_ = time_s;
+  out.watched = true;
+  if (!perceive(out) || !out.seen.marker.found) return;
+  watched_marker_ = out.seen.marker;
+  watched_marker_.distance_m -= remaining_forward_m();  // where it will be at the motion's end
+  watched_during_ = player_.motions_completed();
+}
+
+bool MarathonLoop::time_to_look(float time_s) {
+  if (stopped_) return false;
+  const gait::Motion* playing = player_.current();
+  if (playing != nullptr) {
+    idle_since_s_ = -1.0f;
+    if (looked_during_ == player_.motions_completed()) return false;
+    return playing->duration_s - player_.motion_time_s() <= config_.look_ahead_s + 1e-4f;
+  }
+  if (idle_since_s_ < 0.0f) idle_since_s_ = time_s;
+  return time_s - idle_since_s_ >= config_.settle_s - 1e-4f;
+}
+
+void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
+  out.looked = true;
+  out.frame_ok = perceive(out);
+  out.marker = out.seen.marker;
+  if (!out.marker.found && watched_marker_.found) {
+    // Seen while walking: it has come nearer by what the motion walked since (its motion may
+    // still be playing when the loop looks ahead).
+    out.marker = watched_marker_;
+    if (watched_during_ == player_.motions_completed()) {
+      out.marker.distance_m += remaining_forward_m();
+    }
+  }
+  watched_marker_ = decision::MarkerCue{};
+  if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = hal::Tilt{};
+  const decision::TiltCue tilt_cue{out.tilt.roll_rad, out.tilt.pitch_rad};
+  out.plan_status = decision::control_step(config_.controller, config_.table, state_, out.seen.line,
+                                           out.marker, tilt_cue, finish_crossed, out.step);
+  ++cycles_;
+  looked_during_ = player_.current() != nullptr ? player_.motions_completed() : kNotLooked;
+  idle_since_s_ = -1.0f;
+  if (out.step.motion == decision::kNoMotion) {
+    stopped_ = true;
+    return;
+  }
+  const auto entry = static_cast<std::size_t>(out.step.motion);
+  out.queued = entry < config_.table.count && config_.motions[entry] != nullptr &&
+               player_.enqueue(*config_.motions[entry]) == Status::kOk;
+  // A motion the player refuses cannot be walked: stand rather than guess.
+  if (!out.queued) stopped_ = true;
+}
+
+void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
+  out = LoopTick{};
+  if (time_to_look(time_s)) {
+    look(finish_crossed, out);
+  } else {
+    watch(time_s, out);
+  }
+  out.stopped = stopped_;
+  player_.tick(out.targets_rad);
+  const bool correcting =
+      config_.tilt_correction.gain_pitch != 0.0f || config_.tilt_correction.gain_roll != 0.0f;
+  hal::Tilt balance;
+  if (correcting && tilt_sensor_.read(balance) == Status::kOk) {
+    std::size_t limited = 0;
+    (void)gait::apply_tilt_correction(model_, config_.tilt_correction, balance.pitch_rad,
+                                      balance.roll_rad, out.targets_rad, limited);
+  }
+  const auto move_ms =
+      static_cast<std::uint16_t>(std::lround(config_.player.control_period_s * 1000.0f));
+  out.servo_status = servos_.set_targets(out.targets_rad, move_ms);
+}
+
+}  // namespace stride::marathon

@@ -1,0 +1,335 @@
+// The marathon loop over fake devices: when it looks (after settling when idle, or ahead of a
+// motion's end so the next follows without a stop), what it hands the servo bus, and how it
+// stops. The camera paints a straight line ahead, so the decision walks forward.
+#include "stride/marathon/marathon_loop.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+
+#include "core_errors.h"
+
+namespace stride::marathon {
+namespace {
+
+using hal::Camera;
+using hal::FrameBuffer;
+using hal::ServoBus;
+using hal::TiltSensor;
+
+constexpr float kPi = 3.14159265f;
+constexpr float kPeriodS = 0.01f;
+constexpr int kWidth = 160, kHeight = 120;
+
+// Inside a forward arrow marker's unit square (u across, v down the image): its light arrow.
+bool in_up_arrow(float u, float v) {
+  if (v >= 0.15f && v <= 0.45f && std::fabs(u - 0.5f) <= 0.28f * (v - 0.15f) / 0.3f) return true;
+  return v > 0.45f && v <= 0.85f && std::fabs(u - 0.5f) <= 0.09f;
+}
+
+// A grey floor with a red band down the image's middle: seen from a camera with no roll or
+// yaw, a line straight ahead of the robot. `fail` makes grab() refuse; grab number
+// `marker_on_grab` also shows a forward arrow marker (a dark square) left of the line.
+class FakeCamera : public Camera {
+ public:
+  Status grab(FrameBuffer& frame) override {
+    ++grabs;
+    if (fail) return Status::kIoError;
+    const std::size_t bytes = static_cast<std::size_t>(kWidth * kHeight * 3);
+    if (frame.capacity_bytes < bytes) return Status::kCapacityExceeded;
+    for (int v = 0; v < kHeight; ++v) {
+      for (int u = 0; u < kWidth; ++u) {
+        std::uint8_t* px = frame.data + (v * kWidth + u) * 3;
+        const bool line = u >= kWidth / 2 - 6 && u <= kWidth / 2 + 5;
+        px[0] = line ? 200 : 150;
+        px[1] = line ? 30 : 150;
+        px[2] = line ? 35 : 145;
+        const float mu = static_cast<float>(u - 3) / 70.0f, mv = static_cast<float>(v - 10) / 70.0f;
+        if (grabs == marker_on_grab && mu >= 0.0f && mu <= 1.0f && mv >= 0.0f && mv <= 1.0f) {
+          px[0] = px[1] = px[2] = in_up_arrow(mu, mv) ? 214 : 36;
+        }
+      }
+    }
+    frame.width = kWidth;
+    frame.height = kHeight;
+    frame.format = PixelFormat::kRgb24;
+    return Status::kOk;
+  }
+  bool fail = false;
+  int grabs = 0;
+  int marker_on_grab = 0;
+};
+
+class FakeTilt : public TiltSensor {
+ public:
+  Status read(Tilt& tilt) override {
+    tilt = value;
+    return Status::kOk;
+  }
+  Tilt value{};
+};
+
+class FakeServos : public ServoBus {
+ public:
+  Status set_targets(const JointArray<float>& target_rad, std::uint16_t move_time_ms) override {
+    last = target_rad;
+    last_move_ms = move_time_ms;
+    ++writes;
+    return Status::kOk;
+  }
+  Status read_status(JointArray<ServoStatus>&) override { return Status::kOk; }
+  Status set_torque(bool) override { return Status::kOk; }
+  JointArray<float> last{};
+  std::uint16_t last_move_ms = 0;
+  int writes = 0;
+};
+
+class FakeClock : public Clock {
+ public:
+  std::uint64_t now_us() const override { return us += 7; }
+  mutable std::uint64_t us = 0;
+};
+
+// A motion of `duration_s` that bends the left knee and back, with a displacement.
+gait::Motion make_motion(const char* name, float duration_s, float dx_m, float dtheta_rad) {
+  gait::Motion m;
+  EXPECT_EQ(gait::set_name(m.name, name), Status::kOk);
+  m.duration_s = duration_s;
+  m.displacement = {dx_m, 0.0f, dtheta_rad};
+  gait::Keyframe k;
+  EXPECT_EQ(gait::add_keyframe(m, k), Status::kOk);
+  k.time_s = duration_s / 2.0f;
+  k.angle_rad[static_cast<std::size_t>(Joint::kLeftKnee)] = 0.3f;
+  EXPECT_EQ(gait::add_keyframe(m, k), Status::kOk);
+  k.time_s = duration_s;
+  k.angle_rad[static_cast<std::size_t>(Joint::kLeftKnee)] = 0.0f;
+  EXPECT_EQ(gait::add_keyframe(m, k), Status::kOk);
+  return m;
+}
+
+class MarathonLoopTest : public test::CoreTest {
+ protected:
+  void SetUp() override {
+    test::CoreTest::SetUp();
+    colors_.color_count = 1;
+    colors_.colors[0].seed = {245, 5, 120, 255, 40, 255};
+    colors_.colors[0].grow = {235, 12, 80, 255, 30, 255};
+    // The marker's dark square and light arrow, as the marker detector's own test has them.
+    colors_.colors[1] = {vision::HsiBox{0, 255, 0, 30, 0, 55}, vision::HsiBox{0, 255, 0, 45, 0, 75},
+                         vision::ColorKind::kAchromatic, false, 0};
+    colors_.colors[2] = {vision::HsiBox{0, 255, 0, 20, 178, 255},
+                         vision::HsiBox{0, 255, 0, 30, 160, 255}, vision::ColorKind::kAchromatic,
+                         true, 600};
+    colors_.color_count = 3;
+    vision::set_paper_lambda_table(colors_);
+    ASSERT_EQ(vision::build_color_table(colors_, table_), Status::kOk);
+    decision::PerceptionConfig& p = config_.perception;
+    p.marker.dark_color = 1;
+    p.marker.light_color = 2;
+    p.table = &table_;
+    p.colors = &colors_;
+    p.intrinsics.width_px = kWidth;
+    p.intrinsics.height_px = kHeight;
+    p.intrinsics.fx_px = p.intrinsics.fy_px = 140.0f;
+    p.intrinsics.cx_px = 79.5f;
+    p.intrinsics.cy_px = 59.5f;
+    p.camera = vision::make_camera_pose(0.0f, 0.0f, 0.40f, 0.0f, 35.0f * kPi / 180.0f, 0.0f);
+
+    motions_ = {make_motion("forward", 0.6f, 0.06f, 0.0f),
+                make_motion("turn_left", 0.5f, 0.0f, 0.3f),
+                make_motion("turn_right", 0.5f, 0.0f, -0.3f)};
+    for (std::size_t k = 0; k < motions_.size(); ++k) {
+      const gait::Motion& m = motions_[k];
+      table_entries_[k] = {m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
+                           m.duration_s, m.duration_s};
+      config_.motions[k] = &motions_[k];
+    }
+    config_.table = planner::MotionTable{table_entries_.data(), motions_.size()};
+    decision::ControllerConfig& c = config_.controller;
+    c.use_planner = false;
+    c.intent_motion.fill(decision::kNoMotion);
+    c.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)] = 0;
+    c.intent_motion[static_cast<std::size_t>(decision::Intent::kTurnLeft)] = 1;
+    c.intent_motion[static_cast<std::size_t>(decision::Intent::kTurnRight)] = 2;
+    c.intent_motion[static_cast<std::size_t>(decision::Intent::kCurveLeft)] = 1;
+    c.intent_motion[static_cast<std::size_t>(decision::Intent::kCurveRight)] = 2;
+    config_.player.control_period_s = kPeriodS;
+  }
+
+  MarathonLoop make_loop() {
+    return MarathonLoop(model_, config_, camera_, tilt_, servos_, clock_,
+                        FrameBuffer{frame_.data(), frame_.size()}, work_);
+  }
+
+  // Runs `ticks` periods; returns the ticks at which the loop looked.
+  std::size_t run(MarathonLoop& loop, int ticks, bool finish, std::array<int, 64>& looked_at) {
+    std::size_t looks = 0;
+    for (int i = 0; i < ticks; ++i) {
+      LoopTick tick;
+      loop.tick(static_cast<float>(i) * kPeriodS, finish, tick);
+      if (tick.looked && looks < looked_at.size()) looked_at[looks++] = i;
+      last_ = tick;
+    }
+    return looks;
+  }
+
+  const gait::RobotModel model_ = gait::hit2_fixture();
+  vision::ColorConfig colors_;
+  vision::ColorTable table_;
+  std::array<gait::Motion, 3> motions_;
+  std::array<planner::BasicMotion, 3> table_entries_{};
+  MarathonLoopConfig config_;
+  FakeCamera camera_;
+  FakeTilt tilt_;
+  FakeServos servos_;
+  FakeClock clock_;
+  std::array<std::uint8_t, kWidth * kHeight * 3> frame_{};
+  static decision::PerceptionWork work_;
+  LoopTick last_;
+};
+
+decision::PerceptionWork MarathonLoopTest::work_;
+
+TEST_F(MarathonLoopTest, IdleItSettlesThenLooksAndWalksForwardOnAStraightLine) {
+  config_.settle_s = 0.2f;
+  MarathonLoop loop = make_loop();
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  for (int i = 0; i < 40 && !tick.looked; ++i)
+    loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+  ASSERT_TRUE(tick.looked);
+  EXPECT_TRUE(tick.frame_ok);
+  EXPECT_TRUE(tick.seen.line.found);
+  EXPECT_NEAR(tick.seen.line.offset_m, 0.0f, 0.02f);
+  EXPECT_EQ(tick.step.motion, 0);  // forward
+  EXPECT_TRUE(tick.queued);
+  EXPECT_GT(tick.perception_us, 0u);
+  EXPECT_EQ(camera_.grabs, 1);
+  EXPECT_EQ(servos_.last_move_ms, 10);
+}
+
+TEST_F(MarathonLoopTest, WithoutLookAheadEachMotionEndsInARestOfSettleSeconds) {
+  config_.settle_s = 0.2f;
+  config_.look_ahead_s = 0.0f;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  std::array<int, 64> at{};
+  const std::size_t looks = run(loop, 300, false, at);
+  ASSERT_GE(looks, 3u);
+  // Settle (20 ticks), then a 0.6 s motion (60 ticks), settle again: looks 80 ticks apart.
+  for (std::size_t k = 1; k < looks; ++k) EXPECT_NEAR(at[k] - at[k - 1], 80, 2) << k;
+}
+
+TEST_F(MarathonLoopTest, WithLookAheadTheNextMotionIsQueuedBeforeTheCurrentEnds) {
+  config_.settle_s = 0.2f;
+  config_.look_ahead_s = 0.15f;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  std::array<int, 64> at{};
+  const std::size_t looks = run(loop, 300, false, at);
+  ASSERT_GE(looks, 4u);
+  // One look per motion, each 0.15 s before its end: looks a motion's length apart, the player
+  // never idle in between.
+  for (std::size_t k = 2; k < looks; ++k) EXPECT_NEAR(at[k] - at[k - 1], 60, 2) << k;
+  EXPECT_TRUE(loop.player().busy());
+  EXPECT_EQ(servos_.writes, 300);
+}
+
+TEST_F(MarathonLoopTest, TheFinishStopsItAndTheServosHoldTheLastPose) {
+  config_.settle_s = 0.1f;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  std::array<int, 64> at{};
+  EXPECT_EQ(run(loop, 50, true, at), 1u);
+  EXPECT_TRUE(loop.stopped());
+  EXPECT_TRUE(last_.stopped);
+  EXPECT_EQ(loop.state().mode, decision::Mode::kFinished);
+  EXPECT_EQ(servos_.writes, 50);
+  EXPECT_FLOAT_EQ(servos_.last[static_cast<std::size_t>(Joint::kLeftKnee)], 0.0f);
+}
+
+TEST_F(MarathonLoopTest, ACameraThatFailsIsNoLineNotACrash) {
+  camera_.fail = true;
+  config_.settle_s = 0.0f;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  loop.tick(0.0f, false, tick);
+  ASSERT_TRUE(tick.looked);
+  EXPECT_FALSE(tick.frame_ok);
+  EXPECT_FALSE(tick.seen.line.found);
+  EXPECT_EQ(tick.perception_us, 0u);
+}
+
+// A marker seen only while the robot walked (a long motion can walk past one the look before
+// could not see yet) reaches the next decision, nearer by what the motion walked after it.
+TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
+  config_.settle_s = 0.2f;
+  config_.watch_period_s = 0.25f;
+  config_.perception.detect_markers = true;
+  camera_.marker_on_grab = 3;  // the second watch of the first motion
+  MarathonLoop loop = make_loop();
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  int looks = 0, watches = 0;
+  for (int i = 0; i < 200 && looks < 2; ++i) {
+    loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+    looks += tick.looked ? 1 : 0;
+    watches += tick.watched ? 1 : 0;
+  }
+  ASSERT_EQ(looks, 2);
+  EXPECT_EQ(watches, 3) << "at the 0.6 s motion's start, 0.25 s and 0.5 s into it";
+  EXPECT_FALSE(tick.seen.marker.found) << "the look's own frame shows none";
+  ASSERT_TRUE(tick.marker.found);
+  EXPECT_EQ(tick.marker.direction, decision::MarkerDirection::kForward);
+  // Where that frame put it, less what the 0.06 m motion still walked after 0.25 s of its 0.6.
+  camera_.grabs = 2;
+  FrameBuffer frame{frame_.data(), frame_.size()};
+  ASSERT_EQ(camera_.grab(frame), Status::kOk);
+  const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
+                               vision::PixelFormat::kRgb24};
+  decision::Perception seen;
+  ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+  ASSERT_TRUE(seen.marker.found);
+  EXPECT_NEAR(tick.marker.distance_m, seen.marker.distance_m - 0.06f * (1.0f - 0.25f / 0.6f),
+              0.004f);
+  EXPECT_EQ(loop.state().marker, decision::MarkerDirection::kForward) << "the decision took it";
+}
+
+TEST_F(MarathonLoopTest, WithoutWatchingTheCameraIsReadOnlyToLook) {
+  config_.settle_s = 0.2f;
+  config_.watch_period_s = 0.0f;
+  config_.perception.detect_markers = true;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  std::array<int, 64> at{};
+  const std::size_t looks = run(loop, 300, false, at);
+  EXPECT_EQ(static_cast<std::size_t>(camera_.grabs), looks);
+}
+
+TEST_F(MarathonLoopTest, ValidateRefusesMissingMotionsAndNegativeTimes) {
+  config_.motions[1] = nullptr;
+  {
+    MarathonLoop loop = make_loop();
+    expect_core_error(Status::kInvalidArgument);
+    EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+  }
+  config_.motions[1] = &motions_[1];
+  config_.look_ahead_s = -0.1f;
+  {
+    MarathonLoop loop = make_loop();
+    expect_core_error(Status::kInvalidArgument);
+    EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+  }
+  config_.look_ahead_s = 0.0f;
+  config_.watch_period_s = -0.25f;
+  MarathonLoop loop = make_loop();
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace stride::marathon

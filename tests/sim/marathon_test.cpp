@@ -1,0 +1,51 @@
+// The whole marathon loop in the simulator (issue 8) on a short course: camera -> vision ->
+// decision -> planner -> gait -> HAL -> ODE, judged by the referee's ground truth.
+#include "marathon/marathon.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "stride/host/error.h"
+
+namespace stride::sim {
+namespace {
+
+MarathonOptions options_for(const std::string& track) {
+  MarathonOptions o;
+  o.track = track;
+  o.robot = STRIDE_SOURCE_DIR "/data/robots/hit2.urdf";
+  o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
+  o.colors = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
+  o.camera = STRIDE_SOURCE_DIR "/data/cameras/pro5000.yaml";
+  o.out_dir = ::testing::TempDir();
+  o.lcm_url = "memq://";
+  o.max_seconds = 60.0;
+  return o;
+}
+
+TEST(Marathon, ShortStraightIsFinishedOnTheLineWithoutAFall) {
+  const MarathonResult r =
+      run_marathon(options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml"));
+  EXPECT_TRUE(r.finished) << "along " << r.distance_m << " m in " << r.time_s << " s, mode "
+                          << r.end_mode;
+  EXPECT_EQ(r.falls, 0);
+  EXPECT_LT(r.max_deviation_m, 0.25);
+  EXPECT_FALSE(r.left_track);
+  EXPECT_GT(r.steps, 0);
+  EXPECT_GT(r.energy, 0.0);
+  EXPECT_FALSE(r.path.empty());
+}
+
+TEST(Marathon, AnUnknownTrackIsABadInputNotACrash) {
+  EXPECT_THROW(run_marathon(options_for("no-such-track")), host::Error);
+}
+
+TEST(Marathon, AMissingMotionLibraryIsABadInput) {
+  MarathonOptions o = options_for("straight");
+  o.motions = "/nonexistent/motions.yaml";
+  EXPECT_THROW(run_marathon(o), host::Error);
+}
+
+}  // namespace
+}  // namespace stride::sim
