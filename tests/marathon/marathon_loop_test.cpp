@@ -14,8 +14,12 @@ namespace stride::marathon {
 namespace {
 
 using hal::Camera;
+using hal::Clock;
 using hal::FrameBuffer;
+using hal::PixelFormat;
 using hal::ServoBus;
+using hal::ServoStatus;
+using hal::Tilt;
 using hal::TiltSensor;
 
 constexpr float kPi = 3.14159265f;
