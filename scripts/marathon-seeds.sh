@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The marathon on a track for light seeds 0-9 (issue 8's table): one row per seed.
+# The marathon on a track for light seeds 0-9: one row per seed.
 # Usage: scripts/marathon-seeds.sh [TRACK] [MAX_SECONDS]   (after `make sim` or `make test`;
 #        STRIDE_SIM=path/to/stride-sim to use another build, extra flags in STRIDE_SIM_FLAGS)
 set -euo pipefail

@@ -6,7 +6,7 @@ add_library(stride_sim_host_headers INTERFACE)
 target_include_directories(stride_sim_host_headers INTERFACE ${PROJECT_SOURCE_DIR}/tools/common)
 target_link_libraries(stride_sim_host_headers INTERFACE CLI11::CLI11 nlohmann_json::nlohmann_json)
 
-# Track model (contracts.md track YAML, method.md §11 law checks, geometry queries).
+# Track model (docs/formats.md track YAML, docs/method.md §11 law checks, geometry queries).
 add_library(stride_track STATIC track/track.cpp)
 target_include_directories(stride_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_track PUBLIC stride_sim_host_headers yaml-cpp PRIVATE stride_warnings)
@@ -29,5 +29,5 @@ target_link_libraries(stride-sim PRIVATE stride_simulation stride_render stride_
                                          stride_marathon stride_warnings)
 target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# The marathon loop (sim/marathon, issue 8).
+# The marathon loop (sim/marathon).
 add_subdirectory(marathon)

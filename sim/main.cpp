@@ -1,4 +1,4 @@
-// stride-sim: the simulator's command line (contracts.md "stride-sim").
+// stride-sim: the simulator's command line (docs/tools.md "stride-sim").
 //   stand   [--seconds N] [--robot URDF]
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
@@ -122,7 +122,7 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
     }
   }
   Simulation sim(model);
-  // The core's keyframe player (method.md §6) and energy meter (§7), as on the robot.
+  // The core's keyframe player (docs/method.md §6) and energy meter (§7), as on the robot.
   const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
   stride::gait::PlayerParams params;
   params.control_period_s = static_cast<float>(sim.config().servo.command_period_s);

@@ -1,5 +1,5 @@
 # Colours of the FIRA HuroCup marathon frames in tests/data/images (red tape on grey concrete,
-# a black marker with a white arrow). Units of method.md §1 (H, S, I all 0..255).
+# a black marker with a white arrow). Units of docs/method.md §1 (H, S, I all 0..255).
 # Tuned with `stride-vision calibrate` and `segment --overlay` on fira-marathon_image{0,560,900}.
 connectivity: 8
 min_blob: 20
@@ -18,7 +18,7 @@ colors:
     kind: achromatic
     seed: {h: [0, 255], s: [0, 18], i: [115, 200]}
     grow: {h: [0, 255], s: [0, 40], i: [85, 235]}
-  # The marker's black square and white arrow (issue 8).
+  # The marker's black square and white arrow (docs/method.md §11).
   - name: marker_dark
     kind: achromatic
     seed: {h: [0, 255], s: [0, 30], i: [0, 55]}

@@ -15,7 +15,7 @@ inline constexpr std::size_t kMaxColors = 16;  // two bits (seed, grow) per colo
 inline constexpr std::size_t kMaxBlobs = 256;
 inline constexpr std::size_t kMaxLambdaRows = 16;
 
-// Robot (method.md §10).
+// Robot (docs/method.md §10).
 inline constexpr std::size_t kNumJoints = 24;
 inline constexpr std::size_t kNumLegJoints = 12;
 
@@ -28,7 +28,7 @@ inline constexpr std::size_t kMaxHorizon = 8;
 
 }  // namespace stride::config
 
-// HAL: the C3024 streaming link (issue 7, docs/c3024-protocol.md).
+// HAL: the C3024 streaming link (docs/c3024-protocol.md).
 namespace stride::config {
 inline constexpr std::size_t kC3024MaxPayload = 96;  // READ_STATUS reply: 24 servos x 4 bytes
 }  // namespace stride::config

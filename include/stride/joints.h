@@ -1,4 +1,4 @@
-// The HIT-2's 24 joints (method.md §10), in the order every joint array of Stride uses:
+// The HIT-2's 24 joints (docs/method.md §10), in the order every joint array of Stride uses:
 // servo commands, keyframes, telemetry and the URDF's joint names.
 #pragma once
 
@@ -56,7 +56,7 @@ constexpr std::size_t index(Joint joint) { return static_cast<std::size_t>(joint
 template <typename T>
 using JointArray = std::array<T, kNumJoints>;
 
-/// The 12 leg joints, right leg first, as the energy measures of method.md §7 sum them.
+/// The 12 leg joints, right leg first, as the energy measures of docs/method.md §7 sum them.
 inline constexpr std::size_t kNumLegJoints = config::kNumLegJoints;
 constexpr bool is_leg_joint(Joint joint) { return index(joint) < kNumLegJoints; }
 

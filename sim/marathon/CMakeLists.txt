@@ -1,4 +1,4 @@
-# The marathon loop of `stride-sim marathon` (issue 8): camera -> vision -> decision -> planner
+# The marathon loop of `stride-sim marathon`: camera -> vision -> decision -> planner
 # -> gait -> HAL -> ODE, with the referee and the outputs.
 add_library(stride_marathon STATIC marathon.cpp top_view.cpp)
 target_include_directories(stride_marathon PUBLIC ${PROJECT_SOURCE_DIR}/sim)

@@ -36,7 +36,7 @@ namespace {
 using host::UsageError;
 constexpr double kPi = 3.14159265358979323846;
 constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
-constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
+constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // docs/method.md §9 / §11
 constexpr double kPlayOutS = 6.0;   // longest wait for the last motion after the decision stops
 constexpr double kWarningM = 0.30;  // the paper's yellow band, for the referee's marks
 

@@ -1,4 +1,4 @@
-// `stride-sim marathon` (contracts.md, issue 8): the whole loop, honestly closed.
+// `stride-sim marathon` (docs/tools.md): the whole loop, honestly closed.
 //
 //   SimCamera (rendered frame) -> perceive_line (core vision) -> control_step (core decision +
 //   exact local planner) -> KeyframePlayer (core gait, raised-cosine joins) -> SimServoBus (HAL)
@@ -19,7 +19,7 @@
 
 namespace stride::sim {
 
-/// Everything `stride-sim marathon` takes (defaults as documented in README.md).
+/// Everything `stride-sim marathon` takes (defaults as in its --help, docs/tools.md).
 struct MarathonOptions {
   std::string track = "circle";  // a built-in name or a track YAML file
   bool strict = false;           // track law breaches are errors, not warnings
@@ -41,8 +41,8 @@ struct MarathonOptions {
   // set-targets-and-read loop at about 50 Hz (docs/c3024-protocol.md).
   double command_period_s = 0.02;
   // Gain of the gait's on-line tilt correction (gait::TiltCorrection), 0 = off. Off by
-  // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
-  // in the short-course tests (see the issue 8 note).
+  // default: with the tilt sensor's 30 ms lag, a positive gain makes the walk oscillate and
+  // fall.
   double tilt_gain = 0.0;
   // When the robot looks and decides (hal::MarathonLoopConfig, whose defaults these are): this
   // long before the playing motion ends, in its final double support, so the next motion
@@ -65,7 +65,7 @@ struct Footprint {
   bool right = false;
 };
 
-/// What the run did (the JSON of contracts.md, plus details).
+/// What the run did (the JSON of docs/formats.md, plus details).
 struct MarathonResult {
   bool finished = false;
   double time_s = 0.0;      // simulated time at the finish (or at the end of the run)
@@ -74,7 +74,7 @@ struct MarathonResult {
   bool left_track = false;  // deviation beyond 0.50 m at any time
   int falls = 0;
   int steps = 0;        // basic motions played
-  double energy = 0.0;  // E = P_av + D_av + P_L of method.md §7 over the whole run
+  double energy = 0.0;  // E = P_av + D_av + P_L of docs/method.md §7 over the whole run
   double p_av_w = 0.0;  // its P_av: mean absolute mechanical power of the leg joints
   double work_j = 0.0;  // P_av x run time: the leg joints' absolute mechanical work
   double wall_s = 0.0;
@@ -95,7 +95,7 @@ struct MarathonResult {
 /// stride::host::UsageError for bad input (files, flags) or an output that cannot be written.
 MarathonResult run_marathon(const MarathonOptions& options);
 
-/// The summary of contracts.md as JSON text (one object, fields in the contract's order, then
+/// The summary of docs/formats.md as JSON text (one object, fields in the contract's order, then
 /// the extras).
 std::string summary_json(const MarathonResult& result);
 

@@ -14,7 +14,7 @@
 
 namespace stride::sim {
 
-/// The HSR-5990TG at 7.4 V, as commonly quoted (method.md §10; not datasheet-checked). The
+/// The HSR-5990TG at 7.4 V, as commonly quoted (docs/method.md §10; not datasheet-checked). The
 /// simulator never models a servo stronger or faster than this.
 struct Hsr5990tg {
   static constexpr double kStallTorqueNm = 2.94;

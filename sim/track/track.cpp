@@ -21,7 +21,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-// The laws of method.md §11.
+// The laws of docs/method.md §11.
 constexpr double kMinLineWidthM = 0.04;
 constexpr double kMaxLineWidthM = 0.08;
 constexpr double kMinTurnRadiusM = 1.0;
@@ -133,7 +133,7 @@ Track::Spec builtin_s_curve() {
   return spec;
 }
 
-// The full marathon (method.md §11) and the hurocup lap that makes it in 15 laps.
+// The full marathon (docs/method.md §11) and the hurocup lap that makes it in 15 laps.
 constexpr double kMarathonM = 421.95;
 constexpr int kHurocupLapsPerMarathon = 15;
 

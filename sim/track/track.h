@@ -1,5 +1,5 @@
-// The marathon track (contracts.md "Track (YAML)"): a centre line made of straights, arcs and
-// gaps with arrow markers, the law checks of method.md §11, and the geometry queries the
+// The marathon track (docs/formats.md "Track YAML"): a centre line made of straights, arcs and
+// gaps with arrow markers, the law checks of docs/method.md §11, and the geometry queries the
 // simulator, the renderer and the marathon's referee need (distance to the line's centre,
 // arc-length progress, finish).
 //
@@ -64,7 +64,7 @@ struct Projection {
 
 class Track {
  public:
-  /// Parses the YAML text of contracts.md; `source` names the file in error messages.
+  /// Parses the track YAML of docs/formats.md; `source` names the file in error messages.
   /// Throws stride::host::UsageError ("SOURCE: what is wrong") on malformed input.
   static Track from_yaml(const std::string& text, const std::string& source);
   /// Reads and parses a track file.
@@ -139,7 +139,7 @@ class Track {
   /// Signed lateral offset of (x, y) from the centre at arc length s (positive: left of it).
   double lateral_offset_m(double x_m, double y_m, double s_m) const;
 
-  /// Checks the laws of method.md §11 (line width, turn radius, corners, gaps, separation).
+  /// Checks the laws of docs/method.md §11 (line width, turn radius, corners, gaps, separation).
   /// A repeated track is checked over one lap: its laps lie on each other by design.
   LawReport check_laws() const;
 

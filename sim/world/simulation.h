@@ -23,8 +23,8 @@ namespace stride::sim {
 struct ServoConfig {
   /// Proportional gain of the servo's position loop: commanded speed = gain * error, clamped
   /// to the servo's speed; the motor's torque is capped at its stall torque. 100/s (a 10 ms
-  /// time constant, as stiff as a digital servo's loop): at 40/s the lag tipped the 0.4 s
-  /// steps of the forward gait over the stance foot (issue 8 note).
+  /// time constant, as stiff as a digital servo's loop): a softer loop lags the 0.4 s steps
+  /// of the forward gait enough to tip the robot over the stance foot.
   double gain_per_s = 100.0;
   /// Dead band: errors below it are not corrected (the motor holds instead), about 1 us of the
   /// 600-2400 us pulse for 180 deg, i.e. 0.1 deg.

@@ -7,7 +7,7 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 // The marker stands this far past the end of the painted line, where the course turns
-// (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m on).
+// (docs/formats.md: the marker stands at the gap's start; the simulator centres it 0.10 m on).
 constexpr float kMarkerPastCornerM = 0.10f;
 // A line end closer than this to where its marker would be in sight is reached: a marker not
 // seen by then is not there (or not seen in this light), and the robot walks on.

@@ -1,4 +1,4 @@
-// The local planners of method.md §8. See local_planner.h for the problem and the answer rule.
+// The local planners of docs/method.md §8. See local_planner.h for the problem and the answer rule.
 //
 // Exact planner: depth-first branch and bound over sequences.
 //

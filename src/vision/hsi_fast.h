@@ -1,4 +1,4 @@
-// Private to src/vision: the exact integer HSI of method.md §1, fast enough for a whole frame.
+// Private to src/vision: the exact integer HSI of docs/method.md §1, fast enough for a whole frame.
 //   S: floor(255 (sum - 3 min) / sum) by a reciprocal table, exact (see kRecipShift).
 //   H: the pixel's quadrant from exact signs, a guess of the hue within it from the ratio
 //      b / (a + b) of its two axis components (a 1024-entry table per quadrant shape), then an
@@ -114,7 +114,7 @@ constexpr GuessTables make_guess_tables() {
 }
 inline constexpr GuessTables kGuess = make_guess_tables();
 
-/// Exact hue of method.md §1 from X = 2r-g-b and Y = g-b.
+/// Exact hue of docs/method.md §1 from X = 2r-g-b and Y = g-b.
 inline std::uint8_t hue_xy(std::int32_t x, std::int32_t y) {
   if (x == 0 && y == 0) return 0;
   int lo;
@@ -138,7 +138,7 @@ inline std::uint8_t hue_xy(std::int32_t x, std::int32_t y) {
   return static_cast<std::uint8_t>(k);
 }
 
-/// Exact saturation of method.md §1 from the channel sum and minimum.
+/// Exact saturation of docs/method.md §1 from the channel sum and minimum.
 inline std::uint8_t saturation_sum_min(std::uint32_t sum, std::uint32_t lowest) {
   // kReciprocals[0] = 0, so black (sum 0) gives S = 0 without a branch.
   return static_cast<std::uint8_t>(divide(255u * (sum - 3u * lowest), sum));

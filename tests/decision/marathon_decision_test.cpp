@@ -1,4 +1,4 @@
-// The marathon decision (method.md §9, paper steps 1-8) on hand-made cues.
+// The marathon decision (docs/method.md §9, paper steps 1-8) on hand-made cues.
 #include "stride/decision/marathon_decision.h"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Energy measures (method.md §7, eq. 8-12) on analytic traces against closed forms.
+// Energy measures (docs/method.md §7, eq. 8-12) on analytic traces against closed forms.
 #include "stride/gait/energy.h"
 
 #include <gtest/gtest.h>

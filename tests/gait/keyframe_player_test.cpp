@@ -1,4 +1,4 @@
-// The connector of method.md §6 (and why the paper's literal eq. 6 fails), the keyframe player
+// The connector of docs/method.md §6 (and why the paper's literal eq. 6 fails), the keyframe player
 // at 100 Hz, and the bounded tilt correction.
 #include "stride/gait/keyframe_player.h"
 

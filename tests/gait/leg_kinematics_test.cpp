@@ -15,7 +15,7 @@ class LegKinematicsTest : public test::CoreTest {};
 constexpr RobotModel kModel = hit2_fixture();
 
 TEST_F(LegKinematicsTest, ZeroPoseSoleIsBelowTheHip) {
-  // Independent oracle: notes/hit2.md says the sole is 0.265 m below the pelvis origin.
+  // Independent oracle: docs/method.md §10 says the sole is 0.265 m below the pelvis origin.
   const FootPose pose = leg_forward(kModel.leg, Side::kLeft, LegAngles{});
   EXPECT_NEAR(pose.sole_m.x(), 0.0f, 1e-7f);
   EXPECT_NEAR(pose.sole_m.y(), 0.037f, 1e-7f);

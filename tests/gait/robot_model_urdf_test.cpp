@@ -1,4 +1,4 @@
-// The URDF reader against notes/hit2.md's numbers, and its one-line errors.
+// The URDF reader against docs/method.md §10's numbers, and its one-line errors.
 #include "robot_model_urdf.h"
 
 #include <gtest/gtest.h>
@@ -46,7 +46,7 @@ TEST(RobotModelUrdf, Hit2MatchesTheSpec) {
   EXPECT_NEAR(model.com_y_m, 0.0f, 1e-4f);
   EXPECT_LT(std::fabs(model.com_x_m), 0.02f);
   EXPECT_LT(std::fabs(model.com_z_m), 0.05f);
-  // Limits agree with the fixture from notes/hit2.md.
+  // Limits agree with the fixture of docs/method.md §10.
   const gait::RobotModel fixture = gait::hit2_fixture();
   for (std::size_t j = 0; j < kNumJoints; ++j) {
     EXPECT_NEAR(model.lower_rad[j], fixture.lower_rad[j], 1e-6f) << kJointNames[j];

@@ -1,4 +1,4 @@
-// The closed loop across a gap (issue 8): `stride-sim marathon` on a short course whose line
+// The closed loop across a gap: `stride-sim marathon` on a short course whose line
 // breaks for 1.0 m after a forward arrow marker. The robot must see the marker, cross the gap
 // blind and pick the line up again: finished, no fall, never far from the centre line.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The whole marathon loop in the simulator (issue 8) on a short course: camera -> vision ->
+// The whole marathon loop in the simulator on a short course: camera -> vision ->
 // decision -> planner -> gait -> HAL -> ODE, judged by the referee's ground truth.
 #include "marathon/marathon.h"
 

@@ -2,7 +2,7 @@
 //
 // brute_force_plan(): enumerate every sequence of 0..horizon motions (an odometer over the motion
 // indices), compose its end pose left to right from the identity, sum its energy left to right,
-// and keep the best by method.md §8 written out as one comparison of keys. No pruning.
+// and keep the best by docs/method.md §8 written out as one comparison of keys. No pruning.
 //
 // exhaustive_dfs_plan(): the same answer by a depth-first walk that reuses each prefix's pose
 // (still no pruning): the fair speed baseline for the branch and bound.
@@ -26,7 +26,7 @@ struct Candidate {
   GoalError error{};
 };
 
-/// Best by method.md §8: reaching beats not reaching; among reaching, (energy, count, indices);
+/// Best by docs/method.md §8: reaching beats not; among reaching, (energy, count, indices);
 /// among the rest, (miss, energy, count, indices).
 inline bool oracle_better(const Candidate& a, const Candidate& b) {
   if (a.error.reached != b.error.reached) return a.error.reached;

@@ -1,4 +1,4 @@
-// The local planners of method.md §8: the exact planner against brute-force enumeration (same
+// The local planners of docs/method.md §8: the exact planner against brute-force enumeration (same
 // energy, same sequence, same tie-breaking), the fallback when nothing reaches, the random
 // planner's promises (never better than exact, optimal on easy goals with a generous budget,
 // repeatable), and the error paths.
@@ -33,7 +33,7 @@ constexpr std::size_t kOracleMaxHorizon = 5;
 constexpr int kRandomCases = 120;
 #endif
 
-// The six basic motions of the paper (method.md §8), HIT-2-sized.
+// The six basic motions of the paper (docs/method.md §8), HIT-2-sized.
 const std::array<BasicMotion, 6> kPaperMotions = {{
     {0.06f, 0.0f, 0.0f, 0.8f, 12.0f},              // 0 forward
     {-0.04f, 0.0f, 0.0f, 0.8f, 11.0f},             // 1 backward

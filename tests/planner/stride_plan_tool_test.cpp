@@ -1,4 +1,4 @@
-// stride-plan as a user runs it: the JSON of contracts.md, agreement with the core planner, and
+// stride-plan as a user runs it: the JSON of docs/formats.md, agreement with the core planner, and
 // one clear stderr line with a non-zero exit for every kind of bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -3,7 +3,7 @@
 // seen from the HIT-2's head camera as the marathon calibrates it (0.37 m high, pitched 1.0 rad
 // down, 320x240, 50 deg field of view) at several distances ahead, headings and sideways
 // offsets, under clean and seeded light; then the real HuroCup frames of tests/data/images.
-// The rates are printed as a table (the issue 8 note); the assertions: every marker fully in
+// The rates are printed as a table; the assertions: every marker fully in
 // view under clean light is found with its direction, and no marker, in any light, is given a
 // wrong direction.
 #include <gtest/gtest.h>

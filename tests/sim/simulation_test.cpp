@@ -85,8 +85,8 @@ TEST(Simulation, ServoCapsAndJointLimitsHold) {
   sim.command(stand_pose(model), 0.0);
   sim.run(1.5);
   // ODE clamps the motor exactly; the torque read back from QuickStep's joint feedback carries
-  // its iterative residual and the joint stops' forces, about 1 % at a servo gain of 40/s and
-  // about 4 % at the 100/s the servo model now uses (the deep squat drives knees to their stops).
+  // its iterative residual and the joint stops' forces, a few per cent at the servo model's
+  // stiff gain (the deep squat drives knees to their stops).
   EXPECT_LE(sim.max_torque_ratio(), 1.05);
   EXPECT_GT(sim.max_torque_ratio(), 0.5);  // the squat did load the servos
   EXPECT_LE(sim.max_limit_excess_rad(), 0.02);

@@ -69,7 +69,7 @@ TEST(UrdfLoader, Hit2MassAndComEqualTheUrdfs) {
   const RobotModel model = load_urdf(kHit2);
   const std::string xml = read(kHit2);
   EXPECT_NEAR(model.total_mass_kg(), text_mass(xml), 1e-9);
-  EXPECT_NEAR(model.total_mass_kg(), 3.53, 1e-6);  // method.md §10
+  EXPECT_NEAR(model.total_mass_kg(), 3.53, 1e-6);  // docs/method.md §10
   EXPECT_LT((model.com() - urdf_com(xml)).norm(), 1e-9);
   EXPECT_EQ(model.joints.size(), 24u);
   // camera_link and imu_link are merged into their bodies (fixed joints).

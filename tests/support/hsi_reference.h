@@ -1,4 +1,4 @@
-// Floating-point reference of method.md §1, the oracle for the core's integer colour space.
+// Floating-point reference of docs/method.md §1, the oracle for the core's integer colour space.
 #pragma once
 
 #include <cmath>

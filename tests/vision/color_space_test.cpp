@@ -1,4 +1,4 @@
-// The integer HSI of method.md §1 against its floating-point reference.
+// The integer HSI of docs/method.md §1 against its floating-point reference.
 #include "stride/vision/color_space.h"
 
 #include <gtest/gtest.h>

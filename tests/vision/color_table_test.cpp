@@ -1,4 +1,4 @@
-// Colour tables (method.md §2) against a direct reading of the definitions on the float
+// Colour tables (docs/method.md §2) against a direct reading of the definitions on the float
 // reference HSI, incl. hue wrap and both kinds of eq. 2 gate; input formats; config checks.
 #include "stride/vision/color_table.h"
 #include "stride/vision/color_space.h"

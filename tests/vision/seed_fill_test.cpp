@@ -1,4 +1,4 @@
-// The seed fill (method.md §3) against an independent breadth-first flood fill on random masks,
+// The seed fill (docs/method.md §3) against an independent breadth-first fill on random masks,
 // in both connectivities; Table 1; explicit overflow of runs and blobs.
 #include "stride/vision/seed_fill.h"
 

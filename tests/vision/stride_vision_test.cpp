@@ -1,4 +1,4 @@
-// stride-vision end to end (contracts.md): JSON fields and order, the mask and plot files, and
+// stride-vision end to end (docs/formats.md): JSON fields and order, the mask and plot files, and
 // every bad input as one stderr line with a non-zero exit.
 #include <gtest/gtest.h>
 #include "tool_run.h"

@@ -7,5 +7,5 @@ target_link_libraries(stride_host PUBLIC stride_core stride_opencv yaml-cpp
                                          nlohmann_json::nlohmann_json CLI11::CLI11
                                          PkgConfig::URDFDOM
                                   PRIVATE stride_warnings)
-# telemetry.cpp (issue 7) encodes the LCM types generated in lcm/.
+# telemetry.cpp encodes the LCM types generated in lcm/.
 target_link_libraries(stride_host PUBLIC stride_lcm_types)

@@ -1,5 +1,5 @@
 // What every Stride command-line tool shares: one-line errors with a non-zero exit, and JSON on
-// stdout (contracts.md: "one clear line on stderr that names the file or flag").
+// stdout (docs/tools.md, exit codes: "one clear line on stderr that names the file or flag").
 #pragma once
 
 #include <CLI/CLI.hpp>

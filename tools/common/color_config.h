@@ -1,4 +1,4 @@
-// The colour configuration YAML of contracts.md, loaded into the core's vision::ColorConfig, and
+// The colour configuration YAML of docs/formats.md, loaded into the core's vision::ColorConfig, and
 // written back (stride-vision calibrate). Every problem is one UsageError naming the file and
 // the offending key.
 #pragma once

@@ -1,4 +1,4 @@
-// The marathon loop's looks as LCM telemetry (contracts.md channels): what the camera showed
+// The marathon loop's looks as LCM telemetry (docs/formats.md channels): what the camera showed
 // (STRIDE_VISION), what the decision chose (STRIDE_DECISION) and the plan behind it
 // (STRIDE_PLAN). The robot and the simulator publish the same messages from the same code.
 #pragma once

@@ -1,4 +1,4 @@
-// The ONE reader and writer of motion-library YAML files (contracts.md, "Motion library"), for
+// The ONE reader and writer of motion-library YAML files (docs/formats.md, "Motion library"), for
 // stride-gait, stride-plan, stride-sim and stride-robot. Format:
 //
 //   robot: hit2

@@ -28,7 +28,7 @@ Eigen::Isometry3d to_eigen(const urdf::Pose& pose) {
   return t;
 }
 
-// Expected joint axes (notes/hit2.md), by leg joint position: yaw z, roll x, pitch y x3, roll x.
+// Expected joint axes (docs/method.md §10), by leg joint: yaw z, roll x, pitch y x3, roll x.
 const Vector3d kLegAxes[6] = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY(),
                               Vector3d::UnitY(), Vector3d::UnitY(), Vector3d::UnitX()};
 

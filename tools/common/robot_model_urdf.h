@@ -11,7 +11,7 @@ namespace stride::host {
 
 /// Loads `path`. Throws UsageError ("PATH: joint 'r_knee': ...") when the file is unreadable or
 /// not a URDF, a joint of stride/joints.h is missing, not revolute, has no limits or an axis
-/// other than notes/hit2.md's, the legs are not mirror images, or the foot has no box.
+/// other than docs/method.md §10's, the legs are not mirror images, or the foot has no box.
 gait::RobotModel load_robot_model_urdf(const std::string& path);
 
 /// As load_robot_model_urdf, from URDF text; `source` names it in errors.

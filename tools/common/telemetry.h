@@ -1,5 +1,5 @@
 // LCM telemetry for the robot binary and the simulator (docs/telemetry.md): the channels of
-// contracts.md, and a publisher that encodes each message into one fixed buffer and publishes
+// docs/formats.md, and a publisher that encodes each message into one fixed buffer and publishes
 // the raw bytes (LCM::publish<T> allocates a buffer per call; this does not).
 #pragma once
 
@@ -15,7 +15,7 @@
 
 namespace stride::host {
 
-/// Channels (contracts.md, Telemetry). STRIDE_TRUTH is published by the simulator only.
+/// Channels (docs/formats.md, LCM channels). STRIDE_TRUTH is published by the simulator only.
 inline constexpr const char* kChannelVision = "STRIDE_VISION";       // stride::vision_t
 inline constexpr const char* kChannelDecision = "STRIDE_DECISION";   // stride::decision_t
 inline constexpr const char* kChannelPlan = "STRIDE_PLAN";           // stride::plan_t

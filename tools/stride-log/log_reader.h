@@ -24,7 +24,7 @@ struct Row {
   std::vector<double> values;
 };
 
-/// Column names of the type carried on `channel` (contracts.md channels); empty if unknown.
+/// Column names of the type carried on `channel` (docs/formats.md channels); empty if unknown.
 std::vector<std::string> columns_for(const std::string& channel);
 
 /// Decodes `event` of `channel` into values in columns_for() order; false if it does not decode.

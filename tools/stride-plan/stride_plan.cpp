@@ -1,4 +1,4 @@
-// stride-plan: the local planner of method.md §8 on a motion library (contracts.md).
+// stride-plan: the local planner of docs/method.md §8 on a motion library (docs/tools.md).
 //
 //   stride-plan --library LIB.yaml --goal X,Y,THETA_DEG --horizon N --method exact|random
 //               [--seed K] [--samples M] [--pos-tol METRES] [--angle-tol DEG]

@@ -1,4 +1,4 @@
-// stride-robot's telemetry (contracts.md channels): each look of the marathon loop
+// stride-robot's telemetry (docs/formats.md channels): each look of the marathon loop
 // (STRIDE_VISION, STRIDE_DECISION, STRIDE_PLAN through host::publish_look, the code the
 // simulator publishes with), each tick's servo command (STRIDE_SERVO_CMD) and the tilt
 // (STRIDE_IMU). A build without LCM (cmake -DSTRIDE_WITH_LCM=OFF, docs/robot.md) compiles this

@@ -1,4 +1,4 @@
-// stride-vision: the vision of paper §2 on image files (contracts.md, `stride-vision`).
+// stride-vision: the vision of paper §2 on image files (docs/tools.md, `stride-vision`).
 //   classify | segment | goal | line | calibrate | marker
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// The basic motions of the HIT-2 library (method.md §8) as footstep commands, and the whole
+// The basic motions of the HIT-2 library (docs/method.md §8) as footstep commands, and the whole
 // library built from them with the walking-pattern generator: forward, backward, left, right,
 // turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, the
 // long walks forward_long, curve_left_long and curve_right_long, forward_short, and the long

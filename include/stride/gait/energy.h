@@ -1,4 +1,4 @@
-// The energy of a motion (method.md §7, paper eq. 8-12) over the 12 leg joints, from torque
+// The energy of a motion (docs/method.md §7, paper eq. 8-12) over the 12 leg joints, from torque
 // and velocity sampled at the control rate (each sample stands for one period):
 //   P_av = (1/T) sum_j integral |tau_j omega_j| dt                       (eq. 8)
 //   P(t) = sum_j tau_j omega_j,  D_av = sqrt((1/T) integral (P - P_av)^2 dt)  (eq. 9, 10)

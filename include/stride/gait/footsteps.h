@@ -1,4 +1,4 @@
-// Footsteps for straight walking and turning (paper §3.1, eq. 4 and 5; method.md §5), with the
+// Footsteps for straight walking and turning (paper §3.1, eq. 4 and 5; docs/method.md §5), with the
 // foot-distance constraint Sy_min <= |P_l - P_r| <= Sy_max: a step that would break it is
 // clipped (the swing foot is moved along the line between the feet), never emitted as is.
 #pragma once
@@ -37,7 +37,7 @@ struct FootstepList {
   std::size_t count = 0;
 };
 
-/// The constraint between the feet (method.md §5), centre to centre, m.
+/// The constraint between the feet (docs/method.md §5), centre to centre, m.
 struct FootDistanceLimits {
   float min_m = 0.060f;  // feet (6.4 cm wide) must not overlap
   float max_m = 0.140f;  // reach of a 0.2 m leg

@@ -1,5 +1,5 @@
 // Plays motions at the control rate (100 Hz): joint targets for all 24 joints, keyframes and
-// successive motions joined by method.md §6's raised cosine (continuous angle, zero velocity at
+// successive motions joined by docs/method.md §6's raised cosine (continuous angle, zero speed at
 // the joins), every tick's change held within the servos' speed limits (and counted when the
 // limiter acts, never silently). The paper's literal eq. 6 is selectable only to show it fails.
 #pragma once
@@ -16,7 +16,7 @@ namespace stride::gait {
 
 /// The transition between two joint angles.
 enum class Connector : std::uint8_t {
-  kRaisedCosine,  // method.md §6: theta_i + (theta_j - theta_i) (1 - cos(pi tau)) / 2
+  kRaisedCosine,  // docs/method.md §6: theta_i + (theta_j - theta_i) (1 - cos(pi tau)) / 2
   kPaperEq6,      // paper eq. 6 as printed: theta_i + (theta_j - theta_i) / 2 sin(pi tau) (wrong)
 };
 

@@ -1,5 +1,5 @@
 // Analytic inverse and forward kinematics of a 6-DoF HIT-2 leg (hip yaw z, hip roll x,
-// hip pitch y, knee y, ankle pitch y, ankle roll x; axes as in notes/hit2.md).
+// hip pitch y, knee y, ankle pitch y, ankle roll x; axes as in docs/method.md §10).
 // Reachability and joint limits are reported as a Status, never silently clamped.
 #pragma once
 

@@ -1,5 +1,5 @@
-// A basic motion of the motion library (method.md §8): joint keyframes for all 24 joints over
-// time, the displacement it makes, its duration and its energy (method.md §7, measured later).
+// A basic motion of the motion library (docs/method.md §8): joint keyframes for all 24 joints over
+// time, the displacement it makes, its duration and its energy (docs/method.md §7, measured later).
 // Data only, fixed capacity, no heap: the host reads and writes it (tools/common/motion_library),
 // the core plays it (stride/gait/keyframe_player.h) and plans with it.
 #pragma once
@@ -34,13 +34,13 @@ struct Displacement {
 };
 
 /// One basic motion M(k, t, d, theta, e). Keyframes are in strictly increasing time, the first
-/// at 0 s and the last at duration_s; the player joins them with method.md §6's raised cosine.
+/// at 0 s and the last at duration_s; the player joins them with docs/method.md §6's raised cosine.
 struct Motion {
   Name name = {};
   float duration_s = 0.0f;
   Displacement displacement = {};
   bool has_energy = false;  // false: energy not yet measured (written as `energy: null`)
-  float energy = 0.0f;      // E = P_av + D_av + P_L of method.md §7; meaningful iff has_energy
+  float energy = 0.0f;      // E = P_av + D_av + P_L of docs/method.md §7; meaningful iff has_energy
   // What the motion really moves the robot, measured by `stride-sim motion --update` (the
   // gait slips and yaws: the nominal displacement is the pattern's). Meaningful iff
   // has_measured; the planner plans with it when set.

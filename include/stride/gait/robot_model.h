@@ -1,6 +1,6 @@
 // What the gait needs to know about the robot: leg geometry, joint and servo limits, mass and
 // centre of mass. Filled from the URDF on the host (tools/common/robot_model_urdf.h); the HIT-2
-// numbers of notes/hit2.md are also here as a constexpr fixture for unit tests.
+// numbers of docs/method.md §10 are also here as a constexpr fixture for unit tests.
 #pragma once
 
 #include <cstddef>
@@ -39,7 +39,7 @@ inline constexpr float kHsr5990VelocityRadS = 7.48f;
 /// HSR-5990TG servo at 7.4 V, as commonly quoted (NOT datasheet-checked): stall torque.
 inline constexpr float kHsr5990EffortNm = 2.94f;
 
-/// The HIT-2 of notes/hit2.md (the URDF is the source of truth; this is the test fixture).
+/// The HIT-2 of docs/method.md §10 (the URDF is the source of truth; this is the test fixture).
 /// Centre of mass: as data/robots/hit2.urdf gives it in the zero pose (about 1 cm below the
 /// pelvis origin); the URDF reader computes it from the links.
 constexpr RobotModel hit2_fixture() {

@@ -1,4 +1,4 @@
-// The off-line walking pattern (paper §3.1; issue 4): footsteps -> ZMP reference -> COM by ZMP
+// The off-line walking pattern (docs/method.md §5): footsteps -> ZMP reference -> COM by ZMP
 // preview control (cart-table model) -> swing-foot trajectories -> leg IK -> joint keyframes of
 // a basic motion. Every motion starts and ends standing still on both feet, COM centred between
 // them, so any sequence of motions composes; the displacement is that of the feet's midpoint.

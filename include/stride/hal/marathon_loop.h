@@ -37,7 +37,7 @@ struct MarathonLoopConfig {
   /// Look this long before the playing motion ends (its final double support, when the feet
   /// are down) and queue the next motion, so it follows without a stop and the decision's
   /// computing time is hidden. 0: look only once the motion has ended and settle_s has passed
-  /// (the default: in the simulator the HIT-2's motions need the rest; see README).
+  /// (the default: in the simulator the HIT-2's motions need the rest; docs/simulator.md).
   float look_ahead_s = 0.0f;
   /// When idle (at the start, or after a motion), stand this long before looking.
   float settle_s = 0.3f;

@@ -1,4 +1,4 @@
-// HAL: the trunk tilt sensor (method.md §10's "tilt sensor").
+// HAL: the trunk tilt sensor (docs/method.md §10's "tilt sensor").
 #pragma once
 
 #include "stride/status.h"

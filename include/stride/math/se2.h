@@ -1,5 +1,5 @@
 // Planar rigid motions (SE(2)) in float: the pose of the robot on the floor and the relative
-// displacement of a basic motion (method.md §8), composed as transforms. Header-only and tiny.
+// displacement of a basic motion (docs/method.md §8), composed as transforms. Header-only and tiny.
 // Angles are in radians and kept in (-pi, pi] by wrap_angle().
 #pragma once
 

@@ -1,12 +1,12 @@
-// The local planner of method.md §8 (paper §3.3): choose at most n basic motions that take the
+// The local planner of docs/method.md §8 (paper §3.3): choose at most n basic motions that take the
 // robot from where it stands (the origin of its own frame) to a local goal pose, spending the
 // least energy. Two planners share one problem and one answer rule:
 //
-//  - plan_exact():  branch and bound over all sequences, provably the method.md §8 answer;
+//  - plan_exact():  branch and bound over all sequences, provably the docs/method.md §8 answer;
 //  - plan_random(): the paper's randomised planner (draw, keep if closer, collect feasible
 //                   sequences, take the cheapest), seeded so that runs repeat.
 //
-// The answer rule (method.md §8). A sequence "reaches" the goal when its end pose lies within
+// The answer rule (docs/method.md §8). A sequence "reaches" the goal when its end pose lies within
 // pos_tol_m of the goal position and within angle_tol_rad of the goal heading. Among sequences
 // of 0..horizon motions (the empty sequence included: a goal already within tolerance costs
 // nothing), the answer is the reaching one of least total energy; ties go to fewer motions, then
@@ -34,13 +34,13 @@ namespace stride::planner {
 
 /// One basic motion M(k, t, d, theta, e) of the paper, as the planner sees it: its displacement
 /// as a relative pose in the robot's frame at the motion's start, its duration and its energy
-/// (method.md §7; any consistent unit, non-negative). k is the motion's index in the table.
+/// (docs/method.md §7; any consistent unit, non-negative). k is the motion's index in the table.
 struct BasicMotion {
   float dx_m = 0.0f;        ///< forward displacement, metres
   float dy_m = 0.0f;        ///< leftward displacement, metres
   float dtheta_rad = 0.0f;  ///< turn, radians, |dtheta_rad| <= pi, counter-clockwise positive
   float duration_s = 0.0f;  ///< time to execute, seconds (>= 0; not used by the answer rule)
-  float energy = 0.0f;      ///< measured energy E of method.md §7 (finite, >= 0)
+  float energy = 0.0f;      ///< measured energy E of docs/method.md §7 (finite, >= 0)
 };
 
 /// A read-only view of the motion library: `count` motions at `motions`.
@@ -106,7 +106,7 @@ inline GoalError goal_error(const math::Pose2& end_pose, const PlanRequest& requ
 /// config::kMaxMotions motions; kOutOfRange for a horizon of 0 or above config::kMaxHorizon.
 Status validate(const MotionTable& table, const PlanRequest& request);
 
-/// The exact planner: the answer of method.md §8, found by depth-first branch and bound with
+/// The exact planner: the answer of docs/method.md §8, found by depth-first branch and bound with
 /// admissible energy and miss bounds (see local_planner.cpp). Errors as validate(); `out` is
 /// untouched on error.
 Status plan_exact(const MotionTable& table, const PlanRequest& request, Plan& out);

@@ -1,4 +1,4 @@
-// Integer HSI colour space of method.md §1 (paper §2.2, eq. 1), exact to the formulas:
+// Integer HSI colour space of docs/method.md §1 (paper §2.2, eq. 1), exact to the formulas:
 //   I = floor((R+G+B)/3)
 //   S = floor(255 * (1 - min(R,G,B) / ((R+G+B)/3))), 0 for black
 //   H = floor(256 * atan2(sqrt(3)(G-B), 2R-G-B) / 2pi) mod 256, 0 for greys
@@ -12,7 +12,7 @@
 
 namespace stride::vision {
 
-/// One pixel in the HSI space of method.md §1; each component 0..255.
+/// One pixel in the HSI space of docs/method.md §1; each component 0..255.
 struct Hsi {
   std::uint8_t h;
   std::uint8_t s;

@@ -1,5 +1,5 @@
-// Colour classes and the paper's bitmask tables (paper §2.3, method.md §2), with the seed and grow
-// boxes of the variable-threshold seed fill (method.md §3) and the saturation gate of eq. 2.
+// Colour classes and the bitmask tables (paper §2.3, docs/method.md §2), with the seed and grow
+// boxes of the variable-threshold seed fill (docs/method.md §3) and the saturation gate of eq. 2.
 //
 // Mask layout (32 bits): bit j is colour j's grow box, bit 16 + j its seed box, j < 16.
 //
@@ -50,7 +50,7 @@ struct LambdaRow {
   float least_lambda = 0.0f;
 };
 
-/// A whole colour configuration (contracts.md, colour YAML), as the core sees it.
+/// A whole colour configuration (docs/formats.md, colour configuration), as the core sees it.
 struct ColorConfig {
   std::array<ColorSpec, config::kMaxColors> colors{};
   std::size_t color_count = 0;
@@ -60,7 +60,7 @@ struct ColorConfig {
   std::size_t lambda_rows = 0;
 };
 
-/// Fills `cfg.lambda_table` with method.md's Table 1 (20: 0.15 ... 10240: 0.3).
+/// Fills `cfg.lambda_table` with docs/method.md §3's Table 1 (20: 0.15 ... 10240: 0.3).
 void set_paper_lambda_table(ColorConfig& cfg);
 
 /// True when box `inner` lies inside `outer` (hue intervals as sets on the circle).
@@ -104,7 +104,7 @@ Status validate(const ColorConfig& cfg);
 /// Builds the tables of `cfg` (a pure function). `table` is untouched on failure.
 Status build_color_table(const ColorConfig& cfg, ColorTable& table);
 
-/// Class mask of one pixel given its H, S, I (method.md §2, with the gate).
+/// Class mask of one pixel given its H, S, I (docs/method.md §2, with the gate).
 inline std::uint32_t classify_hsi(const ColorTable& t, std::uint8_t h, std::uint8_t s,
                                   std::uint8_t i) {
   std::uint32_t m = t.h_class[h] & t.s_class[s] & t.i_class[i];

@@ -1,4 +1,4 @@
-// Goal (rectangle) finder (paper §2.4, method.md §4): rays from a seed point inside a blob to the
+// Goal (rectangle) finder (paper §2.4, docs/method.md §4): rays from a seed point in a blob to the
 // blob's boundary, several parallel rays per side, median-based outlier rejection, and the
 // corners from the four sides. Each side is fitted as a line (a robust median slope and
 // intercept, then least squares over the inliers), so a slightly tilted goal still gets its true

@@ -1,4 +1,4 @@
-// The marathon's arrow marker (FIRA HuroCup laws, method.md §11): a 10 cm square, dark with a
+// The marathon's arrow marker (FIRA HuroCup laws, docs/method.md §11): a 10 cm square, dark with a
 // light arrow or light with a dark arrow, saying forward, left or right as seen in the image
 // (up = forward).
 //

@@ -1,4 +1,4 @@
-// Variable-threshold seed fill (paper §2.2, eq. 3, Table 1; method.md §3).
+// Variable-threshold seed fill (paper §2.2, eq. 3, Table 1; docs/method.md §3).
 //
 // One scan of the frame: each row is classified into the work buffer's row of masks, cut into
 // horizontal runs per colour (grow box), and each run is joined by union-find to the runs of the
@@ -18,7 +18,7 @@
 
 namespace stride::vision {
 
-/// One blob (method.md §3), with exact integer sums for its moments.
+/// One blob (docs/method.md §3), with exact integer sums for its moments.
 struct Blob {
   std::uint8_t color = 0;                        ///< index in the colour configuration
   bool accepted = false;                         ///< passes Table 1

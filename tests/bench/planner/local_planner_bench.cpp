@@ -1,4 +1,4 @@
-// The local planners of method.md §8 on the paper's six basic motions, against brute force in
+// The local planners of docs/method.md §8 on the paper's six basic motions, against brute force in
 // the same process. Each iteration plans one goal of a fixed set of 64 (about two thirds
 // reachable), so times are means per plan; "nodes" is the mean number of poses computed per plan.
 //
