@@ -397,7 +397,7 @@ int main(int argc, char** argv) {
   run.motions = kDefaultLibrary;
   run.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
   run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
-  auto* marathon = app.add_subcommand("marathon", "Walk a track following its line (issue 8)");
+  auto* marathon = app.add_subcommand("marathon", "Walk a track following its line");
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
   marathon->add_option("--laps", laps,
                        "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");

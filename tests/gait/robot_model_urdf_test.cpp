@@ -69,7 +69,7 @@ TEST(RobotModelUrdf, BadFilesGiveOneLine) {
   std::string axis = good;
   const std::size_t at = axis.find("<axis", axis.find("<joint name=\"r_hip_roll\""));
   axis.replace(at, std::string("<axis xyz=\"1 0 0\"/>").size(), "<axis xyz=\"0 1 0\"/>");
-  EXPECT_EQ(error_of(axis), "r.urdf: joint 'r_hip_roll': axis differs from notes/hit2.md");
+  EXPECT_EQ(error_of(axis), "r.urdf: joint 'r_hip_roll': axis differs from the HIT-2's");
 }
 
 }  // namespace

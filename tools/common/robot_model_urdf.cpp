@@ -63,7 +63,7 @@ gait::RobotModel parse_robot_model_urdf(const std::string& xml, const std::strin
     if (j < kNumLegJoints) {
       const Vector3d axis = to_eigen(joint->axis);
       if (!(axis - kLegAxes[j % 6]).isZero(1e-9)) {
-        fail(name, "axis differs from notes/hit2.md");
+        fail(name, "axis differs from the HIT-2's");
       }
       if (!origin[j].linear().isIdentity(1e-9)) fail(name, "origin must not rotate the frame");
     }

@@ -185,7 +185,7 @@ void plot(const std::vector<Event>& events, const std::string& out_path) {
   cv::Mat image(620, 1000, CV_8UC3, cv::Scalar(255, 255, 255));
   draw_panel(image, {70, 30, 900, 250}, "line offset (m) vs log time", {vision, decision, truth},
              t_max);
-  draw_panel(image, {70, 330, 900, 250}, "plan energy E (method.md 7) vs log time", {energy},
+  draw_panel(image, {70, 330, 900, 250}, "plan energy E (docs/method.md 7) vs log time", {energy},
              t_max);
   std::vector<unsigned char> png;
   if (!cv::imencode(".png", image, png)) throw UsageError(out_path + ": PNG encoding failed");

@@ -172,9 +172,9 @@ void run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The least-energy local planner of method.md §8 on a motion library", "stride-plan"};
+  CLI::App app{"The least-energy local planner (docs/method.md §8)", "stride-plan"};
   Options o;
-  app.add_option("--library", o.library, "motion library YAML (contracts.md)")->required();
+  app.add_option("--library", o.library, "motion library YAML (docs/formats.md)")->required();
   app.add_option("--goal", o.goal, "local goal X,Y,THETA_DEG in the robot frame (m, m, deg)")
       ->required();
   app.add_option("--horizon", o.horizon, "at most this many motions (1..8)")->required();
