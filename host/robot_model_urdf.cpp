@@ -28,7 +28,7 @@ Eigen::Isometry3d to_eigen(const urdf::Pose& pose) {
   return t;
 }
 
-// Expected joint axes (notes/hit2.md), by leg joint position: yaw z, roll x, pitch y x3, roll x.
+// Expected joint axes (docs/method.md §10), by leg joint: yaw z, roll x, pitch y x3, roll x.
 const Vector3d kLegAxes[6] = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY(),
                               Vector3d::UnitY(), Vector3d::UnitY(), Vector3d::UnitX()};
 
@@ -63,7 +63,7 @@ gait::RobotModel parse_robot_model_urdf(const std::string& xml, const std::strin
     if (j < kNumLegJoints) {
       const Vector3d axis = to_eigen(joint->axis);
       if (!(axis - kLegAxes[j % 6]).isZero(1e-9)) {
-        fail(name, "axis differs from notes/hit2.md");
+        fail(name, "axis differs from the HIT-2's");
       }
       if (!origin[j].linear().isIdentity(1e-9)) fail(name, "origin must not rotate the frame");
     }

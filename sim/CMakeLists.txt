@@ -1,7 +1,7 @@
 # The simulator: tracks, the head-camera renderer, the HIT-2 in ODE behind the core's HAL, and
 # the stride-sim command.
 
-# Track model (contracts.md track YAML, method.md §11 law checks, geometry queries).
+# Track model (docs/formats.md track YAML, docs/method.md §11 law checks, geometry queries).
 add_library(stride_track STATIC track/track.cpp)
 target_include_directories(stride_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_track PUBLIC stride_host yaml-cpp PRIVATE stride_warnings)
