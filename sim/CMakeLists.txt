@@ -16,7 +16,6 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_simulation PUBLIC stride_host stride_render PkgConfig::ODE
-                                                PkgConfig::URDFDOM
                                         PRIVATE stride_warnings)
 
 add_executable(stride-sim main.cpp)

@@ -1,6 +1,7 @@
-// Any URDF -> a validated rigid-body model ready for ODE: links joined by fixed joints merged
-// into one body, every inertia checked, meshes replaced by boxes, revolute/continuous joints as
-// hinges. Pure data (no ODE here), so its masses and centres can be tested against the URDF.
+// Any URDF (as host::read_urdf describes and validates it) -> a rigid-body model ready for ODE:
+// links joined by fixed joints merged into one body, merged inertias checked again,
+// revolute/continuous joints as hinges. Pure data (no ODE here), so its masses and centres can be
+// tested against the URDF.
 //
 // All poses are given in the model's zero pose (every joint angle 0), in the world frame of a
 // root link placed at the origin with identity orientation.
@@ -93,9 +94,5 @@ RobotModel load_urdf(const std::string& path);
 /// `base_dir`).
 RobotModel parse_urdf(const std::string& xml, const std::string& source,
                       const std::string& base_dir = ".");
-
-/// Checks one link's inertia; returns an empty string when physical, else what is wrong.
-/// `extent_m`: radius of the link's collision geometry around its centre of mass (0: unknown).
-std::string check_inertia(double mass_kg, const Eigen::Matrix3d& inertia, double extent_m);
 
 }  // namespace stride::sim

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -70,6 +71,14 @@ TEST(RobotModelUrdf, BadFilesGiveOneLine) {
   const std::size_t at = axis.find("<axis", axis.find("<joint name=\"r_hip_roll\""));
   axis.replace(at, std::string("<axis xyz=\"1 0 0\"/>").size(), "<axis xyz=\"0 1 0\"/>");
   EXPECT_EQ(error_of(axis), "r.urdf: joint 'r_hip_roll': axis differs from notes/hit2.md");
+  // The gait reads through host::read_urdf, so a non-physical inertia is refused here too.
+  std::string inertia = good;
+  const std::string torso = "ixx=\"0.00146329\"";
+  ASSERT_NE(inertia.find(torso), std::string::npos);
+  inertia.replace(inertia.find(torso), torso.size(), "ixx=\"-0.00146329\"");
+  EXPECT_EQ(error_of(inertia).rfind("r.urdf: link 'torso': inertia is not positive definite", 0),
+            0u)
+      << error_of(inertia);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "stride/host/error.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/joints.h"
 
 namespace {
@@ -103,6 +104,22 @@ TEST(UrdfLoader, Hit2FollowsTheKinematicSpec) {
   ASSERT_EQ(foot.geoms.size(), 1u);
   EXPECT_LE(foot.geoms[0].size.x(), 0.11);
   EXPECT_LE(foot.geoms[0].size.y(), 0.07);
+}
+
+// The simulator and the gait read one description: the same limits, mass and centre.
+TEST(UrdfLoader, Hit2AgreesWithTheGaitsModel) {
+  const RobotModel model = load_urdf(kHit2);
+  const stride::gait::RobotModel gait = stride::host::load_robot_model_urdf(kHit2);
+  for (std::size_t j = 0; j < stride::kNumJoints; ++j) {
+    const int index = model.find_joint(stride::kJointNames[j]);
+    ASSERT_GE(index, 0) << stride::kJointNames[j];
+    const auto& joint = model.joints[static_cast<std::size_t>(index)];
+    EXPECT_EQ(static_cast<float>(joint.lower_rad), gait.lower_rad[j]) << joint.name;
+    EXPECT_EQ(static_cast<float>(joint.upper_rad), gait.upper_rad[j]) << joint.name;
+  }
+  EXPECT_EQ(static_cast<float>(model.total_mass_kg()), gait.mass_kg);
+  EXPECT_NEAR(model.com().x(), gait.com_x_m, 1e-6);
+  EXPECT_NEAR(model.com().z(), gait.com_z_m, 1e-6);
 }
 
 TEST(UrdfLoader, Kid20Loads) {

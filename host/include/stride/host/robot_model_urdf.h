@@ -1,6 +1,6 @@
-// Reads a URDF (urdfdom) into the gait's robot model (stride/gait/robot_model.h): leg geometry
-// from the leg joints' origins and the foot's collision box, joint and servo limits from each
-// joint's <limit>, total mass and the zero-pose centre of mass from the links' inertials.
+// Reads a URDF (host::read_urdf) into the gait's robot model (stride/gait/robot_model.h): leg
+// geometry from the leg joints' origins and the foot's collision box, joint and servo limits from
+// each joint's <limit>, total mass and the zero-pose centre of mass from the links' inertials.
 #pragma once
 
 #include <string>
@@ -11,7 +11,8 @@ namespace stride::host {
 
 /// Loads `path`. Throws Error ("PATH: joint 'r_knee': ...") when the file is unreadable or
 /// not a URDF, a joint of stride/joints.h is missing, not revolute, has no limits or an axis
-/// other than notes/hit2.md's, the legs are not mirror images, or the foot has no box.
+/// other than notes/hit2.md's, the legs are not mirror images, or the foot has no box; and
+/// for read_urdf's reasons (a non-physical inertia, naming the link).
 gait::RobotModel load_robot_model_urdf(const std::string& path);
 
 /// As load_robot_model_urdf, from URDF text; `source` names it in errors.
