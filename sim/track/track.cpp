@@ -14,12 +14,13 @@
 
 #include "stride/host/error.h"
 #include "stride/host/yaml_text.h"
+#include "stride/math/se2.h"
 
 namespace stride::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+using math::kPiDouble;
+constexpr double kDeg = kPiDouble / 180.0;
 
 // The laws of method.md §11.
 constexpr double kMinLineWidthM = 0.04;
@@ -31,8 +32,8 @@ constexpr double kMinSeparationM = 1.0;
 using host::Error;
 
 double wrap_2pi(double a) {
-  a = std::fmod(a, 2.0 * kPi);
-  return a < 0.0 ? a + 2.0 * kPi : a;
+  a = std::fmod(a, 2.0 * kPiDouble);
+  return a < 0.0 ? a + 2.0 * kPiDouble : a;
 }
 
 double sign_of(double v) { return v < 0.0 ? -1.0 : 1.0; }
@@ -83,8 +84,8 @@ Track::Spec builtin_circle() {
   spec.name = "circle";
   Segment arc;
   arc.kind = Segment::Kind::kArc;
-  arc.radius_m = 6.2 / (2.0 * kPi);  // the paper's 6.2 m circle
-  arc.angle_rad = 2.0 * kPi;
+  arc.radius_m = 6.2 / (2.0 * kPiDouble);  // the paper's 6.2 m circle
+  arc.angle_rad = 2.0 * kPiDouble;
   spec.segments.push_back(arc);
   return spec;
 }
@@ -174,7 +175,7 @@ Track::Spec builtin_hurocup() {
   // The top leg's length `c` sets the lap's length; the closing leg along y = 0 is then c - 1.7
   // (x closes), and the lap is 13.6 m of fixed straights and gaps + 2c + arcs of 2.3 pi m.
   const double lap_m = kMarathonM / kHurocupLapsPerMarathon;
-  const double c = 0.5 * (lap_m - 13.6 - 2.3 * kPi);
+  const double c = 0.5 * (lap_m - 13.6 - 2.3 * kPiDouble);
   spec.segments = {straight(2.0),    gap(1.5, MarkerDirection::kForward, true),
                    straight(1.0),    left_arc(1.2),
                    straight(5.0),    gap(1.0, MarkerDirection::kLeft, false),
@@ -205,7 +206,7 @@ std::string builtin_list() {
 void check_laps(int laps) {
   if (laps < 1 || laps > Track::kMaxLaps) {
     throw Error("--laps: must be 1.." + std::to_string(Track::kMaxLaps) + ", not " +
-                     std::to_string(laps));
+                std::to_string(laps));
   }
 }
 
@@ -227,15 +228,6 @@ bool split_laps(const std::string& text, std::string& name, int& laps) {
 
 }  // namespace
 
-const char* to_string(MarkerDirection direction) {
-  switch (direction) {
-    case MarkerDirection::kForward: return "forward";
-    case MarkerDirection::kLeft: return "left";
-    case MarkerDirection::kRight: return "right";
-  }
-  return "forward";
-}
-
 void project_on_segment(const Segment& seg, double x, double y, double& distance, double& along) {
   const Pose2& p = seg.start;
   if (seg.kind != Segment::Kind::kArc) {
@@ -250,7 +242,7 @@ void project_on_segment(const Segment& seg, double x, double y, double& distance
   const double cx = p.x_m - sg * r * std::sin(p.heading_rad);
   const double cy = p.y_m + sg * r * std::cos(p.heading_rad);
   const double phi = std::atan2(y - cy, x - cx);
-  const double phi0 = p.heading_rad - sg * kPi / 2.0;
+  const double phi0 = p.heading_rad - sg * kPiDouble / 2.0;
   const double delta = wrap_2pi(sg * (phi - phi0));
   const double t = r * delta;
   const double rho = std::hypot(x - cx, y - cy);
@@ -297,8 +289,8 @@ Track Track::from_spec(const Spec& spec) {
       marker.pose = {at.x_m + 0.10 * std::cos(at.heading_rad),
                      at.y_m + 0.10 * std::sin(at.heading_rad), at.heading_rad};
       track.markers_.push_back(marker);
-      seg.angle_rad = marker.direction == MarkerDirection::kLeft    ? kPi / 2.0
-                      : marker.direction == MarkerDirection::kRight ? -kPi / 2.0
+      seg.angle_rad = marker.direction == MarkerDirection::kLeft    ? kPiDouble / 2.0
+                      : marker.direction == MarkerDirection::kRight ? -kPiDouble / 2.0
                                                                     : 0.0;
       at.heading_rad += seg.angle_rad;
     }
@@ -429,8 +421,8 @@ Track Track::load(const std::string& name_or_file, bool strict, std::vector<std:
         if (static_cast<long>(more) * laps > kMaxLaps) check_laps(kMaxLaps + 1);
         return load(base, strict, warnings, more * laps);
       }
-      throw Error("--track: '" + name_or_file +
-                       "' is neither a readable file nor a built-in (" + builtin_list() + ")");
+      throw Error("--track: '" + name_or_file + "' is neither a readable file nor a built-in (" +
+                  builtin_list() + ")");
     }
   }
   Track track = is_builtin ? builtin(name_or_file) : from_file(name_or_file);
@@ -447,7 +439,7 @@ Track Track::repeat(int laps) const {
   check_laps(laps);
   if (laps_ != 1) throw Error("--laps: " + name_ + " is already a repeated track");
   const Pose2 end = pose_at(length_m_);
-  const double turn = std::remainder(end.heading_rad - start_.heading_rad, 2.0 * kPi);
+  const double turn = std::remainder(end.heading_rad - start_.heading_rad, 2.0 * kPiDouble);
   if (!closed_ || std::abs(turn) > 1e-6 || finish_s_m_ < length_m_ - 1e-9) {
     std::ostringstream msg;
     msg.precision(3);

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "stride/vision/marker_detector.h"
+
 namespace stride::sim {
 
 /// A planar pose: position (m) and heading (rad, counter-clockwise from +x).
@@ -24,10 +26,7 @@ struct Pose2 {
   double heading_rad = 0.0;
 };
 
-enum class MarkerDirection : std::uint8_t { kForward, kLeft, kRight };
-
-/// "forward", "left", "right".
-const char* to_string(MarkerDirection direction);
+using vision::MarkerDirection;  // a track's marker is never kNone
 
 /// A 10 cm x 10 cm arrow marker lying on the floor.
 struct Marker {

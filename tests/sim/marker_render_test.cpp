@@ -17,8 +17,9 @@
 #include <memory>
 #include <string>
 
-#include "stride/host/color_config.h"
 #include "render/render.h"
+#include "stride/host/color_config.h"
+#include "stride/math/se2.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/marker_detector.h"
 #include "track/track.h"
@@ -26,19 +27,13 @@
 namespace {
 
 using namespace stride;
-using stride::sim::MarkerDirection;
+using stride::vision::MarkerDirection;
 
-constexpr double kPi = 3.14159265358979323846;
+using math::kPiDouble;
 // The head camera as `stride-sim marathon` calibrates it on the standing HIT-2 (data/robots
 // hit2.urdf, neck pitched 1.0 rad): 0.02 m ahead of the pelvis, 0.366 m high, 1.0 rad down.
 constexpr float kCameraAheadM = 0.02f, kCameraHeightM = 0.366f, kCameraPitchRad = 1.0f;
 constexpr int kWidth = 320, kHeight = 240;
-
-vision::MarkerDirection expected(MarkerDirection d) {
-  return d == MarkerDirection::kForward ? vision::MarkerDirection::kForward
-         : d == MarkerDirection::kLeft  ? vision::MarkerDirection::kLeft
-                                        : vision::MarkerDirection::kRight;
-}
 
 // A course of 2 m of line, a 1 m gap with the marker, 2 m of line.
 sim::Track course(MarkerDirection direction, bool dark) {
@@ -89,7 +84,7 @@ class MarkerOnRenderedFrames : public ::testing::Test {
     vision::MarkerResult r;
     EXPECT_EQ(vision::detect_marker(*table_, colors_->config, view, params_, *work_, r),
               Status::kOk);
-    return {r.found, r.found && r.direction == expected(want), r.confidence};
+    return {r.found, r.found && r.direction == want, r.confidence};
   }
 
   std::unique_ptr<host::ColorConfigFile> colors_;
@@ -124,7 +119,7 @@ TEST_F(MarkerOnRenderedFrames, EveryMarkerInViewIsFoundWithItsDirection) {
         for (const double d : distances) {
           for (const double yaw : yaws_deg) {
             for (const double side : sides) {
-              const Outcome o = look(renderer, d, side, yaw * kPi / 180.0);
+              const Outcome o = look(renderer, d, side, yaw * kPiDouble / 180.0);
               by_seed[seed].cases++;
               by_seed[seed].right += o.right_direction ? 1 : 0;
               by_yaw[yaw].cases++;

@@ -9,17 +9,18 @@
 #include <vector>
 
 #include "stride/host/error.h"
+#include "stride/math/se2.h"
 
 namespace {
 
 using namespace stride::sim;
-constexpr double kPi = 3.14159265358979323846;
+using math::kPiDouble;
 
 TEST(Track, CircleIsThePapersSixPointTwoMetres) {
   const Track t = Track::builtin("circle");
   EXPECT_NEAR(t.length_m(), 6.2, 1e-9);
   EXPECT_TRUE(t.closed());
-  const double r = 6.2 / (2 * kPi);
+  const double r = 6.2 / (2 * kPiDouble);
   // A left turn from (0,0) heading +x: centre (0, r).
   const Pose2 half = t.pose_at(3.1);
   EXPECT_NEAR(half.x_m, 0.0, 1e-9);
@@ -48,7 +49,7 @@ TEST(Track, SCurveEndsWhereGeometrySays) {
   EXPECT_NEAR(end.x_m, 1.5 + 1.5 + 1.5 + 1.5, 1e-9);
   EXPECT_NEAR(end.y_m, 3.0, 1e-9);
   EXPECT_NEAR(end.heading_rad, 0.0, 1e-9);
-  EXPECT_NEAR(t.finish_s_m(), 3.0 + 1.5 * kPi, 1e-9);
+  EXPECT_NEAR(t.finish_s_m(), 3.0 + 1.5 * kPiDouble, 1e-9);
   EXPECT_NEAR(t.length_m(), t.finish_s_m() + 0.6, 1e-9);
 }
 
@@ -129,9 +130,9 @@ TEST(Track, ProgressAndFinishOnTheCircle) {
   const Track t = Track::builtin("circle");
   ProgressTracker progress(t);
   EXPECT_FALSE(progress.finished());
-  const double r = 6.2 / (2 * kPi);
+  const double r = 6.2 / (2 * kPiDouble);
   for (int k = 0; k <= 400; ++k) {
-    const double a = 2 * kPi * k / 400.0;
+    const double a = 2 * kPiDouble * k / 400.0;
     // 5 cm outside the line all the way round.
     const Projection p = progress.update((r + 0.05) * std::sin(a), r - (r + 0.05) * std::cos(a));
     EXPECT_NEAR(p.distance_m, 0.05, 1e-6);
@@ -150,7 +151,7 @@ TEST(Track, HurocupIsALapWithinTheLawsWithAGapOfEachDirection) {
   EXPECT_NO_THROW(Track::load("hurocup", true));  // --strict
   EXPECT_TRUE(t.closed());
   const Pose2 end = t.pose_at(t.length_m());
-  EXPECT_NEAR(std::remainder(end.heading_rad - t.start().heading_rad, 2 * kPi), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(end.heading_rad - t.start().heading_rad, 2 * kPiDouble), 0.0, 1e-9);
   EXPECT_NEAR(t.length_m(), 421.95 / 15, 1e-9);
   EXPECT_NEAR(t.finish_s_m(), t.length_m(), 1e-12);
   EXPECT_EQ(t.laps(), 1);
@@ -158,7 +159,7 @@ TEST(Track, HurocupIsALapWithinTheLawsWithAGapOfEachDirection) {
   const auto b = t.bounds(0.0);
   EXPECT_LT(b[2] - b[0], 12.0);
   EXPECT_LT(b[3] - b[1], 10.0);
-  int directions[3] = {0, 0, 0};
+  int directions[4] = {0, 0, 0, 0};  // indexed by MarkerDirection
   bool dark = false, light = false;
   for (const Marker& m : t.markers()) {
     ++directions[static_cast<int>(m.direction)];
@@ -174,14 +175,14 @@ TEST(Track, HurocupIsALapWithinTheLawsWithAGapOfEachDirection) {
   for (const Segment& seg : t.segments()) {
     if (seg.kind == Segment::Kind::kArc) {
       EXPECT_GE(seg.radius_m, 1.0);
-      EXPECT_LE(std::abs(seg.angle_rad), kPi / 2 + 1e-9);
+      EXPECT_LE(std::abs(seg.angle_rad), kPiDouble / 2 + 1e-9);
     }
     if (seg.kind != Segment::Kind::kGap) continue;
     EXPECT_LE(seg.length_m, 2.0);
     const Marker& m = t.markers()[gap++];
-    const double turn = std::remainder(seg.start.heading_rad - m.pose.heading_rad, 2 * kPi);
-    const double want = m.direction == MarkerDirection::kLeft    ? kPi / 2
-                        : m.direction == MarkerDirection::kRight ? -kPi / 2
+    const double turn = std::remainder(seg.start.heading_rad - m.pose.heading_rad, 2 * kPiDouble);
+    const double want = m.direction == MarkerDirection::kLeft    ? kPiDouble / 2
+                        : m.direction == MarkerDirection::kRight ? -kPiDouble / 2
                                                                  : 0.0;
     EXPECT_NEAR(turn, want, 1e-9);
     EXPECT_GT(t.distance_to_paint_m(m.pose.x_m, m.pose.y_m), 0.05);  // the marker is off paint

@@ -9,6 +9,7 @@
 #include <cstdint>
 
 #include "stride/status.h"
+#include "stride/vision/marker_detector.h"
 
 namespace stride::decision {
 
@@ -23,7 +24,7 @@ struct LineCue {
   float end_m = 0.0f;             // ... else it ends in view this far ahead (0: unknown)
 };
 
-enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
+using vision::MarkerDirection;
 
 /// An arrow marker at a gap, as vision reports it.
 struct MarkerCue {

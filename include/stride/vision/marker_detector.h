@@ -21,13 +21,16 @@
 
 namespace stride::vision {
 
-/// Where a marker's arrow points, as seen in the image (up = forward).
-enum class MarkerDirection : std::uint8_t { kForward, kLeft, kRight };
+/// Where a marker's arrow points, as seen in the image (up = forward); kNone: no marker. The
+/// decision and the simulator's tracks use this one too.
+enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
 
-/// "forward", "left" or "right".
+/// "none", "forward", "left" or "right".
 constexpr const char* to_string(MarkerDirection d) {
-  return d == MarkerDirection::kForward ? "forward"
-                                        : (d == MarkerDirection::kLeft ? "left" : "right");
+  return d == MarkerDirection::kNone      ? "none"
+         : d == MarkerDirection::kForward ? "forward"
+         : d == MarkerDirection::kLeft    ? "left"
+                                          : "right";
 }
 
 /// Marker-detector tuning; the two colours are indices in the colour configuration.
