@@ -7,11 +7,12 @@
 #include "stride/host/error.h"
 #include "stride/host/file_io.h"
 #include "stride/host/yaml_text.h"
+#include "stride/math/se2.h"
 
 namespace stride::host {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr double kDegToRad = math::kPiDouble / 180.0;
 
 double number(const YAML::Node& map, const char* key, const std::string& where, bool required,
               double fallback) {

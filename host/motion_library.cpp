@@ -10,12 +10,13 @@
 
 #include "stride/host/cli.h"
 #include "stride/host/yaml_text.h"
+#include "stride/math/se2.h"
 
 namespace stride::host {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using math::kPiDouble;
 constexpr double kTimeTolerance_s = 1e-4;
 
 [[noreturn]] void fail(const std::string& source, const std::string& field,
@@ -92,8 +93,8 @@ gait::Displacement read_displacement(const YAML::Node& node, const std::string& 
   gait::Displacement d;
   d.dx_m = read_float(node["dx"], source, at + ".dx");
   d.dy_m = read_float(node["dy"], source, at + ".dy");
-  d.dtheta_rad =
-      static_cast<float>(read_number(node["dtheta_deg"], source, at + ".dtheta_deg") * kPi / 180.0);
+  d.dtheta_rad = static_cast<float>(read_number(node["dtheta_deg"], source, at + ".dtheta_deg") *
+                                    kPiDouble / 180.0);
   return d;
 }
 
@@ -179,7 +180,7 @@ void write_displacement(YAML::Emitter& out, const gait::Displacement& d) {
   out << YAML::Key << "dx" << YAML::Value << number(d.dx_m);
   out << YAML::Key << "dy" << YAML::Value << number(d.dy_m);
   out << YAML::Key << "dtheta_deg" << YAML::Value
-      << number(static_cast<float>(static_cast<double>(d.dtheta_rad) * 180.0 / kPi));
+      << number(static_cast<float>(static_cast<double>(d.dtheta_rad) * 180.0 / kPiDouble));
   out << YAML::EndMap;
 }
 

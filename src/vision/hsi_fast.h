@@ -9,12 +9,13 @@
 #include <array>
 #include <cstdint>
 
+#include "stride/math/se2.h"
+
 namespace stride::vision::detail {
 
 // Fixed-point scale of the boundary directions: 2^20 keeps every cross product inside int32
 // (|sqrt3 cos| * 2^20 * 255 + |sin| * 2^20 * 510 < 2^31) with ~1e-6 relative precision.
 inline constexpr double kScale = 1048576.0;
-inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kSqrt3 = 1.73205080756887729353;
 
 constexpr double taylor_sin(double x) {
@@ -45,7 +46,7 @@ constexpr std::array<Boundary, 256> make_boundaries() {
   std::array<Boundary, 256> table{};
   for (int k = 0; k < 256; ++k) {
     const int octant = k / 32;
-    const double r = (k % 32) * kPi / 128.0;
+    const double r = (k % 32) * math::kPiDouble / 128.0;
     double x = taylor_cos(r), y = taylor_sin(r);
     constexpr double h = 0.70710678118654752440;
     for (int o = 0; o < octant; ++o) {

@@ -1,5 +1,6 @@
 // Camera frame -> line cue, on floors drawn in the test from a known camera pose and line.
 #include "stride/decision/line_perception.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@
 namespace stride::decision {
 namespace {
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 constexpr int kWidth = 160, kHeight = 120;
 
 vision::CameraIntrinsics small_camera() {

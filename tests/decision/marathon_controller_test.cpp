@@ -15,7 +15,7 @@
 namespace stride::decision {
 namespace {
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 
 enum MotionId : std::int16_t { kFwd, kLeft, kRight, kTurnL, kTurnR, kCurveL, kCurveR, kCount };
 

@@ -1,5 +1,6 @@
 // The marathon decision (method.md §9, paper steps 1-8) on hand-made cues.
 #include "stride/decision/marathon_decision.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -251,7 +252,7 @@ TEST_F(MarathonDecisionTest, ARightMarkerTurnsRightAtTheCornerTheControllerRepor
     ASSERT_EQ(d.mode, Mode::kCrossGap);
     if (d.intent == Intent::kForward) break;
     ASSERT_EQ(d.intent, Intent::kTurnRight) << n;
-    note_motion(state_, 0.0f, 0.0f, -0.5f * 3.14159265f / 5.0f);  // 18 deg a turn
+    note_motion(state_, 0.0f, 0.0f, -0.5f * math::kPi / 5.0f);  // 18 deg a turn
     ++turns;
   }
   EXPECT_EQ(turns, 5);  // 5 x 18 = 90 deg
@@ -275,7 +276,7 @@ TEST_F(MarathonDecisionTest, TheCrossingKeepsToTheLastDirectionOfTheLine) {
 TEST_F(MarathonDecisionTest, TurnsAreReckonedAtTheirLibraryAngleWhateverTheLineShows) {
   // Each reported 20 deg turn moves the straight line in view by only 16 deg; once the line is
   // out of view, the next turn still counts its 20 deg.
-  const float nominal = 20.0f * 3.14159265f / 180.0f, real = 16.0f * 3.14159265f / 180.0f;
+  const float nominal = 20.0f * math::kPi / 180.0f, real = 16.0f * math::kPi / 180.0f;
   float heading = 0.5f;
   step(on_line(0.0f, heading));
   for (int n = 0; n < 4; ++n) {

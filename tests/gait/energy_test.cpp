@@ -1,5 +1,6 @@
 // Energy measures (method.md §7, eq. 8-12) on analytic traces against closed forms.
 #include "stride/gait/energy.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +13,7 @@ namespace {
 
 class EnergyTest : public test::CoreTest {};
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 constexpr float kPeriod = 0.01f;
 constexpr int kSamples = 400;  // 4 s: whole periods of a 1 Hz wave
 

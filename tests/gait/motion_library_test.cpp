@@ -11,6 +11,7 @@
 #include <string>
 
 #include "stride/host/error.h"
+#include "stride/math/se2.h"
 
 namespace stride::host {
 namespace {
@@ -141,7 +142,7 @@ TEST(MotionLibrary, MeasuredEnergyIsRead) {
   const auto library = parse_motion_library(yaml, "mem");
   EXPECT_TRUE(library->motions[0].has_energy);
   EXPECT_FLOAT_EQ(library->motions[0].energy, 3.5f);
-  EXPECT_NEAR(library->motions[0].displacement.dtheta_rad, 10.0 * M_PI / 180.0, 1e-7);
+  EXPECT_NEAR(library->motions[0].displacement.dtheta_rad, 10.0 * math::kPiDouble / 180.0, 1e-7);
 }
 
 TEST(MotionLibrary, MeasuredDisplacementIsReadAndOptional) {
@@ -153,7 +154,7 @@ TEST(MotionLibrary, MeasuredDisplacementIsReadAndOptional) {
   ASSERT_TRUE(walked.has_measured);
   EXPECT_FLOAT_EQ(walked.measured.dx_m, 0.031f);
   EXPECT_FLOAT_EQ(walked.measured.dy_m, -0.002f);
-  EXPECT_NEAR(walked.measured.dtheta_rad, -3.5 * M_PI / 180.0, 1e-7);
+  EXPECT_NEAR(walked.measured.dtheta_rad, -3.5 * math::kPiDouble / 180.0, 1e-7);
   EXPECT_FLOAT_EQ(walked.displacement.dx_m, 0.05f) << "the nominal displacement stays";
   EXPECT_FALSE(library->motions[1].has_measured) << "a missing measurement is not measured";
   std::string bad = yaml;

@@ -2,6 +2,7 @@
 // motion's end so the next follows without a stop), what it hands the servo bus, and how it
 // stops. The camera paints a straight line ahead, so the decision walks forward.
 #include "stride/marathon/marathon_loop.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +19,7 @@ using hal::FrameBuffer;
 using hal::ServoBus;
 using hal::TiltSensor;
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 constexpr float kPeriodS = 0.01f;
 constexpr int kWidth = 160, kHeight = 120;
 

@@ -90,7 +90,7 @@ TEST(StridePlanTool, AgreesWithTheCorePlanner) {
       stride::planner::PlanRequest request;
       request.goal = stride::math::Pose2{
           static_cast<float>(v[0]), static_cast<float>(v[1]),
-          stride::math::wrap_angle(static_cast<float>(v[2] * 3.14159265358979323846 / 180.0))};
+          stride::math::wrap_angle(static_cast<float>(v[2] * stride::math::kPiDouble / 180.0))};
       request.horizon = static_cast<std::size_t>(horizon);
       stride::planner::Plan core;
       ASSERT_TRUE(stride::ok(stride::planner::plan_exact(table, request, core)));

@@ -6,6 +6,8 @@
 
 #include "track/track.h"
 
+#include "stride/math/se2.h"
+
 namespace stride::sim {
 namespace {
 
@@ -25,7 +27,7 @@ TEST(Referee, WalkingRoundTheCircleFinishesOnlyAtTheEnd) {
   ProgressTracker referee(circle);
   const double r = circle.segments().front().radius_m;
   for (int k = 1; k <= 360; ++k) {
-    const double a = 2.0 * M_PI * k / 360.0;
+    const double a = 2.0 * math::kPiDouble * k / 360.0;
     referee.update(r * std::sin(a), r - r * std::cos(a));
     if (k < 355) {
       ASSERT_FALSE(referee.finished()) << k;

@@ -1,6 +1,7 @@
 // Goal finder on synthetic rectangles with salt-and-pepper noise and a small tilt: corners within
 // 1.5 px of the truth.
 #include "stride/vision/goal_finder.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -48,7 +49,7 @@ TEST_F(GoalFinderTest, CornersOfNoisyTiltedRectangles) {
   std::uint32_t seed = 5;
   for (float tilt : tilts_deg) {
     for (float noise : {0.0f, 0.01f, 0.02f, 0.02f, 0.03f}) {
-      const Rect r{80.3f, 58.7f, 45.0f + noise * 100.0f, 30.0f, tilt * 3.14159265f / 180.0f};
+      const Rect r{80.3f, 58.7f, 45.0f + noise * 100.0f, 30.0f, tilt * math::kPi / 180.0f};
       const auto mask = render(r, kW, kH, noise, seed++);
       const MaskView view{mask.data(), kW, kH, kW};
       int sx = 80, sy = 59;

@@ -1,6 +1,7 @@
 // Line extraction on masks rendered from a known camera pose over a known line on the floor:
 // d within 2 cm and heading within 3 deg at about 1 m range; alpha shows a curve.
 #include "stride/vision/line_extractor.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +15,7 @@
 namespace stride::vision {
 namespace {
 
-constexpr float kDeg = 3.14159265f / 180.0f;
+constexpr float kDeg = math::kPi / 180.0f;
 
 // The pro5000 model (data/cameras/pro5000.yaml) scaled to 320x240, nominal mount.
 CameraIntrinsics intrinsics() {

@@ -2,6 +2,7 @@
 // few rotations and a perspective squash; arrows drawn with proportions of their own, not the
 // detector's templates) and on a plain square and an empty floor.
 #include "stride/vision/marker_detector.h"
+#include "stride/math/se2.h"
 
 #include <gtest/gtest.h>
 
@@ -52,7 +53,7 @@ constexpr int kW = 200, kH = 150;
 std::vector<std::uint8_t> render(Arrow arrow, bool dark_square, float angle_deg, float squash,
                                  std::uint32_t seed, int floor_level = 142, int light_level = 214) {
   std::vector<std::uint8_t> rgb(kW * kH * 3);
-  const float th = angle_deg * 3.14159265f / 180.0f, c = std::cos(th), s = std::sin(th);
+  const float th = angle_deg * math::kPi / 180.0f, c = std::cos(th), s = std::sin(th);
   const float side = 64.0f, cx = 97.3f, cy = 76.1f;
   for (int y = 0; y < kH; ++y) {
     for (int x = 0; x < kW; ++x) {

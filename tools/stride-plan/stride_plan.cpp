@@ -16,18 +16,16 @@
 #include <string>
 #include <vector>
 
-#include "stride/host/cli.h"
-#include "stride/host/motion_library.h"
 #include "stride/config.h"
 #include "stride/gait/motion.h"
+#include "stride/host/cli.h"
+#include "stride/host/motion_library.h"
 #include "stride/math/se2.h"
 #include "stride/planner/local_planner.h"
 
 namespace {
 
 using stride::host::Error;
-
-constexpr double kPiD = 3.14159265358979323846;
 
 // A float as a JSON number with the digits a float carries (0.12, not 0.11999999731779099).
 double tidy(float value) {
@@ -60,8 +58,9 @@ stride::math::Pose2 parse_goal(const std::string& text) {
       throw Error("--goal: '" + text + "' is out of the range of a float");
     }
   }
-  return stride::math::Pose2{static_cast<float>(v[0]), static_cast<float>(v[1]),
-                             stride::math::wrap_angle(static_cast<float>(v[2] * kPiD / 180.0))};
+  return stride::math::Pose2{
+      static_cast<float>(v[0]), static_cast<float>(v[1]),
+      stride::math::wrap_angle(static_cast<float>(v[2] * stride::math::kPiDouble / 180.0))};
 }
 
 struct Options {
@@ -85,7 +84,7 @@ void run(const Options& o) {
   const auto max_horizon = static_cast<long long>(stride::config::kMaxHorizon);
   if (o.horizon < 1 || o.horizon > max_horizon) {
     throw Error("--horizon: must be 1.." + std::to_string(max_horizon) + ", got " +
-                     std::to_string(o.horizon));
+                std::to_string(o.horizon));
   }
   const stride::math::Pose2 goal = parse_goal(o.goal);
   if (!std::isfinite(static_cast<float>(o.pos_tol_m)) || o.pos_tol_m < 0.0) {
@@ -114,8 +113,8 @@ void run(const Options& o) {
         o.library + ": motions[" + std::to_string(i) + "] (" + m.name.data() + ")";
     if (!m.has_energy) {
       throw Error(at +
-                       ".energy: not measured (null); the planner needs every motion's "
-                       "energy (measure it with stride-sim motion)");
+                  ".energy: not measured (null); the planner needs every motion's "
+                  "energy (measure it with stride-sim motion)");
     }
     if (!std::isfinite(m.energy) || m.energy < 0.0f) {
       throw Error(at + ".energy: must be a finite number >= 0");
@@ -131,7 +130,7 @@ void run(const Options& o) {
   request.goal = goal;
   request.horizon = static_cast<std::size_t>(o.horizon);
   request.pos_tol_m = static_cast<float>(o.pos_tol_m);
-  request.angle_tol_rad = static_cast<float>(o.angle_tol_deg * kPiD / 180.0);
+  request.angle_tol_rad = static_cast<float>(o.angle_tol_deg * stride::math::kPiDouble / 180.0);
   request.angle_weight_m_per_rad = static_cast<float>(o.angle_weight);
   const stride::planner::MotionTable table{motions.data(), motions.size()};
 
@@ -150,7 +149,7 @@ void run(const Options& o) {
   const auto stop = std::chrono::steady_clock::now();
   if (!stride::ok(status)) {
     throw Error(o.library + ": the planner refused the library or request (" +
-                     std::string(stride::to_string(status)) + ")");
+                std::string(stride::to_string(status)) + ")");
   }
 
   nlohmann::json sequence = nlohmann::json::array();

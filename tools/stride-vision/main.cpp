@@ -16,6 +16,7 @@
 #include "stride/host/cli.h"
 #include "stride/host/color_config.h"
 #include "stride/host/image_io.h"
+#include "stride/math/se2.h"
 #include "stride/vision/color_space.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/goal_finder.h"
@@ -199,10 +200,11 @@ void run_segment(const std::string& colors, const std::string& image, const std:
     o["bbox"] = {b.x0, b.y0, b.x1, b.y1};
     o["centroid"] = {round_to(static_cast<double>(b.sum_x) / b.n_high, 3),
                      round_to(static_cast<double>(b.sum_y) / b.n_high, 3)};
-    o["moments"] = {{"mu20_px2", round_to(b.mu20_px2, 2)},
-                    {"mu02_px2", round_to(b.mu02_px2, 2)},
-                    {"mu11_px2", round_to(b.mu11_px2, 2)},
-                    {"orientation_deg", round_to(b.orientation_rad * 180.0 / M_PI, 2)}};
+    o["moments"] = {
+        {"mu20_px2", round_to(b.mu20_px2, 2)},
+        {"mu02_px2", round_to(b.mu02_px2, 2)},
+        {"mu11_px2", round_to(b.mu11_px2, 2)},
+        {"orientation_deg", round_to(b.orientation_rad * 180.0 / stride::math::kPiDouble, 2)}};
     j["blobs"].push_back(o);
   }
   if (!overlay.empty()) {

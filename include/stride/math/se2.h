@@ -11,6 +11,8 @@ namespace stride::math {
 inline constexpr float kPi = 3.14159265358979323846f;
 /// 2 pi as a float.
 inline constexpr float kTwoPi = 2.0f * kPi;
+/// pi as a double, for the host code that computes in double.
+inline constexpr double kPiDouble = 3.14159265358979323846;
 
 /// Degrees to radians.
 constexpr float deg_to_rad(float angle_deg) { return angle_deg * (kPi / 180.0f); }

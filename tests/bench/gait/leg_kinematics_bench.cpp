@@ -10,6 +10,7 @@
 
 #include "stride/gait/keyframe_player.h"
 #include "stride/gait/leg_kinematics.h"
+#include "stride/math/se2.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ std::vector<FootPose> targets() {
   std::vector<FootPose> out;
   for (int i = 0; i < 64; ++i) {
     FootPose pose;
-    const float t = static_cast<float>(i) / 64.0f * 6.2831853f;
+    const float t = static_cast<float>(i) / 64.0f * stride::math::kTwoPi;
     pose.sole_m = Eigen::Vector3f(0.04f * std::sin(t), -0.037f + 0.01f * std::cos(t),
                                   -0.225f + 0.015f * std::sin(2.0f * t));
     pose.rotation = rotation_ypr(0.2f * std::sin(t), 0.0f, 0.0f);
