@@ -6,13 +6,14 @@
 #include <array>
 #include <cstddef>
 
+#include "stride/config.h"
 #include "stride/gait/leg_kinematics.h"
 #include "stride/status.h"
 
 namespace stride::gait {
 
 /// Most footsteps in one planned sequence.
-inline constexpr std::size_t kMaxFootsteps = 32;
+inline constexpr std::size_t kMaxFootsteps = config::kMaxFootsteps;
 
 /// Where a foot lands: centre of its sole on the floor, and its heading (ground frame, rad).
 struct Footstep {

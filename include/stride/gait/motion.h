@@ -14,7 +14,7 @@
 namespace stride::gait {
 
 /// Longest motion or robot name, in characters (the stored array adds a terminating NUL).
-inline constexpr std::size_t kMaxNameLength = 31;
+inline constexpr std::size_t kMaxNameLength = config::kMaxNameLength;
 
 /// A fixed-capacity, NUL-terminated name.
 using Name = std::array<char, kMaxNameLength + 1>;

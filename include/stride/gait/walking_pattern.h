@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 
+#include "stride/config.h"
 #include "stride/gait/footsteps.h"
 #include "stride/gait/leg_kinematics.h"
 #include "stride/gait/motion.h"
@@ -17,7 +18,7 @@
 namespace stride::gait {
 
 /// Most samples of one pattern at the control period (6.4 s at 10 ms).
-inline constexpr std::size_t kMaxPatternSamples = 640;
+inline constexpr std::size_t kMaxPatternSamples = config::kMaxPatternSamples;
 
 /// Gait parameters. Units in the names; all times > 0.
 struct GaitParams {

@@ -9,12 +9,13 @@
 
 #include <Eigen/Core>
 
+#include "stride/config.h"
 #include "stride/status.h"
 
 namespace stride::gait {
 
 /// Longest preview window, in samples.
-inline constexpr std::size_t kMaxPreviewSteps = 160;
+inline constexpr std::size_t kMaxPreviewSteps = config::kMaxPreviewSteps;
 
 /// Standard gravity, m/s^2.
 inline constexpr float kGravity = 9.81f;

@@ -18,7 +18,6 @@
 #include "stride/config.h"
 #include "stride/status.h"
 #include "stride/vision/image.h"
-#include "stride/vision/vision_config.h"
 
 namespace stride::vision {
 

@@ -7,9 +7,9 @@
 
 #include <cstdint>
 
+#include "stride/config.h"
 #include "stride/status.h"
 #include "stride/vision/image.h"
-#include "stride/vision/vision_config.h"
 
 namespace stride::vision {
 

@@ -14,7 +14,6 @@
 #include "stride/status.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/image.h"
-#include "stride/vision/vision_config.h"
 
 namespace stride::vision {
 

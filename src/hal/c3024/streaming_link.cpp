@@ -1,11 +1,12 @@
 #include "stride/hal/c3024/streaming_link.h"
+#include "stride/config.h"
 
 #include <array>
 
 namespace stride::hal::c3024 {
 namespace {
 
-constexpr std::size_t kReadChunk = 64;
+constexpr std::size_t kReadChunk = config::kC3024ReadChunk;
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "stride/config.h"
 #include "stride/hal/camera.h"
 
 namespace stride::hal {
@@ -14,7 +15,7 @@ namespace stride::hal {
 class V4l2Camera final : public Camera {
  public:
   /// Driver buffers requested for streaming.
-  static constexpr std::size_t kBuffers = 4;
+  static constexpr std::size_t kBuffers = config::kV4l2Buffers;
 
   /// Never heap-allocated: a class-level delete keeps the deleting destructor off the heap.
   static void operator delete(void*, std::size_t) {}
