@@ -104,6 +104,21 @@ constexpr float kMinContrast = 40.0f;
 // square's side its box spans (the templates' 0.68-0.76).
 constexpr std::uint32_t kMinArrowPx = 40;
 constexpr float kArrowSpan = 0.72f;
+// The floor is sampled this many half sides from an inferred square's centre: a fifth of the
+// square beyond each side.
+constexpr float kFloorRingHalfSides = 1.4f;
+
+// Share of the square's samples the arrow covers (the templates' lie well inside).
+constexpr float kMinArrowShare = 0.08f;
+constexpr float kMaxArrowShare = 0.6f;
+
+// A blob of the square's colour: least side and most side ratio of its box (px), least share
+// of its box the four corners span (else they make no square), least share of the corners'
+// quadrilateral that is square or arrow.
+constexpr int kMinSquareSidePx = 10;
+constexpr int kMaxSquareAspect = 3;
+constexpr float kMinCornerAreaShare = 0.25f;
+constexpr float kMinSolidShare = 0.6f;
 
 // Otsu's threshold of a histogram of `total` samples: levels <= split are one class; the means
 // of both classes.
@@ -185,7 +200,7 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
     if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
     arrow_share += arrow ? 1.0f / kSamples : 0.0f;
   }
-  if (arrow_share < 0.08f || arrow_share > 0.6f) return;
+  if (arrow_share < kMinArrowShare || arrow_share > kMaxArrowShare) return;
   for (Shape s : kShapes) {
     const float score = correlate(grid, s);
     if (cut && score < kCutMinConfidence) continue;
@@ -208,6 +223,121 @@ bool marker_colours_valid(const ColorTable& table, const ColorConfig& cfg,
          params.dark_color != params.light_color && table.color_count == cfg.color_count;
 }
 
+// What the scan of a blob's box finds: the square's corners and its two colours' pixels.
+struct SquareOutline {
+  float corner[4][2] = {};  // ul, ur, ll, lr
+  std::uint32_t arrow_px = 0, square_px = 0;
+};
+
+// The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
+// rotations well under 45 deg).
+SquareOutline trace_square(const ColorTable& table, const ImageView& image, const Blob& sq,
+                           std::uint32_t arrow_bit, MarkerWork& work) {
+  const std::uint32_t square_bit = grow_bit(sq.color);
+  SquareOutline out;
+  // Scores to maximise: -(x+y) for ul, x-y for ur, y-x for ll, x+y for lr.
+  int best_score[4] = {-(1 << 30), -(1 << 30), -(1 << 30), -(1 << 30)};
+  for (int y = sq.y0; y <= sq.y1; ++y) {
+    classify_row(table, image, y, work.fill.row_masks.data());
+    for (int x = sq.x0; x <= sq.x1; ++x) {
+      const std::uint32_t m = work.fill.row_masks[static_cast<std::size_t>(x)];
+      const bool arrow = (m & arrow_bit) != 0, square = (m & square_bit) != 0;
+      out.arrow_px += arrow ? 1u : 0u;
+      out.square_px += (!arrow && square) ? 1u : 0u;
+      if (!arrow && !square) continue;
+      const int score[4] = {-(x + y), x - y, y - x, x + y};
+      for (int q = 0; q < 4; ++q) {
+        if (score[q] > best_score[q]) {
+          best_score[q] = score[q];
+          out.corner[q][0] = static_cast<float>(x);
+          out.corner[q][1] = static_cast<float>(y);
+        }
+      }
+    }
+  }
+  return out;
+}
+
+// Scores every accepted blob of the dark or the light colour that is roughly a solid square.
+void score_coloured_squares(const ColorTable& table, const ImageView& image,
+                            const MarkerParams& params, MarkerWork& work, MarkerResult& best) {
+  for (std::size_t k = 0; k < work.blobs.count; ++k) {
+    const Blob& sq = work.blobs.blobs[k];
+    const bool dark_square = sq.color == params.dark_color;
+    if (!sq.accepted || (!dark_square && sq.color != params.light_color)) continue;
+    if (sq.n_high < params.min_square_px) continue;
+    const int w = sq.x1 - sq.x0 + 1, h = sq.y1 - sq.y0 + 1;
+    if (w < kMinSquareSidePx || h < kMinSquareSidePx || w > kMaxSquareAspect * h ||
+        h > kMaxSquareAspect * w) {
+      continue;
+    }
+    // A square cut by the frame's edge may show only part of its arrow, and part of a turn
+    // arrow reads as a straight one (and the reverse): such a square must match its arrow
+    // closely. (Not left for a later frame: a robot sees a marker whole over only about 0.28 m
+    // of its walk, and may walk up to 0.82 m between two looks.)
+    const bool cut =
+        sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
+    const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
+    const SquareOutline outline = trace_square(table, image, sq, arrow_bit, work);
+    // Shares of the square's own area (its four corners', not its box's: a square turned by
+    // 20 deg and seen in perspective fills only some 55 % of its box).
+    const float area = quad_area(outline.corner);
+    if (!(area >= kMinCornerAreaShare * static_cast<float>(w * h))) continue;
+    const float solid = static_cast<float>(outline.arrow_px + outline.square_px) / area;
+    if (solid < kMinSolidShare) continue;
+    const std::uint16_t box[4] = {sq.x0, sq.y0, sq.x1, sq.y1};
+    score_square(image, outline.corner, dark_square, cut, box, -1.0f, best);
+  }
+}
+
+// The darkest intensity of the floor at the four points `r` beyond the centre (cx, cy) along
+// x and y (inside the image).
+float floor_darkest(const ImageView& image, float cx, float cy, float rx, float ry) {
+  const float ring[4][2] = {{cx - rx, cy}, {cx + rx, cy}, {cx, cy - ry}, {cx, cy + ry}};
+  float darkest = 255.0f;
+  for (const auto& at : ring) {
+    std::uint8_t rgb[3] = {0, 0, 0};
+    (void)pixel_rgb(image, static_cast<int>(std::lround(at[0])),
+                    static_cast<int>(std::lround(at[1])), rgb);
+    darkest = std::fmin(darkest, static_cast<float>(intensity(rgb[0], rgb[1], rgb[2])));
+  }
+  return darkest;
+}
+
+// A square may not be its colour at all. In bright light a light square and the floor fill
+// one blob, in dim light it falls out of its box; in a shadow a black square and the floor
+// fill one dark blob and its white arrow turns floor-grey. Its arrow still stands apart: the
+// square is inferred around a dark blob (a light square) or an accepted blob of any other
+// colour (a black one), as an arrow spans some 0.72 of its square's side, and must match its
+// arrow as closely as a square cut by the frame.
+void score_inferred_squares(const ImageView& image, const MarkerParams& params,
+                            const MarkerWork& work, MarkerResult& best) {
+  for (std::size_t k = 0; k < work.blobs.count; ++k) {
+    const Blob& arrow = work.blobs.blobs[k];
+    const bool dark_square = arrow.color != params.dark_color;
+    if (arrow.n_high < kMinArrowPx || (dark_square && !arrow.accepted)) continue;
+    const float cx = 0.5f * static_cast<float>(arrow.x0 + arrow.x1);
+    const float cy = 0.5f * static_cast<float>(arrow.y0 + arrow.y1);
+    const float hx = 0.5f * static_cast<float>(arrow.x1 - arrow.x0 + 1) / kArrowSpan;
+    const float hy = 0.5f * static_cast<float>(arrow.y1 - arrow.y0 + 1) / kArrowSpan;
+    // The floor's samples must lie in the image.
+    const float rx = kFloorRingHalfSides * hx, ry = kFloorRingHalfSides * hy;
+    if (cx - rx < 0.0f || cy - ry < 0.0f || cx + rx > static_cast<float>(image.width_px - 1) ||
+        cy + ry > static_cast<float>(image.height_px - 1)) {
+      continue;
+    }
+    // A light square must stand on light floor all round (a black one's floor may be as dark
+    // as it, in a shadow).
+    const float floor_min = dark_square ? -1.0f : floor_darkest(image, cx, cy, rx, ry);
+    const float corner[4][2] = {
+        {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
+    const std::uint16_t box[4] = {
+        static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
+        static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
+    score_square(image, corner, dark_square, true, box, floor_min, best);
+  }
+}
+
 }  // namespace
 
 Status detect_marker(const ColorTable& table, const ColorConfig& cfg, const ImageView& image,
@@ -226,95 +356,8 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
     return report_error(Status::kInvalidArgument, "vision::find_marker colours");
   }
   MarkerResult best;
-  for (std::size_t k = 0; k < work.blobs.count; ++k) {
-    const Blob& sq = work.blobs.blobs[k];
-    const bool dark_square = sq.color == params.dark_color;
-    if (!sq.accepted || (!dark_square && sq.color != params.light_color)) continue;
-    if (sq.n_high < params.min_square_px) continue;
-    const int w = sq.x1 - sq.x0 + 1, h = sq.y1 - sq.y0 + 1;
-    if (w < 10 || h < 10 || w > 3 * h || h > 3 * w) continue;
-    // A square cut by the frame's edge may show only part of its arrow, and part of a turn
-    // arrow reads as a straight one (and the reverse): such a square must match its arrow
-    // closely. (Not left for a later frame: a robot sees a marker whole over only about 0.28 m
-    // of its walk, and may walk up to 0.82 m between two looks.)
-    const bool cut =
-        sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
-    const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
-    const std::uint32_t square_bit = grow_bit(sq.color);
-    // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
-    // rotations well under 45 deg); then the grid is sampled in the square's own frame through
-    // the bilinear map of the unit square onto those corners (rotation and perspective).
-    std::uint32_t arrow_px = 0, square_px = 0;
-    float corner[4][2] = {};  // ul, ur, ll, lr
-    // Scores to maximise: -(x+y) for ul, x-y for ur, y-x for ll, x+y for lr.
-    int best_score[4] = {-(1 << 30), -(1 << 30), -(1 << 30), -(1 << 30)};
-    for (int y = sq.y0; y <= sq.y1; ++y) {
-      classify_row(table, image, y, work.fill.row_masks.data());
-      for (int x = sq.x0; x <= sq.x1; ++x) {
-        const std::uint32_t m = work.fill.row_masks[static_cast<std::size_t>(x)];
-        const bool arrow = (m & arrow_bit) != 0, square = (m & square_bit) != 0;
-        arrow_px += arrow ? 1u : 0u;
-        square_px += (!arrow && square) ? 1u : 0u;
-        if (!arrow && !square) continue;
-        const int score[4] = {-(x + y), x - y, y - x, x + y};
-        for (int q = 0; q < 4; ++q) {
-          if (score[q] > best_score[q]) {
-            best_score[q] = score[q];
-            corner[q][0] = static_cast<float>(x);
-            corner[q][1] = static_cast<float>(y);
-          }
-        }
-      }
-    }
-    // Shares of the square's own area (its four corners', not its box's: a square turned by
-    // 20 deg and seen in perspective fills only some 55 % of its box).
-    const float area = quad_area(corner);
-    if (!(area >= 0.25f * static_cast<float>(w * h))) continue;  // corners that make no square
-    const float solid = static_cast<float>(arrow_px + square_px) / area;
-    if (solid < 0.6f) continue;
-    const std::uint16_t box[4] = {sq.x0, sq.y0, sq.x1, sq.y1};
-    score_square(image, corner, dark_square, cut, box, -1.0f, best);
-  }
-  // A square may not be its colour at all. In bright light a light square and the floor fill
-  // one blob, in dim light it falls out of its box; in a shadow a black square and the floor
-  // fill one dark blob and its white arrow turns floor-grey. Its arrow still stands apart: the
-  // square is inferred around a dark blob (a light square) or an accepted blob of any other
-  // colour (a black one), as an arrow spans some 0.72 of its square's side, and must match its
-  // arrow as closely as a square cut by the frame.
-  for (std::size_t k = 0; k < work.blobs.count; ++k) {
-    const Blob& arrow = work.blobs.blobs[k];
-    const bool dark_square = arrow.color != params.dark_color;
-    if (arrow.n_high < kMinArrowPx || (dark_square && !arrow.accepted)) continue;
-    const float cx = 0.5f * static_cast<float>(arrow.x0 + arrow.x1);
-    const float cy = 0.5f * static_cast<float>(arrow.y0 + arrow.y1);
-    const float hx = 0.5f * static_cast<float>(arrow.x1 - arrow.x0 + 1) / kArrowSpan;
-    const float hy = 0.5f * static_cast<float>(arrow.y1 - arrow.y0 + 1) / kArrowSpan;
-    // The floor's samples, a fifth of the square beyond each side, must lie in the image.
-    const float rx = 1.4f * hx, ry = 1.4f * hy;
-    if (cx - rx < 0.0f || cy - ry < 0.0f || cx + rx > static_cast<float>(image.width_px - 1) ||
-        cy + ry > static_cast<float>(image.height_px - 1)) {
-      continue;
-    }
-    // A light square must stand on light floor all round (a black one's floor may be as dark
-    // as it, in a shadow).
-    float floor_min = -1.0f;
-    if (!dark_square) {
-      const float ring[4][2] = {{cx - rx, cy}, {cx + rx, cy}, {cx, cy - ry}, {cx, cy + ry}};
-      floor_min = 255.0f;
-      for (const auto& at : ring) {
-        std::uint8_t rgb[3] = {0, 0, 0};
-        (void)pixel_rgb(image, static_cast<int>(std::lround(at[0])),
-                        static_cast<int>(std::lround(at[1])), rgb);
-        floor_min = std::fmin(floor_min, static_cast<float>(rgb[0] + rgb[1] + rgb[2]) / 3.0f);
-      }
-    }
-    const float corner[4][2] = {
-        {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
-    const std::uint16_t box[4] = {
-        static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
-        static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
-    score_square(image, corner, dark_square, true, box, floor_min, best);
-  }
+  score_coloured_squares(table, image, params, work, best);
+  score_inferred_squares(image, params, work, best);
   best.found = best.confidence >= params.min_confidence;
   if (best.confidence < 0.0f) best.confidence = 0.0f;
   out = best;
