@@ -69,6 +69,100 @@ std::size_t ColorConfigFile::index_of(const std::string& name, const std::string
   throw Error(flag + ": no colour named '" + name + "' in the colour configuration");
 }
 
+namespace {
+
+void parse_lambda_table(const YAML::Node& t, const std::string& where, vision::ColorConfig& cfg) {
+  if (!t.IsSequence() || t.size() == 0) fail(where, "lambda_table", "expected [[N, lambda], ...]");
+  if (t.size() > config::kMaxLambdaRows) {
+    fail(where, "lambda_table", "more than " + std::to_string(config::kMaxLambdaRows) + " rows");
+  }
+  cfg.lambda_rows = 0;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    const std::string key = "lambda_table[" + std::to_string(r) + "]";
+    if (!t[r].IsSequence() || t[r].size() != 2) fail(where, key, "expected [N, lambda]");
+    const int n = to_int(t[r][0], where, key);
+    const double l = to_double(t[r][1], where, key);
+    if (n < 1) fail(where, key, "N must be positive");
+    if (!(l >= 0.0 && l <= 1.0)) fail(where, key, "lambda must lie in 0..1");
+    if (r > 0 && static_cast<std::uint32_t>(n) <= cfg.lambda_table[r - 1].n_high) {
+      fail(where, key, "N must increase from row to row");
+    }
+    cfg.lambda_table[cfg.lambda_rows++] = {static_cast<std::uint32_t>(n), static_cast<float>(l)};
+  }
+}
+
+// One colour's kind, gate and boxes; `key` names it in errors ("colors[2] (white)").
+vision::ColorSpec parse_color_spec(const YAML::Node& c, const std::string& where,
+                                   const std::string& key) {
+  for (const auto& kv : c) {
+    const std::string k = kv.first.as<std::string>();
+    if (k != "name" && k != "kind" && k != "gate_a" && k != "seed" && k != "grow" && k != "box") {
+      fail(where, key + "." + k, "unknown key");
+    }
+  }
+  vision::ColorSpec spec;
+  if (c["kind"]) {
+    const std::string kind = c["kind"].as<std::string>();
+    if (kind == "chromatic") {
+      spec.kind = vision::ColorKind::kChromatic;
+    } else if (kind == "achromatic") {
+      spec.kind = vision::ColorKind::kAchromatic;
+    } else {
+      fail(where, key + ".kind", "must be chromatic or achromatic, got '" + kind + "'");
+    }
+  }
+  if (c["gate_a"]) {
+    const double a = to_double(c["gate_a"], where, key + ".gate_a");
+    if (!(a >= 0.0 && a <= 60.0)) fail(where, key + ".gate_a", "must lie in 0..60");
+    spec.gated = true;
+    spec.gate_a_milli = static_cast<std::uint16_t>(std::lround(a * 1000.0));
+  }
+  if (c["box"]) {
+    if (c["seed"] || c["grow"]) fail(where, key, "give either 'box' or 'seed' and 'grow'");
+    spec.seed = spec.grow = parse_box(c["box"], where, key + ".box");
+  } else {
+    if (!c["seed"] || !c["grow"]) fail(where, key, "needs 'seed' and 'grow' (or one 'box')");
+    spec.seed = parse_box(c["seed"], where, key + ".seed");
+    spec.grow = parse_box(c["grow"], where, key + ".grow");
+    if (!vision::box_inside(spec.seed, spec.grow)) {
+      fail(where, key, "seed box is not inside the grow box");
+    }
+  }
+  return spec;
+}
+
+void parse_colors(const YAML::Node& colors, const std::string& where, ColorConfigFile& out) {
+  if (!colors || !colors.IsSequence() || colors.size() == 0) {
+    fail(where, "colors", "expected a non-empty list of colours");
+  }
+  if (colors.size() > config::kMaxColors) {
+    fail(where, "colors",
+         std::to_string(colors.size()) + " colours, at most " + std::to_string(config::kMaxColors));
+  }
+  std::size_t gated = 0;
+  for (std::size_t j = 0; j < colors.size(); ++j) {
+    const YAML::Node c = colors[j];
+    const std::string key = "colors[" + std::to_string(j) + "]";
+    if (!c.IsMap()) fail(where, key, "expected a map");
+    if (!c["name"]) fail(where, key, "missing 'name'");
+    const std::string name = c["name"].as<std::string>();
+    if (name.empty()) fail(where, key + ".name", "must not be empty");
+    for (const auto& other : out.names) {
+      if (other == name) fail(where, key + ".name", "duplicate colour '" + name + "'");
+    }
+    out.config.colors[j] = parse_color_spec(c, where, key + " (" + name + ")");
+    gated += out.config.colors[j].gated ? 1 : 0;
+    out.names.push_back(name);
+  }
+  if (gated > config::kMaxGatedColors) {
+    fail(where, "colors",
+         "at most " + std::to_string(config::kMaxGatedColors) + " colours may have gate_a");
+  }
+  out.config.color_count = colors.size();
+}
+
+}  // namespace
+
 ColorConfigFile parse_color_config(const std::string& text, const std::string& where) {
   const YAML::Node root = parse_yaml_text(text, where);
   if (!root.IsMap()) throw Error(where + ": expected a YAML map with a 'colors' list");
@@ -91,90 +185,8 @@ ColorConfigFile parse_color_config(const std::string& text, const std::string& w
     if (m < 1 || m > 1000000) fail(where, "min_blob", "must lie in 1..1000000");
     cfg.min_blob = static_cast<std::uint32_t>(m);
   }
-  if (root["lambda_table"]) {
-    const YAML::Node t = root["lambda_table"];
-    if (!t.IsSequence() || t.size() == 0)
-      fail(where, "lambda_table", "expected [[N, lambda], ...]");
-    if (t.size() > config::kMaxLambdaRows) {
-      fail(where, "lambda_table", "more than " + std::to_string(config::kMaxLambdaRows) + " rows");
-    }
-    cfg.lambda_rows = 0;
-    for (std::size_t r = 0; r < t.size(); ++r) {
-      const std::string key = "lambda_table[" + std::to_string(r) + "]";
-      if (!t[r].IsSequence() || t[r].size() != 2) fail(where, key, "expected [N, lambda]");
-      const int n = to_int(t[r][0], where, key);
-      const double l = to_double(t[r][1], where, key);
-      if (n < 1) fail(where, key, "N must be positive");
-      if (!(l >= 0.0 && l <= 1.0)) fail(where, key, "lambda must lie in 0..1");
-      if (r > 0 && static_cast<std::uint32_t>(n) <= cfg.lambda_table[r - 1].n_high) {
-        fail(where, key, "N must increase from row to row");
-      }
-      cfg.lambda_table[cfg.lambda_rows++] = {static_cast<std::uint32_t>(n), static_cast<float>(l)};
-    }
-  }
-  const YAML::Node colors = root["colors"];
-  if (!colors || !colors.IsSequence() || colors.size() == 0) {
-    fail(where, "colors", "expected a non-empty list of colours");
-  }
-  if (colors.size() > config::kMaxColors) {
-    fail(where, "colors",
-         std::to_string(colors.size()) + " colours, at most " + std::to_string(config::kMaxColors));
-  }
-  std::size_t gated = 0;
-  for (std::size_t j = 0; j < colors.size(); ++j) {
-    const YAML::Node c = colors[j];
-    std::string key = "colors[" + std::to_string(j) + "]";
-    if (!c.IsMap()) fail(where, key, "expected a map");
-    if (!c["name"]) fail(where, key, "missing 'name'");
-    const std::string name = c["name"].as<std::string>();
-    if (name.empty()) fail(where, key + ".name", "must not be empty");
-    for (const auto& other : out.names) {
-      if (other == name) fail(where, key + ".name", "duplicate colour '" + name + "'");
-    }
-    key += " (" + name + ")";
-    for (const auto& kv : c) {
-      const std::string k = kv.first.as<std::string>();
-      if (k != "name" && k != "kind" && k != "gate_a" && k != "seed" && k != "grow" && k != "box") {
-        fail(where, key + "." + k, "unknown key");
-      }
-    }
-    vision::ColorSpec spec;
-    if (c["kind"]) {
-      const std::string kind = c["kind"].as<std::string>();
-      if (kind == "chromatic") {
-        spec.kind = vision::ColorKind::kChromatic;
-      } else if (kind == "achromatic") {
-        spec.kind = vision::ColorKind::kAchromatic;
-      } else {
-        fail(where, key + ".kind", "must be chromatic or achromatic, got '" + kind + "'");
-      }
-    }
-    if (c["gate_a"]) {
-      const double a = to_double(c["gate_a"], where, key + ".gate_a");
-      if (!(a >= 0.0 && a <= 60.0)) fail(where, key + ".gate_a", "must lie in 0..60");
-      spec.gated = true;
-      spec.gate_a_milli = static_cast<std::uint16_t>(std::lround(a * 1000.0));
-      ++gated;
-    }
-    if (c["box"]) {
-      if (c["seed"] || c["grow"]) fail(where, key, "give either 'box' or 'seed' and 'grow'");
-      spec.seed = spec.grow = parse_box(c["box"], where, key + ".box");
-    } else {
-      if (!c["seed"] || !c["grow"]) fail(where, key, "needs 'seed' and 'grow' (or one 'box')");
-      spec.seed = parse_box(c["seed"], where, key + ".seed");
-      spec.grow = parse_box(c["grow"], where, key + ".grow");
-      if (!vision::box_inside(spec.seed, spec.grow)) {
-        fail(where, key, "seed box is not inside the grow box");
-      }
-    }
-    cfg.colors[j] = spec;
-    out.names.push_back(name);
-  }
-  if (gated > config::kMaxGatedColors) {
-    fail(where, "colors",
-         "at most " + std::to_string(config::kMaxGatedColors) + " colours may have gate_a");
-  }
-  cfg.color_count = colors.size();
+  if (root["lambda_table"]) parse_lambda_table(root["lambda_table"], where, cfg);
+  parse_colors(root["colors"], where, out);
   if (!ok(vision::validate(cfg))) throw Error(where + ": inconsistent colour configuration");
   return out;
 }

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <thread>
 
+#include "c3024/emulator.h"
 #include "stride/host/c3024_config.h"
 #include "stride/host/cli.h"
-#include "c3024/emulator.h"
 #include "stride/host/motion_library.h"
 
 namespace {
@@ -81,11 +81,8 @@ std::size_t add_library_motions(stride::emu::C3024Emulator& emu, const std::stri
   return library->count;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"C3024 servo board emulator on a pseudo-terminal (both links, fault injection)",
-               "stride-servo-emu"};
+// What the command line asks for.
+struct EmuOptions {
   std::string config_path;
   std::string link;
   std::uint32_t baud = 0;
@@ -95,11 +92,15 @@ int main(int argc, char** argv) {
   std::string link_path;
   double duration_s = 0.0;
   std::string motions_path;
-  app.add_option("--config", config_path, "C3024 link config (YAML), e.g. data/hal/c3024.yaml")
+};
+
+void add_options(CLI::App& app, EmuOptions& o) {
+  app.add_option("--config", o.config_path, "C3024 link config (YAML), e.g. data/hal/c3024.yaml")
       ->check(CLI::ExistingFile);
-  app.add_option("--link", link, "motion_code or streaming (overrides the config)");
-  app.add_option("--baud", baud, "baud rate to pace the line at (default: config, else 9600)");
-  app.add_flag("--no-pace", no_pace, "answer instantly instead of at the wire's speed");
+  app.add_option("--link", o.link, "motion_code or streaming (overrides the config)");
+  app.add_option("--baud", o.baud, "baud rate to pace the line at (default: config, else 9600)");
+  app.add_flag("--no-pace", o.no_pace, "answer instantly instead of at the wire's speed");
+  stride::emu::FaultConfig& faults = o.faults;
   app.add_option("--drop", faults.drop_rate, "probability a reply is lost")
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--corrupt", faults.corrupt_rate, "probability a reply has a flipped bit")
@@ -115,75 +116,93 @@ int main(int argc, char** argv) {
   app.add_option("--request-byte-loss", faults.request_byte_loss,
                  "probability a byte from the host is lost")
       ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--dead-servo", dead_servo, "joint name of a servo that stops answering");
+  app.add_option("--dead-servo", o.dead_servo, "joint name of a servo that stops answering");
   app.add_option("--seed", faults.seed, "seed of the fault generator");
-  app.add_option("--link-path", link_path, "also make a symlink to the pty here");
-  app.add_option("--motions", motions_path,
+  app.add_option("--link-path", o.link_path, "also make a symlink to the pty here");
+  app.add_option("--motions", o.motions_path,
                  "motion library (YAML): code k plays motions[k-1] (default: 3 demo motions)")
       ->check(CLI::ExistingFile);
-  app.add_option("--duration-s", duration_s, "stop after this many seconds (0: run until killed)")
+  app.add_option("--duration-s", o.duration_s, "stop after this many seconds (0: run until killed)")
       ->check(CLI::Range(0.0, 1e6));
-  app.callback([&] {
-    stride::hal::c3024::LinkKind kind = stride::hal::c3024::LinkKind::kMotionCode;
-    std::uint32_t config_baud = 9600;
-    if (!config_path.empty()) {
-      const auto settings = stride::host::load_c3024_settings(config_path, link);
-      kind = settings.link.kind;
-      config_baud = settings.link.baud;
-    } else if (!link.empty()) {
-      kind = stride::host::parse_link_kind(link, "--link");
-      config_baud = kind == stride::hal::c3024::LinkKind::kStreaming ? 115200 : 9600;
+}
+
+// The link kind and baud rate from the config, --link and --baud; the dead servo's index.
+stride::hal::c3024::LinkKind resolve_link(EmuOptions& o) {
+  stride::hal::c3024::LinkKind kind = stride::hal::c3024::LinkKind::kMotionCode;
+  std::uint32_t config_baud = 9600;
+  if (!o.config_path.empty()) {
+    const auto settings = stride::host::load_c3024_settings(o.config_path, o.link);
+    kind = settings.link.kind;
+    config_baud = settings.link.baud;
+  } else if (!o.link.empty()) {
+    kind = stride::host::parse_link_kind(o.link, "--link");
+    config_baud = kind == stride::hal::c3024::LinkKind::kStreaming ? 115200 : 9600;
+  }
+  if (o.baud == 0) o.baud = config_baud;
+  if (!stride::hal::c3024::valid(stride::hal::c3024::LinkConfig{kind, o.baud})) {
+    throw stride::host::Error("--baud: " + std::to_string(o.baud) + " is not a standard rate");
+  }
+  if (!o.dead_servo.empty()) {
+    for (std::size_t j = 0; j < stride::kNumJoints; ++j) {
+      if (o.dead_servo == stride::kJointNames[j]) o.faults.dead_servo = static_cast<int>(j);
     }
-    if (baud == 0) baud = config_baud;
-    if (!stride::hal::c3024::valid(stride::hal::c3024::LinkConfig{kind, baud})) {
-      throw stride::host::Error("--baud: " + std::to_string(baud) + " is not a standard rate");
+    if (o.faults.dead_servo < 0) {
+      throw stride::host::Error("--dead-servo: '" + o.dead_servo + "' is not a joint name");
     }
-    if (!dead_servo.empty()) {
-      for (std::size_t j = 0; j < stride::kNumJoints; ++j) {
-        if (dead_servo == stride::kJointNames[j]) faults.dead_servo = static_cast<int>(j);
-      }
-      if (faults.dead_servo < 0) {
-        throw stride::host::Error("--dead-servo: '" + dead_servo + "' is not a joint name");
-      }
+  }
+  return kind;
+}
+
+// Runs the emulator until a signal or --duration-s; prints the device, then the statistics.
+void run(EmuOptions& o) {
+  const stride::hal::c3024::LinkKind kind = resolve_link(o);
+  stride::emu::C3024Emulator emu(kind, o.baud, !o.no_pace, o.faults);
+  nlohmann::json motions = {1, 2, 3};
+  if (o.motions_path.empty()) {
+    add_demo_motions(emu);
+  } else {
+    const std::size_t count = add_library_motions(emu, o.motions_path);
+    motions = nlohmann::json::array();
+    for (std::size_t m = 1; m <= count; ++m) motions.push_back(m);
+  }
+  try {
+    emu.start();
+  } catch (const std::runtime_error& e) {
+    throw stride::host::Error(e.what());
+  }
+  if (!o.link_path.empty()) {
+    ::unlink(o.link_path.c_str());
+    if (::symlink(emu.device_path().c_str(), o.link_path.c_str()) != 0) {
+      throw stride::host::Error("--link-path: cannot create symlink " + o.link_path);
     }
-    stride::emu::C3024Emulator emu(kind, baud, !no_pace, faults);
-    nlohmann::json motions = {1, 2, 3};
-    if (motions_path.empty()) {
-      add_demo_motions(emu);
-    } else {
-      const std::size_t count = add_library_motions(emu, motions_path);
-      motions = nlohmann::json::array();
-      for (std::size_t m = 1; m <= count; ++m) motions.push_back(m);
-    }
-    try {
-      emu.start();
-    } catch (const std::runtime_error& e) {
-      throw stride::host::Error(e.what());
-    }
-    if (!link_path.empty()) {
-      ::unlink(link_path.c_str());
-      if (::symlink(emu.device_path().c_str(), link_path.c_str()) != 0) {
-        throw stride::host::Error("--link-path: cannot create symlink " + link_path);
-      }
-    }
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    stride::host::print_json({{"device", emu.device_path()},
-                              {"link", stride::host::link_kind_name(kind)},
-                              {"baud", baud},
-                              {"servos", stride::kNumJoints},
-                              {"motion_codes", motions}});
-    std::fflush(stdout);
-    const auto start = std::chrono::steady_clock::now();
-    while (g_stop == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
-      if (duration_s > 0.0 && elapsed.count() >= duration_s) break;
-    }
-    const auto stats = emu.stats();
-    emu.stop();
-    if (!link_path.empty()) ::unlink(link_path.c_str());
-    stride::host::print_json({{"stats", stats_json(stats)}});
-  });
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  stride::host::print_json({{"device", emu.device_path()},
+                            {"link", stride::host::link_kind_name(kind)},
+                            {"baud", o.baud},
+                            {"servos", stride::kNumJoints},
+                            {"motion_codes", motions}});
+  std::fflush(stdout);
+  const auto start = std::chrono::steady_clock::now();
+  while (g_stop == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    if (o.duration_s > 0.0 && elapsed.count() >= o.duration_s) break;
+  }
+  const auto stats = emu.stats();
+  emu.stop();
+  if (!o.link_path.empty()) ::unlink(o.link_path.c_str());
+  stride::host::print_json({{"stats", stats_json(stats)}});
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"C3024 servo board emulator on a pseudo-terminal (both links, fault injection)",
+               "stride-servo-emu"};
+  EmuOptions options;
+  add_options(app, options);
+  app.callback([&] { run(options); });
   return stride::host::run_tool(app, argc, argv);
 }
