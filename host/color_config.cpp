@@ -151,7 +151,7 @@ void parse_colors(const YAML::Node& colors, const std::string& where, ColorConfi
       if (other == name) fail(where, key + ".name", "duplicate colour '" + name + "'");
     }
     out.config.colors[j] = parse_color_spec(c, where, key + " (" + name + ")");
-    gated += out.config.colors[j].gated ? 1 : 0;
+    gated += out.config.colors[j].gated ? 1u : 0u;
     out.names.push_back(name);
   }
   if (gated > config::kMaxGatedColors) {
