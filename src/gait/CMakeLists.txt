@@ -4,6 +4,7 @@ stride_add_core_part(gait SOURCES
   footsteps.cpp
   zmp_preview.cpp
   walking_pattern.cpp
+  support_polygon.cpp
   keyframe_player.cpp
   energy.cpp
   basic_motions.cpp

@@ -14,7 +14,7 @@ Status basic_motion_steps(BasicMotion motion, const LibraryParams& p, const Gait
       p.backward_steps < 2 || p.backward_steps > kMaxFootsteps || p.long_steps < 2 ||
       p.long_steps > kMaxFootsteps || p.short_steps < 2 || p.short_steps > kMaxFootsteps ||
       !(w > 0.0f)) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::basic_motion_steps: library params");
   }
   std::array<StepCommand, kMaxFootsteps> s{};
   std::size_t n = 0;
@@ -122,7 +122,10 @@ Status build_motion_library(const RobotModel& model, const GaitParams& gait,
       status = pattern_to_motion(model, motion_gait, scratch.pattern, kBasicMotionNames[i],
                                  scratch.motion, report);
     }
-    if (ok(status) && !(report.zmp_margin_m > 0.0f)) status = Status::kOutOfRange;
+    if (ok(status) && !(report.zmp_margin_m > 0.0f)) {
+      status =
+          report_error(Status::kOutOfRange, "gait::build_motion_library: ZMP leaves the support");
+    }
     if (ok(status)) status = add_motion(library, scratch.motion);
     if (!ok(status)) return status;
     reports[i] = report;

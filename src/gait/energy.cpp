@@ -27,7 +27,9 @@ Status EnergyMeter::add(const JointArray<float>& torque_nm,
 }
 
 Status EnergyMeter::result(float period_s, EnergyMeasures& out) const {
-  if (samples_ == 0 || !(period_s > 0.0f)) return Status::kInvalidArgument;
+  if (samples_ == 0 || !(period_s > 0.0f)) {
+    return report_error(Status::kInvalidArgument, "energy.result");
+  }
   const float n = static_cast<float>(samples_);
   // (1/T) integral x dt with T = n * period is the sample mean.
   const float p_av = sum_abs_power_ / n;

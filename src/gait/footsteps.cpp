@@ -8,7 +8,7 @@ Status straight_footsteps(float x0_m, float y0_m, const float* s_x_m, const floa
                           std::size_t count, float* out_x_m, float* out_y_m) {
   if (count > 0 &&
       (s_x_m == nullptr || s_y_m == nullptr || out_x_m == nullptr || out_y_m == nullptr)) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::straight_footsteps: null array");
   }
   float x = x0_m, y = y0_m;
   for (std::size_t i = 0; i < count; ++i) {
@@ -53,9 +53,15 @@ bool clip_to_foot_distance(const Footstep& stance, const FootDistanceLimits& lim
 Status turning_footsteps(const Footstep& start, const StepCommand* commands, std::size_t count,
                          const FootDistanceLimits& limits, FootstepList& out,
                          std::size_t& clipped) {
-  if (count > kMaxFootsteps) return Status::kCapacityExceeded;
-  if (count > 0 && commands == nullptr) return Status::kInvalidArgument;
-  if (!(limits.min_m > 0.0f) || !(limits.max_m > limits.min_m)) return Status::kInvalidArgument;
+  if (count > kMaxFootsteps) {
+    return report_error(Status::kCapacityExceeded, "gait::turning_footsteps: too many steps");
+  }
+  if (count > 0 && commands == nullptr) {
+    return report_error(Status::kInvalidArgument, "gait::turning_footsteps: null commands");
+  }
+  if (!(limits.min_m > 0.0f) || !(limits.max_m > limits.min_m)) {
+    return report_error(Status::kInvalidArgument, "gait::turning_footsteps: foot distance limits");
+  }
   FootstepList list;
   std::size_t clips = 0;
   Footstep previous = start;

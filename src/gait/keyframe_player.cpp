@@ -2,11 +2,13 @@
 
 #include <cmath>
 
+#include "stride/math/se2.h"
+
 namespace stride::gait {
 
 namespace {
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 
 float clamp01(float tau) { return tau < 0.0f ? 0.0f : (tau > 1.0f ? 1.0f : tau); }
 
@@ -47,7 +49,8 @@ void KeyframePlayer::reset(const JointArray<float>& angle_rad) {
 }
 
 Status KeyframePlayer::enqueue(const Motion& motion) {
-  if (!ok(validate(motion))) return report_error(Status::kInvalidArgument, "player.enqueue");
+  const Status valid = validate(motion);  // reports what is wrong
+  if (!ok(valid)) return valid;
   if (current_ == nullptr) {
     start(motion);
     return Status::kOk;
@@ -58,7 +61,8 @@ Status KeyframePlayer::enqueue(const Motion& motion) {
 }
 
 Status KeyframePlayer::play_now(const Motion& motion) {
-  if (!ok(validate(motion))) return report_error(Status::kInvalidArgument, "player.play_now");
+  const Status valid = validate(motion);  // reports what is wrong
+  if (!ok(valid)) return valid;
   queued_ = nullptr;
   start(motion);
   return Status::kOk;
@@ -159,7 +163,7 @@ Status apply_tilt_correction(const RobotModel& model, const TiltCorrection& corr
   if (!std::isfinite(pitch_rad) || !std::isfinite(roll_rad) ||
       !(correction.max_correction_rad >= 0.0f) || !std::isfinite(correction.gain_pitch) ||
       !std::isfinite(correction.gain_roll)) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::apply_tilt_correction");
   }
   const float bound = correction.max_correction_rad;
   auto bounded = [bound](float value) {

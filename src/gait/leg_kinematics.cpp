@@ -61,7 +61,7 @@ Status leg_inverse(const RobotModel& model, Side side, const FootPose& target, L
   const float c = r.norm();
   const float vz = std::sqrt(r.y() * r.y() + r.z() * r.z());
   if (!(c <= a + b) || !(r.z() > 0.0f) || c < std::fabs(a - b) + 1e-6f) {
-    return Status::kUnreachable;
+    return report_error(Status::kUnreachable, "gait::leg_inverse: foot out of reach");
   }
   // Knee from the half-angle form of the law of cosines (well conditioned near straight).
   const float half_sin = std::sqrt((a + b - c) * (a + b + c) / (4.0f * a * b));
@@ -79,7 +79,7 @@ Status leg_inverse(const RobotModel& model, Side side, const FootPose& target, L
   const std::size_t first = first_leg_joint(side);
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (!(q[i] >= model.lower_rad[first + i] && q[i] <= model.upper_rad[first + i])) {
-      return Status::kOutOfRange;
+      return report_error(Status::kOutOfRange, "gait::leg_inverse: joint beyond its limit");
     }
   }
   angles = q;

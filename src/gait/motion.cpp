@@ -8,13 +8,67 @@ namespace {
 
 bool finite(float value) { return std::isfinite(value); }
 
+// What is wrong with `motion`, or nullptr when it is valid.
+const char* motion_problem(const Motion& motion) {
+  constexpr float kTimeTolerance_s = 1e-4f;
+  if (motion.name[0] == '\0' || motion.name[kMaxNameLength] != '\0') {
+    return "gait::validate: name";
+  }
+  if (!finite(motion.duration_s) || !(motion.duration_s > 0.0f)) return "gait::validate: duration";
+  if (motion.keyframe_count == 0 || motion.keyframe_count > motion.keyframes.size()) {
+    return "gait::validate: keyframe count";
+  }
+  const auto finite_displacement = [](const Displacement& d) {
+    return finite(d.dx_m) && finite(d.dy_m) && finite(d.dtheta_rad);
+  };
+  if (!finite_displacement(motion.displacement)) return "gait::validate: displacement";
+  if (motion.has_energy && !finite(motion.energy)) return "gait::validate: energy";
+  if (motion.has_measured && !finite_displacement(motion.measured)) {
+    return "gait::validate: measured displacement";
+  }
+  if (std::fabs(motion.keyframes[0].time_s) > kTimeTolerance_s) {
+    return "gait::validate: first keyframe not at 0 s";
+  }
+  const float last_s = motion.keyframes[motion.keyframe_count - 1].time_s;
+  if (std::fabs(last_s - motion.duration_s) > kTimeTolerance_s) {
+    return "gait::validate: last keyframe not at the duration";
+  }
+  for (std::size_t k = 0; k < motion.keyframe_count; ++k) {
+    const Keyframe& frame = motion.keyframes[k];
+    if (!finite(frame.time_s) || (k > 0 && !(frame.time_s > motion.keyframes[k - 1].time_s))) {
+      return "gait::validate: keyframe times";
+    }
+    for (float angle : frame.angle_rad) {
+      if (!finite(angle)) return "gait::validate: keyframe angle";
+    }
+  }
+  return nullptr;
+}
+
+// Finds the motion called `name`; false when there is none.
+bool lookup(const MotionLibrary& library, const char* name, std::size_t& index) {
+  const std::size_t count =
+      library.count < library.motions.size() ? library.count : library.motions.size();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (name_equals(library.motions[i].name, name)) {
+      index = i;
+      return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 Status set_name(Name& name, const char* text) {
-  if (text == nullptr || text[0] == '\0') return Status::kInvalidArgument;
+  if (text == nullptr || text[0] == '\0') {
+    return report_error(Status::kInvalidArgument, "gait::set_name: empty name");
+  }
   std::size_t length = 0;
   while (text[length] != '\0') {
-    if (length == kMaxNameLength) return Status::kCapacityExceeded;
+    if (length == kMaxNameLength) {
+      return report_error(Status::kCapacityExceeded, "gait::set_name: name too long");
+    }
     ++length;
   }
   for (std::size_t i = 0; i < name.size(); ++i) name[i] = i < length ? text[i] : '\0';
@@ -31,69 +85,46 @@ bool name_equals(const Name& name, const char* text) {
 }
 
 Status add_keyframe(Motion& motion, const Keyframe& keyframe) {
-  if (motion.keyframe_count >= motion.keyframes.size()) return Status::kCapacityExceeded;
-  if (!finite(keyframe.time_s) || keyframe.time_s < 0.0f) return Status::kInvalidArgument;
-  if (motion.keyframe_count > 0 &&
-      !(keyframe.time_s > motion.keyframes[motion.keyframe_count - 1].time_s)) {
-    return Status::kInvalidArgument;
+  if (motion.keyframe_count >= motion.keyframes.size()) {
+    return report_error(Status::kCapacityExceeded, "gait::add_keyframe: motion full");
+  }
+  if (!finite(keyframe.time_s) || keyframe.time_s < 0.0f ||
+      (motion.keyframe_count > 0 &&
+       !(keyframe.time_s > motion.keyframes[motion.keyframe_count - 1].time_s))) {
+    return report_error(Status::kInvalidArgument,
+                        "gait::add_keyframe: time not after the last keyframe");
   }
   motion.keyframes[motion.keyframe_count++] = keyframe;
   return Status::kOk;
 }
 
 Status validate(const Motion& motion) {
-  constexpr float kTimeTolerance_s = 1e-4f;
-  if (motion.name[0] == '\0' || motion.name[kMaxNameLength] != '\0') {
-    return Status::kInvalidArgument;
-  }
-  if (!finite(motion.duration_s) || !(motion.duration_s > 0.0f)) return Status::kInvalidArgument;
-  if (motion.keyframe_count == 0 || motion.keyframe_count > motion.keyframes.size()) {
-    return Status::kInvalidArgument;
-  }
-  const auto finite_displacement = [](const Displacement& d) {
-    return finite(d.dx_m) && finite(d.dy_m) && finite(d.dtheta_rad);
-  };
-  if (!finite_displacement(motion.displacement)) return Status::kInvalidArgument;
-  if (motion.has_energy && !finite(motion.energy)) return Status::kInvalidArgument;
-  if (motion.has_measured && !finite_displacement(motion.measured)) {
-    return Status::kInvalidArgument;
-  }
-  if (std::fabs(motion.keyframes[0].time_s) > kTimeTolerance_s) return Status::kInvalidArgument;
-  const float last_s = motion.keyframes[motion.keyframe_count - 1].time_s;
-  if (std::fabs(last_s - motion.duration_s) > kTimeTolerance_s) return Status::kInvalidArgument;
-  for (std::size_t k = 0; k < motion.keyframe_count; ++k) {
-    const Keyframe& frame = motion.keyframes[k];
-    if (!finite(frame.time_s)) return Status::kInvalidArgument;
-    if (k > 0 && !(frame.time_s > motion.keyframes[k - 1].time_s)) return Status::kInvalidArgument;
-    for (float angle : frame.angle_rad) {
-      if (!finite(angle)) return Status::kInvalidArgument;
-    }
-  }
+  const char* problem = motion_problem(motion);
+  if (problem != nullptr) return report_error(Status::kInvalidArgument, problem);
   return Status::kOk;
 }
 
 Status find_motion_index(const MotionLibrary& library, const char* name, std::size_t& index) {
-  const std::size_t count =
-      library.count < library.motions.size() ? library.count : library.motions.size();
-  for (std::size_t i = 0; i < count; ++i) {
-    if (name_equals(library.motions[i].name, name)) {
-      index = i;
-      return Status::kOk;
-    }
+  if (!lookup(library, name, index)) {
+    return report_error(Status::kOutOfRange, "gait::find_motion_index: no such motion");
   }
-  return Status::kOutOfRange;
+  return Status::kOk;
 }
 
 const Motion* find_motion(const MotionLibrary& library, const char* name) {
-  std::size_t index = 0;
-  if (!ok(find_motion_index(library, name, index))) return nullptr;
-  return &library.motions[index];
+  std::size_t index = 0;  // a lookup that may miss: no error
+  return lookup(library, name, index) ? &library.motions[index] : nullptr;
 }
 
 Status add_motion(MotionLibrary& library, const Motion& motion) {
-  if (!ok(validate(motion))) return Status::kInvalidArgument;
-  if (find_motion(library, motion.name.data()) != nullptr) return Status::kInvalidArgument;
-  if (library.count >= library.motions.size()) return Status::kCapacityExceeded;
+  const Status valid = validate(motion);  // reports what is wrong
+  if (!ok(valid)) return valid;
+  if (find_motion(library, motion.name.data()) != nullptr) {
+    return report_error(Status::kInvalidArgument, "gait::add_motion: name already in the library");
+  }
+  if (library.count >= library.motions.size()) {
+    return report_error(Status::kCapacityExceeded, "gait::add_motion: library full");
+  }
   library.motions[library.count++] = motion;
   return Status::kOk;
 }

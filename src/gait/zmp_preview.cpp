@@ -8,7 +8,7 @@ Status compute_preview_gains(float period_s, float com_height_m, float q, float 
                              std::size_t preview_steps, PreviewGains& gains) {
   if (!(period_s > 0.0f) || !(com_height_m > 0.0f) || !(q > 0.0f) || !(r > 0.0f) ||
       preview_steps == 0 || preview_steps > kMaxPreviewSteps) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::compute_preview_gains: parameters");
   }
   const float t = period_s;
   Eigen::Matrix3f a;
@@ -40,7 +40,10 @@ Status compute_preview_gains(float period_s, float com_height_m, float q, float 
       break;
     }
   }
-  if (!converged || !p.allFinite()) return Status::kOutOfRange;
+  if (!converged || !p.allFinite()) {
+    return report_error(Status::kOutOfRange,
+                        "gait::compute_preview_gains: Riccati did not converge");
+  }
   const Eigen::Vector4f pb = p * bb;
   const float denominator = r + bb.dot(pb);
   const Eigen::RowVector4f k = (pb.transpose() * aa) / denominator;
@@ -64,7 +67,7 @@ Status compute_preview_gains(float period_s, float com_height_m, float q, float 
 Status preview_track(const PreviewGains& gains, const float* zmp_ref_m, std::size_t count,
                      float* com_m, float* com_velocity_m_s, float* com_acceleration_m_s2) {
   if (count == 0 || zmp_ref_m == nullptr || com_m == nullptr || gains.preview_steps == 0) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::preview_track: arguments");
   }
   const float t = gains.period_s;
   Eigen::Matrix3f a;
@@ -92,7 +95,7 @@ Status preview_track(const PreviewGains& gains, const float* zmp_ref_m, std::siz
 Status cart_table_zmp(const float* com_m, std::size_t count, float period_s, float com_height_m,
                       float* zmp_m) {
   if (count < 3 || com_m == nullptr || zmp_m == nullptr || !(period_s > 0.0f)) {
-    return Status::kInvalidArgument;
+    return report_error(Status::kInvalidArgument, "gait::cart_table_zmp: arguments");
   }
   const float scale = com_height_m / kGravity / (period_s * period_s);
   for (std::size_t k = 0; k < count; ++k) {

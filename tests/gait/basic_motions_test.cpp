@@ -192,6 +192,7 @@ TEST_F(BasicMotionsTest, AVeerTurnsItsStridesByTheVeerRadius) {
   EXPECT_NEAR(turned, static_cast<float>(library.long_steps - 1) * library.step_length_m / 4.0f,
               1e-5f);
   library.veer_radius_m = 0.0f;
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(basic_motion_steps(BasicMotion::kVeerRightLong, library, gait, first, veer, veer_n),
             Status::kInvalidArgument);
 }

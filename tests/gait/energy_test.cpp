@@ -82,6 +82,7 @@ TEST_F(EnergyTest, BadSamplesAndEmptyMetersAreErrors) {
   EnergyMeter meter;
   EnergyMeasures m;
   m.e = 7.0f;
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(meter.result(kPeriod, m), Status::kInvalidArgument);
   EXPECT_EQ(m.e, 7.0f);
   JointArray<float> torque{}, velocity{};
@@ -91,6 +92,7 @@ TEST_F(EnergyTest, BadSamplesAndEmptyMetersAreErrors) {
   EXPECT_EQ(meter.samples(), 0u);
   torque[0] = 1.0f;
   ASSERT_EQ(meter.add(torque, velocity), Status::kOk);
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(meter.result(0.0f, m), Status::kInvalidArgument);
 }
 

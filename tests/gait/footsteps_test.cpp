@@ -25,6 +25,7 @@ TEST_F(FootstepsTest, Eq4ByHand) {
     EXPECT_NEAR(x[i], ex[i], 1e-6f);
     EXPECT_NEAR(y[i], ey[i], 1e-6f);
   }
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(straight_footsteps(0.0f, 0.0f, nullptr, sy, 1, x, y), Status::kInvalidArgument);
 }
 
@@ -90,8 +91,10 @@ TEST_F(FootstepsTest, FootDistanceConstraintHoldsOverRandomTurns) {
   StepCommand too_many[kMaxFootsteps + 1] = {};
   FootstepList list;
   std::size_t clipped = 0;
+  expect_core_error(Status::kCapacityExceeded);
   EXPECT_EQ(turning_footsteps(Footstep{}, too_many, kMaxFootsteps + 1, limits, list, clipped),
             Status::kCapacityExceeded);
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(
       turning_footsteps(Footstep{}, too_many, 1, FootDistanceLimits{0.1f, 0.05f}, list, clipped),
       Status::kInvalidArgument);

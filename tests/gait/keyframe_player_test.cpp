@@ -192,6 +192,7 @@ TEST_F(KeyframePlayerTest, TiltCorrectionIsBoundedSignedAndKeepsLimits) {
   EXPECT_FLOAT_EQ(at_limit[index(Joint::kRightAnklePitch)], 1.2f);
   EXPECT_EQ(limited, 1u);
   JointArray<float> untouched{};
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(apply_tilt_correction(kModel, correction, std::nanf(""), 0.0f, untouched, limited),
             Status::kInvalidArgument);
   EXPECT_EQ(untouched, JointArray<float>{});

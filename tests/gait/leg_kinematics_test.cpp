@@ -79,17 +79,21 @@ TEST_F(LegKinematicsTest, UnreachableAndOutOfLimitAreReportedNotClamped) {
   const LegAngles untouched = q;
   FootPose far;
   far.sole_m = Eigen::Vector3f(0.0f, -0.037f, -0.30f);  // 3.5 cm beyond full reach
+  expect_core_error(Status::kUnreachable);
   EXPECT_EQ(leg_inverse(kModel, Side::kRight, far, q), Status::kUnreachable);
   FootPose above;
   above.sole_m = Eigen::Vector3f(0.0f, -0.037f, 0.05f);
+  expect_core_error(Status::kUnreachable);
   EXPECT_EQ(leg_inverse(kModel, Side::kRight, above, q), Status::kUnreachable);
   FootPose twisted;
   twisted.sole_m = Eigen::Vector3f(0.0f, -0.037f, -0.24f);
   twisted.rotation = rotation_ypr(1.2f, 0.0f, 0.0f);  // hip yaw limit is 1.0 rad
+  expect_core_error(Status::kOutOfRange);
   EXPECT_EQ(leg_inverse(kModel, Side::kRight, twisted, q), Status::kOutOfRange);
   FootPose tipped;
   tipped.sole_m = Eigen::Vector3f(0.0f, -0.037f, -0.24f);
   tipped.rotation = rotation_ypr(0.0f, 0.0f, 1.0f);  // ankle roll limit is 0.8 rad
+  expect_core_error(Status::kOutOfRange);
   EXPECT_EQ(leg_inverse(kModel, Side::kRight, tipped, q), Status::kOutOfRange);
   EXPECT_EQ(q, untouched);
 }

@@ -33,7 +33,9 @@ TEST_F(MotionTest, NamesAreBoundedAndCompared) {
   EXPECT_TRUE(name_equals(name, "forward"));
   EXPECT_FALSE(name_equals(name, "forwards"));
   EXPECT_FALSE(name_equals(name, "forwar"));
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(set_name(name, ""), Status::kInvalidArgument);
+  expect_core_error(Status::kCapacityExceeded);
   EXPECT_EQ(set_name(name, "a_name_that_is_much_longer_than_31_chars"), Status::kCapacityExceeded);
   EXPECT_TRUE(name_equals(name, "forward")) << "a failed set_name leaves the name untouched";
   const char exact[] = "0123456789012345678901234567890";  // 31 characters
@@ -45,8 +47,10 @@ TEST_F(MotionTest, KeyframesMustAdvanceInTime) {
   Motion motion = make_motion("m", 3, 0.1f);
   Keyframe late;
   late.time_s = 0.2f;  // equal to the last one
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(add_keyframe(motion, late), Status::kInvalidArgument);
   late.time_s = std::numeric_limits<float>::quiet_NaN();
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(add_keyframe(motion, late), Status::kInvalidArgument);
   EXPECT_EQ(motion.keyframe_count, 3u);
 }
@@ -59,6 +63,7 @@ TEST_F(MotionTest, KeyframeCapacityIsAnError) {
     ASSERT_EQ(add_keyframe(*motion, frame), Status::kOk);
   }
   frame.time_s = 100.0f;
+  expect_core_error(Status::kCapacityExceeded);
   EXPECT_EQ(add_keyframe(*motion, frame), Status::kCapacityExceeded);
   EXPECT_EQ(motion->keyframe_count, config::kMaxKeyframes);
 }
@@ -68,21 +73,26 @@ TEST_F(MotionTest, ValidateChecksTimesAndValues) {
   EXPECT_EQ(validate(motion), Status::kOk);
   Motion longer = motion;
   longer.duration_s = 0.5f;  // last keyframe at 0.3 s
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(longer), Status::kInvalidArgument);
   Motion late_start = motion;
   late_start.keyframes[0].time_s = 0.05f;
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(late_start), Status::kInvalidArgument);
   Motion nan_angle = motion;
   nan_angle.keyframes[2].angle_rad[3] = std::numeric_limits<float>::infinity();
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(nan_angle), Status::kInvalidArgument);
   Motion bad_energy = motion;
   bad_energy.has_energy = true;
   bad_energy.energy = std::numeric_limits<float>::quiet_NaN();
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(bad_energy), Status::kInvalidArgument);
   bad_energy.has_energy = false;  // an unmeasured energy is not looked at
   EXPECT_EQ(validate(bad_energy), Status::kOk);
   Motion unnamed = motion;
   unnamed.name = {};
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(unnamed), Status::kInvalidArgument);
 }
 
@@ -97,13 +107,16 @@ TEST_F(MotionTest, LibraryRejectsDuplicatesAndOverflow) {
   }
   Motion again = base;
   ASSERT_EQ(set_name(again.name, "ma"), Status::kOk);
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(add_motion(*library, again), Status::kInvalidArgument);
   ASSERT_EQ(set_name(again.name, "zz"), Status::kOk);
+  expect_core_error(Status::kCapacityExceeded);
   EXPECT_EQ(add_motion(*library, again), Status::kCapacityExceeded);
   EXPECT_EQ(library->count, config::kMaxMotions);
   std::size_t index = 99;
   EXPECT_EQ(find_motion_index(*library, "mc", index), Status::kOk);
   EXPECT_EQ(index, 2u);
+  expect_core_error(Status::kOutOfRange);
   EXPECT_EQ(find_motion_index(*library, "zz", index), Status::kOutOfRange);
   EXPECT_EQ(index, 2u);
   ASSERT_NE(find_motion(*library, "md"), nullptr);

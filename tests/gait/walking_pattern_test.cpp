@@ -167,10 +167,12 @@ TEST_F(WalkingPatternTest, BadInputsAreRejectedNotPlanned) {
   const StepCommand steps[2] = {{0.05f, 0.074f, 0.0f}, {0.0f, 0.074f, 0.0f}};
   GaitParams other = gait;
   other.pelvis_height_m = 0.2f;  // gains were computed for another COM height
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(plan_walk(kModel, other, gains, Side::kLeft, steps, 2, *pattern),
             Status::kInvalidArgument);
   StepCommand many[kMaxFootsteps] = {};
   for (auto& s : many) s = {0.05f, 0.074f, 0.0f};
+  expect_core_error(Status::kCapacityExceeded);
   EXPECT_EQ(plan_walk(kModel, gait, gains, Side::kLeft, many, kMaxFootsteps, *pattern),
             Status::kCapacityExceeded)
       << "32 steps do not fit in 6.4 s";
@@ -183,6 +185,7 @@ TEST_F(WalkingPatternTest, BadInputsAreRejectedNotPlanned) {
   MotionReport report;
   const Status status = pattern_to_motion(kModel, gait, *pattern, "huge", *motion, report);
   EXPECT_TRUE(status == Status::kUnreachable || status == Status::kOutOfRange) << to_string(status);
+  expect_core_error(status);  // the IK reports the error it returns
 }
 
 }  // namespace

@@ -23,8 +23,10 @@ TEST_F(ZmpPreviewTest, GainsConvergeAndDecay) {
   // Far-future references matter less: the preview gains decay towards zero.
   EXPECT_LT(std::fabs(gains.gp[99]), 0.01f * std::fabs(gains.gp[0]));
   PreviewGains untouched;
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(compute_preview_gains(0.0f, kHeight, 1.0f, 1e-6f, 100, untouched),
             Status::kInvalidArgument);
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(compute_preview_gains(kPeriod, kHeight, 1.0f, 1e-6f, kMaxPreviewSteps + 1, untouched),
             Status::kInvalidArgument);
   EXPECT_EQ(untouched.preview_steps, 0u);
@@ -80,6 +82,7 @@ TEST_F(ZmpPreviewTest, CartTableZmpOfAParabola) {
   for (std::size_t k = 0; k < kCount; ++k) {
     EXPECT_NEAR(zmp[k], com[k] - kHeight * accel / kGravity, 1e-4f) << k;
   }
+  expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(cart_table_zmp(com.data(), 2, kPeriod, kHeight, zmp.data()), Status::kInvalidArgument);
 }
 

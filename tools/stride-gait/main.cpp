@@ -12,13 +12,14 @@
 #include "stride/host/robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
+#include "stride/math/se2.h"
 
 namespace {
 
 using namespace stride;
 using namespace stride::gait;
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 
 struct Options {
   std::string robot = "data/robots/hit2.urdf";
