@@ -1,0 +1,53 @@
+// What both local planners share (local_planner.h): a motion as a relative pose, the answer
+// rule's comparisons, and the recording of a sequence as a plan. Internal to src/planner.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "stride/planner/local_planner.h"
+
+namespace stride::planner::detail {
+
+inline math::Pose2 motion_pose(const BasicMotion& m) {
+  return math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad};
+}
+
+inline bool finite(float v) { return std::isfinite(v); }
+
+// True when a is lexicographically before b (same length n).
+inline bool lex_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    if (a[i] != b[i]) return a[i] < b[i];
+  }
+  return false;
+}
+
+// The answer rule among reaching sequences: energy, then count, then indices.
+inline bool better_reaching(float energy, std::size_t count, const std::uint8_t* seq,
+                            const Plan& best) {
+  if (energy != best.energy) return energy < best.energy;
+  if (count != best.count) return count < best.count;
+  return lex_less(seq, best.motion.data(), count);
+}
+
+// The fallback rule: miss, then energy, count, indices.
+inline bool better_nearest(float miss, float energy, std::size_t count, const std::uint8_t* seq,
+                           const Plan& best) {
+  if (miss != best.miss) return miss < best.miss;
+  return better_reaching(energy, count, seq, best);
+}
+
+inline void record(Plan& plan, const std::uint8_t* seq, std::size_t count, float energy,
+                   const math::Pose2& pose, const GoalError& error) {
+  for (std::size_t i = 0; i < count; ++i) plan.motion[i] = seq[i];
+  for (std::size_t i = count; i < plan.motion.size(); ++i) plan.motion[i] = 0;
+  plan.count = count;
+  plan.energy = energy;
+  plan.end_pose = pose;
+  plan.miss = error.miss;
+  plan.reached = error.reached;
+}
+
+}  // namespace stride::planner::detail
