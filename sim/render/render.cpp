@@ -105,6 +105,369 @@ std::uint64_t mix(std::uint64_t x) {  // splitmix64
   return x ^ (x >> 31);
 }
 
+// A gap marker prepared for per-pixel tests: centre, heading cos/sin, half size.
+struct MarkerPrep {
+  float x, y, c, s, half;
+  int dir;
+  bool dark;
+};
+
+// A shadow band prepared for per-pixel tests: a point, the unit normal, half width, gain.
+struct ShadowPrep {
+  float x, y, nx, ny, half, gain;
+};
+
+// The camera's rays: ray(u, v) = A u + B v + C (ground frame), the ray pixel_to_ground casts.
+struct CameraRays {
+  Eigen::Vector3f A, B, C, P;
+  float f = 0.0f;          // mean focal length, px
+  float max_range = 0.0f;  // floor farther than this shows the background
+
+  // Where pixel (u, v)'s ray meets the floor, how far from the camera, and the ground
+  // footprint of one pixel there (along the steepest direction); false above the horizon.
+  bool cast(float uf, float vf, float& gx, float& gy, float& range, float& fp) const {
+    const float rx = A.x() * uf + (B.x() * vf + C.x());
+    const float ry = A.y() * uf + (B.y() * vf + C.y());
+    const float rz = A.z() * uf + (B.z() * vf + C.z());
+    if (!(rz < -1e-6f)) return false;
+    const float t = -P.z() / rz;
+    gx = P.x() + t * rx;
+    gy = P.y() + t * ry;
+    const float r2 = rx * rx + ry * ry + rz * rz;
+    range = t * std::sqrt(r2);
+    fp = t * r2 / (f * -rz);
+    return true;
+  }
+  // The same, false also beyond the range: the pixel shows the background.
+  bool ground_of(float uf, float vf, float& gx, float& gy, float& fp) const {
+    float range = 0.0f;
+    return cast(uf, vf, gx, gy, range, fp) && range <= max_range;
+  }
+};
+
+CameraRays camera_rays(const vision::CameraIntrinsics& in, const vision::CameraPose& pose,
+                       double max_range_m) {
+  const Eigen::Matrix3f& R = pose.optical_to_ground;
+  CameraRays rays;
+  rays.A = R.col(0) / in.fx_px;
+  rays.B = R.col(1) / in.fy_px;
+  rays.C = R.col(2) - rays.A * in.cx_px - rays.B * in.cy_px;
+  rays.P = pose.position_m;
+  rays.f = 0.5f * (in.fx_px + in.fy_px);
+  rays.max_range = static_cast<float>(max_range_m);
+  return rays;
+}
+
+// What of the scene lies within `reach` of the camera (every shadow: they are few and long).
+struct NearScene {
+  float half_w = 0.0f;  // half the line's width
+  std::vector<PaintPiece> pieces;
+  std::vector<MarkerPrep> markers;
+  std::vector<Distractor> near;
+  std::vector<ShadowPrep> shadows;
+};
+
+NearScene near_scene(const Track& track, const std::vector<Distractor>& distractors,
+                     const Lighting& lighting, const Eigen::Vector3f& P, float reach) {
+  NearScene scene;
+  const float vx0 = P.x() - reach, vy0 = P.y() - reach, vx1 = P.x() + reach, vy1 = P.y() + reach;
+  scene.half_w = static_cast<float>(track.line_width_m() / 2.0);
+  const float half_w = scene.half_w;
+  for (const auto& seg : track.segments()) {
+    if (!seg.painted()) continue;
+    PaintPiece p = prepare(seg);
+    if (p.bx1 + half_w < vx0 || p.bx0 - half_w > vx1 || p.by1 + half_w < vy0 ||
+        p.by0 - half_w > vy1) {
+      continue;
+    }
+    scene.pieces.push_back(p);
+  }
+  for (const auto& m : track.markers()) {
+    if (std::abs(static_cast<float>(m.pose.x_m) - P.x()) > reach ||
+        std::abs(static_cast<float>(m.pose.y_m) - P.y()) > reach) {
+      continue;
+    }
+    scene.markers.push_back({static_cast<float>(m.pose.x_m), static_cast<float>(m.pose.y_m),
+                             static_cast<float>(std::cos(m.pose.heading_rad)),
+                             static_cast<float>(std::sin(m.pose.heading_rad)),
+                             static_cast<float>(m.size_m / 2.0), static_cast<int>(m.direction),
+                             m.dark_square});
+  }
+  for (const auto& d : distractors) {
+    if (std::abs(static_cast<float>(d.x_m) - P.x()) < reach &&
+        std::abs(static_cast<float>(d.y_m) - P.y()) < reach) {
+      scene.near.push_back(d);
+    }
+  }
+  for (const auto& s : lighting.shadows) {
+    scene.shadows.push_back({static_cast<float>(s.x_m), static_cast<float>(s.y_m),
+                             static_cast<float>(-std::sin(s.heading_rad)),
+                             static_cast<float>(std::cos(s.heading_rad)),
+                             static_cast<float>(s.width_m / 2.0), static_cast<float>(s.gain)});
+  }
+  return scene;
+}
+
+// The colours and the light's gains, in float, and the conversion of a shaded colour to a pixel.
+struct Palette {
+  float lr[3], fr[3], bg[3];  // line, floor, background
+  float gain0 = 1.0f, gu = 0.0f, gv = 0.0f;
+  float cast[3];
+  float half_w_px = 0.0f, half_h_px = 0.0f;  // image centre
+
+  Palette(const Track& track, const RenderOptions& options, const Lighting& lighting, int w,
+          int h) {
+    for (std::size_t c = 0; c < 3; ++c) {
+      lr[c] = static_cast<float>(track.line_rgb()[c]);
+      fr[c] = static_cast<float>(track.floor_rgb()[c]);
+      bg[c] = static_cast<float>(options.background_rgb[c]);
+      cast[c] = static_cast<float>(lighting.cast[c]);
+    }
+    gain0 = static_cast<float>(lighting.brightness);
+    gu = static_cast<float>(lighting.gradient_u) / static_cast<float>(w);
+    gv = static_cast<float>(lighting.gradient_v) / static_cast<float>(h);
+    half_w_px = 0.5f * static_cast<float>(w);
+    half_h_px = 0.5f * static_cast<float>(h);
+  }
+  // Writes colour `col` at pixel (u, v) of `row` under the light's gain there.
+  void put(std::uint8_t* row, int u, float uf, float vf, const float* col) const {
+    const float gain = gain0 * (1.0f + gu * (uf - half_w_px) + gv * (vf - half_h_px));
+    for (int c = 0; c < 3; ++c) {
+      const float value = col[c] * gain * cast[c];
+      row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
+    }
+  }
+};
+
+// One 16x16 tile's share of the scene. A tile whose four corners see the floor sees a convex
+// patch of it (the rays are linear in u, v), inside the circle of radius `reach` about its
+// corners' mean. A piece, marker or patch farther than that plus its own reach cannot touch any
+// of the tile's pixels, so it is left out of their tests; the image is the same as testing them
+// all (RenderOptions::tile_culling = false, kept as the benchmark's and the test's reference).
+struct TileScene {
+  int u0 = 0, u1 = 0, v0 = 0, v1 = 0;  // pixels [u0, u1) x [v0, v1)
+  bool culled = false;                 // all four corners see the floor: the lists are culled
+  float fp_max = 0.0f, range_max = 0.0f;
+  std::array<std::array<float, 2>, 4> corner{};  // the corners' ground points
+  std::vector<const PaintPiece*> pieces;
+  std::vector<const MarkerPrep*> markers;
+  std::vector<const Distractor*> near;
+};
+
+// The tile's corner ground points and bounds; false (no culling) when one corner does not see
+// the floor. `cx`, `cy`: the corners' mean, `reach_tile`: their largest distance to it.
+bool tile_bounds(const CameraRays& rays, TileScene& tile, float& cx, float& cy, float& reach_tile) {
+  const float cu[4] = {static_cast<float>(tile.u0), static_cast<float>(tile.u1 - 1),
+                       static_cast<float>(tile.u0), static_cast<float>(tile.u1 - 1)};
+  const float cv[4] = {static_cast<float>(tile.v0), static_cast<float>(tile.v0),
+                       static_cast<float>(tile.v1 - 1), static_cast<float>(tile.v1 - 1)};
+  for (std::size_t k = 0; k < 4; ++k) {
+    // Beyond the range counts as seen here: only the bound matters.
+    float range = 0.0f, fp = 0.0f;
+    if (!rays.cast(cu[k], cv[k], tile.corner[k][0], tile.corner[k][1], range, fp)) return false;
+    tile.fp_max = std::max(tile.fp_max, fp);
+    tile.range_max = std::max(tile.range_max, range);
+    cx += 0.25f * tile.corner[k][0];
+    cy += 0.25f * tile.corner[k][1];
+  }
+  for (const auto& c : tile.corner) {
+    reach_tile = std::max(reach_tile, std::hypot(c[0] - cx, c[1] - cy));
+  }
+  // The footprint grows with distance, so a corner holds its tile's largest; a margin covers
+  // the float rounding of both bounds.
+  tile.fp_max *= 1.01f;
+  reach_tile += 1e-4f;
+  return true;
+}
+
+void cull_tile(const CameraRays& rays, const NearScene& scene, bool culling, TileScene& tile) {
+  tile.pieces.clear();
+  tile.markers.clear();
+  tile.near.clear();
+  tile.fp_max = 0.0f;
+  tile.range_max = 0.0f;
+  tile.corner = {};
+  float cx = 0.0f, cy = 0.0f, reach_tile = 0.0f;
+  // Without culling every list holds everything, whatever the bounds.
+  const bool cull = culling && tile_bounds(rays, tile, cx, cy, reach_tile);
+  tile.culled = cull;
+  const float fp_max = tile.fp_max;
+  for (const auto& p : scene.pieces) {
+    if (!cull || piece_distance(p, cx, cy, std::numeric_limits<float>::infinity()) - reach_tile <=
+                     scene.half_w + fp_max) {
+      tile.pieces.push_back(&p);
+    }
+  }
+  for (const auto& m : scene.markers) {
+    const float near_m = 0.08f + fp_max + reach_tile;
+    if (!cull || (std::abs(cx - m.x) <= near_m && std::abs(cy - m.y) <= near_m)) {
+      tile.markers.push_back(&m);
+    }
+  }
+  for (const auto& d : scene.near) {
+    const float near_d = static_cast<float>(d.radius_m) + fp_max + reach_tile;
+    if (!cull || (std::abs(cx - static_cast<float>(d.x_m)) <= near_d &&
+                  std::abs(cy - static_cast<float>(d.y_m)) <= near_d)) {
+      tile.near.push_back(&d);
+    }
+  }
+}
+
+// A tile of plain floor (nothing painted near it, all of it in range, each shadow's edge clear
+// of it) has one floor colour, `col`: only the light's gradient varies over it. The range is
+// convex over the patch and a shadow's signed offset linear, so the corners bound both.
+bool plain_floor(const TileScene& tile, const NearScene& scene, float max_range,
+                 const Palette& palette, float* col) {
+  if (!(tile.culled && tile.pieces.empty() && tile.markers.empty() && tile.near.empty() &&
+        tile.range_max < max_range * 0.9999f)) {
+    return false;
+  }
+  for (std::size_t c = 0; c < 3; ++c) col[c] = palette.fr[c];
+  for (const ShadowPrep& sh : scene.shadows) {
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    for (const auto& c : tile.corner) {
+      const float signed_off = (c[0] - sh.x) * sh.nx + (c[1] - sh.y) * sh.ny;
+      lo = std::min(lo, signed_off);
+      hi = std::max(hi, signed_off);
+    }
+    const float edge = 0.025f + 1e-4f;
+    float k = 0.0f;
+    if (lo > sh.half + edge || hi < -(sh.half + edge)) {
+      k = 0.0f;  // wholly outside the shadow
+    } else if (lo > -(sh.half - edge) && hi < sh.half - edge) {
+      k = 1.0f;  // wholly inside
+    } else {
+      return false;
+    }
+    const float g = 1.0f + k * (sh.gain - 1.0f);
+    for (int c = 0; c < 3; ++c) col[c] *= g;
+  }
+  return true;
+}
+
+// The distractor patches over the floor colour at ground point (gx, gy), footprint fp.
+void paint_distractors(const TileScene& tile, float gx, float gy, float fp, float* col) {
+  for (const Distractor* d : tile.near) {
+    const float ex = gx - static_cast<float>(d->x_m);
+    const float ey = gy - static_cast<float>(d->y_m);
+    const float reach_d = static_cast<float>(d->radius_m) + fp;
+    if (std::abs(ex) > reach_d || std::abs(ey) > reach_d) continue;
+    const float sd = std::sqrt(ex * ex + ey * ey) - static_cast<float>(d->radius_m);
+    const float a = coverage(sd, fp);
+    if (a > 0.0f) {
+      for (int c = 0; c < 3; ++c) col[c] += a * (d->rgb[static_cast<std::size_t>(c)] - col[c]);
+    }
+  }
+}
+
+// The painted line: the largest coverage of any piece.
+void paint_line(const TileScene& tile, float half_w, const float* line_rgb, float gx, float gy,
+                float fp, float* col) {
+  float line_cov = 0.0f;
+  for (const PaintPiece* p : tile.pieces) {
+    const float band = half_w + fp;
+    if (gx < p->bx0 - band || gx > p->bx1 + band || gy < p->by0 - band || gy > p->by1 + band) {
+      continue;
+    }
+    const float d = piece_distance(*p, gx, gy, band);
+    line_cov = std::max(line_cov, coverage(d - half_w, fp));
+    if (line_cov >= 1.0f) break;
+  }
+  if (line_cov > 0.0f) {
+    for (int c = 0; c < 3; ++c) col[c] += line_cov * (line_rgb[c] - col[c]);
+  }
+}
+
+// The gap markers: a square with an arrow in the contrasting grey.
+void paint_markers(const TileScene& tile, float gx, float gy, float fp, float* col) {
+  for (const MarkerPrep* m : tile.markers) {
+    const float ex = gx - m->x, ey = gy - m->y;
+    if (std::abs(ex) > 0.08f + fp || std::abs(ey) > 0.08f + fp) continue;
+    const float a = ex * m->c + ey * m->s;   // along the marker's heading
+    const float b = -ex * m->s + ey * m->c;  // to its left
+    const float sq = std::max(std::abs(a), std::abs(b)) - m->half;
+    const float sq_cov = coverage(sq, fp);
+    if (sq_cov <= 0.0f) continue;
+    float ap = a, aq = b;  // the arrow's own frame
+    if (m->dir == static_cast<int>(MarkerDirection::kLeft)) {
+      ap = b;
+      aq = -a;
+    } else if (m->dir == static_cast<int>(MarkerDirection::kRight)) {
+      ap = -b;
+      aq = a;
+    }
+    const float ar_cov = coverage(arrow_sd(ap, aq, m->half / 0.05f), fp);
+    const float square = m->dark ? 20.0f : 235.0f, arrow = m->dark ? 235.0f : 20.0f;
+    const float value = square + ar_cov * (arrow - square);
+    for (int c = 0; c < 3; ++c) col[c] += sq_cov * (value - col[c]);
+  }
+}
+
+// The soft shadow bands darken whatever lies under them.
+void apply_shadows(const NearScene& scene, float gx, float gy, float* col) {
+  for (const auto& sh : scene.shadows) {
+    const float off = std::abs((gx - sh.x) * sh.nx + (gy - sh.y) * sh.ny);
+    const float k = std::clamp((sh.half - off) / 0.05f + 0.5f, 0.0f, 1.0f);
+    const float g = 1.0f + k * (sh.gain - 1.0f);
+    for (int c = 0; c < 3; ++c) col[c] *= g;
+  }
+}
+
+// Shades the tile's pixels one by one: background, or floor with patches, line, markers and
+// shadows over it.
+void shade_tile(const CameraRays& rays, const NearScene& scene, const TileScene& tile,
+                const Palette& palette, cv::Mat& rgb) {
+  for (int v = tile.v0; v < tile.v1; ++v) {
+    auto* row = rgb.ptr<std::uint8_t>(v);
+    const float vf = static_cast<float>(v);
+    for (int u = tile.u0; u < tile.u1; ++u) {
+      const float uf = static_cast<float>(u);
+      float col[3];
+      float gx = 0.0f, gy = 0.0f, fp = 0.0f;
+      if (!rays.ground_of(uf, vf, gx, gy, fp)) {
+        for (int c = 0; c < 3; ++c) col[c] = palette.bg[c];
+      } else {
+        for (int c = 0; c < 3; ++c) col[c] = palette.fr[c];
+        paint_distractors(tile, gx, gy, fp, col);
+        paint_line(tile, scene.half_w, palette.lr, gx, gy, fp, col);
+        paint_markers(tile, gx, gy, fp, col);
+        apply_shadows(scene, gx, gy, col);
+      }
+      palette.put(row, u, uf, vf, col);
+    }
+  }
+}
+
+void fill_tile(const TileScene& tile, const Palette& palette, const float* col, cv::Mat& rgb) {
+  for (int v = tile.v0; v < tile.v1; ++v) {
+    auto* row = rgb.ptr<std::uint8_t>(v);
+    const float vf = static_cast<float>(v);
+    for (int u = tile.u0; u < tile.u1; ++u) palette.put(row, u, static_cast<float>(u), vf, col);
+  }
+}
+
+// Gaussian noise from a precomputed table, read sequentially from the offset `key` picks.
+void add_noise(const std::vector<std::int16_t>& noise, std::uint64_t key, cv::Mat& rgb) {
+  const std::size_t mask = noise.size() - 1;
+  std::size_t at = static_cast<std::size_t>(key) & mask;
+  const std::size_t n = 3 * static_cast<std::size_t>(rgb.cols);
+  for (int v = 0; v < rgb.rows; ++v) {
+    auto* row = rgb.ptr<std::uint8_t>(v);
+    // In runs that do not wrap around the table, so the compiler can vectorise them.
+    for (std::size_t i = 0; i < n;) {
+      const std::size_t run = std::min(n - i, noise.size() - at);
+      std::uint8_t* out = row + i;
+      const std::int16_t* add = noise.data() + at;
+      for (std::size_t j = 0; j < run; ++j) {
+        const int value = out[j] + add[j];
+        out[j] = static_cast<std::uint8_t>(value < 0 ? 0 : value > 255 ? 255 : value);
+      }
+      i += run;
+      at = (at + run) & mask;
+    }
+  }
+}
+
 }  // namespace
 
 Lighting lighting_from_seed(std::uint64_t light_seed, const Track& track) {
@@ -184,292 +547,25 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
                            cv::Mat& rgb, std::uint64_t frame_index) const {
   const int w = in.width_px, h = in.height_px;
   rgb.create(h, w, CV_8UC3);
-  const Eigen::Matrix3f& R = pose.optical_to_ground;
-  // ray(u, v) = A u + B v + C (ground frame), the ray pixel_to_ground casts.
-  const Eigen::Vector3f A = R.col(0) / in.fx_px;
-  const Eigen::Vector3f B = R.col(1) / in.fy_px;
-  const Eigen::Vector3f C = R.col(2) - A * in.cx_px - B * in.cy_px;
-  const Eigen::Vector3f P = pose.position_m;
-  const float f = 0.5f * (in.fx_px + in.fy_px);
-  const float max_range = static_cast<float>(options_.max_range_m);
-
+  const CameraRays rays = camera_rays(in, pose, options_.max_range_m);
   // Visible floor bounds (clipped by max range) to pick the pieces worth testing.
-  const float reach = max_range + 0.2f;
-  const float vx0 = P.x() - reach, vy0 = P.y() - reach, vx1 = P.x() + reach, vy1 = P.y() + reach;
-  const float half_w = static_cast<float>(track_->line_width_m() / 2.0);
-  std::vector<PaintPiece> pieces;
-  for (const auto& seg : track_->segments()) {
-    if (!seg.painted()) continue;
-    PaintPiece p = prepare(seg);
-    if (p.bx1 + half_w < vx0 || p.bx0 - half_w > vx1 || p.by1 + half_w < vy0 ||
-        p.by0 - half_w > vy1) {
-      continue;
-    }
-    pieces.push_back(p);
-  }
-  struct MarkerPrep {
-    float x, y, c, s, half;
-    int dir;
-    bool dark;
-  };
-  std::vector<MarkerPrep> markers;
-  for (const auto& m : track_->markers()) {
-    if (std::abs(static_cast<float>(m.pose.x_m) - P.x()) > reach ||
-        std::abs(static_cast<float>(m.pose.y_m) - P.y()) > reach) {
-      continue;
-    }
-    markers.push_back({static_cast<float>(m.pose.x_m), static_cast<float>(m.pose.y_m),
-                       static_cast<float>(std::cos(m.pose.heading_rad)),
-                       static_cast<float>(std::sin(m.pose.heading_rad)),
-                       static_cast<float>(m.size_m / 2.0), static_cast<int>(m.direction),
-                       m.dark_square});
-  }
-  std::vector<Distractor> near;
-  for (const auto& d : distractors_) {
-    if (std::abs(static_cast<float>(d.x_m) - P.x()) < reach &&
-        std::abs(static_cast<float>(d.y_m) - P.y()) < reach) {
-      near.push_back(d);
-    }
-  }
-  struct ShadowPrep {
-    float x, y, nx, ny, half, gain;
-  };
-  std::vector<ShadowPrep> shadows;
-  for (const auto& s : lighting_.shadows) {
-    shadows.push_back({static_cast<float>(s.x_m), static_cast<float>(s.y_m),
-                       static_cast<float>(-std::sin(s.heading_rad)),
-                       static_cast<float>(std::cos(s.heading_rad)),
-                       static_cast<float>(s.width_m / 2.0), static_cast<float>(s.gain)});
-  }
-
-  const auto& line_rgb = track_->line_rgb();
-  const auto& floor_rgb = track_->floor_rgb();
-  float lr[3], fr[3], bg[3];
-  for (std::size_t c = 0; c < 3; ++c) {
-    lr[c] = static_cast<float>(line_rgb[c]);
-    fr[c] = static_cast<float>(floor_rgb[c]);
-    bg[c] = static_cast<float>(options_.background_rgb[c]);
-  }
-  const float gain0 = static_cast<float>(lighting_.brightness);
-  const float gu = static_cast<float>(lighting_.gradient_u) / static_cast<float>(w);
-  const float gv = static_cast<float>(lighting_.gradient_v) / static_cast<float>(h);
-  const float cast[3] = {static_cast<float>(lighting_.cast[0]),
-                         static_cast<float>(lighting_.cast[1]),
-                         static_cast<float>(lighting_.cast[2])};
-
-  // The ground point, range and footprint of pixel (u, v); false above the horizon or beyond
-  // the range.
-  // Where pixel (u, v)'s ray meets the floor, how far from the camera, and the ground
-  // footprint of one pixel there (along the steepest direction); false above the horizon.
-  const auto cast_ray = [&](float uf, float vf, float& gx, float& gy, float& range, float& fp) {
-    const float rx = A.x() * uf + (B.x() * vf + C.x());
-    const float ry = A.y() * uf + (B.y() * vf + C.y());
-    const float rz = A.z() * uf + (B.z() * vf + C.z());
-    if (!(rz < -1e-6f)) return false;
-    const float t = -P.z() / rz;
-    gx = P.x() + t * rx;
-    gy = P.y() + t * ry;
-    const float r2 = rx * rx + ry * ry + rz * rz;
-    range = t * std::sqrt(r2);
-    fp = t * r2 / (f * -rz);
-    return true;
-  };
-  // The same, false also beyond the range: the pixel shows the background.
-  const auto ground_of = [&](float uf, float vf, float& gx, float& gy, float& fp) {
-    float range = 0.0f;
-    return cast_ray(uf, vf, gx, gy, range, fp) && range <= max_range;
-  };
-
-  // Shading, tile by tile: a tile whose four corners see the floor sees a convex patch of it
-  // (the rays are linear in u, v), inside the circle of radius `reach` about its corners' mean.
-  // A piece, marker or patch farther than that plus its own reach cannot touch any of the
-  // tile's pixels, so it is left out of their tests; the image is the same as testing them all
-  // (RenderOptions::tile_culling = false, kept as the benchmark's and the test's reference).
-  std::vector<const PaintPiece*> tile_pieces;
-  std::vector<const MarkerPrep*> tile_markers;
-  std::vector<const Distractor*> tile_near;
+  const float reach = rays.max_range + 0.2f;
+  const NearScene scene = near_scene(*track_, distractors_, lighting_, rays.P, reach);
+  const Palette palette(*track_, options_, lighting_, w, h);
   constexpr int kTile = 16;
+  TileScene tile;
   for (int v0 = 0; v0 < h; v0 += kTile) {
-    const int v1 = std::min(h, v0 + kTile);
     for (int u0 = 0; u0 < w; u0 += kTile) {
-      const int u1 = std::min(w, u0 + kTile);
-      tile_pieces.clear();
-      tile_markers.clear();
-      tile_near.clear();
-      bool cull = options_.tile_culling;
-      float cx = 0.0f, cy = 0.0f, fp_max = 0.0f, range_max = 0.0f;
-      std::array<std::array<float, 2>, 4> corner{};
-      if (cull) {
-        const float cu[4] = {static_cast<float>(u0), static_cast<float>(u1 - 1),
-                             static_cast<float>(u0), static_cast<float>(u1 - 1)};
-        const float cv[4] = {static_cast<float>(v0), static_cast<float>(v0),
-                             static_cast<float>(v1 - 1), static_cast<float>(v1 - 1)};
-        for (std::size_t k = 0; k < 4 && cull; ++k) {
-          // Beyond the range counts as seen here: only the bound matters.
-          float range = 0.0f, fp = 0.0f;
-          if (!cast_ray(cu[k], cv[k], corner[k][0], corner[k][1], range, fp)) {
-            cull = false;
-            break;
-          }
-          fp_max = std::max(fp_max, fp);
-          range_max = std::max(range_max, range);
-          cx += 0.25f * corner[k][0];
-          cy += 0.25f * corner[k][1];
-        }
-      }
-      float reach_tile = 0.0f;
-      if (cull) {
-        for (const auto& c : corner) {
-          reach_tile = std::max(reach_tile, std::hypot(c[0] - cx, c[1] - cy));
-        }
-        // The footprint grows with distance, so a corner holds its tile's largest; a margin
-        // covers the float rounding of both bounds.
-        fp_max *= 1.01f;
-        reach_tile += 1e-4f;
-      }
-      for (const auto& p : pieces) {
-        if (!cull ||
-            piece_distance(p, cx, cy, std::numeric_limits<float>::infinity()) - reach_tile <=
-                half_w + fp_max) {
-          tile_pieces.push_back(&p);
-        }
-      }
-      for (const auto& m : markers) {
-        const float near_m = 0.08f + fp_max + reach_tile;
-        if (!cull || (std::abs(cx - m.x) <= near_m && std::abs(cy - m.y) <= near_m)) {
-          tile_markers.push_back(&m);
-        }
-      }
-      for (const auto& d : near) {
-        const float near_d = static_cast<float>(d.radius_m) + fp_max + reach_tile;
-        if (!cull || (std::abs(cx - static_cast<float>(d.x_m)) <= near_d &&
-                      std::abs(cy - static_cast<float>(d.y_m)) <= near_d)) {
-          tile_near.push_back(&d);
-        }
-      }
-
-      // A tile of plain floor (nothing painted near it, all of it in range, each shadow's edge
-      // clear of it) has one floor colour: only the light's gradient varies over it. The
-      // range is convex over the patch and a shadow's signed offset linear, so the corners
-      // bound both.
-      bool plain = cull && tile_pieces.empty() && tile_markers.empty() && tile_near.empty() &&
-                   range_max < max_range * 0.9999f;
-      float plain_col[3] = {fr[0], fr[1], fr[2]};
-      for (std::size_t i = 0; plain && i < shadows.size(); ++i) {
-        const ShadowPrep& sh = shadows[i];
-        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-        for (const auto& c : corner) {
-          const float signed_off = (c[0] - sh.x) * sh.nx + (c[1] - sh.y) * sh.ny;
-          lo = std::min(lo, signed_off);
-          hi = std::max(hi, signed_off);
-        }
-        const float edge = 0.025f + 1e-4f;
-        float k = 0.0f;
-        if (lo > sh.half + edge || hi < -(sh.half + edge)) {
-          k = 0.0f;  // wholly outside the shadow
-        } else if (lo > -(sh.half - edge) && hi < sh.half - edge) {
-          k = 1.0f;  // wholly inside
-        } else {
-          plain = false;
-          break;
-        }
-        const float g = 1.0f + k * (sh.gain - 1.0f);
-        for (float& c : plain_col) c *= g;
-      }
-      if (plain) {
-        for (int v = v0; v < v1; ++v) {
-          auto* row = rgb.ptr<std::uint8_t>(v);
-          const float vf = static_cast<float>(v);
-          for (int u = u0; u < u1; ++u) {
-            const float uf = static_cast<float>(u);
-            const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
-                                        gv * (vf - 0.5f * static_cast<float>(h)));
-            for (int c = 0; c < 3; ++c) {
-              const float value = plain_col[c] * gain * cast[c];
-              row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
-            }
-          }
-        }
-        continue;
-      }
-
-      for (int v = v0; v < v1; ++v) {
-        auto* row = rgb.ptr<std::uint8_t>(v);
-        const float vf = static_cast<float>(v);
-        for (int u = u0; u < u1; ++u) {
-          const float uf = static_cast<float>(u);
-          float col[3];
-          float gx = 0.0f, gy = 0.0f, fp = 0.0f;
-          if (!ground_of(uf, vf, gx, gy, fp)) {
-            col[0] = bg[0];
-            col[1] = bg[1];
-            col[2] = bg[2];
-          } else {
-            col[0] = fr[0];
-            col[1] = fr[1];
-            col[2] = fr[2];
-            for (const Distractor* d : tile_near) {
-              const float ex = gx - static_cast<float>(d->x_m);
-              const float ey = gy - static_cast<float>(d->y_m);
-              const float reach_d = static_cast<float>(d->radius_m) + fp;
-              if (std::abs(ex) > reach_d || std::abs(ey) > reach_d) continue;
-              const float sd = std::sqrt(ex * ex + ey * ey) - static_cast<float>(d->radius_m);
-              const float a = coverage(sd, fp);
-              if (a > 0.0f) {
-                for (int c = 0; c < 3; ++c) {
-                  col[c] += a * (d->rgb[static_cast<std::size_t>(c)] - col[c]);
-                }
-              }
-            }
-            float line_cov = 0.0f;
-            for (const PaintPiece* p : tile_pieces) {
-              const float band = half_w + fp;
-              if (gx < p->bx0 - band || gx > p->bx1 + band || gy < p->by0 - band ||
-                  gy > p->by1 + band) {
-                continue;
-              }
-              const float d = piece_distance(*p, gx, gy, band);
-              line_cov = std::max(line_cov, coverage(d - half_w, fp));
-              if (line_cov >= 1.0f) break;
-            }
-            if (line_cov > 0.0f) {
-              for (int c = 0; c < 3; ++c) col[c] += line_cov * (lr[c] - col[c]);
-            }
-            for (const MarkerPrep* m : tile_markers) {
-              const float ex = gx - m->x, ey = gy - m->y;
-              if (std::abs(ex) > 0.08f + fp || std::abs(ey) > 0.08f + fp) continue;
-              const float a = ex * m->c + ey * m->s;   // along the marker's heading
-              const float b = -ex * m->s + ey * m->c;  // to its left
-              const float sq = std::max(std::abs(a), std::abs(b)) - m->half;
-              const float sq_cov = coverage(sq, fp);
-              if (sq_cov <= 0.0f) continue;
-              float ap = a, aq = b;  // the arrow's own frame
-              if (m->dir == static_cast<int>(MarkerDirection::kLeft)) {
-                ap = b;
-                aq = -a;
-              } else if (m->dir == static_cast<int>(MarkerDirection::kRight)) {
-                ap = -b;
-                aq = a;
-              }
-              const float ar_cov = coverage(arrow_sd(ap, aq, m->half / 0.05f), fp);
-              const float square = m->dark ? 20.0f : 235.0f, arrow = m->dark ? 235.0f : 20.0f;
-              const float value = square + ar_cov * (arrow - square);
-              for (int c = 0; c < 3; ++c) col[c] += sq_cov * (value - col[c]);
-            }
-            for (const auto& sh : shadows) {
-              const float off = std::abs((gx - sh.x) * sh.nx + (gy - sh.y) * sh.ny);
-              const float k = std::clamp((sh.half - off) / 0.05f + 0.5f, 0.0f, 1.0f);
-              const float g = 1.0f + k * (sh.gain - 1.0f);
-              for (float& c : col) c *= g;
-            }
-          }
-          const float gain = gain0 * (1.0f + gu * (uf - 0.5f * static_cast<float>(w)) +
-                                      gv * (vf - 0.5f * static_cast<float>(h)));
-          for (int c = 0; c < 3; ++c) {
-            const float value = col[c] * gain * cast[c];
-            row[3 * u + c] = static_cast<std::uint8_t>(std::clamp(value + 0.5f, 0.0f, 255.0f));
-          }
-        }
+      tile.u0 = u0;
+      tile.u1 = std::min(w, u0 + kTile);
+      tile.v0 = v0;
+      tile.v1 = std::min(h, v0 + kTile);
+      cull_tile(rays, scene, options_.tile_culling, tile);
+      float plain_col[3];
+      if (plain_floor(tile, scene, rays.max_range, palette, plain_col)) {
+        fill_tile(tile, palette, plain_col, rgb);
+      } else {
+        shade_tile(rays, scene, tile, palette, rgb);
       }
     }
   }
@@ -477,25 +573,7 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
     cv::GaussianBlur(rgb, rgb, cv::Size(0, 0), lighting_.blur_sigma_px);
   }
   if (lighting_.noise_sigma > 0.0 && !noise_.empty()) {
-    // Gaussian noise from a precomputed table, read sequentially from a per-frame offset.
-    const std::uint64_t key = mix(options_.light_seed * 1000003ull + frame_index);
-    const std::size_t mask = noise_.size() - 1;
-    std::size_t at = static_cast<std::size_t>(key) & mask;
-    for (int v = 0; v < h; ++v) {
-      auto* row = rgb.ptr<std::uint8_t>(v);
-      // In runs that do not wrap around the table, so the compiler can vectorise them.
-      for (std::size_t i = 0, n = 3 * static_cast<std::size_t>(w); i < n;) {
-        const std::size_t run = std::min(n - i, noise_.size() - at);
-        std::uint8_t* out = row + i;
-        const std::int16_t* add = noise_.data() + at;
-        for (std::size_t j = 0; j < run; ++j) {
-          const int value = out[j] + add[j];
-          out[j] = static_cast<std::uint8_t>(value < 0 ? 0 : value > 255 ? 255 : value);
-        }
-        i += run;
-        at = (at + run) & mask;
-      }
-    }
+    add_noise(noise_, mix(options_.light_seed * 1000003ull + frame_index), rgb);
   }
 }
 
