@@ -53,6 +53,96 @@ struct Simulation::Ode {
   std::vector<int> contact_body;  // robot body of each floor contact (-1: robot-robot)
   const WorldConfig* config = nullptr;
 
+  // The world, its space and the floor plane, with the solver settings of `cfg`.
+  void create_world(const WorldConfig& cfg) {
+    config = &cfg;
+    world = dWorldCreate();
+    dWorldSetGravity(world, 0.0, 0.0, -9.81);
+    dWorldSetQuickStepNumIterations(world, cfg.quickstep_iterations);
+    dWorldSetCFM(world, 1e-7);
+    dWorldSetERP(world, 0.2);
+    dWorldSetContactSurfaceLayer(world, 0.0005);
+    dWorldSetAutoDisableFlag(world, 0);
+    space = dSimpleSpaceCreate(nullptr);
+    contact_group = dJointGroupCreate(0);
+    floor = dCreatePlane(space, 0.0, 0.0, 1.0, 0.0);
+    dGeomSetData(floor, nullptr);
+    contact_feedback.reserve(kMaxContacts);
+  }
+
+  // One rigid body per link at its COM, with its collision geoms (tagged with body index + 1).
+  void add_bodies(const RobotModel& model) {
+    for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+      const BodySpec& spec = model.bodies[i];
+      const dBodyID body = dBodyCreate(world);
+      dBodySetPosition(body, spec.com.x(), spec.com.y(), spec.com.z());
+      dMass mass;
+      const Eigen::Matrix3d& I = spec.inertia;
+      dMassSetParameters(&mass, spec.mass_kg, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                         I(1, 2));
+      dBodySetMass(body, &mass);
+      bodies.push_back(body);
+      for (const GeomSpec& g : spec.geoms) add_geom(body, spec, g, i);
+    }
+  }
+
+  void add_geom(dBodyID body, const BodySpec& spec, const GeomSpec& g, std::size_t index) {
+    dGeomID geom = nullptr;
+    switch (g.kind) {
+      case GeomSpec::Kind::kBox:
+        geom = dCreateBox(space, g.size.x(), g.size.y(), g.size.z());
+        break;
+      case GeomSpec::Kind::kCylinder: geom = dCreateCylinder(space, g.size.x(), g.size.y()); break;
+      case GeomSpec::Kind::kSphere: geom = dCreateSphere(space, g.size.x()); break;
+    }
+    dGeomSetBody(geom, body);
+    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(index) + 1));
+    const Eigen::Vector3d offset = g.pose.translation() - spec.com;
+    dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
+    dMatrix3 r;
+    to_ode(g.pose.linear(), r);
+    dGeomSetOffsetRotation(geom, r);
+    geoms.push_back(geom);
+  }
+
+  // One hinge per joint, with its limits as stops and feedback for its torque.
+  void add_hinges(const RobotModel& model) {
+    for (const JointSpec& spec : model.joints) {
+      const dJointID hinge = dJointCreateHinge(world, nullptr);
+      // Attached (child, parent): ODE's hinge angle is then +q of the URDF.
+      dJointAttach(hinge, bodies[static_cast<std::size_t>(spec.child)],
+                   bodies[static_cast<std::size_t>(spec.parent)]);
+      dJointSetHingeAnchor(hinge, spec.anchor.x(), spec.anchor.y(), spec.anchor.z());
+      dJointSetHingeAxis(hinge, spec.axis.x(), spec.axis.y(), spec.axis.z());
+      if (spec.limited) {
+        dJointSetHingeParam(hinge, dParamLoStop, std::max(spec.lower_rad, -kPi));
+        dJointSetHingeParam(hinge, dParamHiStop, std::min(spec.upper_rad, kPi));
+      }
+      hinges.push_back(hinge);
+    }
+    hinge_feedback.resize(hinges.size());
+    for (std::size_t j = 0; j < hinges.size(); ++j)
+      dJointSetFeedback(hinges[j], &hinge_feedback[j]);
+  }
+
+  // Self-collision: bodies more than two joints apart in the tree (none without self_collision).
+  void mark_collision_pairs(const RobotModel& model, bool self_collision) {
+    const std::size_t nb = model.bodies.size();
+    may_collide.assign(nb, std::vector<char>(nb, self_collision ? 1 : 0));
+    auto parent = [&](int b) {
+      return b < 0 ? -1 : model.bodies[static_cast<std::size_t>(b)].parent;
+    };
+    for (std::size_t a = 0; a < nb; ++a) {
+      for (std::size_t b = 0; b < nb; ++b) {
+        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
+        if (ia == ib || parent(ia) == ib || parent(ib) == ia || parent(parent(ia)) == ib ||
+            parent(parent(ib)) == ia || (parent(ia) == parent(ib) && parent(ia) >= 0)) {
+          may_collide[a][b] = 0;
+        }
+      }
+    }
+  }
+
   static void near_callback(void* data, dGeomID a, dGeomID b) {
     auto* self = static_cast<Ode*>(data);
     self->collide(a, b);
@@ -100,85 +190,12 @@ Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
     : model_(model), config_(config), ode_(std::make_unique<Ode>()), rng_(config.seed) {
   init_ode_once();
   Ode& o = *ode_;
-  o.config = &config_;
-  o.world = dWorldCreate();
-  dWorldSetGravity(o.world, 0.0, 0.0, -9.81);
-  dWorldSetQuickStepNumIterations(o.world, config_.quickstep_iterations);
-  dWorldSetCFM(o.world, 1e-7);
-  dWorldSetERP(o.world, 0.2);
-  dWorldSetContactSurfaceLayer(o.world, 0.0005);
-  dWorldSetAutoDisableFlag(o.world, 0);
-  o.space = dSimpleSpaceCreate(nullptr);
-  o.contact_group = dJointGroupCreate(0);
-  o.floor = dCreatePlane(o.space, 0.0, 0.0, 1.0, 0.0);
-  dGeomSetData(o.floor, nullptr);
-  o.contact_feedback.reserve(kMaxContacts);
+  o.create_world(config_);
+  o.add_bodies(model_);
+  o.add_hinges(model_);
+  o.mark_collision_pairs(model_, config_.self_collision);
 
   const std::size_t nb = model_.bodies.size();
-  for (std::size_t i = 0; i < nb; ++i) {
-    const BodySpec& spec = model_.bodies[i];
-    const dBodyID body = dBodyCreate(o.world);
-    dBodySetPosition(body, spec.com.x(), spec.com.y(), spec.com.z());
-    dMass mass;
-    const Eigen::Matrix3d& I = spec.inertia;
-    dMassSetParameters(&mass, spec.mass_kg, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
-                       I(1, 2));
-    dBodySetMass(body, &mass);
-    o.bodies.push_back(body);
-    for (const GeomSpec& g : spec.geoms) {
-      dGeomID geom = nullptr;
-      switch (g.kind) {
-        case GeomSpec::Kind::kBox:
-          geom = dCreateBox(o.space, g.size.x(), g.size.y(), g.size.z());
-          break;
-        case GeomSpec::Kind::kCylinder:
-          geom = dCreateCylinder(o.space, g.size.x(), g.size.y());
-          break;
-        case GeomSpec::Kind::kSphere: geom = dCreateSphere(o.space, g.size.x()); break;
-      }
-      dGeomSetBody(geom, body);
-      dGeomSetData(geom, reinterpret_cast<void*>(static_cast<std::intptr_t>(i) + 1));
-      const Eigen::Vector3d offset = g.pose.translation() - spec.com;
-      dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
-      dMatrix3 r;
-      to_ode(g.pose.linear(), r);
-      dGeomSetOffsetRotation(geom, r);
-      o.geoms.push_back(geom);
-    }
-  }
-  for (const JointSpec& spec : model_.joints) {
-    const dJointID hinge = dJointCreateHinge(o.world, nullptr);
-    // Attached (child, parent): ODE's hinge angle is then +q of the URDF.
-    dJointAttach(hinge, o.bodies[static_cast<std::size_t>(spec.child)],
-                 o.bodies[static_cast<std::size_t>(spec.parent)]);
-    dJointSetHingeAnchor(hinge, spec.anchor.x(), spec.anchor.y(), spec.anchor.z());
-    dJointSetHingeAxis(hinge, spec.axis.x(), spec.axis.y(), spec.axis.z());
-    if (spec.limited) {
-      dJointSetHingeParam(hinge, dParamLoStop, std::max(spec.lower_rad, -kPi));
-      dJointSetHingeParam(hinge, dParamHiStop, std::min(spec.upper_rad, kPi));
-    }
-    o.hinges.push_back(hinge);
-  }
-  o.hinge_feedback.resize(o.hinges.size());
-  for (std::size_t j = 0; j < o.hinges.size(); ++j) {
-    dJointSetFeedback(o.hinges[j], &o.hinge_feedback[j]);
-  }
-
-  // Self-collision: bodies more than two joints apart in the tree.
-  o.may_collide.assign(nb, std::vector<char>(nb, config_.self_collision ? 1 : 0));
-  auto parent = [&](int b) {
-    return b < 0 ? -1 : model_.bodies[static_cast<std::size_t>(b)].parent;
-  };
-  for (std::size_t a = 0; a < nb; ++a) {
-    for (std::size_t b = 0; b < nb; ++b) {
-      const int ia = static_cast<int>(a), ib = static_cast<int>(b);
-      if (ia == ib || parent(ia) == ib || parent(ib) == ia || parent(parent(ia)) == ib ||
-          parent(parent(ib)) == ia || (parent(ia) == parent(ib) && parent(ia) >= 0)) {
-        o.may_collide[a][b] = 0;
-      }
-    }
-  }
-
   const std::size_t nj = model_.joints.size();
   setpoint_.assign(nj, 0.0);
   ramp_from_ = ramp_to_ = pending_ = setpoint_;
