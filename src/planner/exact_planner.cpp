@@ -61,6 +61,19 @@ using math::Pose2;
 constexpr float kEnergyShrink = 1.0f - 1e-4f;  // relative slack on energy bounds
 constexpr float kSlackRad = 1e-4f;             // absolute slack on angle bounds
 
+// Inserts child `i` at the end of order[0..count) and moves it forward past every child of a
+// larger key (an insertion sort step: equal keys keep their visiting order).
+template <typename Key>
+void insert_ordered(std::array<std::uint8_t, config::kMaxMotions>& order, std::size_t count,
+                    std::size_t i, Key key) {
+  std::size_t k = count;
+  while (k > 0 && key(order[k - 1]) > key(i)) {
+    order[k] = order[k - 1];
+    --k;
+  }
+  order[k] = static_cast<std::uint8_t>(i);
+}
+
 class ExactSearch {
  public:
   ExactSearch(const MotionTable& table, const PlanRequest& request)
@@ -112,12 +125,8 @@ class ExactSearch {
         continue;
       }
       if (!reach_bound(depth + 1, child_energy, child_error[i], child_bound[i])) continue;
-      std::size_t k = open++;  // insertion sort by bound: the most promising first
-      while (k > 0 && child_bound[order[k - 1]] > child_bound[i]) {
-        order[k] = order[k - 1];
-        --k;
-      }
-      order[k] = static_cast<std::uint8_t>(i);
+      // The most promising first.
+      insert_ordered(order, open++, i, [&](std::size_t j) { return child_bound[j]; });
     }
     for (std::size_t k = 0; k < open; ++k) {
       const std::size_t i = order[k];
@@ -220,12 +229,7 @@ class ExactSearch {
       child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
       child_error[i] = goal_error(child[i], request_);
       ++evaluated_;
-      std::size_t k = i;  // insertion sort by miss
-      while (k > 0 && child_error[order[k - 1]].miss > child_error[i].miss) {
-        order[k] = order[k - 1];
-        --k;
-      }
-      order[k] = static_cast<std::uint8_t>(i);
+      insert_ordered(order, i, i, [&](std::size_t j) { return child_error[j].miss; });
     }
     for (std::size_t k = 0; k < n_; ++k) {
       const std::size_t i = order[k];
