@@ -11,6 +11,7 @@
 namespace stride::sim {
 namespace {
 
+// pi in double: the sums here are in double, and math::kPi is a float.
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxContactsPerPair = 8;
 constexpr std::size_t kMaxContacts = 512;

@@ -77,7 +77,7 @@ Status validate(const Motion& motion);
 /// kCapacityExceeded when the library is full).
 Status add_motion(MotionLibrary& library, const Motion& motion);
 
-/// The motion called `name`, or nullptr.
+/// The motion called `name`, or nullptr (a lookup that may miss: nothing is reported).
 const Motion* find_motion(const MotionLibrary& library, const char* name);
 
 /// Index of the motion called `name` in library.motions; kOutOfRange when absent.

@@ -107,7 +107,7 @@ inline GoalError goal_error(const math::Pose2& end_pose, const PlanRequest& requ
 Status validate(const MotionTable& table, const PlanRequest& request);
 
 /// The exact planner: the answer of method.md §8, found by depth-first branch and bound with
-/// admissible energy and miss bounds (see local_planner.cpp). Errors as validate(); `out` is
+/// admissible energy and miss bounds (see exact_planner.cpp). Errors as validate(); `out` is
 /// untouched on error.
 Status plan_exact(const MotionTable& table, const PlanRequest& request, Plan& out);
 
