@@ -76,8 +76,8 @@ struct Options {
   long long max_rejections = 0;
 };
 
-void run(const Options& o) {
-  // Flags first (cheap, and the message names the flag), then the library.
+// The flags' checks, before the library is read (cheap, and the message names the flag).
+void check_flags(const Options& o) {
   if (o.method != "exact" && o.method != "random") {
     throw Error("--method: expected exact or random, got '" + o.method + "'");
   }
@@ -86,7 +86,6 @@ void run(const Options& o) {
     throw Error("--horizon: must be 1.." + std::to_string(max_horizon) + ", got " +
                 std::to_string(o.horizon));
   }
-  const stride::math::Pose2 goal = parse_goal(o.goal);
   if (!std::isfinite(static_cast<float>(o.pos_tol_m)) || o.pos_tol_m < 0.0) {
     throw Error("--pos-tol: must be a number >= 0 (metres)");
   }
@@ -102,15 +101,16 @@ void run(const Options& o) {
   if (o.max_rejections < 0 || o.max_rejections > 1000000) {
     throw Error("--max-rejections: must be 0..1000000 (0: 4 x motions)");
   }
+}
 
-  const std::unique_ptr<stride::gait::MotionLibrary> library =
-      stride::host::load_motion_library(o.library);
-  if (library->count == 0) throw Error(o.library + ": motions: the library has no motion");
-  std::vector<stride::planner::BasicMotion> motions(library->count);
-  for (std::size_t i = 0; i < library->count; ++i) {
-    const stride::gait::Motion& m = library->motions[i];
-    const std::string at =
-        o.library + ": motions[" + std::to_string(i) + "] (" + m.name.data() + ")";
+// The planner's table of `library` (read from `path`): every motion needs a measured energy.
+std::vector<stride::planner::BasicMotion> planner_table(
+    const stride::gait::MotionLibrary& library, const std::string& path) {
+  if (library.count == 0) throw Error(path + ": motions: the library has no motion");
+  std::vector<stride::planner::BasicMotion> motions(library.count);
+  for (std::size_t i = 0; i < library.count; ++i) {
+    const stride::gait::Motion& m = library.motions[i];
+    const std::string at = path + ": motions[" + std::to_string(i) + "] (" + m.name.data() + ")";
     if (!m.has_energy) {
       throw Error(at +
                   ".energy: not measured (null); the planner needs every motion's "
@@ -125,6 +125,15 @@ void run(const Options& o) {
     motions[i] = stride::planner::BasicMotion{m.displacement.dx_m, m.displacement.dy_m,
                                               m.displacement.dtheta_rad, m.duration_s, m.energy};
   }
+  return motions;
+}
+
+void run(const Options& o) {
+  check_flags(o);
+  const stride::math::Pose2 goal = parse_goal(o.goal);
+  const std::unique_ptr<stride::gait::MotionLibrary> library =
+      stride::host::load_motion_library(o.library);
+  const std::vector<stride::planner::BasicMotion> motions = planner_table(*library, o.library);
 
   stride::planner::PlanRequest request;
   request.goal = goal;
