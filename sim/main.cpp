@@ -3,7 +3,7 @@
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
 //   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
-//            [--out DIR] [--lcm-url URL] [--robot URDF] [--video FILE]
+//            [--out DIR] [--lcm-url URL] [--robot URDF] [--params FILE] [--video FILE]
 #include <unistd.h>
 
 #include <opencv2/imgcodecs.hpp>
@@ -12,17 +12,18 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include "stride/host/cli.h"
 #include "marathon/marathon.h"
-#include "stride/host/motion_library.h"
 #include "render/render.h"
-#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/energy.h"
 #include "stride/gait/keyframe_player.h"
+#include "stride/host/cli.h"
+#include "stride/host/motion_library.h"
+#include "stride/host/robot_model_urdf.h"
 #include "track/track.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
@@ -100,29 +101,207 @@ int cmd_stand(double seconds, const std::string& robot) {
   return 0;
 }
 
+const stride::gait::Motion& find_library_motion(const stride::gait::MotionLibrary& library,
+                                                const std::string& name,
+                                                const std::string& library_path) {
+  const stride::gait::Motion* motion = stride::gait::find_motion(library, name.c_str());
+  if (motion != nullptr) return *motion;
+  std::string names;
+  for (std::size_t i = 0; i < library.count; ++i) {
+    names += (i ? ", " : "") + std::string(library.motions[i].name.data());
+  }
+  throw Error("--name: no motion '" + name + "' in " + library_path + " (has " + names + ")");
+}
+
+// What `stride-sim motion` measured: sums over the repetitions completed.
+struct MotionTally {
+  double dx = 0, dy = 0, dtheta = 0, e = 0, p_av = 0, d_av = 0, p_l = 0, time = 0;
+  int done = 0;
+  bool fell = false;
+};
+
+// A motion played `repeat` times on the simulated robot by the core's keyframe player
+// (method.md §6), each repetition's displacement and energy (§7) measured, as on the robot.
+class MotionTrial {
+ public:
+  MotionTrial(Simulation& sim, const RobotModel& model,
+              const std::array<int, stride::kNumJoints>& map, stride::gait::KeyframePlayer& player,
+              const stride::gait::Motion& motion, int repeat, double rest_s, bool trace)
+      : sim_(sim),
+        map_(map),
+        player_(player),
+        motion_(motion),
+        repeat_(repeat),
+        rest_s_(rest_s),
+        trace_(trace),
+        target_(model.joints.size()),
+        l_foot_(model.find_body("l_foot")),
+        r_foot_(model.find_body("r_foot")) {
+    for (std::size_t j = 0; j < target_.size(); ++j) target_[j] = sim.joint_setpoint(j);
+    trace_text_ << "t_s,roll_deg,pitch_deg,com_x_m,com_y_m,com_z_m,l_foot_n,r_foot_n\n";
+  }
+
+  MotionTally run() {
+    const double period = sim_.config().servo.command_period_s;
+    const auto steps_per_tick = static_cast<int>(std::llround(period / sim_.config().step_s));
+    const double duration = static_cast<double>(motion_.duration_s);
+    start_ = planar_pose(sim_);
+    t_start_ = sim_.time_s();
+    // With a rest, each repetition is measured from its start to the rest's end (as the
+    // marathon loop stands settle_s before its next look): the robot may still turn or slide
+    // meanwhile.
+    while (tally_.done < repeat_ && !tally_.fell) {
+      if (rest_s_ <= 0.0 && tally_.done + 1 < repeat_) (void)player_.enqueue(motion_);
+      player_.tick(targets_);
+      for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+        target_[static_cast<std::size_t>(map_[i])] = static_cast<double>(targets_[i]);
+      }
+      sim_.command(target_, period);
+      for (int k = 0; k < steps_per_tick && !tally_.fell; ++k) step_physics();
+      if (tally_.fell) break;
+      if (sim_.time_s() > 0.5 + 3.0 * (duration + rest_s_) * repeat_ + 10.0) break;  // never ends
+      const bool completed = player_.motions_completed() > static_cast<std::size_t>(tally_.done);
+      if (completed && rest_s_ > 0.0 && !resting_) {
+        resting_ = true;
+        rest_until_s_ = sim_.time_s() + rest_s_;
+        tally_.time += sim_.time_s() - t_start_;
+      }
+      if (resting_ && sim_.time_s() < rest_until_s_ - 1e-9) continue;
+      if (completed) end_repetition();
+    }
+    return tally_;
+  }
+
+  std::string trace() const { return trace_text_.str(); }
+
+ private:
+  void step_physics() {
+    sim_.step();
+    for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+      const auto j = static_cast<std::size_t>(map_[i]);
+      torque_[i] = static_cast<float>(sim_.joint_torque(j));
+      velocity_[i] = static_cast<float>(sim_.joint_velocity(j));
+    }
+    if (!resting_) (void)meter_.add(torque_, velocity_);  // the motion's energy, not the rest's
+    tally_.fell = sim_.fallen();
+    if (trace_ && sim_.steps() % 10 == 0) {
+      const TiltReading tilt = sim_.true_tilt();
+      const Eigen::Vector3d c = sim_.com();
+      trace_text_ << sim_.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPi << ','
+                  << tilt.pitch_rad * 180.0 / kPi << ',' << c.x() << ',' << c.y() << ',' << c.z()
+                  << ',' << foot_force_n(l_foot_) << ',' << foot_force_n(r_foot_) << '\n';
+    }
+  }
+
+  double foot_force_n(int body) const {
+    return body >= 0 ? sim_.floor_force_n(static_cast<std::size_t>(body)) : 0.0;
+  }
+
+  // A repetition has ended (and its rest, if any): its displacement and energy are added.
+  void end_repetition() {
+    if (resting_ && tally_.done + 1 < repeat_) (void)player_.play_now(motion_);
+    resting_ = false;
+    const Eigen::Vector3d end = planar_pose(sim_);
+    const double c = std::cos(start_.z()), s = std::sin(start_.z());
+    const double ex = end.x() - start_.x(), ey = end.y() - start_.y();
+    tally_.dx += c * ex + s * ey;
+    tally_.dy += -s * ex + c * ey;
+    tally_.dtheta += std::remainder(end.z() - start_.z(), 2.0 * kPi);
+    stride::gait::EnergyMeasures m;
+    if (meter_.result(static_cast<float>(sim_.config().step_s), m) == stride::Status::kOk) {
+      tally_.p_av += static_cast<double>(m.p_av_w);
+      tally_.d_av += static_cast<double>(m.d_av_w);
+      tally_.p_l += static_cast<double>(m.p_l_nm2);
+      tally_.e += static_cast<double>(m.e);
+    }
+    if (rest_s_ <= 0.0) tally_.time += sim_.time_s() - t_start_;
+    meter_.reset();
+    start_ = end;
+    t_start_ = sim_.time_s();
+    ++tally_.done;
+  }
+
+  Simulation& sim_;
+  const std::array<int, stride::kNumJoints>& map_;
+  stride::gait::KeyframePlayer& player_;
+  const stride::gait::Motion& motion_;
+  const int repeat_;
+  const double rest_s_;
+  const bool trace_;
+  std::vector<double> target_;
+  const int l_foot_, r_foot_;
+  stride::JointArray<float> targets_{}, torque_{}, velocity_{};
+  stride::gait::EnergyMeter meter_;
+  std::ostringstream trace_text_;
+  MotionTally tally_;
+  Eigen::Vector3d start_;
+  double t_start_ = 0.0, rest_until_s_ = 0.0;
+  bool resting_ = false;
+};
+
+// Writes the mean measured energy and displacement into the library's motion; true if done.
+bool update_library(stride::gait::MotionLibrary& library, const std::string& name,
+                    const std::string& library_path, const MotionTally& tally) {
+  std::size_t index = 0;
+  if (stride::gait::find_motion_index(library, name.c_str(), index) != stride::Status::kOk) {
+    return false;
+  }
+  const double n = std::max(tally.done, 1);
+  stride::gait::Motion& measured = library.motions[index];
+  measured.has_energy = true;
+  measured.energy = static_cast<float>(tally.e / n);
+  measured.has_measured = true;
+  measured.measured = {static_cast<float>(tally.dx / n), static_cast<float>(tally.dy / n),
+                       static_cast<float>(tally.dtheta / n)};
+  stride::host::save_motion_library(library_path, library);
+  return true;
+}
+
+void print_motion(const std::string& name, int repeat, const stride::gait::Motion& motion,
+                  const Simulation& sim, const MotionTally& t, bool updated) {
+  const double n = std::max(t.done, 1);
+  const double duration = static_cast<double>(motion.duration_s);
+  stride::host::print_json(
+      {{"name", name},
+       {"repeat", repeat},
+       {"completed", t.done},
+       {"dx", t.dx / n},
+       {"dy", t.dy / n},
+       {"dtheta_deg", t.dtheta / n * 180.0 / kPi},
+       {"duration_s", t.done > 0 ? t.time / t.done : duration},
+       {"nominal_duration_s", duration},
+       {"energy", t.e / n},
+       {"P_av", t.p_av / n},
+       {"D_av", t.d_av / n},
+       {"P_L", t.p_l / n},
+       {"fell", t.fell},
+       {"fell_at_s", t.fell ? sim.time_s() - 0.5 : 0.0},
+       {"fall_tilt_deg",
+        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPi},
+         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPi}}},
+       {"end_com_m", {sim.com().x(), sim.com().y(), sim.com().z()}},
+       {"nominal",
+        {{"dx", motion.displacement.dx_m},
+         {"dy", motion.displacement.dy_m},
+         {"dtheta_deg", motion.displacement.dtheta_rad * 180.0f / static_cast<float>(kPi)}}},
+       {"max_torque_ratio", sim.max_torque_ratio()},
+       {"updated", updated}});
+}
+
 int cmd_motion(const std::string& name, int repeat, double rest_s, const std::string& robot,
                bool update, const std::string& library_path, const std::string& trace_path) {
   if (repeat < 1 || repeat > 10000) throw Error("--repeat: must be in 1..10000");
   auto library = stride::host::load_motion_library(library_path);
-  const stride::gait::Motion* motion = stride::gait::find_motion(*library, name.c_str());
-  if (motion == nullptr) {
-    std::string names;
-    for (std::size_t i = 0; i < library->count; ++i) {
-      names += (i ? ", " : "") + std::string(library->motions[i].name.data());
-    }
-    throw Error("--name: no motion '" + name + "' in " + library_path + " (has " + names +
-                     ")");
-  }
+  const stride::gait::Motion& motion = find_library_motion(*library, name, library_path);
   const RobotModel model = load_urdf(robot);
   const auto map = map_joints(model);
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
     if (map[i] < 0) {
       throw Error(robot + ": has no joint '" + std::string(stride::kJointNames[i]) +
-                       "' that the motion library drives");
+                  "' that the motion library drives");
     }
   }
   Simulation sim(model);
-  // The core's keyframe player (method.md §6) and energy meter (§7), as on the robot.
   const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
   stride::gait::PlayerParams params;
   params.control_period_s = static_cast<float>(sim.config().servo.command_period_s);
@@ -130,133 +309,21 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
   std::vector<double> q0 = stand_pose(model);
   stride::JointArray<float> targets{};
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-    targets[i] = motion->keyframes[0].angle_rad[i];
+    targets[i] = motion.keyframes[0].angle_rad[i];
     q0[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
   }
   sim.place(q0);
   sim.run(0.5);  // settle on the floor
   player.reset(targets);
-  const double period = sim.config().servo.command_period_s;
-  const auto steps_per_tick = static_cast<int>(std::llround(period / sim.config().step_s));
-  const double duration = static_cast<double>(motion->duration_s);
-  std::vector<double> target(model.joints.size());
-  for (std::size_t j = 0; j < target.size(); ++j) target[j] = sim.joint_setpoint(j);
-  double sum_dx = 0, sum_dy = 0, sum_dth = 0, sum_e = 0, sum_pav = 0, sum_dav = 0, sum_pl = 0;
-  double sum_time = 0;
-  int done = 0;
-  bool fell = false;
-  if (player.play_now(*motion) != stride::Status::kOk) {
+  if (player.play_now(motion) != stride::Status::kOk) {
     throw Error(library_path + ": motion '" + name + "' is not playable");
   }
-  Eigen::Vector3d start = planar_pose(sim);
-  double t_start = sim.time_s();
-  stride::gait::EnergyMeter meter;
-  stride::JointArray<float> torque{}, velocity{};
-  std::ostringstream trace;
-  trace << "t_s,roll_deg,pitch_deg,com_x_m,com_y_m,com_z_m,l_foot_n,r_foot_n\n";
-  const auto l_foot = model.find_body("l_foot"), r_foot = model.find_body("r_foot");
-  // With a rest, each repetition is measured from its start to the rest's end (as the marathon
-  // loop stands settle_s before its next look): the robot may still turn or slide meanwhile.
-  bool resting = false;
-  double rest_until_s = 0.0;
-  while (done < repeat && !fell) {
-    if (rest_s <= 0.0 && done + 1 < repeat) (void)player.enqueue(*motion);  // one may wait
-    player.tick(targets);
-    for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-      target[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
-    }
-    sim.command(target, period);
-    for (int k = 0; k < steps_per_tick && !fell; ++k) {
-      sim.step();
-      for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-        const auto j = static_cast<std::size_t>(map[i]);
-        torque[i] = static_cast<float>(sim.joint_torque(j));
-        velocity[i] = static_cast<float>(sim.joint_velocity(j));
-      }
-      if (!resting) (void)meter.add(torque, velocity);  // the motion's energy, not the rest's
-      fell = sim.fallen();
-      if (!trace_path.empty() && sim.steps() % 10 == 0) {
-        const TiltReading tilt = sim.true_tilt();
-        const Eigen::Vector3d c = sim.com();
-        trace << sim.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPi << ','
-              << tilt.pitch_rad * 180.0 / kPi << ',' << c.x() << ',' << c.y() << ',' << c.z() << ','
-              << (l_foot >= 0 ? sim.floor_force_n(static_cast<std::size_t>(l_foot)) : 0.0) << ','
-              << (r_foot >= 0 ? sim.floor_force_n(static_cast<std::size_t>(r_foot)) : 0.0) << '\n';
-      }
-    }
-    if (fell) break;
-    if (sim.time_s() > 0.5 + 3.0 * (duration + rest_s) * repeat + 10.0) break;  // never ends
-    if (player.motions_completed() > static_cast<std::size_t>(done) && rest_s > 0.0 && !resting) {
-      resting = true;
-      rest_until_s = sim.time_s() + rest_s;
-      sum_time += sim.time_s() - t_start;
-    }
-    if (resting && sim.time_s() < rest_until_s - 1e-9) continue;
-    if (player.motions_completed() > static_cast<std::size_t>(done)) {
-      if (resting && done + 1 < repeat) (void)player.play_now(*motion);
-      resting = false;
-      const Eigen::Vector3d end = planar_pose(sim);
-      const double c = std::cos(start.z()), s = std::sin(start.z());
-      const double ex = end.x() - start.x(), ey = end.y() - start.y();
-      sum_dx += c * ex + s * ey;
-      sum_dy += -s * ex + c * ey;
-      sum_dth += std::remainder(end.z() - start.z(), 2.0 * kPi);
-      stride::gait::EnergyMeasures m;
-      if (meter.result(static_cast<float>(sim.config().step_s), m) == stride::Status::kOk) {
-        sum_pav += static_cast<double>(m.p_av_w);
-        sum_dav += static_cast<double>(m.d_av_w);
-        sum_pl += static_cast<double>(m.p_l_nm2);
-        sum_e += static_cast<double>(m.e);
-      }
-      if (rest_s <= 0.0) sum_time += sim.time_s() - t_start;
-      meter.reset();
-      start = end;
-      t_start = sim.time_s();
-      ++done;
-    }
-  }
-  if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trace.str());
-  const double n = std::max(done, 1);
-  const double e = sum_e / n;
-  bool updated = false;
-  if (update && !fell && done > 0) {
-    std::size_t index = 0;
-    if (stride::gait::find_motion_index(*library, name.c_str(), index) == stride::Status::kOk) {
-      stride::gait::Motion& measured = library->motions[index];
-      measured.has_energy = true;
-      measured.energy = static_cast<float>(e);
-      measured.has_measured = true;
-      measured.measured = {static_cast<float>(sum_dx / n), static_cast<float>(sum_dy / n),
-                           static_cast<float>(sum_dth / n)};
-      stride::host::save_motion_library(library_path, *library);
-      updated = true;
-    }
-  }
-  stride::host::print_json(
-      {{"name", name},
-       {"repeat", repeat},
-       {"completed", done},
-       {"dx", sum_dx / n},
-       {"dy", sum_dy / n},
-       {"dtheta_deg", sum_dth / n * 180.0 / kPi},
-       {"duration_s", done > 0 ? sum_time / done : duration},
-       {"nominal_duration_s", duration},
-       {"energy", e},
-       {"P_av", sum_pav / n},
-       {"D_av", sum_dav / n},
-       {"P_L", sum_pl / n},
-       {"fell", fell},
-       {"fell_at_s", fell ? sim.time_s() - 0.5 : 0.0},
-       {"fall_tilt_deg",
-        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPi},
-         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPi}}},
-       {"end_com_m", {sim.com().x(), sim.com().y(), sim.com().z()}},
-       {"nominal",
-        {{"dx", motion->displacement.dx_m},
-         {"dy", motion->displacement.dy_m},
-         {"dtheta_deg", motion->displacement.dtheta_rad * 180.0f / static_cast<float>(kPi)}}},
-       {"max_torque_ratio", sim.max_torque_ratio()},
-       {"updated", updated}});
+  MotionTrial trial(sim, model, map, player, motion, repeat, rest_s, !trace_path.empty());
+  const MotionTally tally = trial.run();
+  if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trial.trace());
+  const bool updated = update && !tally.fell && tally.done > 0 &&
+                       update_library(*library, name, library_path, tally);
+  print_motion(name, repeat, motion, sim, tally, updated);
   if (update && !updated) {
     std::cerr << "stride-sim: motion '" << name << "' fell; energy and displacement not written to "
               << library_path << "\n";
@@ -277,12 +344,12 @@ std::vector<double> parse_numbers(const std::string& text, std::size_t count, co
       out.push_back(v);
     } catch (const std::exception&) {
       throw Error(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
-                       " comma-separated numbers");
+                  " comma-separated numbers");
     }
   }
   if (out.size() != count) {
     throw Error(std::string(flag) + ": '" + text + "' is not " + std::to_string(count) +
-                     " comma-separated numbers");
+                " comma-separated numbers");
   }
   return out;
 }
@@ -334,72 +401,133 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
   return 0;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Stride simulator: the HIT-2 in ODE", "stride-sim"};
-  app.require_subcommand(1);
-  int result = 0;
-
-  std::string robot = kDefaultRobot;
-  double seconds = 10.0;
+void add_stand(CLI::App& app, int& result) {
+  struct Args {
+    double seconds = 10.0;
+    std::string robot = kDefaultRobot;
+  };
+  auto args = std::make_shared<Args>();
   auto* stand = app.add_subcommand("stand", "Hold the standing pose; print fall and COM drift");
-  stand->add_option("--seconds", seconds, "Simulated seconds (default 10)");
-  stand->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
-  stand->callback([&] { result = cmd_stand(seconds, robot); });
+  stand->add_option("--seconds", args->seconds, "Simulated seconds (default 10)");
+  stand->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
+  stand->callback([args, &result] { result = cmd_stand(args->seconds, args->robot); });
+}
 
-  std::string name, library = kDefaultLibrary;
-  int repeat = 1;
-  double rest_s = 0.0;
-  bool update = false;
+void add_motion(CLI::App& app, int& result) {
+  struct Args {
+    std::string name, library = kDefaultLibrary, robot = kDefaultRobot, trace;
+    int repeat = 1;
+    double rest_s = 0.0;
+    bool update = false;
+  };
+  auto args = std::make_shared<Args>();
   auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
-  motion->add_option("--name", name, "Motion name")->required();
-  motion->add_option("--repeat", repeat, "Repetitions in a row (default 1)");
+  motion->add_option("--name", args->name, "Motion name")->required();
+  motion->add_option("--repeat", args->repeat, "Repetitions in a row (default 1)");
   motion
-      ->add_option("--rest", rest_s,
+      ->add_option("--rest", args->rest_s,
                    "Stand this long after each repetition, measured with it, s (default 0; the "
                    "marathon stands 0.3)")
       ->check(CLI::Range(0.0, 5.0));
-  motion->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
-  motion->add_option("--library", library, "Motion library (default data/motions/hit2.yaml)");
-  motion->add_flag("--update", update,
+  motion->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
+  motion->add_option("--library", args->library, "Motion library (default data/motions/hit2.yaml)");
+  motion->add_flag("--update", args->update,
                    "Write the measured energy and displacement into the library");
-  std::string trace;
-  motion->add_option("--trace", trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
-  motion->callback(
-      [&] { result = cmd_motion(name, repeat, rest_s, robot, update, library, trace); });
-
-  std::string track, pose, out;
-  std::uint64_t light_seed = 0;
-  int width = 640, height = 480, distractors = 0;
-  double neck_pitch_deg = 35.0;
-  bool strict = false;
-  auto* render = app.add_subcommand("render", "Write the head camera's image at a pose");
-  render->add_option("--track", track, "Built-in name or track YAML")->required();
-  int laps = 1;  // --laps N: the track walked N times (Track::with_laps), e.g. hurocup x15
-  render->add_option("--laps", laps, "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
-  render->add_option("--pose", pose, "X,Y,HEADING_DEG of the robot")->required();
-  render->add_option("--out", out, "Output PNG")->required();
-  render->add_option("--light-seed", light_seed, "Lighting variation seed (0: clean)");
-  render->add_option("--width", width, "Image width (default 640)");
-  render->add_option("--height", height, "Image height (default 480)");
-  render->add_option("--distractors", distractors, "Distractor patches on the floor");
-  render->add_option("--neck-pitch-deg", neck_pitch_deg, "Head pitch down (default 35)");
-  render->add_option("--robot", robot, "URDF (default data/robots/hit2.urdf)");
-  render->add_flag("--strict", strict, "Treat a breach of the marathon laws as an error");
-  render->callback([&] {
-    result = cmd_render(Track::with_laps(track, laps), pose, out, light_seed, width, height,
-                        distractors, neck_pitch_deg, strict, robot);
+  motion->add_option("--trace", args->trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
+  motion->callback([args, &result] {
+    const Args& a = *args;
+    result = cmd_motion(a.name, a.repeat, a.rest_s, a.robot, a.update, a.library, a.trace);
   });
+}
 
-  stride::sim::MarathonOptions run;
+void add_render(CLI::App& app, int& result) {
+  struct Args {
+    std::string track, pose, out, robot = kDefaultRobot;
+    std::uint64_t light_seed = 0;
+    int width = 640, height = 480, distractors = 0;
+    int laps = 1;  // the track walked N times (Track::with_laps), e.g. hurocup x15
+    double neck_pitch_deg = 35.0;
+    bool strict = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* render = app.add_subcommand("render", "Write the head camera's image at a pose");
+  render->add_option("--track", args->track, "Built-in name or track YAML")->required();
+  render->add_option("--laps", args->laps,
+                     "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
+  render->add_option("--pose", args->pose, "X,Y,HEADING_DEG of the robot")->required();
+  render->add_option("--out", args->out, "Output PNG")->required();
+  render->add_option("--light-seed", args->light_seed, "Lighting variation seed (0: clean)");
+  render->add_option("--width", args->width, "Image width (default 640)");
+  render->add_option("--height", args->height, "Image height (default 480)");
+  render->add_option("--distractors", args->distractors, "Distractor patches on the floor");
+  render->add_option("--neck-pitch-deg", args->neck_pitch_deg, "Head pitch down (default 35)");
+  render->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
+  render->add_flag("--strict", args->strict, "Treat a breach of the marathon laws as an error");
+  render->callback([args, &result] {
+    const Args& a = *args;
+    result = cmd_render(Track::with_laps(a.track, a.laps), a.pose, a.out, a.light_seed, a.width,
+                        a.height, a.distractors, a.neck_pitch_deg, a.strict, a.robot);
+  });
+}
+
+// The tuning flags of `marathon`: each given one overrides the parameter file's value.
+struct MarathonTuningFlags {
+  double look_ahead_s = 0.0, settle_s = 0.0, watch_period_s = 0.0, tilt_gain = 0.0;
+  bool no_planner = false;
+  CLI::Option *look_ahead = nullptr, *settle = nullptr, *watch_period = nullptr, *tilt = nullptr;
+
+  void add(CLI::App& marathon, MarathonOptions& run) {
+    marathon.add_flag("--no-planner", no_planner,
+                      "Play the decision's motions directly (plan.use_planner: false)");
+    tilt = marathon
+               .add_option("--tilt-gain", tilt_gain,
+                           "On-line tilt correction gain (default: the params' "
+                           "loop.tilt_gain_pitch/_roll, 0: off)")
+               ->check(CLI::Range(0.0, 2.0));
+    marathon.add_option("--command-period", run.command_period_s,
+                        "Servo controller command period, s (default 0.02)");
+    look_ahead = marathon
+                     .add_option("--look-ahead", look_ahead_s,
+                                 "Look and decide this long before a motion ends, s (default: "
+                                 "the params' loop.look_ahead_s, 0: after it)")
+                     ->check(CLI::Range(0.0, 2.0));
+    settle = marathon
+                 .add_option("--settle", settle_s,
+                             "Stand this long before looking when idle, s (default: the "
+                             "params' loop.settle_s, 0.3)")
+                 ->check(CLI::Range(0.0, 2.0));
+    watch_period = marathon
+                       .add_option("--watch-period", watch_period_s,
+                                   "Look for gap markers this often while walking, s (default: "
+                                   "the params' loop.watch_period_s, 0.25; 0: never)")
+                       ->check(CLI::Range(0.0, 5.0));
+  }
+
+  void apply(MarathonOptions& run) const {
+    if (no_planner) run.use_planner = false;
+    if (tilt->count() > 0) run.tilt_gain = tilt_gain;
+    if (look_ahead->count() > 0) run.look_ahead_s = look_ahead_s;
+    if (settle->count() > 0) run.settle_s = settle_s;
+    if (watch_period->count() > 0) run.watch_period_s = watch_period_s;
+  }
+};
+
+void add_marathon(CLI::App& app, int& result) {
+  struct Args {
+    MarathonOptions run;
+    MarathonTuningFlags tuning;
+    int laps = 1;
+  };
+  auto args = std::make_shared<Args>();
+  MarathonOptions& run = args->run;
   run.robot = kDefaultRobot;
   run.motions = kDefaultLibrary;
   run.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
   run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
+  run.params = STRIDE_DATA_DIR "/marathon.yaml";
   auto* marathon = app.add_subcommand("marathon", "Walk a track following its line (issue 8)");
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
-  marathon->add_option("--laps", laps,
+  marathon->add_option("--laps", args->laps,
                        "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
   marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)");
   marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)");
@@ -410,34 +538,34 @@ int main(int argc, char** argv) {
   marathon->add_option("--library", run.motions, "Motion library (default data/motions/hit2.yaml)");
   marathon->add_option("--colors", run.colors, "Colour config (default data/colors/marathon.yaml)");
   marathon->add_option("--camera", run.camera, "Camera model (default data/cameras/pro5000.yaml)");
+  marathon->add_option("--params", run.params,
+                       "Marathon parameters: decision, perception, plan, loop (default "
+                       "data/marathon.yaml)");
   marathon->add_option("--video", run.video, "Also write an MJPEG AVI: top view + camera view");
   marathon->add_flag("--strict", run.strict, "Treat a breach of the marathon laws as an error");
-  marathon->add_flag("!--no-planner", run.use_planner, "Play the decision's motions directly");
-  marathon->add_option("--tilt-gain", run.tilt_gain,
-                       "On-line tilt correction gain (default 0: off)");
-  marathon->add_option("--command-period", run.command_period_s,
-                       "Servo controller command period, s (default 0.02)");
-  marathon
-      ->add_option("--look-ahead", run.look_ahead_s,
-                   "Look and decide this long before a motion ends, s (default 0: after it)")
-      ->check(CLI::Range(0.0, 2.0));
-  marathon
-      ->add_option("--settle", run.settle_s,
-                   "Stand this long before looking when idle, s (default 0.3)")
-      ->check(CLI::Range(0.0, 2.0));
-  marathon
-      ->add_option("--watch-period", run.watch_period_s,
-                   "Look for gap markers this often while walking, s (default 0.25; 0: never)")
-      ->check(CLI::Range(0.0, 5.0));
-  marathon->callback([&] {
-    run.track = Track::with_laps(run.track, laps);
-    run.progress = isatty(STDERR_FILENO) != 0;
-    const stride::sim::MarathonResult r = stride::sim::run_marathon(run);
+  args->tuning.add(*marathon, run);
+  marathon->callback([args, &result] {
+    MarathonOptions options = args->run;
+    args->tuning.apply(options);
+    options.track = Track::with_laps(options.track, args->laps);
+    options.progress = isatty(STDERR_FILENO) != 0;
+    const MarathonResult r = run_marathon(options);
     print_warnings(r.track_warnings);
-    std::cout << stride::sim::summary_json(r) << std::endl;
+    std::cout << summary_json(r) << std::endl;
     result = 0;
   });
+}
 
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Stride simulator: the HIT-2 in ODE", "stride-sim"};
+  app.require_subcommand(1);
+  int result = 0;
+  add_stand(app, result);
+  add_motion(app, result);
+  add_render(app, result);
+  add_marathon(app, result);
   if (const int code = stride::host::run_tool(app, argc, argv); code != 0) return code;
   return result;
 }

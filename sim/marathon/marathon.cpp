@@ -11,22 +11,23 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "marathon/top_view.h"
+#include "render/render.h"
+#include "robot/urdf_loader.h"
+#include "stride/gait/energy.h"
+#include "stride/hal/linux/monotonic_clock.h"
 #include "stride/host/camera_config.h"
 #include "stride/host/cli.h"
-#include "marathon/top_view.h"
+#include "stride/host/marathon_params.h"
 #include "stride/host/marathon_setup.h"
 #include "stride/host/marathon_telemetry.h"
 #include "stride/host/motion_library.h"
-#include "render/render.h"
-#include "robot/urdf_loader.h"
 #include "stride/host/robot_model_urdf.h"
-#include "stride/gait/energy.h"
-#include "stride/hal/linux/monotonic_clock.h"
-#include "stride/marathon/marathon_loop.h"
+#include "stride/host/telemetry.h"
 #include "stride/imu_t.hpp"
+#include "stride/marathon/marathon_loop.h"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
-#include "stride/host/telemetry.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
 
@@ -34,7 +35,6 @@ namespace stride::sim {
 namespace {
 
 using host::Error;
-constexpr double kPi = 3.14159265358979323846;
 constexpr float kControlPeriodS = 0.01f;                     // the gait player's rate (100 Hz)
 constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // method.md §9 / §11
 constexpr double kPlayOutS = 6.0;   // longest wait for the last motion after the decision stops
@@ -83,169 +83,181 @@ void make_directory(const std::string& dir) {
   if (error) throw Error(dir + ": cannot create (" + error.message() + ")");
 }
 
-}  // namespace
+// The robot's model, as the simulator and as the core's gait read it, with the joints the
+// motion library drives and the camera's frame.
+struct RobotFiles {
+  RobotModel model;
+  gait::RobotModel gait;
+  std::array<int, kNumJoints> joint_map{};
+  int camera_frame = -1;
+};
 
-MarathonResult run_marathon(const MarathonOptions& options) {
-  if (!(options.max_seconds > 0.0 && options.max_seconds <= 36000.0)) {
-    throw Error("--max-seconds: must be in (0, 36000]");
-  }
-  MarathonResult result;
-  const Track track = Track::load(options.track, options.strict, &result.track_warnings);
-  const RobotModel model = load_urdf(options.robot);
-  const gait::RobotModel gait_model = host::load_robot_model_urdf(options.robot);
-  const auto joint_map = map_joints(model);
+RobotFiles load_robot(const std::string& path) {
+  RobotFiles robot{load_urdf(path), host::load_robot_model_urdf(path)};
+  robot.joint_map = map_joints(robot.model);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
-    if (joint_map[i] < 0) {
-      throw Error(options.robot + ": has no joint '" + kJointNames[i] + "'");
-    }
+    if (robot.joint_map[i] < 0) throw Error(path + ": has no joint '" + kJointNames[i] + "'");
   }
-  const int camera_frame = model.find_frame("camera_link");
-  if (camera_frame < 0) throw Error(options.robot + ": has no camera_link");
-  const host::MarathonLibrary lib = host::load_marathon_library(options.motions);
-  const decision::ControllerConfig controller =
-      host::make_marathon_controller(lib, options.use_planner, options.motions);
-  result.measured_energies = lib.energies;
-  const host::CameraConfig camera = host::load_camera_config(options.camera);
-  const vision::CameraIntrinsics intrinsics =
-      camera.scaled_to(options.camera_width_px, options.camera_height_px);
+  robot.camera_frame = robot.model.find_frame("camera_link");
+  if (robot.camera_frame < 0) throw Error(path + ": has no camera_link");
+  return robot;
+}
 
-  // The world, the robot standing at the start in the first pose of its forward motion.
-  WorldConfig world;
-  world.seed = options.seed;
-  world.servo.command_period_s = options.command_period_s;
-  Simulation sim(model, world);
-  const gait::Motion& forward =
-      lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
-  JointArray<float> pose0 = forward.keyframes[0].angle_rad;
-  std::vector<double> q0(model.joints.size(), 0.0);
-  for (std::size_t i = 0; i < kNumJoints; ++i) {
-    q0[static_cast<std::size_t>(joint_map[i])] = static_cast<double>(pose0[i]);
+// The parameter file (or the core's defaults), then the tuning flags given over it.
+marathon::MarathonParams marathon_params(const MarathonOptions& options) {
+  marathon::MarathonParams params;
+  if (!options.params.empty()) params = host::load_marathon_params(options.params);
+  if (options.use_planner) params.plan.use_planner = *options.use_planner;
+  if (options.look_ahead_s) params.loop.look_ahead_s = static_cast<float>(*options.look_ahead_s);
+  if (options.settle_s) params.loop.settle_s = static_cast<float>(*options.settle_s);
+  if (options.watch_period_s) {
+    params.loop.watch_period_s = static_cast<float>(*options.watch_period_s);
   }
-  const Pose2& start = track.start();
+  if (options.tilt_gain) {
+    params.loop.tilt_correction.gain_pitch = params.loop.tilt_correction.gain_roll =
+        static_cast<float>(*options.tilt_gain);
+  }
+  host::check_marathon_params(params, options.params.empty() ? "the marathon's parameters"
+                                                             : options.params + " and the flags");
+  return params;
+}
+
+// The robot standing at the start in `pose`, settled on the floor.
+void stand_at_start(Simulation& sim, const RobotFiles& robot, const Pose2& start,
+                    const JointArray<float>& pose) {
+  std::vector<double> q0(robot.model.joints.size(), 0.0);
+  for (std::size_t i = 0; i < kNumJoints; ++i) {
+    q0[static_cast<std::size_t>(robot.joint_map[i])] = static_cast<double>(pose[i]);
+  }
   sim.place(q0, start.x_m, start.y_m, start.heading_rad);
-  sim.run(0.5);  // settle on the floor before the start
+  sim.run(0.5);
+}
 
-  RenderOptions render_options;
-  render_options.light_seed = options.light_seed;
-  const FloorRenderer renderer(track, render_options);
-  SimServoBus servos(sim);
-  SimTiltSensor tilt_sensor(sim);
-  SimCamera head_camera(sim, renderer, intrinsics);
+// The walk from the start to the stop: each control period the referee judges the ground
+// truth, the loop ticks, and the period's command, energy, tilt, truth and footprints are
+// recorded.
+class Walk {
+ public:
+  Walk(const MarathonOptions& options, const Track& track, const RobotFiles& robot, Simulation& sim,
+       marathon::MarathonLoop& loop, const marathon::MarathonLoopConfig& loop_config,
+       const decision::PerceptionWork& work, const SimCamera& camera, host::Telemetry& telemetry,
+       VideoRecorder& video, MarathonResult& result)
+      : options_(options),
+        track_(track),
+        robot_(robot),
+        sim_(sim),
+        loop_(loop),
+        loop_config_(loop_config),
+        work_(work),
+        camera_(camera),
+        telemetry_(telemetry),
+        video_(video),
+        result_(result),
+        referee_(track),
+        feet_(foot_bodies(robot.model)),
+        weight_n_(9.81 * robot.model.total_mass_kg()) {}
 
-  const auto vision_setup =
-      host::make_marathon_vision(options.colors, intrinsics, calibrate_camera(sim, camera_frame),
-                                 !track.markers().empty(), options.camera);
-  marathon::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
-      lib, controller, *vision_setup, kControlPeriodS, options.motions);
-  loop_config.settle_s = static_cast<float>(options.settle_s);
-  loop_config.look_ahead_s = static_cast<float>(options.look_ahead_s);
-  loop_config.watch_period_s = static_cast<float>(options.watch_period_s);
-  loop_config.tilt_correction.gain_pitch = loop_config.tilt_correction.gain_roll =
-      static_cast<float>(options.tilt_gain);
-  auto work = std::make_unique<decision::PerceptionWork>();
-  std::vector<std::uint8_t> frame_bytes(
-      static_cast<std::size_t>(intrinsics.width_px * intrinsics.height_px * 3));
-  const hal::FrameBuffer frame_buffer{frame_bytes.data(), frame_bytes.size()};
-  hal::MonotonicClock wall_clock;
-  marathon::MarathonLoop loop(gait_model, loop_config, head_camera, tilt_sensor, servos, wall_clock,
-                         frame_buffer, *work);
-  if (loop.validate() != Status::kOk) {
-    throw Error(options.motions + ": motions unusable by the marathon loop");
-  }
-  loop.reset(pose0);
-
-  make_directory(options.out_dir);
-  host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
-                                                    : options.lcm_url);
-  VideoRecorder video(options.video, track, intrinsics);
-
-  gait::EnergyMeter meter;
-  ProgressTracker referee(track);
-  const auto feet = foot_bodies(model);
-  std::array<bool, 2> foot_down{true, true};
-  const double weight_n = 9.81 * model.total_mass_kg();
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double t0 = sim.time_s();
-  int frame = 0;
-  double next_progress = 0.0, next_sample = 0.0, finish_time = -1.0, stopped_at = -1.0;
-  bool running = true;
-  cv::Mat last_view;
-  while (running && sim.time_s() - t0 < options.max_seconds) {
-    const double t = sim.time_s() - t0;
-    const Eigen::Vector3d com = sim.com();
-    referee.update(com.x(), com.y());
-    // The rule: distance to the closest point of the whole centre line.
-    const double deviation = track.project(com.x(), com.y()).distance_m;
-    if (finish_time < 0.0 && referee.finished()) finish_time = t;
-    result.max_deviation_m = std::max(result.max_deviation_m, deviation);
-    if (deviation > kLeaveTrackM && !result.left_track) {
-      result.left_track = true;
-    }
-    if (t >= next_sample) {
-      const PathSample sample{t, com.x(), com.y(), deviation};
-      result.path.push_back(sample);
-      if (deviation > kLeaveTrackM) {
-        result.violation_points.push_back(sample);
-      } else if (deviation > kWarningM) {
-        result.warning_points.push_back(sample);
+  // Walks until the loop stops and its last motion is played out, a fall, or the time limit.
+  void run() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    t0_ = sim_.time_s();
+    while (sim_.time_s() - t0_ < options_.max_seconds) {
+      const double t = sim_.time_s() - t0_;
+      const double deviation = judge(t);
+      if (sim_.fallen()) {
+        ++result_.falls;
+        break;
       }
-      next_sample += 0.1;
+      // One control period of the loop: when a motion nears its end, look, decide, plan and
+      // queue the next; the player's targets go through the HAL's servo bus.
+      marathon::LoopTick tick;
+      loop_.tick(static_cast<float>(t), referee_.finished(), tick);
+      if (tick.looked) record_look(tick);
+      // Stopped: the motion under way is played out (a few seconds at most) before the end.
+      if (loop_.stopped() && stopped_at_ < 0.0) stopped_at_ = t;
+      if (loop_.stopped() && (!loop_.player().busy() || t - stopped_at_ > kPlayOutS)) {
+        result_.finished = loop_.state().mode == decision::Mode::kFinished;
+        break;
+      }
+      publish_command(tick);
+      sim_.run(static_cast<double>(kControlPeriodS));
+      measure_energy();
+      publish_tilt_and_truth(deviation);
+      record_footprints();
+      if (video_.enabled()) video_.add(sim_.time_s() - t0_, result_, last_view_);
+      show_progress(t, deviation);
     }
-    if (sim.fallen()) {
-      ++result.falls;
-      break;
-    }
+    if (options_.progress) std::fputc('\n', stderr);
+    summarize(wall_start);
+  }
 
-    // One control period of the loop: when a motion nears its end, look, decide, plan and
-    // queue the next; the player's targets go through the HAL's servo bus.
-    marathon::LoopTick tick;
-    loop.tick(static_cast<float>(t), referee.finished(), tick);
-    if (tick.looked) {
-      host::publish_look(telemetry, utime(sim), frame, loop, loop_config, *work, tick);
-      if (tick.step.decision.warning) ++result.warnings;
-      if (!tick.seen.line.found) ++result.lost_cycles;
-      if (tick.step.planned) ++result.planned_cycles;
-      if (tick.queued) ++result.steps;
-      result.end_mode = decision::to_string(tick.step.decision.mode);
-      if (video.enabled()) last_view = head_camera.last_image().clone();
-      ++frame;
+ private:
+  // The referee's view of this instant: progress, the finish, the deviation from the line
+  // (the rule: distance to the closest point of the whole centre line) and its marks.
+  double judge(double t) {
+    const Eigen::Vector3d com = sim_.com();
+    referee_.update(com.x(), com.y());
+    const double deviation = track_.project(com.x(), com.y()).distance_m;
+    if (finish_time_ < 0.0 && referee_.finished()) finish_time_ = t;
+    result_.max_deviation_m = std::max(result_.max_deviation_m, deviation);
+    if (deviation > kLeaveTrackM) result_.left_track = true;
+    if (t >= next_sample_) {
+      const PathSample sample{t, com.x(), com.y(), deviation};
+      result_.path.push_back(sample);
+      if (deviation > kLeaveTrackM) {
+        result_.violation_points.push_back(sample);
+      } else if (deviation > kWarningM) {
+        result_.warning_points.push_back(sample);
+      }
+      next_sample_ += 0.1;
     }
-    // Stopped: the motion under way is played out (a few seconds at most) before the end.
-    if (loop.stopped() && stopped_at < 0.0) stopped_at = t;
-    if (loop.stopped() && (!loop.player().busy() || t - stopped_at > kPlayOutS)) {
-      result.finished = loop.state().mode == decision::Mode::kFinished;
-      break;
-    }
+    return deviation;
+  }
+
+  void record_look(const marathon::LoopTick& tick) {
+    host::publish_look(telemetry_, utime(sim_), frame_, loop_, loop_config_, work_, tick);
+    if (tick.step.decision.warning) ++result_.warnings;
+    if (!tick.seen.line.found) ++result_.lost_cycles;
+    if (tick.step.planned) ++result_.planned_cycles;
+    if (tick.queued) ++result_.steps;
+    result_.end_mode = decision::to_string(tick.step.decision.mode);
+    if (video_.enabled()) last_view_ = camera_.last_image().clone();
+    ++frame_;
+  }
+
+  void publish_command(const marathon::LoopTick& tick) {
     servo_cmd_t cmd{};
-    cmd.utime = utime(sim);
+    cmd.utime = utime(sim_);
     for (std::size_t i = 0; i < kNumJoints; ++i) {
       cmd.target_rad[i] = tick.targets_rad[i];
       cmd.measured_rad[i] =
-          static_cast<float>(sim.joint_angle(static_cast<std::size_t>(joint_map[i])));
+          static_cast<float>(sim_.joint_angle(static_cast<std::size_t>(robot_.joint_map[i])));
       cmd.responding[i] = true;
     }
     cmd.move_time_ms = static_cast<std::int16_t>(kControlPeriodS * 1000.0f);
     cmd.motion_code = -1;
     cmd.link = servo_cmd_t::LINK_SIM;
-    telemetry.publish(host::kChannelServoCmd, cmd);
-    sim.run(static_cast<double>(kControlPeriodS));
+    telemetry_.publish(host::kChannelServoCmd, cmd);
+  }
 
+  void measure_energy() {
     JointArray<float> torque{}, velocity{};
     for (std::size_t i = 0; i < kNumJoints; ++i) {
-      const auto j = static_cast<std::size_t>(joint_map[i]);
-      torque[i] = static_cast<float>(sim.joint_torque(j));
-      velocity[i] = static_cast<float>(sim.joint_velocity(j));
+      const auto j = static_cast<std::size_t>(robot_.joint_map[i]);
+      torque[i] = static_cast<float>(sim_.joint_torque(j));
+      velocity[i] = static_cast<float>(sim_.joint_velocity(j));
     }
-    (void)meter.add(torque, velocity);
+    (void)meter_.add(torque, velocity);
+  }
 
-    const TiltReading tilt_now = sim.tilt();
+  void publish_tilt_and_truth(double deviation) {
+    const TiltReading tilt_now = sim_.tilt();
     imu_t imu{};
-    imu.utime = utime(sim);
+    imu.utime = utime(sim_);
     imu.roll_rad = static_cast<float>(tilt_now.roll_rad);
     imu.pitch_rad = static_cast<float>(tilt_now.pitch_rad);
-    telemetry.publish(host::kChannelImu, imu);
-    const Eigen::Isometry3d pelvis = sim.body_pose(0);
+    telemetry_.publish(host::kChannelImu, imu);
+    const Eigen::Isometry3d pelvis = sim_.body_pose(0);
     // Z-Y-X angles of the pelvis, each in its principal range (Eigen's eulerAngles may flip).
     const Eigen::Matrix3d r = pelvis.linear();
     truth_t truth{};
@@ -257,44 +269,127 @@ MarathonResult run_marathon(const MarathonOptions& options) {
     truth.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
     truth.roll_rad = std::atan2(r(2, 1), r(2, 2));
     truth.line_distance_m = static_cast<float>(deviation);
-    truth.distance_along_m = static_cast<float>(referee.s_m());
+    truth.distance_along_m = static_cast<float>(referee_.s_m());
     truth.off_track = deviation > kLeaveTrackM;
-    truth.fallen = sim.fallen();
-    telemetry.publish(host::kChannelTruth, truth);
+    truth.fallen = sim_.fallen();
+    telemetry_.publish(host::kChannelTruth, truth);
+  }
 
+  void record_footprints() {
     for (std::size_t f = 0; f < 2; ++f) {
-      if (feet[f] < 0) continue;
-      const bool down = sim.floor_force_n(static_cast<std::size_t>(feet[f])) > 0.3 * weight_n;
-      if (down && !foot_down[f]) {
-        const Eigen::Isometry3d foot = sim.body_pose(static_cast<std::size_t>(feet[f]));
-        result.footprints.push_back(
+      if (feet_[f] < 0) continue;
+      const bool down = sim_.floor_force_n(static_cast<std::size_t>(feet_[f])) > 0.3 * weight_n_;
+      if (down && !foot_down_[f]) {
+        const Eigen::Isometry3d foot = sim_.body_pose(static_cast<std::size_t>(feet_[f]));
+        result_.footprints.push_back(
             {foot.translation().x(), foot.translation().y(), yaw_of(foot), f == 0});
       }
-      foot_down[f] = down;
-    }
-    if (video.enabled()) video.add(sim.time_s() - t0, result, last_view);
-    if (options.progress && t >= next_progress) {
-      std::fprintf(stderr,
-                   "\rstride-sim marathon: t %6.1f s  along %6.2f / %.2f m  dev %.2f m  %-9s", t,
-                   referee.s_m(), track.finish_s_m(), deviation, result.end_mode.c_str());
-      next_progress += 1.0;
+      foot_down_[f] = down;
     }
   }
-  if (options.progress) std::fputc('\n', stderr);
 
-  result.time_s = result.finished && finish_time >= 0.0 ? finish_time : sim.time_s() - t0;
-  const double run_s = sim.time_s() - t0;
-  result.distance_m = referee.s_m();
-  result.finished = result.finished && result.falls == 0;
-  gait::EnergyMeasures energy;
-  if (meter.result(kControlPeriodS, energy) == Status::kOk) {
-    result.energy = static_cast<double>(energy.e);
-    result.p_av_w = static_cast<double>(energy.p_av_w);
-    result.work_j = static_cast<double>(energy.p_av_w) * run_s;
+  void show_progress(double t, double deviation) {
+    if (!options_.progress || t < next_progress_) return;
+    std::fprintf(stderr, "\rstride-sim marathon: t %6.1f s  along %6.2f / %.2f m  dev %.2f m  %-9s",
+                 t, referee_.s_m(), track_.finish_s_m(), deviation, result_.end_mode.c_str());
+    next_progress_ += 1.0;
   }
-  result.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  result.realtime_factor = result.wall_s > 0.0 ? run_s / result.wall_s : 0.0;
+
+  void summarize(std::chrono::steady_clock::time_point wall_start) {
+    const double run_s = sim_.time_s() - t0_;
+    result_.time_s = result_.finished && finish_time_ >= 0.0 ? finish_time_ : run_s;
+    result_.distance_m = referee_.s_m();
+    result_.finished = result_.finished && result_.falls == 0;
+    gait::EnergyMeasures energy;
+    if (meter_.result(kControlPeriodS, energy) == Status::kOk) {
+      result_.energy = static_cast<double>(energy.e);
+      result_.p_av_w = static_cast<double>(energy.p_av_w);
+      result_.work_j = static_cast<double>(energy.p_av_w) * run_s;
+    }
+    result_.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result_.realtime_factor = result_.wall_s > 0.0 ? run_s / result_.wall_s : 0.0;
+  }
+
+  const MarathonOptions& options_;
+  const Track& track_;
+  const RobotFiles& robot_;
+  Simulation& sim_;
+  marathon::MarathonLoop& loop_;
+  const marathon::MarathonLoopConfig& loop_config_;
+  const decision::PerceptionWork& work_;
+  const SimCamera& camera_;
+  host::Telemetry& telemetry_;
+  VideoRecorder& video_;
+  MarathonResult& result_;
+  ProgressTracker referee_;
+  gait::EnergyMeter meter_;
+  const std::array<int, 2> feet_;
+  std::array<bool, 2> foot_down_{true, true};
+  const double weight_n_;
+  double t0_ = 0.0, next_progress_ = 0.0, next_sample_ = 0.0, finish_time_ = -1.0;
+  double stopped_at_ = -1.0;
+  int frame_ = 0;
+  cv::Mat last_view_;
+};
+
+}  // namespace
+
+MarathonResult run_marathon(const MarathonOptions& options) {
+  if (!(options.max_seconds > 0.0 && options.max_seconds <= 36000.0)) {
+    throw Error("--max-seconds: must be in (0, 36000]");
+  }
+  MarathonResult result;
+  const Track track = Track::load(options.track, options.strict, &result.track_warnings);
+  const RobotFiles robot = load_robot(options.robot);
+  const host::MarathonLibrary lib = host::load_marathon_library(options.motions);
+  const marathon::MarathonParams params = marathon_params(options);
+  const decision::ControllerConfig controller =
+      host::make_marathon_controller(lib, params, options.motions);
+  result.measured_energies = lib.energies;
+  const host::CameraConfig camera = host::load_camera_config(options.camera);
+  const vision::CameraIntrinsics intrinsics =
+      camera.scaled_to(options.camera_width_px, options.camera_height_px);
+
+  // The world, the robot standing at the start in the first pose of its forward motion.
+  WorldConfig world;
+  world.seed = options.seed;
+  world.servo.command_period_s = options.command_period_s;
+  Simulation sim(robot.model, world);
+  const gait::Motion& forward =
+      lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
+  const JointArray<float> pose0 = forward.keyframes[0].angle_rad;
+  stand_at_start(sim, robot, track.start(), pose0);
+
+  RenderOptions render_options;
+  render_options.light_seed = options.light_seed;
+  const FloorRenderer renderer(track, render_options);
+  SimServoBus servos(sim);
+  SimTiltSensor tilt_sensor(sim);
+  SimCamera head_camera(sim, renderer, intrinsics);
+  const auto vision_setup = host::make_marathon_vision(
+      options.colors, intrinsics, calibrate_camera(sim, robot.camera_frame),
+      !track.markers().empty(), params.perception, options.camera);
+  const marathon::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
+      lib, controller, *vision_setup, params.loop, kControlPeriodS, options.motions);
+  auto work = std::make_unique<decision::PerceptionWork>();
+  std::vector<std::uint8_t> frame_bytes(
+      static_cast<std::size_t>(intrinsics.width_px * intrinsics.height_px * 3));
+  const hal::FrameBuffer frame_buffer{frame_bytes.data(), frame_bytes.size()};
+  hal::MonotonicClock wall_clock;
+  marathon::MarathonLoop loop(robot.gait, loop_config, head_camera, tilt_sensor, servos, wall_clock,
+                              frame_buffer, *work);
+  if (loop.validate() != Status::kOk) {
+    throw Error(options.motions + ": motions unusable by the marathon loop");
+  }
+  loop.reset(pose0);
+
+  make_directory(options.out_dir);
+  host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
+                                                    : options.lcm_url);
+  VideoRecorder video(options.video, track, intrinsics);
+  Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, telemetry, video, result)
+      .run();
   host::write_file_atomically(options.out_dir + "/summary.json", summary_json(result) + "\n");
   write_png(options.out_dir + "/trajectory.png", draw_top_view(track, result));
   return result;

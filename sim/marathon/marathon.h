@@ -11,10 +11,10 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "stride/marathon/marathon_loop.h"
 #include "track/track.h"
 
 namespace stride::sim {
@@ -35,22 +35,22 @@ struct MarathonOptions {
   std::string video;          // "" = none; else an MJPEG AVI of top view + camera view
   int camera_width_px = 320;  // frames the vision gets
   int camera_height_px = 240;
-  bool progress = false;    // a progress line on stderr
-  bool use_planner = true;  // exact local planner (durations stand in for unmeasured energies)
+  bool progress = false;  // a progress line on stderr
+  // The marathon's parameter file (host::load_marathon_params); "" = the core's defaults,
+  // which equal the shipped data/marathon.yaml.
+  std::string params;
   // The servo controller's command period: the C3024 streaming link at 115200 baud closes a
   // set-targets-and-read loop at about 50 Hz (docs/c3024-protocol.md).
   double command_period_s = 0.02;
-  // Gain of the gait's on-line tilt correction (gait::TiltCorrection), 0 = off. Off by
-  // default: with the tilt sensor's 30 ms lag, positive gains made the walk oscillate and fall
-  // in the short-course tests (see the issue 8 note).
-  double tilt_gain = 0.0;
-  // When the robot looks and decides (marathon::MarathonLoopConfig, whose defaults these are): this
-  // long before the playing motion ends, in its final double support, so the next motion
-  // follows without a stop; and, when it stands idle (at the start), after standing this long.
-  // While walking, it looks for gap markers every watch_period_s (0: never).
-  double look_ahead_s = marathon::MarathonLoopConfig{}.look_ahead_s;
-  double settle_s = marathon::MarathonLoopConfig{}.settle_s;
-  double watch_period_s = marathon::MarathonLoopConfig{}.watch_period_s;
+  // Overrides of the parameter file from the tuning flags (unset: the file's value): the exact
+  // local planner (plan.use_planner; durations stand in for unmeasured energies), both gains of
+  // the gait's on-line tilt correction (loop.tilt_gain_*), and when the robot looks and
+  // decides (loop.look_ahead_s, loop.settle_s, loop.watch_period_s).
+  std::optional<bool> use_planner;
+  std::optional<double> tilt_gain;
+  std::optional<double> look_ahead_s;
+  std::optional<double> settle_s;
+  std::optional<double> watch_period_s;
 };
 
 /// A point of the run for the outputs (ground truth).

@@ -1,13 +1,9 @@
 #include "stride/decision/line_perception.h"
 
+#include "stride/math/se2.h"
+
 namespace stride::decision {
 namespace {
-
-constexpr float kRadPerDeg = 3.14159265f / 180.0f;
-// The near and far fits' middles must lie this far apart on the floor for their bend to give
-// a curvature: a line's end close ahead leaves two short fits whose bend is noise (on the
-// HIT-2's view, 0.11-0.49 m, a whole line's fits lie some 0.15 m apart).
-constexpr float kMinBendSpanM = 0.10f;
 
 // Grow mask of one colour inside the blob's box (the only part extract_line reads).
 void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& image,
@@ -48,11 +44,11 @@ LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& f
   LineCue cue;
   cue.found = true;
   cue.offset_m = fit.near_ground.y0_m;
-  cue.heading_rad = fit.heading_deg * kRadPerDeg;
-  cue.curve_rad = fit.alpha_deg * kRadPerDeg;
+  cue.heading_rad = math::deg_to_rad(fit.heading_deg);
+  cue.curve_rad = math::deg_to_rad(fit.alpha_deg);
   float x_near = 0.0f, x_far = 0.0f;
   if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
-      x_far - x_near > kMinBendSpanM) {
+      x_far - x_near > config.params.min_bend_span_m) {
     const float curvature = cue.curve_rad / (x_far - x_near);
     cue.curvature_per_m = curvature;
     cue.offset_m += 0.5f * curvature * x_near * x_near;
@@ -82,17 +78,31 @@ bool runs_out_of_view(const vision::ImageView& image, const vision::Blob& blob,
   return false;
 }
 
+vision::MarkerParams marker_params(const PerceptionConfig& config) {
+  vision::MarkerParams marker;
+  marker.dark_color = config.marker_dark_color;
+  marker.light_color = config.marker_light_color;
+  marker.min_square_px = config.params.marker_min_square_px;
+  marker.min_confidence = config.params.marker_min_confidence;
+  return marker;
+}
+
 }  // namespace
+
+Status validate(const PerceptionParams& params) {
+  if (const char* key = first_out_of_range(params)) return report_error(Status::kOutOfRange, key);
+  return Status::kOk;
+}
 
 Status validate(const PerceptionConfig& config) {
   if (config.table == nullptr || config.colors == nullptr ||
       config.line_color >= config.colors->color_count || !(config.intrinsics.fx_px > 0.0f) ||
       !(config.intrinsics.fy_px > 0.0f) ||
-      (config.detect_markers && (config.marker.dark_color >= config.colors->color_count ||
-                                 config.marker.light_color >= config.colors->color_count))) {
+      (config.detect_markers && (config.marker_dark_color >= config.colors->color_count ||
+                                 config.marker_light_color >= config.colors->color_count))) {
     return report_error(Status::kInvalidArgument, "PerceptionConfig");
   }
-  return Status::kOk;
+  return validate(config.params);
 }
 
 Status perceive_line(const PerceptionConfig& config, const vision::ImageView& image,
@@ -121,8 +131,9 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     const vision::MaskView mask{work.line_mask.data(), image.width_px, image.height_px,
                                 image.width_px};
     const vision::LineCamera camera{&config.intrinsics, &config.camera};
-    if (vision::extract_line(mask, blob, config.line, camera, p.fit) == Status::kOk &&
-        p.fit.found && p.fit.on_ground) {
+    const vision::LineParams line{config.params.line_min_points};
+    if (vision::extract_line(mask, blob, line, camera, p.fit) == Status::kOk && p.fit.found &&
+        p.fit.on_ground) {
       p.line = cue_at_robot(config, p.fit);
       p.line.runs_out_of_view = runs_out_of_view(image, blob, work);
       if (!p.line.runs_out_of_view) p.line.end_m = far_end_m(config, p.fit);
@@ -130,8 +141,8 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
   }
   if (config.detect_markers) {
     // The marker's squares are among the blobs the line's seed fill already found.
-    const Status found = vision::find_marker(*config.table, *config.colors, image, config.marker,
-                                             work.vision, p.marker_fit);
+    const Status found = vision::find_marker(*config.table, *config.colors, image,
+                                             marker_params(config), work.vision, p.marker_fit);
     if (found != Status::kOk) return found;
     if (p.marker_fit.found) {
       p.marker.found = true;

@@ -10,8 +10,25 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
 
 }  // namespace
 
+Status validate(const PlanParams& params) {
+  if (const char* key = first_out_of_range(params)) return report_error(Status::kOutOfRange, key);
+  return Status::kOk;
+}
+
+planner::PlanRequest plan_request(const PlanParams& params, const math::Pose2& goal) {
+  planner::PlanRequest request;
+  request.goal = goal;
+  request.horizon = params.horizon;
+  request.pos_tol_m = params.pos_tol_m;
+  request.angle_tol_rad = params.angle_tol_rad;
+  request.angle_weight_m_per_rad = params.angle_weight_m_per_rad;
+  return request;
+}
+
 Status validate(const ControllerConfig& config, const planner::MotionTable& table) {
-  if (validate(config.decision) != Status::kOk) return Status::kInvalidArgument;
+  if (validate(config.decision) != Status::kOk || validate(config.plan) != Status::kOk) {
+    return Status::kInvalidArgument;
+  }
   for (const std::int16_t index : config.intent_motion) {
     if (index != kNoMotion && (index < 0 || static_cast<std::size_t>(index) >= table.count)) {
       return report_error(Status::kOutOfRange, "ControllerConfig.intent_motion");
@@ -20,7 +37,9 @@ Status validate(const ControllerConfig& config, const planner::MotionTable& tabl
   if (intent_motion(config, Intent::kForward) == kNoMotion) {
     return report_error(Status::kInvalidArgument, "ControllerConfig: no forward motion");
   }
-  if (config.use_planner) return planner::validate(table, config.plan);
+  if (config.plan.use_planner) {
+    return planner::validate(table, plan_request(config.plan, math::Pose2{}));
+  }
   return Status::kOk;
 }
 
@@ -31,10 +50,10 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
   step.decision = decide(config.decision, state, line, marker, tilt, finish_crossed);
   step.motion = intent_motion(config, step.decision.intent);
   Status status = Status::kOk;
-  if (config.use_planner && step.decision.plan) {
-    planner::PlanRequest request = config.plan;
-    request.goal = math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
-                               math::wrap_angle(step.decision.goal_theta_rad)};
+  if (config.plan.use_planner && step.decision.plan) {
+    const planner::PlanRequest request =
+        plan_request(config.plan, math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
+                                              math::wrap_angle(step.decision.goal_theta_rad)});
     status = planner::plan_exact(table, request, step.plan);
     // An empty plan means the goal is already within tolerance: keep walking by the intent.
     if (status == Status::kOk && step.plan.count > 0) {

@@ -2,73 +2,37 @@
 
 #include <cmath>
 
+#include "stride/math/se2.h"
+
 namespace stride::decision {
 namespace {
 
-constexpr float kPi = 3.14159265f;
-// The marker stands this far past the end of the painted line, where the course turns
-// (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m on).
-constexpr float kMarkerPastCornerM = 0.10f;
-// A line end closer than this to where its marker would be in sight is reached: a marker not
-// seen by then is not there (or not seen in this light), and the robot walks on.
-constexpr float kMinApproachM = 0.03f;
-// The laws' tightest bend (1 m radius) turns the line by 0.4 rad over the camera's 0.4 m of
-// floor; a fit bent much more is not the course.
-constexpr float kMaxCourseBendRad = 0.6f;
-// A side step's nominal reach, when the controller does not say (note_motion).
-constexpr float kSideStepM = 0.04f;
-// Across a gap the robot steers for the course this far on: where the line resumes (gaps are
-// up to 2 m), not a point in the gap, which made it cut across at an angle and pass the line's
-// start beside it.
-constexpr float kPursuitM = 2.0f;
-// Learning rate of the odometry's corrections, and the bounds of what is believable.
-constexpr float kLearnRate = 0.3f;
-constexpr float kMaxForwardYawRad = 0.35f;
-// A motion turning less than this is a walk, whose yaw is the gait's drift (curves, veers and
-// turns are reckoned at their library angle).
-constexpr float kTurnClassRad = 0.05f;
-// A motion advancing less than this has no forward drift to learn.
-constexpr float kWalkClassM = 0.05f;
-
-// A running mean over the first samples, then an exponential one (the gait may change).
-float learn_rate(std::uint16_t& samples) {
-  if (samples < 1000) ++samples;
-  const float mean = 1.0f / static_cast<float>(samples);
-  return mean > kLearnRate ? mean : kLearnRate;
-}
-
-float wrap(float a) {
-  while (a > kPi) a -= 2.0f * kPi;
-  while (a < -kPi) a += 2.0f * kPi;
-  return a;
-}
+// The marker's corner turns the course by a quarter turn (the laws: a corner of 0 or 90 deg at
+// the marker), and the gap turn's motions make it up.
+constexpr float kQuarterTurnRad = 0.5f * math::kPi;
+// A bend below this along the goal's distance is taken as straight: the arc's formulas divide
+// by the curvature.
+constexpr float kMinArcBendRad = 1e-3f;
+// A lost line is searched for toward its side, then back past where the search began as far
+// the other way: three sweeps of search_cycles_max turns, then the search has run out.
+constexpr int kSearchSweeps = 3;
 
 // The nominal turn of one turning motion, as far as the parameters tell.
-float turn_step_rad(const MarathonParams& params) {
-  return 0.5f * kPi / static_cast<float>(params.gap_turn_cycles > 0 ? params.gap_turn_cycles : 1);
+float turn_step_rad(const MotionSteps& steps) {
+  return kQuarterTurnRad /
+         static_cast<float>(steps.gap_turn_cycles > 0 ? steps.gap_turn_cycles : 1);
 }
 
-// Accounts for last cycle's motion: learns the gait's drift from how the line moved in view
-// (both sightings on a straight stretch), then carries the course heading and the marker's
-// distance along with the robot.
-void dead_reckon(const MarathonParams& params, MarathonState& state, const LineCue& line) {
+// Accounts for last cycle's motion: carries the course heading and the marker's distance
+// along with the robot.
+void dead_reckon(MarathonState& state) {
   Odometry& o = state.odometry;
   if (o.pending) {
-    const bool walking = std::fabs(o.dtheta_rad) <= kTurnClassRad && o.dx_m > kWalkClassM;
-    if (walking && line.found && o.line_seen &&
-        std::fabs(line.curve_rad) < params.curve_threshold_rad &&
-        std::fabs(o.line_curve_rad) < params.curve_threshold_rad) {
-      // A straight line's heading in view turns by minus the robot's own turn.
-      const float drift = wrap(o.line_heading_rad - line.heading_rad) - o.dtheta_rad;
-      if (std::fabs(drift) < kMaxForwardYawRad) {
-        o.forward_yaw_rad += learn_rate(o.walk_samples) * (drift - o.forward_yaw_rad);
-      }
-    }
     // The course (a line n . p = offset in the robot frame, n = (-sin h, cos h)) seen from
     // where the motion took the robot: moved by (dx, dy), then turned.
     const float h = state.course_heading_rad;
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
-    state.course_heading_rad = wrap(h - o.dtheta_rad);
+    state.course_heading_rad = math::wrap_angle(h - o.dtheta_rad);
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
     if (state.line_end_ahead_m < 0.0f) state.line_end_ahead = false;  // walked past it
@@ -80,21 +44,17 @@ void dead_reckon(const MarathonParams& params, MarathonState& state, const LineC
 // Past a gap's corner, a line far off the course's dead-reckoned direction is the one the robot
 // came along (its end, back in view as the robot turns), not the one it is looking for; so is
 // a piece bent more than the course can bend in view (a stub at the view's edge).
-bool is_course_line(const MarathonState& state, const LineCue& line) {
+bool is_course_line(const DecisionParams& params, const MarathonState& state, const LineCue& line) {
   const bool past_corner = state.crossing && state.gap_turned;
-  return line.found &&
-         !(past_corner &&
-           (std::fabs(wrap(line.heading_rad - state.course_heading_rad)) > 0.25f * kPi ||
-            std::fabs(line.curve_rad) > kMaxCourseBendRad));
+  return line.found && !(past_corner &&
+                         (std::fabs(math::wrap_angle(line.heading_rad - state.course_heading_rad)) >
+                              params.max_course_heading_error_rad ||
+                          std::fabs(line.curve_rad) > params.max_course_bend_rad));
 }
 
 // Takes this cycle's line as the reference of the dead reckoning.
 void see_line(MarathonState& state, const LineCue& line) {
-  Odometry& o = state.odometry;
-  o.line_seen = line.found;
   if (line.found) {
-    o.line_heading_rad = line.heading_rad;
-    o.line_curve_rad = line.curve_rad;
     state.course_heading_rad = line.heading_rad;
     state.course_offset_m = line.offset_m;
     if (!line.runs_out_of_view && line.end_m > 0.0f) {
@@ -108,25 +68,25 @@ void see_line(MarathonState& state, const LineCue& line) {
 }
 
 // What the intent's motion would do, until note_motion() says what was really chosen.
-void expect_motion(const MarathonParams& params, MarathonState& state, Intent intent) {
+void expect_motion(const MotionSteps& steps, MarathonState& state, Intent intent) {
   Odometry& o = state.odometry;
   o.pending = intent != Intent::kStop;
   o.dx_m = 0.0f;
   o.dy_m = 0.0f;
   o.dtheta_rad = 0.0f;
   switch (intent) {
-    case Intent::kForward: o.dx_m = params.forward_step_m; break;
-    case Intent::kSideLeft: o.dy_m = kSideStepM; break;
-    case Intent::kSideRight: o.dy_m = -kSideStepM; break;
-    case Intent::kTurnLeft: o.dtheta_rad = turn_step_rad(params); break;
-    case Intent::kTurnRight: o.dtheta_rad = -turn_step_rad(params); break;
+    case Intent::kForward: o.dx_m = steps.forward_step_m; break;
+    case Intent::kSideLeft: o.dy_m = steps.side_step_m; break;
+    case Intent::kSideRight: o.dy_m = -steps.side_step_m; break;
+    case Intent::kTurnLeft: o.dtheta_rad = turn_step_rad(steps); break;
+    case Intent::kTurnRight: o.dtheta_rad = -turn_step_rad(steps); break;
     case Intent::kCurveLeft:
-      o.dx_m = params.forward_step_m;
-      o.dtheta_rad = turn_step_rad(params);
+      o.dx_m = steps.forward_step_m;
+      o.dtheta_rad = turn_step_rad(steps);
       break;
     case Intent::kCurveRight:
-      o.dx_m = params.forward_step_m;
-      o.dtheta_rad = -turn_step_rad(params);
+      o.dx_m = steps.forward_step_m;
+      o.dtheta_rad = -turn_step_rad(steps);
       break;
     default: break;
   }
@@ -147,15 +107,16 @@ Decision stopped(Mode mode) {
 // on out of view (a goal past the view lets the planner take the long motions). Where its end
 // has been seen a gap may follow, its marker just past the end: until a marker is seen the goal
 // stops where that marker would come whole into view, so the robot does not stride past it.
-float goal_distance_m(const MarathonParams& params, const MarathonState& state,
+float goal_distance_m(const DecisionParams& params, const MarathonState& state,
                       const LineCue& line) {
   const bool no_marker = state.marker == MarkerDirection::kNone;
   if (line.runs_out_of_view && !state.line_end_ahead && no_marker) {
     return params.lookahead_open_m > 0.0f ? params.lookahead_open_m : params.lookahead_m;
   }
-  const float to_sight = state.line_end_ahead_m + kMarkerPastCornerM - params.marker_sight_m;
+  const float to_sight =
+      state.line_end_ahead_m + params.marker_past_corner_m - params.marker_sight_m;
   if (params.marker_sight_m > 0.0f && state.line_end_ahead && no_marker &&
-      to_sight > kMinApproachM) {
+      to_sight > params.min_approach_m) {
     return std::fmin(params.lookahead_m, to_sight);
   }
   return params.lookahead_m;
@@ -165,9 +126,10 @@ float goal_distance_m(const MarathonParams& params, const MarathonState& state,
 // Where vision measured a curvature the point lies on that arc (a straight tangent would put it
 // outside the bend, and the robot would drift out and side-step back); without one, on the
 // tangent, turned by half the bend when curving.
-void set_goal_on_line(const LineCue& line, bool curving, float along, Decision& d) {
+void set_goal_on_line(const DecisionParams& params, const LineCue& line, bool curving, float along,
+                      Decision& d) {
   const float bend = line.curvature_per_m * along;
-  if (std::fabs(bend) > 1e-3f) {
+  if (std::fabs(bend) > kMinArcBendRad) {
     // The arc in the line's own frame, turned by the line's heading, from the line's point
     // beside the robot.
     const float ax = std::sin(bend) / line.curvature_per_m;
@@ -179,12 +141,13 @@ void set_goal_on_line(const LineCue& line, bool curving, float along, Decision& 
   } else {
     d.goal_x_m = along * std::cos(line.heading_rad);
     d.goal_y_m = line.offset_m + along * std::sin(line.heading_rad);
-    d.goal_theta_rad = line.heading_rad + (curving ? 0.5f * line.curve_rad : 0.0f);
+    d.goal_theta_rad =
+        line.heading_rad + (curving ? params.curve_goal_turn_fraction * line.curve_rad : 0.0f);
   }
   d.plan = true;
 }
 
-Decision follow_line(const MarathonParams& params, MarathonState& state, const LineCue& line) {
+Decision follow_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
   Decision d;
   const float off = std::fabs(line.offset_m);
   d.warning = off > params.warning_offset_m;
@@ -210,15 +173,16 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
     d.mode = Mode::kFollow;  // step 7
     d.intent = Intent::kForward;
   }
-  set_goal_on_line(line, curving, goal_distance_m(params, state, line), d);
+  set_goal_on_line(params, line, curving, goal_distance_m(params, state, line), d);
   // Where the line leads: the local goal's side, which counts its heading and bend, not only
   // where it passed beside the robot.
   state.last_offset_m = d.goal_y_m;
   state.search_cycles = 0;
   state.blind_walked_m = 0.0f;
-  // Line found again after a search, or seen three times in a row after a gap (a glimpse of its tip
-  // at the edge of the view may vanish again as the robot turns to it): that marker is spent.
-  if (state.mode == Mode::kSearch || (state.crossing && state.line_streak >= 3)) {
+  // Line found again after a search, or seen line_streak_min times in a row after a gap: that
+  // marker is spent.
+  if (state.mode == Mode::kSearch ||
+      (state.crossing && state.line_streak >= params.line_streak_min)) {
     state.marker = MarkerDirection::kNone;
     state.crossing = false;
     state.gap_turned = false;
@@ -228,7 +192,7 @@ Decision follow_line(const MarathonParams& params, MarathonState& state, const L
   return d;
 }
 
-Decision without_line(const MarathonParams& params, MarathonState& state) {
+Decision without_line(const DecisionParams& params, MarathonState& state) {
   if (state.marker != MarkerDirection::kNone && state.crossing &&
       (state.gap_cycles >= params.gap_cycles_max || state.gap_walked_m > params.gap_max_m)) {
     // Walked farther than a gap can be (the laws: 2 m) without the line: the crossing missed
@@ -257,21 +221,22 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
     if (cornering && !state.gap_turned) {
       // Walk on while the corner (just before the marker) is more than half a motion ahead,
       // then take it: the course now runs a quarter turn to the marker's side.
-      if (state.marker_ahead_m - kMarkerPastCornerM > 0.5f * params.forward_step_m) return d;
+      const float ahead = state.marker_ahead_m - params.marker_past_corner_m;
+      if (ahead > params.corner_lead_steps * params.steps.forward_step_m) return d;
       // The new course runs from the corner, on the old line, a quarter turn to the side.
-      const float ahead = state.marker_ahead_m - kMarkerPastCornerM;
       const float h = state.course_heading_rad;
       const float cx = ahead, cy = state.course_offset_m / std::cos(h) + ahead * std::tan(h);
-      const float h2 = wrap(h + (state.marker == MarkerDirection::kLeft ? 0.5f : -0.5f) * kPi);
+      const float h2 = math::wrap_angle(
+          h + (state.marker == MarkerDirection::kLeft ? kQuarterTurnRad : -kQuarterTurnRad));
       state.gap_turned = true;
       state.course_heading_rad = h2;
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
     }
-    // Keep to the course: steer for a point on it a metre on (pure pursuit), turning when that
+    // Keep to the course: steer for a point on it pursuit_m on (pure pursuit), turning when that
     // is off by more than the heading tolerance, else walking on.
     const float aim =
         state.course_heading_rad +
-        std::atan2(state.course_offset_m * std::cos(state.course_heading_rad), kPursuitM);
+        std::atan2(state.course_offset_m * std::cos(state.course_heading_rad), params.pursuit_m);
     if (std::fabs(aim) > params.heading_tolerance_rad) {
       d.intent = aim > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
@@ -282,13 +247,15 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
   // the feet have not got there yet. Walk on a little before searching.
   if (std::fabs(state.last_offset_m) < params.correction_offset_m &&
       state.blind_walked_m < params.blind_forward_m && state.search_cycles == 0) {
-    state.blind_walked_m += params.forward_step_m;
+    state.blind_walked_m += params.steps.forward_step_m;
     Decision d;
     d.mode = Mode::kSearch;
     d.intent = Intent::kForward;
     return d;
   }
-  if (state.search_cycles >= 3 * params.search_cycles_max) return stopped(Mode::kLost);
+  if (state.search_cycles >= kSearchSweeps * params.steps.search_cycles_max) {
+    return stopped(Mode::kLost);
+  }
   ++state.search_cycles;
   // Turn toward where the line was last seen (or where the marker pointed); not there, back
   // the other way as far past where the search began (a bend taken too far, or a line that
@@ -296,7 +263,7 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
   bool left = state.last_offset_m >= 0.0f;
   if (state.marker == MarkerDirection::kLeft) left = true;
   if (state.marker == MarkerDirection::kRight) left = false;
-  if (state.search_cycles > params.search_cycles_max) left = !left;
+  if (state.search_cycles > params.steps.search_cycles_max) left = !left;
   Decision d;
   d.mode = Mode::kSearch;
   d.intent = left ? Intent::kTurnLeft : Intent::kTurnRight;
@@ -305,19 +272,20 @@ Decision without_line(const MarathonParams& params, MarathonState& state) {
 
 }  // namespace
 
-Status validate(const MarathonParams& p) {
-  const bool positive = p.correction_offset_m > 0.0f && p.heading_tolerance_rad > 0.0f &&
-                        p.curve_threshold_rad > 0.0f && p.lookahead_m > 0.0f &&
-                        p.lookahead_open_m >= 0.0f && p.marker_sight_m >= 0.0f &&
-                        p.fall_tilt_rad > 0.0f && p.search_cycles_max > 0 &&
-                        p.forward_step_m > 0.0f && p.gap_max_m > 0.0f;
-  const bool ordered =
-      p.correction_offset_m < p.warning_offset_m && p.warning_offset_m < p.violation_offset_m;
-  if (!positive || !ordered) return report_error(Status::kInvalidArgument, "MarathonParams");
+Status validate(const MotionSteps& steps) {
+  if (const char* key = first_out_of_range(steps)) return report_error(Status::kOutOfRange, key);
   return Status::kOk;
 }
 
-Decision decide(const MarathonParams& params, MarathonState& state, const LineCue& line,
+Status validate(const DecisionParams& params) {
+  if (const char* key = first_out_of_range(params)) return report_error(Status::kOutOfRange, key);
+  if (!bands_ordered(params)) {
+    return report_error(Status::kInvalidArgument, "DecisionParams: bands out of order");
+  }
+  return validate(params.steps);
+}
+
+Decision decide(const DecisionParams& params, MarathonState& state, const LineCue& line,
                 const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed) {
   ++state.cycles;
   if (is_final(state.mode)) return stopped(state.mode);
@@ -328,9 +296,9 @@ Decision decide(const MarathonParams& params, MarathonState& state, const LineCu
              std::fabs(tilt.pitch_rad) > params.fall_tilt_rad) {
     d = stopped(Mode::kFallen);
   } else {
-    dead_reckon(params, state, line);
+    dead_reckon(state);
     LineCue seen = line;
-    seen.found = is_course_line(state, line);
+    seen.found = is_course_line(params, state, line);
     see_line(state, seen);
     // A marker seen before its gap (not the one being crossed, if it shows again).
     if (marker.found && marker.direction != MarkerDirection::kNone && !state.crossing) {
@@ -341,7 +309,7 @@ Decision decide(const MarathonParams& params, MarathonState& state, const LineCu
     d = seen.found ? follow_line(params, state, seen) : without_line(params, state);
   }
   state.mode = d.mode;
-  expect_motion(params, state, d.intent);
+  expect_motion(params.steps, state, d.intent);
   return d;
 }
 

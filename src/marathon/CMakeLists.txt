@@ -3,4 +3,5 @@
 stride_add_core_part(marathon
   DEPENDS decision gait hal
   SOURCES
-    marathon_loop.cpp)
+    marathon_loop.cpp
+    marathon_params.cpp)

@@ -5,6 +5,10 @@
 namespace stride::marathon {
 namespace {
 
+// The loop's times are float sums of the control period: a time this close to its mark has
+// reached it.
+constexpr float kTimeSlackS = 1e-4f;
+
 bool to_vision_format(hal::PixelFormat format, vision::PixelFormat& out) {
   switch (format) {
     case hal::PixelFormat::kRgb24: out = vision::PixelFormat::kRgb24; return true;
@@ -18,7 +22,8 @@ bool to_vision_format(hal::PixelFormat format, vision::PixelFormat& out) {
 
 MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config,
                            hal::Camera& camera, hal::TiltSensor& tilt_sensor, hal::ServoBus& servos,
-                           const hal::Clock& clock, hal::FrameBuffer frame, decision::PerceptionWork& work)
+                           const hal::Clock& clock, hal::FrameBuffer frame,
+                           decision::PerceptionWork& work)
     : model_(model),
       config_(config),
       camera_(camera),
@@ -30,10 +35,7 @@ MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConf
       player_(model, config.player) {}
 
 Status MarathonLoop::validate() const {
-  const bool times_ok = std::isfinite(config_.look_ahead_s) && config_.look_ahead_s >= 0.0f &&
-                        std::isfinite(config_.settle_s) && config_.settle_s >= 0.0f &&
-                        std::isfinite(config_.watch_period_s) && config_.watch_period_s >= 0.0f;
-  if (!times_ok || frame_.data == nullptr) {
+  if (marathon::validate(config_.loop) != Status::kOk || frame_.data == nullptr) {
     return report_error(Status::kInvalidArgument, "marathon_loop.validate");
   }
   if (decision::validate(config_.controller, config_.table) != Status::kOk ||
@@ -83,7 +85,7 @@ bool MarathonLoop::perceive(LoopTick& out) {
 }
 
 void MarathonLoop::watch(float time_s, LoopTick& out) {
-  if (stopped_ || !(config_.watch_period_s > 0.0f) || !config_.perception.detect_markers ||
+  if (stopped_ || !(config_.loop.watch_period_s > 0.0f) || !config_.perception.detect_markers ||
       player_.current() == nullptr) {
     return;
   }
@@ -91,7 +93,8 @@ void MarathonLoop::watch(float time_s, LoopTick& out) {
     watch_motion_ = player_.motions_completed();
     watched_at_s_ = -1.0f;
   }
-  if (watched_at_s_ >= 0.0f && time_s - watched_at_s_ < config_.watch_period_s - 1e-4f) return;
+  if (watched_at_s_ >= 0.0f && time_s - watched_at_s_ < config_.loop.watch_period_s - kTimeSlackS)
+    return;
   watched_at_s_ = time_s;
   out.watched = true;
   if (!perceive(out) || !out.seen.marker.found) return;
@@ -106,10 +109,10 @@ bool MarathonLoop::time_to_look(float time_s) {
   if (playing != nullptr) {
     idle_since_s_ = -1.0f;
     if (looked_during_ == player_.motions_completed()) return false;
-    return playing->duration_s - player_.motion_time_s() <= config_.look_ahead_s + 1e-4f;
+    return playing->duration_s - player_.motion_time_s() <= config_.loop.look_ahead_s + kTimeSlackS;
   }
   if (idle_since_s_ < 0.0f) idle_since_s_ = time_s;
-  return time_s - idle_since_s_ >= config_.settle_s - 1e-4f;
+  return time_s - idle_since_s_ >= config_.loop.settle_s - kTimeSlackS;
 }
 
 void MarathonLoop::look(bool finish_crossed, LoopTick& out) {
@@ -152,13 +155,13 @@ void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
   }
   out.stopped = stopped_;
   player_.tick(out.targets_rad);
-  const bool correcting =
-      config_.tilt_correction.gain_pitch != 0.0f || config_.tilt_correction.gain_roll != 0.0f;
+  const gait::TiltCorrection& correction = config_.loop.tilt_correction;
+  const bool correcting = correction.gain_pitch != 0.0f || correction.gain_roll != 0.0f;
   hal::Tilt balance;
   if (correcting && tilt_sensor_.read(balance) == Status::kOk) {
     std::size_t limited = 0;
-    (void)gait::apply_tilt_correction(model_, config_.tilt_correction, balance.pitch_rad,
-                                      balance.roll_rad, out.targets_rad, limited);
+    (void)gait::apply_tilt_correction(model_, correction, balance.pitch_rad, balance.roll_rad,
+                                      out.targets_rad, limited);
   }
   const auto move_ms =
       static_cast<std::uint16_t>(std::lround(config_.player.control_period_s * 1000.0f));

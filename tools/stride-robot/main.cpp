@@ -1,8 +1,8 @@
 // stride-robot: the marathon on the real robot (docs/robot.md). Camera (V4L2 webcam, or an image
 // sequence for bench-top runs) -> vision -> decision + planner -> gait player -> C3024 board,
 // configured from the simulator's files, with LCM telemetry and a JSON summary on stdout.
-#include "stride/host/cli.h"
 #include "robot_run.h"
+#include "stride/host/cli.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"Stride on the robot: camera -> vision -> decision -> planner -> gait -> C3024",
@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--camera-model", o.camera_model_path, "camera model and mount (YAML)")
       ->check(CLI::ExistingFile);
+  app.add_option("--params", o.params_path,
+                 "marathon parameters: decision, perception, plan, loop (YAML; default "
+                 "data/marathon.yaml)");
   app.add_option("--camera", o.camera_device, "V4L2 webcam, e.g. /dev/video0");
   app.add_option("--images", o.images,
                  "frames instead of the webcam: a directory or a glob (.ppm; .png/.jpg on hosts)");
@@ -40,17 +43,26 @@ int main(int argc, char** argv) {
   bool no_planner = false, no_markers = false;
   app.add_flag("--no-planner", no_planner, "the intent's motion, without the local planner");
   app.add_flag("--no-markers", no_markers, "do not look for arrow markers");
-  app.add_option("--tilt-gain", o.tilt_gain, "gain of the gait's tilt correction (0: off)")
-      ->check(CLI::Range(0.0, 2.0));
-  app.add_option("--look-ahead", o.look_ahead_s,
-                 "look and decide this long before a motion ends, s (default 0: after it)")
-      ->check(CLI::Range(0.0, 2.0));
-  app.add_option("--settle", o.settle_s,
-                 "stand this long before looking when idle, s (default 0.3)")
-      ->check(CLI::Range(0.0, 2.0));
+  // The tuning flags override the parameter file's values when given.
+  double tilt_gain = 0.0, look_ahead_s = 0.0, settle_s = 0.0;
+  auto* tilt = app.add_option("--tilt-gain", tilt_gain,
+                              "gain of the gait's tilt correction (default: the params' "
+                              "loop.tilt_gain_*, 0: off)")
+                   ->check(CLI::Range(0.0, 2.0));
+  auto* look_ahead = app.add_option("--look-ahead", look_ahead_s,
+                                    "look and decide this long before a motion ends, s "
+                                    "(default: the params' loop.look_ahead_s, 0: after it)")
+                         ->check(CLI::Range(0.0, 2.0));
+  auto* settle = app.add_option("--settle", settle_s,
+                                "stand this long before looking when idle, s (default: the "
+                                "params' loop.settle_s, 0.3)")
+                     ->check(CLI::Range(0.0, 2.0));
   app.add_flag("--keep-torque", o.keep_torque, "leave the servos powered at exit");
   app.callback([&] {
-    o.use_planner = !no_planner;
+    if (no_planner) o.use_planner = false;
+    if (tilt->count() > 0) o.tilt_gain = tilt_gain;
+    if (look_ahead->count() > 0) o.look_ahead_s = look_ahead_s;
+    if (settle->count() > 0) o.settle_s = settle_s;
     o.markers = !no_markers;
     const nlohmann::ordered_json summary = stride::robot::run_robot(o);
     std::fputs((summary.dump() + "\n").c_str(), stdout);

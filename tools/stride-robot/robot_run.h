@@ -5,11 +5,12 @@
 //   targets every control period; motion-code link: the number of each basic motion as it
 //   starts) -> LCM telemetry, and a JSON summary at the end.
 //
-// The loop and its set-up are the simulator's (marathon::MarathonLoop, host/include/stride/host/marathon_setup.h),
-// configured from the same files: motion library, colours, camera model, URDF; plus the C3024
-// link config.
+// The loop and its set-up are the simulator's (marathon::MarathonLoop,
+// host/include/stride/host/marathon_setup.h), configured from the same files: motion library,
+// colours, camera model, URDF, marathon parameters; plus the C3024 link config.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -37,12 +38,14 @@ struct RobotOptions {
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM, the decision stops, or the frames end
   int status_every = 10;    // READ_STATUS every N ticks (streaming link; 0 never)
   double stand_s = 1.0;     // time to move to the start pose before walking
-  bool use_planner = true;
+  std::string params_path = "data/marathon.yaml";  // the marathon's parameters, as stride-sim's
   bool markers = true;
-  double tilt_gain = 0.0;
-  double look_ahead_s = 0.0;  // look this long before a motion ends (stride-sim's default)
-  double settle_s = 0.3;      // stand this long before looking when idle (stride-sim's default)
-  bool keep_torque = false;   // leave the servos powered at exit (streaming link)
+  // Overrides of the parameter file from the tuning flags (unset: the file's value).
+  std::optional<bool> use_planner;     // plan.use_planner
+  std::optional<double> tilt_gain;     // loop.tilt_gain_pitch and loop.tilt_gain_roll
+  std::optional<double> look_ahead_s;  // loop.look_ahead_s
+  std::optional<double> settle_s;      // loop.settle_s
+  bool keep_torque = false;            // leave the servos powered at exit (streaming link)
 };
 
 /// Runs until a stop condition and returns the summary. Throws host::Error (one line,

@@ -9,6 +9,7 @@
 
 #include "stride/config.h"
 #include "stride/decision/marathon_decision.h"
+#include "stride/decision/param_ranges.h"
 #include "stride/status.h"
 #include "stride/vision/camera_model.h"
 #include "stride/vision/color_table.h"
@@ -19,6 +20,31 @@
 
 namespace stride::decision {
 
+/// Tuning of the perception, each in its closed range [min, max]. The defaults are the tuning
+/// that runs (data/marathon.yaml holds the same values under `perception:`).
+struct PerceptionParams {
+  std::int32_t line_min_points = 3;  // centre points the line's fit needs in each half [2, 240]
+  std::uint32_t marker_min_square_px = 150;  // least pixels of a marker square's own colour
+                                             // [1, 307200]
+  float marker_min_confidence = 0.5f;        // least template correlation of a marker, 0..1 [0, 1]
+  // The near and far fits' middles must lie this far apart on the floor for their bend to give
+  // a curvature, m: a line's end close ahead leaves two short fits whose bend is noise (on the
+  // HIT-2's view, 0.11-0.49 m, a whole line's fits lie some 0.15 m apart). [0, 1]
+  float min_bend_span_m = 0.10f;
+};
+
+/// Key, field and range of each PerceptionParams field (see param_ranges.h).
+template <class P, class F>
+if_params_t<P, PerceptionParams> visit_params(P& p, F&& f) {
+  f("line_min_points", p.line_min_points, std::int32_t{2}, std::int32_t{240});
+  f("marker_min_square_px", p.marker_min_square_px, std::uint32_t{1}, std::uint32_t{307200});
+  f("marker_min_confidence", p.marker_min_confidence, 0.0f, 1.0f);
+  f("min_bend_span_m", p.min_bend_span_m, 0.0f, 1.0f);
+}
+
+/// kOutOfRange naming the first field outside its range.
+Status validate(const PerceptionParams& params);
+
 /// Constant inputs of the perception, set up once.
 struct PerceptionConfig {
   const vision::ColorTable* table = nullptr;  // built from `colors`
@@ -26,9 +52,10 @@ struct PerceptionConfig {
   std::uint8_t line_color = 0;            // index of the line's colour in `colors`
   vision::CameraIntrinsics intrinsics{};  // of the frames given to perceive_line()
   vision::CameraPose camera{};            // the camera's nominal pose over the floor
-  vision::LineParams line{};
-  bool detect_markers = false;  // also look for an arrow marker (colours in `marker`)
-  vision::MarkerParams marker{};
+  bool detect_markers = false;  // also look for an arrow marker, of these colours' indices
+  std::uint8_t marker_dark_color = 0;
+  std::uint8_t marker_light_color = 1;
+  PerceptionParams params{};
 };
 
 /// Scratch memory of one perception, sized once (about 1.3 MB at 640x480: keep it static).
@@ -49,7 +76,7 @@ struct Perception {
 };
 
 /// Checks the configuration: tables and colours set, the line (and marker) colours among them,
-/// intrinsics with positive focal lengths. kInvalidArgument otherwise.
+/// intrinsics with positive focal lengths (kInvalidArgument otherwise), and the params.
 Status validate(const PerceptionConfig& config);
 
 /// Runs the vision on `image` (its size must match the intrinsics') and fills `out`. A frame

@@ -8,7 +8,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "stride/config.h"
 #include "stride/decision/marathon_decision.h"
+#include "stride/decision/param_ranges.h"
 #include "stride/planner/local_planner.h"
 #include "stride/status.h"
 
@@ -19,14 +21,44 @@ inline constexpr std::size_t kIntentCount = static_cast<std::size_t>(Intent::kSt
 /// No motion for this intent in the library.
 inline constexpr std::int16_t kNoMotion = -1;
 
+/// How the controller plans toward the decision's goal (planner::PlanRequest without its goal),
+/// each in its closed range [min, max]. The defaults are the tuning that runs
+/// (data/marathon.yaml holds the same values under `plan:`).
+struct PlanParams {
+  /// Plan with the exact planner (true) or play the decision's intent directly (false).
+  bool use_planner = true;
+  std::size_t horizon = 3;  // at most this many motions a plan [1, config::kMaxHorizon]
+  // The goal is met within these: it is looked at again after one motion, and a tighter
+  // position bought side-steps the next look would not have needed; a looser heading let a
+  // veer meet a goal straight ahead as well as the straight motion did, and the robot wove.
+  float pos_tol_m = 0.08f;                                             // m, >= 0 [0, 1]
+  float angle_tol_rad = 0.104719758f;                                  // 6 deg, >= 0 [0, pi]
+  float angle_weight_m_per_rad = planner::kDefaultAngleWeightMPerRad;  // the miss's heading
+                                                                       // weight, m/rad [0, 10]
+};
+
+/// Key, field and range of each PlanParams field (see param_ranges.h).
+template <class P, class F>
+if_params_t<P, PlanParams> visit_params(P& p, F&& f) {
+  f("use_planner", p.use_planner, false, true);
+  f("horizon", p.horizon, std::size_t{1}, config::kMaxHorizon);
+  f("pos_tol_m", p.pos_tol_m, 0.0f, 1.0f);
+  f("angle_tol_rad", p.angle_tol_rad, 0.0f, 3.14159274f);
+  f("angle_weight_m_per_rad", p.angle_weight_m_per_rad, 0.0f, 10.0f);
+}
+
+/// kOutOfRange naming the first field outside its range.
+Status validate(const PlanParams& params);
+
+/// The plan request for `goal` under `params`.
+planner::PlanRequest plan_request(const PlanParams& params, const math::Pose2& goal);
+
 /// Constant configuration of the controller.
 struct ControllerConfig {
-  MarathonParams decision{};
-  /// Tolerances, horizon and weights of the plans; its goal is replaced every cycle.
-  planner::PlanRequest plan{};
-  /// Plan with the exact planner (true) or play the decision's intent directly (false, or when
-  /// the library has no measured energies).
-  bool use_planner = true;
+  DecisionParams decision{};
+  /// Horizon and tolerances of the plans, and whether to plan at all (the intent's motion is
+  /// also played when the library has no measured energies).
+  PlanParams plan{};
   /// Index in the motion table of the motion that carries out each intent (kNoMotion: none;
   /// kStop always plays nothing).
   std::array<std::int16_t, kIntentCount> intent_motion{};

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 
+#include "stride/decision/param_ranges.h"
 #include "stride/status.h"
 
 namespace stride::decision {
@@ -38,34 +39,127 @@ struct TiltCue {
   float pitch_rad = 0.0f;
 };
 
-/// Constant parameters of the decision; every distance in metres, every angle in radians.
-struct MarathonParams {
-  float correction_offset_m = 0.05f;    // |offset| above this: correct toward the line (step 5)
-  float heading_tolerance_rad = 0.17f;  // |heading| above this: turn to the line's direction
-  float curve_threshold_rad = 0.20f;    // |alpha| above this: the curve gait (step 6)
-  float warning_offset_m = 0.30f;       // the paper's yellow positions: warn in telemetry
-  float violation_offset_m = 0.50f;     // the rule: leaving the track
-  float lookahead_m = 0.20f;            // local goal this far along the line ...
-  float lookahead_open_m = 0.0f;  // ... or this far when it runs on out of view (0: lookahead_m)
-  float fall_tilt_rad = 0.70f;    // |roll| or |pitch| above this: fallen
-  std::uint16_t search_cycles_max = 12;  // a lost line: turns searched toward where it was,
-                                         // then twice as many back the other way, then stop
-  std::uint16_t gap_cycles_max = 80;     // bounded walk across a gap (2 m at ~4 cm a step, turns)
-  std::uint16_t gap_turn_cycles = 6;     // turn motions that make the 90 deg of a left/right marker
-  float gap_max_m = 2.6f;        // a crossing that walks this far blind has missed the line: search
-                                 // (the laws: gaps up to 2 m; the camera sees some 0.5 m ahead)
-  float forward_step_m = 0.04f;  // one forward motion's advance, for dead reckoning
-  float blind_forward_m = 0.30f;  // a line lost straight ahead (its end, as the camera sees from
-                                  // ahead of the feet) is walked on this far before a search
-  // Where an arrow marker's centre shows whole in the camera's view (0: off). A line that ends
-  // in view may be a gap's start with its marker just past the end: the robot closes in until
-  // the marker would be this far ahead, instead of striding past it unseen.
-  float marker_sight_m = 0.0f;
+/// What the decision reckons one motion of each kind does (dead reckoning before note_motion()
+/// says, the blind walk's and the corner's distances, the search's and the gap turn's counts).
+/// Not tuning: derived from the motion library in one place, host::make_marathon_controller(),
+/// and not in data/marathon.yaml. The defaults are what the shipped HIT-2 library
+/// (data/motions/hit2.yaml) gives.
+struct MotionSteps {
+  float forward_step_m = 0.3705811f;  // one forward motion's advance, m, > 0 [0.01, 2]
+  float side_step_m = 0.04123954f;    // one side step's reach, m, > 0 (sign: its side) [0.005, 0.5]
+  std::uint16_t gap_turn_cycles = 5;  // turn motions that make a quarter turn [1, 1000]
+  std::uint16_t search_cycles_max = 4;  // turns searched toward where the line was, then twice
+                                        // as many back the other way, then stop [1, 1000]
 };
 
-/// Check of the parameters' consistency: kInvalidArgument when a band or bound is not positive
-/// or the bands are out of order (correction < warning < violation).
-Status validate(const MarathonParams& params);
+template <class P, class F>
+if_params_t<P, MotionSteps> visit_params(P& p, F&& f) {
+  f("forward_step_m", p.forward_step_m, 0.01f, 2.0f);
+  f("side_step_m", p.side_step_m, 0.005f, 0.5f);
+  f("gap_turn_cycles", p.gap_turn_cycles, std::uint16_t{1}, std::uint16_t{1000});
+  f("search_cycles_max", p.search_cycles_max, std::uint16_t{1}, std::uint16_t{1000});
+}
+
+/// Constant parameters of the decision: distances in metres, angles in radians (+: left), each
+/// in its closed range [min, max]. The defaults are the tuning that runs (data/marathon.yaml
+/// holds the same values under `decision:`).
+struct DecisionParams {
+  float correction_offset_m = 0.05f;      // |offset| above this: correct toward the line (step 5)
+                                          // [0.005, 0.5]; below warning_offset_m
+  float heading_tolerance_rad = 0.17f;    // |heading| above this: turn to the line's direction;
+                                          // also the gap crossing's steering band [0.01, 1]
+  float curve_threshold_rad = 0.20f;      // |alpha| above this: the curve gait (step 6) [0.01, 1.5]
+  float curve_goal_turn_fraction = 0.5f;  // without a curvature, a curving goal faces along the
+                                          // tangent turned by this part of alpha [0, 1]
+  float warning_offset_m = 0.30f;    // the paper's yellow positions: warn in telemetry [0.01, 1];
+                                     // between correction_offset_m and violation_offset_m
+  float violation_offset_m = 0.50f;  // the rule: leaving the track [0.01, 2]
+  // Aim at the far end of the line in view: the head camera sees the floor from about 0.11 to
+  // 0.49 m ahead. Nearer (one forward motion) a curve gait that lags the bend is chosen cycle
+  // after cycle and the robot drifts out of the circle.
+  float lookahead_m = 0.5f;  // local goal this far along the line ... [0.05, 2]
+  // ... or this far when it runs on out of view, where the long motions end (0.82 m straight,
+  // 0.75 m on a 1 m radius), so the planner may take them (0: lookahead_m) [0, 3]
+  float lookahead_open_m = 0.8f;
+  // Where an arrow marker's centre shows whole in the camera's view, mid-view (0: off). A line
+  // that ends in view may be a gap's start with its marker just past the end: the robot closes
+  // in until the marker would be this far ahead, instead of striding past it unseen. [0, 2]
+  float marker_sight_m = 0.30f;
+  // The marker stands this far past the end of the painted line, where the course turns
+  // (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m
+  // on). [0, 1]
+  float marker_past_corner_m = 0.10f;
+  // A line end closer than this to where its marker would be in sight is reached: a marker not
+  // seen by then is not there (or not seen in this light), and the robot walks on. [0, 0.5]
+  float min_approach_m = 0.03f;
+  float fall_tilt_rad = 0.70f;  // |roll| or |pitch| above this: fallen [0.1, 1.5]
+  // A lost line is searched for over at most this much turning toward its side: more, and the
+  // robot could find the line again facing back the way it came. With the turn motion's angle
+  // it gives MotionSteps::search_cycles_max. [0.05, pi]
+  float search_angle_rad = 1.30899692f;  // 75 deg
+  float blind_forward_m = 0.30f;  // a line lost straight ahead (its end, as the camera sees from
+                                  // ahead of the feet) is walked on this far before a search
+                                  // [0, 2]
+  std::uint16_t gap_cycles_max = 80;  // decisions of a bounded walk across a gap [1, 1000]
+  float gap_max_m = 2.6f;  // a crossing that walks this far blind has missed the line: search
+                           // (the laws: gaps up to 2 m; the camera sees some 0.5 m ahead)
+                           // [0.1, 10]
+  // Across a gap the robot steers for the course this far on: where the line resumes (gaps are
+  // up to 2 m), not a point in the gap, which made it cut across at an angle and pass the
+  // line's start beside it. [0.1, 10]
+  float pursuit_m = 2.0f;
+  // At a left/right marker the corner is taken once it is less than this many forward motions
+  // ahead. [0, 2]
+  float corner_lead_steps = 0.5f;
+  // Past a gap's corner, a line more than this off the course's dead-reckoned direction is the
+  // one the robot came along (its end, back in view as it turns), not the one it looks for ...
+  float max_course_heading_error_rad = 0.785398185f;  // 45 deg [0.05, pi]
+  // ... and so is a piece bent more than this: the laws' tightest bend (1 m radius) turns the
+  // line by 0.4 rad over the camera's 0.4 m of floor. [0.05, pi]
+  float max_course_bend_rad = 0.6f;
+  // Decisions in a row with the line in view after a gap before its marker is spent (a glimpse
+  // of its tip at the edge of the view may vanish again as the robot turns to it). [1, 255]
+  std::uint8_t line_streak_min = 3;
+  MotionSteps steps{};  // from the motion library, not tuning (see MotionSteps)
+};
+
+/// The tuning of DecisionParams (not its `steps`): key, field and range, as data/marathon.yaml
+/// names them under `decision:`.
+template <class P, class F>
+if_params_t<P, DecisionParams> visit_params(P& p, F&& f) {
+  constexpr float kPiRad = 3.14159274f;  // math::kPi, the largest angle of a range
+  f("correction_offset_m", p.correction_offset_m, 0.005f, 0.5f);
+  f("heading_tolerance_rad", p.heading_tolerance_rad, 0.01f, 1.0f);
+  f("curve_threshold_rad", p.curve_threshold_rad, 0.01f, 1.5f);
+  f("curve_goal_turn_fraction", p.curve_goal_turn_fraction, 0.0f, 1.0f);
+  f("warning_offset_m", p.warning_offset_m, 0.01f, 1.0f);
+  f("violation_offset_m", p.violation_offset_m, 0.01f, 2.0f);
+  f("lookahead_m", p.lookahead_m, 0.05f, 2.0f);
+  f("lookahead_open_m", p.lookahead_open_m, 0.0f, 3.0f);
+  f("marker_sight_m", p.marker_sight_m, 0.0f, 2.0f);
+  f("marker_past_corner_m", p.marker_past_corner_m, 0.0f, 1.0f);
+  f("min_approach_m", p.min_approach_m, 0.0f, 0.5f);
+  f("fall_tilt_rad", p.fall_tilt_rad, 0.1f, 1.5f);
+  f("search_angle_rad", p.search_angle_rad, 0.05f, kPiRad);
+  f("blind_forward_m", p.blind_forward_m, 0.0f, 2.0f);
+  f("gap_cycles_max", p.gap_cycles_max, std::uint16_t{1}, std::uint16_t{1000});
+  f("gap_max_m", p.gap_max_m, 0.1f, 10.0f);
+  f("pursuit_m", p.pursuit_m, 0.1f, 10.0f);
+  f("corner_lead_steps", p.corner_lead_steps, 0.0f, 2.0f);
+  f("max_course_heading_error_rad", p.max_course_heading_error_rad, 0.05f, kPiRad);
+  f("max_course_bend_rad", p.max_course_bend_rad, 0.05f, kPiRad);
+  f("line_streak_min", p.line_streak_min, std::uint8_t{1}, std::uint8_t{255});
+}
+
+/// The bands in order: correction_offset_m < warning_offset_m < violation_offset_m.
+inline bool bands_ordered(const DecisionParams& p) {
+  return p.correction_offset_m < p.warning_offset_m && p.warning_offset_m < p.violation_offset_m;
+}
+
+/// Every field (steps included) inside its range, and the bands in order: kOutOfRange naming
+/// the first field outside, kInvalidArgument for bands out of order.
+Status validate(const MotionSteps& steps);
+Status validate(const DecisionParams& params);
 
 /// What the decision is doing.
 enum class Mode : std::uint8_t {
@@ -113,14 +207,6 @@ struct Odometry {
   float dx_m = 0.0f;        // its nominal displacement in the robot frame (forward, ...
   float dy_m = 0.0f;        // ... and to the left)
   float dtheta_rad = 0.0f;  // its nominal turn (+: left)
-  // Learnt: mean yaw a forward motion adds to its nominal turn. Measured, not applied: the
-  // HIT-2's forward motion yaws some +-5 deg from one motion to the next with a mean that
-  // changes sign along a run, and taking the mean off made the blind crossings worse.
-  float forward_yaw_rad = 0.0f;
-  std::uint16_t walk_samples = 0;  // observations behind forward_yaw_rad
-  bool line_seen = false;          // the line was in view at the last decision ...
-  float line_heading_rad = 0.0f;   // ... with this heading ...
-  float line_curve_rad = 0.0f;     // ... and bend
 };
 
 /// Mutable state carried between cycles; start from a default-constructed one.
@@ -152,13 +238,13 @@ struct MarathonState {
 /// One decision cycle. `finish_crossed` comes from outside (the referee, or the simulator's
 /// track): the robot cannot see the finish itself. Stopped modes (kLost, kFallen, kFinished)
 /// are final and keep answering kStop.
-Decision decide(const MarathonParams& params, MarathonState& state, const LineCue& line,
+Decision decide(const DecisionParams& params, MarathonState& state, const LineCue& line,
                 const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed);
 
 /// Tells the decision which motion the controller chose this cycle (its nominal displacement
 /// in the robot frame at the motion's start, as in the motion library), for the dead reckoning
-/// of the next cycle. Without it, the next cycle assumes the intent's motion: forward_step_m
-/// ahead, or a turn of a quarter turn over gap_turn_cycles.
+/// of the next cycle. Without it, the next cycle assumes the intent's motion at params.steps: a
+/// forward or side step, or a quarter turn over gap_turn_cycles.
 void note_motion(MarathonState& state, float dx_m, float dy_m, float dtheta_rad);
 
 /// Short stable names for telemetry and JSON.

@@ -21,6 +21,7 @@
 #include "stride/hal/clock.h"
 #include "stride/hal/servo_bus.h"
 #include "stride/hal/tilt_sensor.h"
+#include "stride/marathon/marathon_params.h"
 #include "stride/planner/local_planner.h"
 #include "stride/status.h"
 
@@ -34,19 +35,7 @@ struct MarathonLoopConfig {
   planner::MotionTable table{};
   std::array<const gait::Motion*, config::kMaxMotions> motions{};
   gait::PlayerParams player{};
-  /// Look this long before the playing motion ends (its final double support, when the feet
-  /// are down) and queue the next motion, so it follows without a stop and the decision's
-  /// computing time is hidden. 0: look only once the motion has ended and settle_s has passed
-  /// (the default: in the simulator the HIT-2's motions need the rest; see README).
-  float look_ahead_s = 0.0f;
-  /// When idle (at the start, or after a motion), stand this long before looking.
-  float settle_s = 0.3f;
-  /// While a motion plays, look this often for a gap's arrow marker (0: never). A long motion
-  /// walks farther than the camera sees ahead, past a marker the look before it could not see
-  /// yet; one seen on the way is handed to the next decision, carried to where the robot is.
-  float watch_period_s = 0.25f;
-  /// On-line tilt correction of the player's targets (gains 0: off).
-  gait::TiltCorrection tilt_correction{0.0f, 0.0f, 0.08f};
+  LoopParams loop{};  // when to look, and the tilt correction
 };
 
 /// What one tick did.
@@ -77,11 +66,11 @@ class MarathonLoop {
  public:
   /// `clock` times the perception (a wall clock, also in the simulator).
   MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config, hal::Camera& camera,
-               hal::TiltSensor& tilt_sensor, hal::ServoBus& servos, const hal::Clock& clock, hal::FrameBuffer frame,
-               decision::PerceptionWork& work);
+               hal::TiltSensor& tilt_sensor, hal::ServoBus& servos, const hal::Clock& clock,
+               hal::FrameBuffer frame, decision::PerceptionWork& work);
 
   /// Checks the configuration: controller against the table, perception, every table entry's
-  /// motion set and valid for the player, non-negative times. kInvalidArgument otherwise.
+  /// motion set and valid for the player, the loop's params. kInvalidArgument otherwise.
   Status validate() const;
 
   /// Starts from standing at `pose_rad` (the servos' present positions).

@@ -4,14 +4,16 @@
 // same way.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "stride/host/color_config.h"
 #include "stride/decision/line_perception.h"
 #include "stride/gait/motion.h"
+#include "stride/host/color_config.h"
 #include "stride/marathon/marathon_loop.h"
+#include "stride/marathon/marathon_params.h"
 #include "stride/vision/camera_model.h"
 #include "stride/vision/color_table.h"
 
@@ -35,10 +37,26 @@ struct MarathonLibrary {
 /// Loads `path` (Error naming it when unreadable, invalid or without playable motions).
 MarathonLibrary load_marathon_library(const std::string& path);
 
-/// The controller for `lib`: intents mapped to motions by name (turns stand in for missing
-/// curves), forward step, gap turn and search bounds from the motions' displacements, and the
-/// plan's horizon and tolerances. Error naming `path` when it has no forward motion.
-decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib, bool use_planner,
+/// Which table entry carries out each intent (decision::kNoMotion: none).
+using IntentMotions = std::array<std::int16_t, decision::kIntentCount>;
+
+/// The intents mapped to `lib`'s motions by name (forward, turn_left, turn_right, left, right,
+/// curve_left, curve_right); the turns stand in for missing curves. Error naming `path` when
+/// it has no forward motion.
+IntentMotions map_intents(const MarathonLibrary& lib, const std::string& path);
+
+/// The one place the decision's view of the motions is derived from the library (the table's
+/// displacements, measured where measured): the forward step is forward's advance (at least
+/// 1 cm), the side step left's reach; from turn_left's angle, when it turns more than 0.01 rad,
+/// the turns that make a quarter turn (rounded) and those that make `search_angle_rad` (at
+/// least one). A step whose motion is missing keeps the default.
+decision::MotionSteps derive_motion_steps(const MarathonLibrary& lib, const IntentMotions& intents,
+                                          float search_angle_rad);
+
+/// The controller for `lib` under `params`: map_intents(), the decision's params with the
+/// steps derive_motion_steps() gives, and the plan's params.
+decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib,
+                                                    const marathon::MarathonParams& params,
                                                     const std::string& path);
 
 /// The line perception's colour setup, owning the colours and table the core's config points
@@ -50,21 +68,24 @@ struct MarathonVision {
 };
 
 /// Builds the perception from a colour config (its "line" colour; "marker_dark" and
-/// "marker_light" when `detect_markers`), frames of `intrinsics`, and the camera's calibrated
-/// pose. Error naming the file or flag on any problem.
+/// "marker_light" when `detect_markers`), frames of `intrinsics`, the camera's calibrated
+/// pose and the perception's params. Error naming the file or flag on any problem.
 std::unique_ptr<MarathonVision> make_marathon_vision(const std::string& colors_path,
                                                      const vision::CameraIntrinsics& intrinsics,
                                                      const vision::CameraPose& camera,
                                                      bool detect_markers,
+                                                     const decision::PerceptionParams& params,
                                                      const std::string& camera_path);
 
-/// The loop's configuration for `lib`, `controller` and `vision` (which must outlive it).
+/// The loop's configuration for `lib`, `controller` and `vision` (which must outlive it), with
+/// the loop's params.
 /// Error naming `motions_path` when the library holds more motions than the core's table;
 /// the rest is checked by marathon::MarathonLoop::validate() once the loop is made.
 marathon::MarathonLoopConfig make_marathon_loop_config(const MarathonLibrary& lib,
-                                                  const decision::ControllerConfig& controller,
-                                                  const MarathonVision& vision,
-                                                  float control_period_s,
-                                                  const std::string& motions_path);
+                                                       const decision::ControllerConfig& controller,
+                                                       const MarathonVision& vision,
+                                                       const marathon::LoopParams& loop,
+                                                       float control_period_s,
+                                                       const std::string& motions_path);
 
 }  // namespace stride::host
