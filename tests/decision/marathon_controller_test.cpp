@@ -15,26 +15,28 @@
 namespace stride::decision {
 namespace {
 
-constexpr float kPi = 3.14159265f;
+using math::kPi;
 
 enum MotionId : std::int16_t { kFwd, kLeft, kRight, kTurnL, kTurnR, kCurveL, kCurveR, kCount };
 
-// A library shaped like the HIT-2's: 5 cm steps, 2.5 cm side steps, 15 deg turns, 8 deg curves.
+// The shipped HIT-2 library's intent motions (data/motions/hit2.yaml, measured displacements
+// and energies): 0.37 m strides, 4 cm side steps, 18 deg turns, 0.37 m curves of 20 deg.
+constexpr float kDeg = kPi / 180.0f;
 constexpr std::array<planner::BasicMotion, kCount> kMotions = {{
-    {0.05f, 0.0f, 0.0f, 0.6f, 1.0f},
-    {0.0f, 0.025f, 0.0f, 0.6f, 1.3f},
-    {0.0f, -0.025f, 0.0f, 0.6f, 1.3f},
-    {0.0f, 0.0f, 15.0f * kPi / 180.0f, 0.6f, 0.9f},
-    {0.0f, 0.0f, -15.0f * kPi / 180.0f, 0.6f, 0.9f},
-    {0.045f, 0.004f, 8.0f * kPi / 180.0f, 0.6f, 1.1f},
-    {0.045f, -0.004f, -8.0f * kPi / 180.0f, 0.6f, 1.1f},
+    {0.3705811f, 0.002260943f, -0.29415768f * kDeg, 3.0f, 11.218621f},
+    {-0.00041543282f, 0.04123954f, -0.13699426f * kDeg, 1.4f, 7.1754265f},
+    {-0.00019021037f, -0.04139645f, 0.1625529f * kDeg, 1.4f, 7.296512f},
+    {-0.012481876f, 0.0020451953f, 17.537006f * kDeg, 1.4f, 31.889984f},
+    {-0.017125858f, -0.0052271974f, -18.967216f * kDeg, 1.4f, 32.840714f},
+    {0.36909992f, 0.056044687f, 20.527342f * kDeg, 3.0f, 10.865936f},
+    {0.36850023f, -0.05530229f, -20.428455f * kDeg, 3.0f, 10.9730625f},
 }};
 
+// The shipped tuning (the defaults, which data/marathon.yaml equals); the decision's motion
+// steps are the defaults too, derived from these motions.
 ControllerConfig make_config(bool use_planner) {
   ControllerConfig config;
-  config.use_planner = use_planner;
-  config.plan.horizon = 3;
-  config.plan.pos_tol_m = 0.03f;
+  config.plan.use_planner = use_planner;
   config.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kFwd;
   config.intent_motion[static_cast<std::size_t>(Intent::kSideLeft)] = kLeft;
   config.intent_motion[static_cast<std::size_t>(Intent::kSideRight)] = kRight;
@@ -99,7 +101,8 @@ TEST_F(MarathonControllerTest, OffsetStartConvergesOntoAStraightLine) {
       const auto& m = kMotions[static_cast<std::size_t>(step.motion)];
       pose = math::compose(pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
     }
-    EXPECT_LT(std::fabs(pose.y_m), 0.04f) << "planner " << use_planner;
+    // Within about the plans' position tolerance (8 cm) of the line.
+    EXPECT_LT(std::fabs(pose.y_m), 0.1f) << "planner " << use_planner;
     EXPECT_LT(std::fabs(pose.theta_rad), 0.2f) << "planner " << use_planner;
     EXPECT_GT(pose.x_m, 1.0f) << "planner " << use_planner;
   }
@@ -134,12 +137,12 @@ TEST_F(MarathonControllerTest, FollowsThePapersCircleWithinTheRule) {
 }
 
 TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardTheGoal) {
-  ControllerConfig config = make_config(true);
-  config.plan.horizon = 4;  // four 5 cm steps reach the goal 0.20 m ahead
+  const ControllerConfig config = make_config(true);
   MarathonState state;
   ControllerStep step;
-  LineCue ahead;
+  LineCue ahead;  // runs on out of view: aimed at lookahead_open_m, which two strides reach
   ahead.found = true;
+  ahead.runs_out_of_view = true;
   ASSERT_EQ(control_step(config, kTable, state, ahead, {}, {}, false, step), Status::kOk);
   EXPECT_TRUE(step.planned);
   EXPECT_EQ(step.motion, kFwd) << "straight ahead, forward steps are the cheapest way";

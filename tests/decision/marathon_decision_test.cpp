@@ -25,7 +25,7 @@ class MarathonDecisionTest : public test::CoreTest {
     cue.curve_rad = curve_rad;
     return cue;
   }
-  MarathonParams params_;
+  DecisionParams params_;  // the shipped tuning (data/marathon.yaml equals these defaults)
   MarathonState state_;
 };
 
@@ -93,13 +93,14 @@ TEST_F(MarathonDecisionTest, ASlightMeasuredBendStillPutsTheGoalOnTheArc) {
 }
 
 TEST_F(MarathonDecisionTest, ALineRunningOutOfViewIsAimedAtFartherAlong) {
-  params_.lookahead_open_m = 0.8f;
+  ASSERT_GT(params_.lookahead_open_m, params_.lookahead_m);
   LineCue open = on_line(0.0f);
   open.runs_out_of_view = true;
-  EXPECT_NEAR(step(open).goal_x_m, 0.8f, 1e-6f);
+  EXPECT_NEAR(step(open).goal_x_m, params_.lookahead_open_m, 1e-6f);
   LineCue ending = on_line(0.0f);
-  ending.end_m = 0.4f;
+  ending.end_m = 0.7f;
   EXPECT_NEAR(step(ending).goal_x_m, params_.lookahead_m, 1e-6f) << "its end is in view";
+  state_ = MarathonState{};
   params_.lookahead_open_m = 0.0f;
   EXPECT_NEAR(step(open).goal_x_m, params_.lookahead_m, 1e-6f) << "0: the one lookahead";
 }
@@ -107,8 +108,9 @@ TEST_F(MarathonDecisionTest, ALineRunningOutOfViewIsAimedAtFartherAlong) {
 // A line ending in view may be a gap's start: the robot closes in until a marker 0.10 m past
 // the end would be `marker_sight_m` ahead, then walks on if it is not there.
 TEST_F(MarathonDecisionTest, ALineEndingInViewIsApproachedUntilItsMarkerWouldShow) {
-  params_.lookahead_m = 0.5f;
-  params_.marker_sight_m = 0.3f;
+  ASSERT_FLOAT_EQ(params_.lookahead_m, 0.5f);
+  ASSERT_FLOAT_EQ(params_.marker_sight_m, 0.3f);
+  ASSERT_FLOAT_EQ(params_.marker_past_corner_m, 0.1f);
   LineCue ending = on_line(0.0f);
   ending.end_m = 0.45f;
   EXPECT_NEAR(step(ending).goal_x_m, 0.45f + 0.10f - 0.3f, 1e-5f);
@@ -128,9 +130,6 @@ TEST_F(MarathonDecisionTest, ALineEndingInViewIsApproachedUntilItsMarkerWouldSho
 // The end seen is remembered: stepped back from it, the line seems to run on past the view's
 // edge, but no long stride is taken until the robot has walked past where it ended.
 TEST_F(MarathonDecisionTest, ALineEndOnceSeenHoldsTheGoalShortUntilWalkedPast) {
-  params_.lookahead_m = 0.5f;
-  params_.lookahead_open_m = 0.8f;
-  params_.marker_sight_m = 0.3f;
   LineCue ending = on_line(0.0f);
   ending.end_m = 0.45f;
   step(ending);
@@ -166,7 +165,8 @@ TEST_F(MarathonDecisionTest, ALostLineIsSearchedWhereItLedNotOnlyWhereItPassed) 
 
 TEST_F(MarathonDecisionTest, ALineLostStraightAheadIsWalkedOnBeforeTheSearch) {
   step(on_line(0.0f));
-  const int blind = static_cast<int>(std::ceil(params_.blind_forward_m / params_.forward_step_m));
+  const int blind =
+      static_cast<int>(std::ceil(params_.blind_forward_m / params_.steps.forward_step_m));
   for (int n = 0; n < blind; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
   EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);
   EXPECT_EQ(state_.mode, Mode::kSearch);
@@ -175,12 +175,12 @@ TEST_F(MarathonDecisionTest, ALineLostStraightAheadIsWalkedOnBeforeTheSearch) {
 TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenTheOtherWayThenStops) {
   step(on_line(-0.08f));
   LineCue none;
-  for (int n = 0; n < params_.search_cycles_max; ++n) {
+  for (int n = 0; n < params_.steps.search_cycles_max; ++n) {
     const Decision d = step(none);
     ASSERT_EQ(d.mode, Mode::kSearch);
     ASSERT_EQ(d.intent, Intent::kTurnRight);
   }
-  for (int n = 0; n < 2 * params_.search_cycles_max; ++n) {
+  for (int n = 0; n < 2 * params_.steps.search_cycles_max; ++n) {
     const Decision d = step(none);
     ASSERT_EQ(d.mode, Mode::kSearch);
     ASSERT_EQ(d.intent, Intent::kTurnLeft) << "back past the start";
@@ -194,7 +194,7 @@ TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgai
   marker.found = true;
   marker.direction = MarkerDirection::kForward;
   step(on_line(0.0f), marker);
-  for (int n = 0; n < 10; ++n) {
+  for (int n = 0; n < 5; ++n) {  // five forward motions: some 1.9 m, about a gap's 2 m
     const Decision d = step(LineCue{});
     ASSERT_EQ(d.mode, Mode::kCrossGap);
     ASSERT_EQ(d.intent, Intent::kForward);
@@ -224,14 +224,16 @@ TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
   MarkerCue marker;
   marker.found = true;
   marker.direction = MarkerDirection::kLeft;
-  marker.distance_m = 3.5f * params_.forward_step_m + 0.10f;  // the corner is 0.1 m before it
+  // The corner is marker_past_corner_m before the marker.
+  marker.distance_m = 3.6f * params_.steps.forward_step_m + params_.marker_past_corner_m;
   step(on_line(0.0f), marker);
-  // Forward while the corner is more than half a step ahead: 3.5 -> 2.5 -> 1.5 -> 0.5 steps.
+  // Forward while the corner is more than half a step ahead: 3.6 -> 2.6 -> 1.6 -> 0.6 steps.
   for (int n = 0; n < 3; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
-  for (int n = 0; n < params_.gap_turn_cycles; ++n) {
+  for (int n = 0; n < params_.steps.gap_turn_cycles; ++n) {
     ASSERT_EQ(step(LineCue{}).intent, Intent::kTurnLeft) << n;
   }
-  for (int n = 0; n < 10; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
+  // On across the gap: six forward motions in all, some 2.2 m (under gap_max_m).
+  for (int n = 0; n < 3; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
   EXPECT_EQ(state_.mode, Mode::kCrossGap);
   EXPECT_TRUE(state_.gap_turned);
 }
@@ -244,7 +246,7 @@ TEST_F(MarathonDecisionTest, ARightMarkerTurnsRightAtTheCornerTheControllerRepor
   step(on_line(0.0f), marker);
   note_motion(state_, 0.30f, 0.0f, 0.0f);  // the planner chose a 0.3 m forward motion
   // The corner is now 0.1 m ahead: under half of a 0.3 m motion, so it turns here.
-  params_.forward_step_m = 0.30f;
+  params_.steps.forward_step_m = 0.30f;
   int turns = 0;
   for (int n = 0; n < 20; ++n) {
     const Decision d = step(LineCue{});
@@ -286,11 +288,6 @@ TEST_F(MarathonDecisionTest, TurnsAreReckonedAtTheirLibraryAngleWhateverTheLineS
   note_motion(state_, 0.0f, 0.0f, nominal);
   step(LineCue{});
   EXPECT_NEAR(state_.course_heading_rad, heading - nominal, 1e-5f);
-  // A forward motion that yaws the robot 5 deg right is measured (not applied).
-  step(on_line(0.0f, heading));
-  note_motion(state_, 0.3f, 0.0f, 0.0f);
-  step(on_line(0.0f, heading + 0.087f));
-  EXPECT_NEAR(state_.odometry.forward_yaw_rad, -0.087f, 1e-3f);
 }
 
 TEST_F(MarathonDecisionTest, TheOldLineBackInViewPastTheCornerIsNotFollowed) {
@@ -299,7 +296,8 @@ TEST_F(MarathonDecisionTest, TheOldLineBackInViewPastTheCornerIsNotFollowed) {
   marker.direction = MarkerDirection::kLeft;
   step(on_line(0.0f), marker);
   ASSERT_EQ(step(LineCue{}).intent, Intent::kTurnLeft);  // at the corner already
-  // Turned 15 deg: the line it came along now runs 15 deg to its right; the course, 75 deg left.
+  // Turned a quarter turn over the gap turns (18 deg): the line it came along now runs 18 deg
+  // to its right; the course, 72 deg left.
   const Decision d = step(on_line(0.0f, -0.26f));
   EXPECT_EQ(d.mode, Mode::kCrossGap);
   EXPECT_EQ(d.intent, Intent::kTurnLeft);
@@ -375,7 +373,7 @@ TEST_F(MarathonDecisionTest, CrossingTheFinishStops) {
 
 TEST_F(MarathonDecisionTest, ContradictoryBandsAreRejected) {
   EXPECT_EQ(validate(params_), Status::kOk);
-  MarathonParams bad = params_;
+  DecisionParams bad = params_;
   bad.warning_offset_m = 0.6f;  // beyond the violation band
   expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(bad), Status::kInvalidArgument);

@@ -14,8 +14,12 @@ namespace stride::marathon {
 namespace {
 
 using hal::Camera;
+using hal::Clock;
 using hal::FrameBuffer;
 using hal::ServoBus;
+using hal::PixelFormat;
+using hal::ServoStatus;
+using hal::Tilt;
 using hal::TiltSensor;
 
 constexpr float kPi = 3.14159265f;
@@ -125,8 +129,8 @@ class MarathonLoopTest : public test::CoreTest {
     vision::set_paper_lambda_table(colors_);
     ASSERT_EQ(vision::build_color_table(colors_, table_), Status::kOk);
     decision::PerceptionConfig& p = config_.perception;
-    p.marker.dark_color = 1;
-    p.marker.light_color = 2;
+    p.marker_dark_color = 1;
+    p.marker_light_color = 2;
     p.table = &table_;
     p.colors = &colors_;
     p.intrinsics.width_px = kWidth;
@@ -147,7 +151,7 @@ class MarathonLoopTest : public test::CoreTest {
     }
     config_.table = planner::MotionTable{table_entries_.data(), motions_.size()};
     decision::ControllerConfig& c = config_.controller;
-    c.use_planner = false;
+    c.plan.use_planner = false;
     c.intent_motion.fill(decision::kNoMotion);
     c.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)] = 0;
     c.intent_motion[static_cast<std::size_t>(decision::Intent::kTurnLeft)] = 1;
@@ -192,7 +196,7 @@ class MarathonLoopTest : public test::CoreTest {
 decision::PerceptionWork MarathonLoopTest::work_;
 
 TEST_F(MarathonLoopTest, IdleItSettlesThenLooksAndWalksForwardOnAStraightLine) {
-  config_.settle_s = 0.2f;
+  config_.loop.settle_s = 0.2f;
   MarathonLoop loop = make_loop();
   ASSERT_EQ(loop.validate(), Status::kOk);
   loop.reset(JointArray<float>{});
@@ -211,8 +215,8 @@ TEST_F(MarathonLoopTest, IdleItSettlesThenLooksAndWalksForwardOnAStraightLine) {
 }
 
 TEST_F(MarathonLoopTest, WithoutLookAheadEachMotionEndsInARestOfSettleSeconds) {
-  config_.settle_s = 0.2f;
-  config_.look_ahead_s = 0.0f;
+  config_.loop.settle_s = 0.2f;
+  config_.loop.look_ahead_s = 0.0f;
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
   std::array<int, 64> at{};
@@ -223,8 +227,8 @@ TEST_F(MarathonLoopTest, WithoutLookAheadEachMotionEndsInARestOfSettleSeconds) {
 }
 
 TEST_F(MarathonLoopTest, WithLookAheadTheNextMotionIsQueuedBeforeTheCurrentEnds) {
-  config_.settle_s = 0.2f;
-  config_.look_ahead_s = 0.15f;
+  config_.loop.settle_s = 0.2f;
+  config_.loop.look_ahead_s = 0.15f;
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
   std::array<int, 64> at{};
@@ -238,7 +242,7 @@ TEST_F(MarathonLoopTest, WithLookAheadTheNextMotionIsQueuedBeforeTheCurrentEnds)
 }
 
 TEST_F(MarathonLoopTest, TheFinishStopsItAndTheServosHoldTheLastPose) {
-  config_.settle_s = 0.1f;
+  config_.loop.settle_s = 0.1f;
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
   std::array<int, 64> at{};
@@ -252,7 +256,7 @@ TEST_F(MarathonLoopTest, TheFinishStopsItAndTheServosHoldTheLastPose) {
 
 TEST_F(MarathonLoopTest, ACameraThatFailsIsNoLineNotACrash) {
   camera_.fail = true;
-  config_.settle_s = 0.0f;
+  config_.loop.settle_s = 0.0f;
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
   LoopTick tick;
@@ -266,8 +270,8 @@ TEST_F(MarathonLoopTest, ACameraThatFailsIsNoLineNotACrash) {
 // A marker seen only while the robot walked (a long motion can walk past one the look before
 // could not see yet) reaches the next decision, nearer by what the motion walked after it.
 TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
-  config_.settle_s = 0.2f;
-  config_.watch_period_s = 0.25f;
+  config_.loop.settle_s = 0.2f;
+  config_.loop.watch_period_s = 0.25f;
   config_.perception.detect_markers = true;
   camera_.marker_on_grab = 3;  // the second watch of the first motion
   MarathonLoop loop = make_loop();
@@ -300,8 +304,8 @@ TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
 }
 
 TEST_F(MarathonLoopTest, WithoutWatchingTheCameraIsReadOnlyToLook) {
-  config_.settle_s = 0.2f;
-  config_.watch_period_s = 0.0f;
+  config_.loop.settle_s = 0.2f;
+  config_.loop.watch_period_s = 0.0f;
   config_.perception.detect_markers = true;
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
@@ -318,15 +322,17 @@ TEST_F(MarathonLoopTest, ValidateRefusesMissingMotionsAndNegativeTimes) {
     EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
   }
   config_.motions[1] = &motions_[1];
-  config_.look_ahead_s = -0.1f;
+  config_.loop.look_ahead_s = -0.1f;
   {
     MarathonLoop loop = make_loop();
+    expect_core_error(Status::kOutOfRange);  // naming look_ahead_s
     expect_core_error(Status::kInvalidArgument);
     EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
   }
-  config_.look_ahead_s = 0.0f;
-  config_.watch_period_s = -0.25f;
+  config_.loop.look_ahead_s = 0.0f;
+  config_.loop.watch_period_s = -0.25f;
   MarathonLoop loop = make_loop();
+  expect_core_error(Status::kOutOfRange);
   expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
 }
