@@ -16,8 +16,8 @@ namespace {
 using hal::Camera;
 using hal::Clock;
 using hal::FrameBuffer;
-using hal::ServoBus;
 using hal::PixelFormat;
+using hal::ServoBus;
 using hal::ServoStatus;
 using hal::Tilt;
 using hal::TiltSensor;

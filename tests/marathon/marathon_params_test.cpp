@@ -23,8 +23,8 @@ bool just_outside(T bound, bool below, T& out) {
   if constexpr (std::is_same_v<T, bool>) {
     return false;
   } else if constexpr (std::is_floating_point_v<T>) {
-    out = std::nextafter(bound, below ? -std::numeric_limits<T>::infinity()
-                                      : std::numeric_limits<T>::infinity());
+    out = std::nextafter(
+        bound, below ? -std::numeric_limits<T>::infinity() : std::numeric_limits<T>::infinity());
     return true;
   } else {
     if (bound == (below ? std::numeric_limits<T>::min() : std::numeric_limits<T>::max())) {
@@ -82,11 +82,11 @@ TEST_F(MarathonParamsTest, TheDefaultsAreValid) {
 
 TEST_F(MarathonParamsTest, EveryFieldIsRefusedJustOutsideItsRangeAndAcceptedOnIt) {
   int checked = 0;
-  checked += check_every_boundary([](MarathonParams& p) -> auto& { return p.decision; });
-  checked += check_every_boundary([](MarathonParams& p) -> auto& { return p.perception; });
-  checked += check_every_boundary([](MarathonParams& p) -> auto& { return p.plan; });
-  checked += check_every_boundary([](MarathonParams& p) -> auto& { return p.loop; });
-  checked += check_every_boundary([](MarathonParams& p) -> auto& { return p.decision.steps; });
+  checked += check_every_boundary([](MarathonParams & p) -> auto& { return p.decision; });
+  checked += check_every_boundary([](MarathonParams & p) -> auto& { return p.perception; });
+  checked += check_every_boundary([](MarathonParams & p) -> auto& { return p.plan; });
+  checked += check_every_boundary([](MarathonParams & p) -> auto& { return p.loop; });
+  checked += check_every_boundary([](MarathonParams & p) -> auto& { return p.decision.steps; });
   EXPECT_GT(checked, 70);  // two bounds of some 40 fields (a bool and a uint8 at 255 have none)
 }
 

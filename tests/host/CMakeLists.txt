@@ -1,0 +1,3 @@
+# Host loaders of the marathon's files (yaml-cpp: host only).
+stride_add_test(marathon_params_file_test SOURCES marathon_params_file_test.cpp LIBS stride_host
+                HOST_ONLY)
