@@ -23,8 +23,8 @@
 #include <vector>
 
 #include "c3024/emulator.h"
-#include "stride/host/motion_library.h"
 #include "stride/decision_t.hpp"
+#include "stride/host/motion_library.h"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/vision_t.hpp"
 #include "tool_run.h"
@@ -353,6 +353,13 @@ TEST(StrideRobot, BadConfigIsOneLine) {
   expect_one_line_error(run_robot("--images " + kFrames + " --summary /no/such/dir/s.json"),
                         "/no/such/dir/s.json");
   expect_one_line_error(run_robot("--motion moonwalk" + device), "--motion: 'moonwalk' is not in");
+  const std::string params = temp_path("marathon.yaml");
+  std::ofstream(params) << "loop:\n  settle_s: .nan\n";
+  expect_one_line_error(run_robot("--params " + params + " --images " + kFrames + device),
+                        params + ": loop.settle_s: nan is not a finite number (range [0, 2])");
+  std::remove(params.c_str());
+  expect_one_line_error(run_robot("--params /no/such/marathon.yaml --images " + kFrames + device),
+                        "/no/such/marathon.yaml: cannot open");
   const ToolRun range = run_robot("--rate-hz 0 --images " + kFrames);
   EXPECT_NE(range.status, 0);
   EXPECT_NE(range.err.find("--rate-hz"), std::string::npos) << range.err;

@@ -18,6 +18,7 @@ MarathonOptions options_for(const std::string& track) {
   o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
   o.colors = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
   o.camera = STRIDE_SOURCE_DIR "/data/cameras/pro5000.yaml";
+  o.params = STRIDE_SOURCE_DIR "/data/marathon.yaml";
   o.out_dir = ::testing::TempDir();
   o.lcm_url = "memq://";
   o.max_seconds = 60.0;

@@ -58,6 +58,26 @@ TEST(StrideSimCli, RenderWritesAPng) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 }
 
+// The parameter file is read, and a tuning flag overrides it: without the planner (from the
+// file or from --no-planner) no cycle is planned; with the shipped file, cycles are.
+TEST(StrideSimCli, MarathonTakesItsParamsFileAndTheFlagsOverIt) {
+  const std::string dir = testing::TempDir();
+  const std::string no_planner = dir + "/no_planner.yaml";
+  std::ofstream(no_planner) << "plan:\n  use_planner: false\n";
+  const std::string course = std::string(" --track ") + STRIDE_TEST_DATA_DIR +
+                             "/marathon/short-straight.yaml --max-seconds 20 --lcm-url memq:// "
+                             "--out " +
+                             dir + "/params-run";
+  const auto planned = [&](const std::string& args) {
+    const Result r = run("marathon" + course + args);
+    EXPECT_EQ(r.code, 0) << args << ": " << r.err;
+    return nlohmann::json::parse(r.out)["planned_cycles"].get<int>();
+  };
+  EXPECT_GT(planned(""), 0);
+  EXPECT_EQ(planned(" --params " + no_planner), 0);
+  EXPECT_EQ(planned(" --no-planner"), 0);
+}
+
 TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
   const std::string dir = testing::TempDir();
   {
@@ -69,6 +89,8 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
                "</inertial></link></robot>";
     std::ofstream track(dir + "/bad_track.yaml");
     track << "segments: [{straight: -2}]";
+    std::ofstream params(dir + "/bad_params.yaml");
+    params << "decision:\n  lookahead_m: 7\n";
   }
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"stand --robot /no/such.urdf", "/no/such.urdf"},
@@ -86,6 +108,11 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
        "kid20.urdf"},
       {"motion --name forward --repeat 0", "--repeat"},
       {"motion --name forward --rest -1", "--rest"},
+      {"marathon --params /no/such/params.yaml --max-seconds 1", "/no/such/params.yaml"},
+      {"marathon --params " + dir + "/bad_params.yaml --max-seconds 1",
+       "bad_params.yaml: decision.lookahead_m: 7 is out of range [0.05, 2]"},
+      {"marathon --look-ahead 3 --max-seconds 1", "--look-ahead"},
+      {"marathon --tilt-gain 5 --max-seconds 1", "--tilt-gain"},
   };
   for (const auto& [args, expect] : cases) {
     const Result r = run(args);
