@@ -83,7 +83,7 @@ decision::MotionSteps derive_motion_steps(const MarathonLibrary& lib, const Inte
   const planner::BasicMotion* turn = motion_of(decision::Intent::kTurnLeft);
   const double dtheta = turn != nullptr ? std::fabs(static_cast<double>(turn->dtheta_rad)) : 0.0;
   if (dtheta > 0.01) {
-    const double quarter_turn_rad = 0.5 * static_cast<double>(math::kPi);
+    const double quarter_turn_rad = 0.5 * math::kPiDouble;
     steps.gap_turn_cycles = static_cast<std::uint16_t>(std::lround(quarter_turn_rad / dtheta));
     steps.search_cycles_max = static_cast<std::uint16_t>(
         std::max(1L, std::lround(static_cast<double>(search_angle_rad) / dtheta)));

@@ -1,7 +1,7 @@
 # The simulator: tracks, the head-camera renderer, the HIT-2 in ODE behind the core's HAL, and
 # the stride-sim command.
 
-# Track model (contracts.md track YAML, method.md §11 law checks, geometry queries).
+# Track model (docs/formats.md track YAML, docs/method.md §11 law checks, geometry queries).
 add_library(stride_track STATIC track/track.cpp)
 target_include_directories(stride_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_track PUBLIC stride_host yaml-cpp PRIVATE stride_warnings)
@@ -16,7 +16,6 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_simulation PUBLIC stride_host stride_render PkgConfig::ODE
-                                                PkgConfig::URDFDOM
                                         PRIVATE stride_warnings)
 
 add_executable(stride-sim main.cpp)

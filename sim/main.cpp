@@ -1,4 +1,4 @@
-// stride-sim: the simulator's command line (contracts.md "stride-sim").
+// stride-sim: the simulator's command line (docs/tools.md "stride-sim").
 //   stand   [--seconds N] [--robot URDF]
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
@@ -24,6 +24,7 @@
 #include "stride/host/cli.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
+#include "stride/math/se2.h"
 #include "track/track.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
@@ -33,7 +34,7 @@ namespace {
 using stride::host::Error;
 using namespace stride::sim;
 
-constexpr double kPi = 3.14159265358979323846;
+using stride::math::kPiDouble;
 const char* const kDefaultRobot = STRIDE_DATA_DIR "/robots/hit2.urdf";
 const char* const kDefaultLibrary = STRIDE_DATA_DIR "/motions/hit2.yaml";
 
@@ -50,7 +51,7 @@ bool ends_with(const std::string& s, const char* suffix) {
 // camera sees the floor 0.3-1.5 m ahead. Joints are found by name suffix, so other robots'
 // URDFs with the usual names get the same; any other joint stays at 0.
 std::vector<double> stand_pose(const RobotModel& model,
-                               double neck_pitch_rad = 35.0 * kPi / 180.0) {
+                               double neck_pitch_rad = 35.0 * kPiDouble / 180.0) {
   std::vector<double> q(model.joints.size(), 0.0);
   for (std::size_t j = 0; j < q.size(); ++j) {
     const std::string& n = model.joints[j].name;
@@ -121,7 +122,7 @@ struct MotionTally {
 };
 
 // A motion played `repeat` times on the simulated robot by the core's keyframe player
-// (method.md §6), each repetition's displacement and energy (§7) measured, as on the robot.
+// (docs/method.md §6), each repetition's displacement and energy (§7) measured, as on the robot.
 class MotionTrial {
  public:
   MotionTrial(Simulation& sim, const RobotModel& model,
@@ -187,9 +188,9 @@ class MotionTrial {
     if (trace_ && sim_.steps() % 10 == 0) {
       const TiltReading tilt = sim_.true_tilt();
       const Eigen::Vector3d c = sim_.com();
-      trace_text_ << sim_.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPi << ','
-                  << tilt.pitch_rad * 180.0 / kPi << ',' << c.x() << ',' << c.y() << ',' << c.z()
-                  << ',' << foot_force_n(l_foot_) << ',' << foot_force_n(r_foot_) << '\n';
+      trace_text_ << sim_.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPiDouble << ','
+                  << tilt.pitch_rad * 180.0 / kPiDouble << ',' << c.x() << ',' << c.y() << ','
+                  << c.z() << ',' << foot_force_n(l_foot_) << ',' << foot_force_n(r_foot_) << '\n';
     }
   }
 
@@ -206,7 +207,7 @@ class MotionTrial {
     const double ex = end.x() - start_.x(), ey = end.y() - start_.y();
     tally_.dx += c * ex + s * ey;
     tally_.dy += -s * ex + c * ey;
-    tally_.dtheta += std::remainder(end.z() - start_.z(), 2.0 * kPi);
+    tally_.dtheta += std::remainder(end.z() - start_.z(), 2.0 * kPiDouble);
     stride::gait::EnergyMeasures m;
     if (meter_.result(static_cast<float>(sim_.config().step_s), m) == stride::Status::kOk) {
       tally_.p_av += static_cast<double>(m.p_av_w);
@@ -267,7 +268,7 @@ void print_motion(const std::string& name, int repeat, const stride::gait::Motio
        {"completed", t.done},
        {"dx", t.dx / n},
        {"dy", t.dy / n},
-       {"dtheta_deg", t.dtheta / n * 180.0 / kPi},
+       {"dtheta_deg", t.dtheta / n * 180.0 / kPiDouble},
        {"duration_s", t.done > 0 ? t.time / t.done : duration},
        {"nominal_duration_s", duration},
        {"energy", t.e / n},
@@ -277,13 +278,13 @@ void print_motion(const std::string& name, int repeat, const stride::gait::Motio
        {"fell", t.fell},
        {"fell_at_s", t.fell ? sim.time_s() - 0.5 : 0.0},
        {"fall_tilt_deg",
-        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPi},
-         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPi}}},
+        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPiDouble},
+         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPiDouble}}},
        {"end_com_m", {sim.com().x(), sim.com().y(), sim.com().z()}},
        {"nominal",
         {{"dx", motion.displacement.dx_m},
          {"dy", motion.displacement.dy_m},
-         {"dtheta_deg", motion.displacement.dtheta_rad * 180.0f / static_cast<float>(kPi)}}},
+         {"dtheta_deg", motion.displacement.dtheta_rad * 180.0f / static_cast<float>(kPiDouble)}}},
        {"max_torque_ratio", sim.max_torque_ratio()},
        {"updated", updated}});
 }
@@ -374,8 +375,8 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
   const int camera = model.find_frame("camera_link");
   if (camera < 0) throw Error(robot + ": has no camera_link");
   Simulation sim(model);
-  sim.place(stand_pose(model, neck_pitch_deg * kPi / 180.0), pose[0], pose[1],
-            pose[2] * kPi / 180.0);
+  sim.place(stand_pose(model, neck_pitch_deg * kPiDouble / 180.0), pose[0], pose[1],
+            pose[2] * kPiDouble / 180.0);
   const stride::vision::CameraPose cam = camera_pose(sim, camera);
   RenderOptions options;
   options.light_seed = light_seed;
@@ -396,7 +397,7 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
        {"height", height},
        {"track", track.name()},
        {"camera_height_m", cam.position_m.z()},
-       {"camera_pitch_down_deg", std::asin(-axis.z()) * 180.0f / static_cast<float>(kPi)},
+       {"camera_pitch_down_deg", std::asin(-axis.z()) * 180.0f / static_cast<float>(kPiDouble)},
        {"render_ms", ms}});
   return 0;
 }
@@ -525,7 +526,7 @@ void add_marathon(CLI::App& app, int& result) {
   run.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
   run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
   run.params = STRIDE_DATA_DIR "/marathon.yaml";
-  auto* marathon = app.add_subcommand("marathon", "Walk a track following its line (issue 8)");
+  auto* marathon = app.add_subcommand("marathon", "Walk a track following its line");
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
   marathon->add_option("--laps", args->laps,
                        "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");

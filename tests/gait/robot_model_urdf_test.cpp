@@ -1,8 +1,9 @@
-// The URDF reader against notes/hit2.md's numbers, and its one-line errors.
+// The URDF reader against docs/method.md §10's numbers, and its one-line errors.
 #include "stride/host/robot_model_urdf.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -46,7 +47,7 @@ TEST(RobotModelUrdf, Hit2MatchesTheSpec) {
   EXPECT_NEAR(model.com_y_m, 0.0f, 1e-4f);
   EXPECT_LT(std::fabs(model.com_x_m), 0.02f);
   EXPECT_LT(std::fabs(model.com_z_m), 0.05f);
-  // Limits agree with the fixture from notes/hit2.md.
+  // Limits agree with the fixture of docs/method.md §10.
   const gait::RobotModel fixture = gait::hit2_fixture();
   for (std::size_t j = 0; j < kNumJoints; ++j) {
     EXPECT_NEAR(model.lower_rad[j], fixture.lower_rad[j], 1e-6f) << kJointNames[j];
@@ -69,7 +70,15 @@ TEST(RobotModelUrdf, BadFilesGiveOneLine) {
   std::string axis = good;
   const std::size_t at = axis.find("<axis", axis.find("<joint name=\"r_hip_roll\""));
   axis.replace(at, std::string("<axis xyz=\"1 0 0\"/>").size(), "<axis xyz=\"0 1 0\"/>");
-  EXPECT_EQ(error_of(axis), "r.urdf: joint 'r_hip_roll': axis differs from notes/hit2.md");
+  EXPECT_EQ(error_of(axis), "r.urdf: joint 'r_hip_roll': axis differs from the HIT-2's");
+  // The gait reads through host::read_urdf, so a non-physical inertia is refused here too.
+  std::string inertia = good;
+  const std::string torso = "ixx=\"0.00146329\"";
+  ASSERT_NE(inertia.find(torso), std::string::npos);
+  inertia.replace(inertia.find(torso), torso.size(), "ixx=\"-0.00146329\"");
+  EXPECT_EQ(error_of(inertia).rfind("r.urdf: link 'torso': inertia is not positive definite", 0),
+            0u)
+      << error_of(inertia);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// stride-plan as a user runs it: the JSON of contracts.md, agreement with the core planner, and
+// stride-plan as a user runs it: the JSON of docs/formats.md, agreement with the core planner, and
 // one clear stderr line with a non-zero exit for every kind of bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -90,7 +90,7 @@ TEST(StridePlanTool, AgreesWithTheCorePlanner) {
       stride::planner::PlanRequest request;
       request.goal = stride::math::Pose2{
           static_cast<float>(v[0]), static_cast<float>(v[1]),
-          stride::math::wrap_angle(static_cast<float>(v[2] * 3.14159265358979323846 / 180.0))};
+          stride::math::wrap_angle(static_cast<float>(v[2] * stride::math::kPiDouble / 180.0))};
       request.horizon = static_cast<std::size_t>(horizon);
       stride::planner::Plan core;
       ASSERT_TRUE(stride::ok(stride::planner::plan_exact(table, request, core)));

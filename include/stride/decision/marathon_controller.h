@@ -11,6 +11,7 @@
 #include "stride/config.h"
 #include "stride/decision/marathon_decision.h"
 #include "stride/decision/param_ranges.h"
+#include "stride/math/se2.h"
 #include "stride/planner/local_planner.h"
 #include "stride/status.h"
 
@@ -43,7 +44,7 @@ if_params_t<P, PlanParams> visit_params(P& p, F&& f) {
   f("use_planner", p.use_planner, false, true);
   f("horizon", p.horizon, std::size_t{1}, config::kMaxHorizon);
   f("pos_tol_m", p.pos_tol_m, 0.0f, 1.0f);
-  f("angle_tol_rad", p.angle_tol_rad, 0.0f, 3.14159274f);
+  f("angle_tol_rad", p.angle_tol_rad, 0.0f, math::kPi);
   f("angle_weight_m_per_rad", p.angle_weight_m_per_rad, 0.0f, 10.0f);
 }
 

@@ -9,7 +9,9 @@
 #include <cstdint>
 
 #include "stride/decision/param_ranges.h"
+#include "stride/math/se2.h"
 #include "stride/status.h"
+#include "stride/vision/marker_detector.h"
 
 namespace stride::decision {
 
@@ -24,7 +26,7 @@ struct LineCue {
   float end_m = 0.0f;             // ... else it ends in view this far ahead (0: unknown)
 };
 
-enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
+using vision::MarkerDirection;
 
 /// An arrow marker at a gap, as vision reports it.
 struct MarkerCue {
@@ -86,7 +88,7 @@ struct DecisionParams {
   // in until the marker would be this far ahead, instead of striding past it unseen. [0, 2]
   float marker_sight_m = 0.30f;
   // The marker stands this far past the end of the painted line, where the course turns
-  // (contracts.md: the marker stands at the gap's start; the simulator puts its centre 0.10 m
+  // (docs/formats.md: the marker stands at the gap's start; the simulator centres it 0.10 m
   // on). [0, 1]
   float marker_past_corner_m = 0.10f;
   // A line end closer than this to where its marker would be in sight is reached: a marker not
@@ -127,7 +129,6 @@ struct DecisionParams {
 /// names them under `decision:`.
 template <class P, class F>
 if_params_t<P, DecisionParams> visit_params(P& p, F&& f) {
-  constexpr float kPiRad = 3.14159274f;  // math::kPi, the largest angle of a range
   f("correction_offset_m", p.correction_offset_m, 0.005f, 0.5f);
   f("heading_tolerance_rad", p.heading_tolerance_rad, 0.01f, 1.0f);
   f("curve_threshold_rad", p.curve_threshold_rad, 0.01f, 1.5f);
@@ -140,14 +141,14 @@ if_params_t<P, DecisionParams> visit_params(P& p, F&& f) {
   f("marker_past_corner_m", p.marker_past_corner_m, 0.0f, 1.0f);
   f("min_approach_m", p.min_approach_m, 0.0f, 0.5f);
   f("fall_tilt_rad", p.fall_tilt_rad, 0.1f, 1.5f);
-  f("search_angle_rad", p.search_angle_rad, 0.05f, kPiRad);
+  f("search_angle_rad", p.search_angle_rad, 0.05f, math::kPi);
   f("blind_forward_m", p.blind_forward_m, 0.0f, 2.0f);
   f("gap_cycles_max", p.gap_cycles_max, std::uint16_t{1}, std::uint16_t{1000});
   f("gap_max_m", p.gap_max_m, 0.1f, 10.0f);
   f("pursuit_m", p.pursuit_m, 0.1f, 10.0f);
   f("corner_lead_steps", p.corner_lead_steps, 0.0f, 2.0f);
-  f("max_course_heading_error_rad", p.max_course_heading_error_rad, 0.05f, kPiRad);
-  f("max_course_bend_rad", p.max_course_bend_rad, 0.05f, kPiRad);
+  f("max_course_heading_error_rad", p.max_course_heading_error_rad, 0.05f, math::kPi);
+  f("max_course_bend_rad", p.max_course_bend_rad, 0.05f, math::kPi);
   f("line_streak_min", p.line_streak_min, std::uint8_t{1}, std::uint8_t{255});
 }
 

@@ -1,4 +1,4 @@
-// Footsteps for straight walking and turning (paper §3.1, eq. 4 and 5; method.md §5), with the
+// Footsteps for straight walking and turning (paper §3.1, eq. 4 and 5; docs/method.md §5), with the
 // foot-distance constraint Sy_min <= |P_l - P_r| <= Sy_max: a step that would break it is
 // clipped (the swing foot is moved along the line between the feet), never emitted as is.
 #pragma once
@@ -6,13 +6,14 @@
 #include <array>
 #include <cstddef>
 
+#include "stride/config.h"
 #include "stride/gait/leg_kinematics.h"
 #include "stride/status.h"
 
 namespace stride::gait {
 
 /// Most footsteps in one planned sequence.
-inline constexpr std::size_t kMaxFootsteps = 32;
+inline constexpr std::size_t kMaxFootsteps = config::kMaxFootsteps;
 
 /// Where a foot lands: centre of its sole on the floor, and its heading (ground frame, rad).
 struct Footstep {
@@ -37,7 +38,7 @@ struct FootstepList {
   std::size_t count = 0;
 };
 
-/// The constraint between the feet (method.md §5), centre to centre, m.
+/// The constraint between the feet (docs/method.md §5), centre to centre, m.
 struct FootDistanceLimits {
   float min_m = 0.060f;  // feet (6.4 cm wide) must not overlap
   float max_m = 0.140f;  // reach of a 0.2 m leg

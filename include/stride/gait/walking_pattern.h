@@ -1,4 +1,4 @@
-// The off-line walking pattern (paper §3.1; issue 4): footsteps -> ZMP reference -> COM by ZMP
+// The off-line walking pattern (docs/method.md §5): footsteps -> ZMP reference -> COM by ZMP
 // preview control (cart-table model) -> swing-foot trajectories -> leg IK -> joint keyframes of
 // a basic motion. Every motion starts and ends standing still on both feet, COM centred between
 // them, so any sequence of motions composes; the displacement is that of the feet's midpoint.
@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 
+#include "stride/config.h"
 #include "stride/gait/footsteps.h"
 #include "stride/gait/leg_kinematics.h"
 #include "stride/gait/motion.h"
@@ -17,7 +18,7 @@
 namespace stride::gait {
 
 /// Most samples of one pattern at the control period (6.4 s at 10 ms).
-inline constexpr std::size_t kMaxPatternSamples = 640;
+inline constexpr std::size_t kMaxPatternSamples = config::kMaxPatternSamples;
 
 /// Gait parameters. Units in the names; all times > 0.
 struct GaitParams {

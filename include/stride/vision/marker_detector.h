@@ -1,4 +1,4 @@
-// The marathon's arrow marker (FIRA HuroCup laws, method.md §11): a 10 cm square, dark with a
+// The marathon's arrow marker (FIRA HuroCup laws, docs/method.md §11): a 10 cm square, dark with a
 // light arrow or light with a dark arrow, saying forward, left or right as seen in the image
 // (up = forward).
 //
@@ -21,13 +21,16 @@
 
 namespace stride::vision {
 
-/// Where a marker's arrow points, as seen in the image (up = forward).
-enum class MarkerDirection : std::uint8_t { kForward, kLeft, kRight };
+/// Where a marker's arrow points, as seen in the image (up = forward); kNone: no marker. The
+/// decision and the simulator's tracks use this one too.
+enum class MarkerDirection : std::uint8_t { kNone, kForward, kLeft, kRight };
 
-/// "forward", "left" or "right".
+/// "none", "forward", "left" or "right".
 constexpr const char* to_string(MarkerDirection d) {
-  return d == MarkerDirection::kForward ? "forward"
-                                        : (d == MarkerDirection::kLeft ? "left" : "right");
+  return d == MarkerDirection::kNone      ? "none"
+         : d == MarkerDirection::kForward ? "forward"
+         : d == MarkerDirection::kLeft    ? "left"
+                                          : "right";
 }
 
 /// Marker-detector tuning; the two colours are indices in the colour configuration.
