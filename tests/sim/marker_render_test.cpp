@@ -29,7 +29,7 @@ namespace {
 using namespace stride;
 using stride::vision::MarkerDirection;
 
-using math::kPiDouble;
+using stride::math::kPiDouble;
 // The head camera as `stride-sim marathon` calibrates it on the standing HIT-2 (data/robots
 // hit2.urdf, neck pitched 1.0 rad): 0.02 m ahead of the pelvis, 0.366 m high, 1.0 rad down.
 constexpr float kCameraAheadM = 0.02f, kCameraHeightM = 0.366f, kCameraPitchRad = 1.0f;
@@ -38,7 +38,7 @@ constexpr int kWidth = 320, kHeight = 240;
 // A course of 2 m of line, a 1 m gap with the marker, 2 m of line.
 sim::Track course(MarkerDirection direction, bool dark) {
   const std::string yaml = std::string("segments:\n  - straight: 2.0\n  - gap: {length: 1.0, ") +
-                           "marker: " + sim::to_string(direction) +
+                           "marker: " + vision::to_string(direction) +
                            ", style: " + (dark ? "dark" : "light") + "}\n  - straight: 2.0\n";
   return sim::Track::from_yaml(yaml, "marker-course");
 }
@@ -111,7 +111,7 @@ TEST_F(MarkerOnRenderedFrames, EveryMarkerInViewIsFoundWithItsDirection) {
     for (const MarkerDirection dir :
          {MarkerDirection::kForward, MarkerDirection::kLeft, MarkerDirection::kRight}) {
       const sim::Track track = course(dir, dark);
-      const std::string kind = std::string(dark ? "dark " : "light ") + sim::to_string(dir);
+      const std::string kind = std::string(dark ? "dark " : "light ") + vision::to_string(dir);
       for (const std::uint64_t seed : seeds) {
         sim::RenderOptions options;
         options.light_seed = seed;

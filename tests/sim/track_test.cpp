@@ -14,7 +14,7 @@
 namespace {
 
 using namespace stride::sim;
-using math::kPiDouble;
+using stride::math::kPiDouble;
 
 TEST(Track, CircleIsThePapersSixPointTwoMetres) {
   const Track t = Track::builtin("circle");
