@@ -19,7 +19,7 @@ T number(const YAML::Node& section, const char* key, const std::string& where, T
   }
   if (value < static_cast<long long>(low) || value > static_cast<long long>(high)) {
     throw Error(where + ": '" + key + "' = " + std::to_string(value) + " is outside [" +
-                     std::to_string(low) + ", " + std::to_string(high) + "]");
+                std::to_string(low) + ", " + std::to_string(high) + "]");
   }
   return static_cast<T>(value);
 }
@@ -65,8 +65,7 @@ C3024Settings load_c3024_settings(const std::string& path, const std::string& li
       c.kind == hal::c3024::LinkKind::kStreaming ? "streaming" : "motion_code";
   const YAML::Node section = root[section_name];
   const std::string where = path + ": " + section_name;
-  if (!section || !section.IsMap())
-    throw Error(path + ": missing section '" + section_name + "'");
+  if (!section || !section.IsMap()) throw Error(path + ": missing section '" + section_name + "'");
   c.baud = number<std::uint32_t>(section, "baud", where, 1200, 1000000);
   c.reply_timeout_ms = number<std::uint32_t>(section, "reply_timeout_ms", where, 1, 10000);
   c.write_timeout_ms = number<std::uint32_t>(section, "write_timeout_ms", where, 1, 10000);
@@ -78,7 +77,7 @@ C3024Settings load_c3024_settings(const std::string& path, const std::string& li
   }
   if (!hal::c3024::valid(c)) {
     throw Error(where + ": baud " + std::to_string(c.baud) +
-                     " is not a standard rate (1200 ... 1000000)");
+                " is not a standard rate (1200 ... 1000000)");
   }
   return settings;
 }

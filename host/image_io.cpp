@@ -65,9 +65,9 @@ std::vector<std::uint8_t> load_yuyv(const std::string& path, cv::Size size) {
   const std::size_t want =
       static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height) * 2u;
   if (data.size() != want) {
-    throw Error(path + ": YUYV " + std::to_string(size.width) + "x" +
-                     std::to_string(size.height) + " needs " + std::to_string(want) +
-                     " bytes, file has " + std::to_string(data.size()));
+    throw Error(path + ": YUYV " + std::to_string(size.width) + "x" + std::to_string(size.height) +
+                " needs " + std::to_string(want) + " bytes, file has " +
+                std::to_string(data.size()));
   }
   return {data.begin(), data.end()};
 }

@@ -238,7 +238,7 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     const gait::Motion& motion = library.motions[i];
     if (!ok(gait::validate(motion))) {
       throw Error("motion library: motions[" + std::to_string(i) + "] ('" +
-                       std::string(motion.name.data()) + "') is invalid");
+                  std::string(motion.name.data()) + "') is invalid");
     }
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << motion.name.data();

@@ -14,7 +14,8 @@ namespace {
 
 using Eigen::Vector3d;
 
-// Expected joint axes (docs/method.md §10), by leg joint position: yaw z, roll x, pitch y x3, roll x.
+// Expected joint axes by leg joint position (docs/method.md §10): yaw z, roll x, pitch y x3,
+// roll x.
 const Vector3d kLegAxes[6] = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::UnitY(),
                               Vector3d::UnitY(), Vector3d::UnitY(), Vector3d::UnitX()};
 

@@ -9,7 +9,7 @@ namespace stride::host {
 Telemetry::Telemetry(const std::string& url) : lcm_(url) {
   if (!lcm_.good()) {
     throw Error("telemetry: LCM cannot start with URL '" +
-                     (url.empty() ? std::string("(LCM_DEFAULT_URL or default)") : url) + "'");
+                (url.empty() ? std::string("(LCM_DEFAULT_URL or default)") : url) + "'");
   }
 }
 

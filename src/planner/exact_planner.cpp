@@ -1,4 +1,5 @@
-// The exact planner of docs/method.md §8 (local_planner.h): depth-first branch and bound over sequences.
+// The exact planner of docs/method.md §8 (local_planner.h): depth-first branch and bound over
+// sequences.
 //
 // Phase 1 looks for the best reaching sequence. At a node (a prefix p with end pose P and energy
 // E_p that does not itself reach), any reaching extension p + q, q = (m_1 .. m_k), 1 <= k <= rem,

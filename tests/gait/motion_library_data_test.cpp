@@ -6,10 +6,10 @@
 #include <cmath>
 #include <memory>
 
-#include "stride/host/motion_library.h"
-#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
+#include "stride/host/motion_library.h"
+#include "stride/host/robot_model_urdf.h"
 
 namespace stride::host {
 namespace {

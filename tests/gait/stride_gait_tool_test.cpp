@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "stride/host/motion_library.h"
 #include "stride/gait/basic_motions.h"
+#include "stride/host/motion_library.h"
 
 namespace {
 

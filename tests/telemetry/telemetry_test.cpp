@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "allocation_guard.h"
-#include "stride/host/error.h"
 #include "stride/decision_t.hpp"
+#include "stride/host/error.h"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
 #include "stride/servo_cmd_t.hpp"

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "stride/host/color_config.h"
 #include "core_errors.h"
 #include "hsi_reference.h"
+#include "stride/host/color_config.h"
 #include "stride/vision/color_space.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/seed_fill.h"

@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "stride/host/cli.h"
-#include "stride/host/motion_library.h"
 #include "multibody.h"
-#include "stride/host/robot_model_urdf.h"
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
+#include "stride/host/cli.h"
+#include "stride/host/motion_library.h"
+#include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
 
 namespace {
@@ -111,9 +111,9 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
       for (std::size_t j = 0; j < kNumJoints; ++j) {
         const float q = motion.keyframes[k].angle_rad[j];
         if (!(q >= model.lower_rad[j] && q <= model.upper_rad[j])) {
-          throw host::Error(library_path + ": motion '" + name + "' keyframe " +
-                                 std::to_string(k) + ": " + kJointNames[j] + " = " +
-                                 std::to_string(q) + " rad is outside its limits");
+          throw host::Error(library_path + ": motion '" + name + "' keyframe " + std::to_string(k) +
+                            ": " + kJointNames[j] + " = " + std::to_string(q) +
+                            " rad is outside its limits");
         }
       }
     }
@@ -126,7 +126,7 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
     while (player.busy()) player.tick(q);
     if (player.speed_limited_ticks() > 0) {
       throw host::Error(library_path + ": motion '" + name + "' asks more than the servo " +
-                             "speed in " + std::to_string(player.speed_limited_ticks()) + " ticks");
+                        "speed in " + std::to_string(player.speed_limited_ticks()) + " ticks");
     }
     const Displacement& d = motion.displacement;
     motions.push_back({{"name", name},

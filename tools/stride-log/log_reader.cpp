@@ -6,14 +6,14 @@
 #include <functional>
 #include <map>
 
-#include "stride/host/error.h"
 #include "stride/decision_t.hpp"
+#include "stride/host/error.h"
+#include "stride/host/telemetry.h"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
 #include "stride/vision_t.hpp"
-#include "stride/host/telemetry.h"
 
 namespace stride::log {
 namespace {

@@ -8,8 +8,8 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
-#include "stride/host/cli.h"
 #include "log_reader.h"
+#include "stride/host/cli.h"
 
 namespace {
 
@@ -70,8 +70,8 @@ std::string to_csv(const std::string& channel, const std::vector<Event>& events)
   const auto columns = stride::log::columns_for(channel);
   if (columns.empty()) {
     throw Error("--channel: '" + channel +
-                     "' is not a stride channel (STRIDE_VISION, STRIDE_DECISION, STRIDE_PLAN, "
-                     "STRIDE_SERVO_CMD, STRIDE_IMU, STRIDE_TRUTH)");
+                "' is not a stride channel (STRIDE_VISION, STRIDE_DECISION, STRIDE_PLAN, "
+                "STRIDE_SERVO_CMD, STRIDE_IMU, STRIDE_TRUTH)");
   }
   std::ostringstream out;
   out.precision(9);
@@ -84,7 +84,7 @@ std::string to_csv(const std::string& channel, const std::vector<Event>& events)
     stride::log::Row row;
     if (!stride::log::decode_row(channel, e, row)) {
       throw Error("event " + std::to_string(e.event_number) + " on " + channel +
-                       " does not decode as its stride type");
+                  " does not decode as its stride type");
     }
     out << e.timestamp_us;
     for (double v : row.values) out << ',' << v;
@@ -179,8 +179,7 @@ void plot(const std::vector<Event>& events, const std::string& out_path) {
   }
   if (vision.points.empty() && decision.points.empty() && truth.points.empty() &&
       energy.points.empty()) {
-    throw Error(
-        "no STRIDE_VISION, STRIDE_DECISION, STRIDE_TRUTH or STRIDE_PLAN events to plot");
+    throw Error("no STRIDE_VISION, STRIDE_DECISION, STRIDE_TRUTH or STRIDE_PLAN events to plot");
   }
   cv::Mat image(620, 1000, CV_8UC3, cv::Scalar(255, 255, 255));
   draw_panel(image, {70, 30, 900, 250}, "line offset (m) vs log time", {vision, decision, truth},

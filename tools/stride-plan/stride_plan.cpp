@@ -104,8 +104,8 @@ void check_flags(const Options& o) {
 }
 
 // The planner's table of `library` (read from `path`): every motion needs a measured energy.
-std::vector<stride::planner::BasicMotion> planner_table(
-    const stride::gait::MotionLibrary& library, const std::string& path) {
+std::vector<stride::planner::BasicMotion> planner_table(const stride::gait::MotionLibrary& library,
+                                                        const std::string& path) {
   if (library.count == 0) throw Error(path + ": motions: the library has no motion");
   std::vector<stride::planner::BasicMotion> motions(library.count);
   for (std::size_t i = 0; i < library.count; ++i) {

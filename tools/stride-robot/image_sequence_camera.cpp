@@ -8,9 +8,9 @@
 #include <cctype>
 #include <cstring>
 
+#include "stride/config.h"
 #include "stride/host/error.h"
 #include "stride/host/file_io.h"
-#include "stride/config.h"
 #include "stride/vision/color_table.h"
 #if STRIDE_ROBOT_WITH_OPENCV
 #include "stride/host/image_io.h"
@@ -112,7 +112,7 @@ RgbImage parse_ppm(const std::string& bytes, const std::string& where) {
       static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3u;
   if (bytes.size() - pos < want) {
     throw Error(where + ": PPM truncated (" + std::to_string(bytes.size() - pos) + " of " +
-                     std::to_string(want) + " pixel bytes)");
+                std::to_string(want) + " pixel bytes)");
   }
   image.rgb.assign(bytes.begin() + static_cast<std::ptrdiff_t>(pos),
                    bytes.begin() + static_cast<std::ptrdiff_t>(pos + want));
@@ -160,8 +160,8 @@ RgbImage load_frame(const std::string& path) {
   return image;
 #else
   throw Error(path +
-                   ": this build reads PPM frames only (no OpenCV); convert them to binary "
-                   "PPM (P6), e.g. ffmpeg -i IN.png OUT.ppm");
+              ": this build reads PPM frames only (no OpenCV); convert them to binary "
+              "PPM (P6), e.g. ffmpeg -i IN.png OUT.ppm");
 #endif
 }
 
@@ -180,7 +180,7 @@ std::vector<std::string> list_frames(const std::string& source, const std::strin
     struct stat st {};
     if (::stat(source.c_str(), &st) == 0 && S_ISREG(st.st_mode)) return {source};  // one frame
     throw Error(flag + ": " + source +
-                     ": no such file or directory (give a frame, a directory or a glob)");
+                ": no such file or directory (give a frame, a directory or a glob)");
   }
   for (const std::string& p : glob_paths(source)) {
     if (!is_directory(p)) frames.push_back(p);
@@ -194,26 +194,24 @@ ImageSequenceCamera::ImageSequenceCamera(const std::string& source, bool loop,
     : loop_(loop) {
   const std::vector<std::string> paths = list_frames(source, flag);
   if (paths.size() > kMaxFrames) {
-    throw Error(flag + ": " + source + ": " + std::to_string(paths.size()) +
-                     " frames (at most " + std::to_string(kMaxFrames) + ")");
+    throw Error(flag + ": " + source + ": " + std::to_string(paths.size()) + " frames (at most " +
+                std::to_string(kMaxFrames) + ")");
   }
   for (const std::string& path : paths) {
     RgbImage image = load_frame(path);
     if (image.width > static_cast<int>(config::kMaxImageWidth) ||
         image.height > static_cast<int>(config::kMaxImageHeight)) {
-      throw Error(path + ": " + std::to_string(image.width) + "x" +
-                       std::to_string(image.height) + " is larger than the vision's " +
-                       std::to_string(config::kMaxImageWidth) + "x" +
-                       std::to_string(config::kMaxImageHeight));
+      throw Error(path + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                  " is larger than the vision's " + std::to_string(config::kMaxImageWidth) + "x" +
+                  std::to_string(config::kMaxImageHeight));
     }
     if (frames_.empty()) {
       width_ = image.width;
       height_ = image.height;
     } else if (image.width != width_ || image.height != height_) {
-      throw Error(path + ": " + std::to_string(image.width) + "x" +
-                       std::to_string(image.height) + ", but " + paths.front() + " is " +
-                       std::to_string(width_) + "x" + std::to_string(height_) +
-                       " (one size per sequence)");
+      throw Error(path + ": " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                  ", but " + paths.front() + " is " + std::to_string(width_) + "x" +
+                  std::to_string(height_) + " (one size per sequence)");
     }
     frames_.push_back(std::move(image));
   }

@@ -6,9 +6,9 @@
 #include "stride/host/error.h"
 #if STRIDE_ROBOT_WITH_LCM
 #include "stride/host/marathon_telemetry.h"
+#include "stride/host/telemetry.h"
 #include "stride/imu_t.hpp"
 #include "stride/servo_cmd_t.hpp"
-#include "stride/host/telemetry.h"
 #endif
 
 namespace stride::robot {
@@ -24,7 +24,8 @@ bool RobotTelemetry::enabled() { return true; }
 
 RobotTelemetry::RobotTelemetry(const std::string& url) : impl_(std::make_unique<Impl>(url)) {}
 
-void RobotTelemetry::look(std::int64_t utime, std::int32_t frame, const marathon::MarathonLoop& loop,
+void RobotTelemetry::look(std::int64_t utime, std::int32_t frame,
+                          const marathon::MarathonLoop& loop,
                           const marathon::MarathonLoopConfig& config,
                           const decision::PerceptionWork& work, const marathon::LoopTick& tick) {
   host::publish_look(impl_->lcm, utime, frame, loop, config, work, tick);
@@ -75,8 +76,7 @@ bool RobotTelemetry::enabled() { return false; }
 
 RobotTelemetry::RobotTelemetry(const std::string& url) {
   if (!url.empty()) {
-    throw host::Error(
-        "--lcm-url: this stride-robot was built without LCM (STRIDE_WITH_LCM=OFF)");
+    throw host::Error("--lcm-url: this stride-robot was built without LCM (STRIDE_WITH_LCM=OFF)");
   }
 }
 

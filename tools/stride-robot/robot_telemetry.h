@@ -10,10 +10,10 @@
 #include <string>
 
 #include "stride/hal/c3024/c3024_bus.h"
-#include "stride/marathon/marathon_loop.h"
 #include "stride/hal/servo_bus.h"
 #include "stride/hal/tilt_sensor.h"
 #include "stride/joints.h"
+#include "stride/marathon/marathon_loop.h"
 
 namespace stride::robot {
 

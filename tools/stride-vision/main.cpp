@@ -67,9 +67,8 @@ Frame load_frame(const std::string& path, const std::string& yuyv_size) {
   if (static_cast<std::size_t>(f.width) > stride::config::kMaxImageWidth ||
       static_cast<std::size_t>(f.height) > stride::config::kMaxImageHeight) {
     throw Error(path + ": " + std::to_string(f.width) + "x" + std::to_string(f.height) +
-                     " is larger than the vision's " +
-                     std::to_string(stride::config::kMaxImageWidth) + "x" +
-                     std::to_string(stride::config::kMaxImageHeight));
+                " is larger than the vision's " + std::to_string(stride::config::kMaxImageWidth) +
+                "x" + std::to_string(stride::config::kMaxImageHeight));
   }
   return f;
 }
@@ -118,8 +117,8 @@ sv::BlobList segment_frame(const sv::ColorTable& table, const stride::host::Colo
   const stride::Status status = sv::seed_fill(table, cfg.config, f.view, *work, *blobs);
   if (status == stride::Status::kCapacityExceeded) {
     throw Error(image_path + ": too many blobs or runs for the core's capacities (" +
-                     std::to_string(stride::config::kMaxBlobs) + " blobs, " +
-                     std::to_string(stride::config::kMaxRuns) + " runs)");
+                std::to_string(stride::config::kMaxBlobs) + " blobs, " +
+                std::to_string(stride::config::kMaxRuns) + " runs)");
   }
   if (!ok(status)) throw Error(image_path + ": the seed fill rejected the image");
   return *blobs;
@@ -366,8 +365,8 @@ Roi parse_roi(const std::string& text, const cv::Mat& image) {
   }
   if (r.x < 0 || r.y < 0 || r.w < 1 || r.h < 1 || r.x + r.w > image.cols ||
       r.y + r.h > image.rows) {
-    throw Error("--roi: " + text + " does not lie inside the " + std::to_string(image.cols) +
-                     "x" + std::to_string(image.rows) + " image");
+    throw Error("--roi: " + text + " does not lie inside the " + std::to_string(image.cols) + "x" +
+                std::to_string(image.rows) + " image");
   }
   return r;
 }

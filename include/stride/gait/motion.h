@@ -40,7 +40,7 @@ struct Motion {
   float duration_s = 0.0f;
   Displacement displacement = {};
   bool has_energy = false;  // false: energy not yet measured (written as `energy: null`)
-  float energy = 0.0f;      // E = P_av + D_av + P_L of docs/method.md §7; meaningful iff has_energy
+  float energy = 0.0f;  // E = P_av + D_av + P_L of docs/method.md §7; meaningful iff has_energy
   // What the motion really moves the robot, measured by `stride-sim motion --update` (the
   // gait slips and yaws: the nominal displacement is the pattern's). Meaningful iff
   // has_measured; the planner plans with it when set.

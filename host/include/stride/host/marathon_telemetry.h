@@ -6,8 +6,8 @@
 #include <cstdint>
 
 #include "stride/decision/line_perception.h"
-#include "stride/marathon/marathon_loop.h"
 #include "stride/host/telemetry.h"
+#include "stride/marathon/marathon_loop.h"
 
 namespace stride::host {
 

@@ -17,7 +17,7 @@ inline YAML::Node parse_yaml_text(const std::string& text, const std::string& wh
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(where + ": not valid YAML (line " + std::to_string(e.mark.line + 1) +
-                     "): " + e.msg);
+                "): " + e.msg);
   }
 }
 
