@@ -50,7 +50,7 @@ const std::map<std::string, TypeColumns>& table() {
          "line_runs_out_of_view", "line_end_m", "marker_direction", "marker_distance_m",
          "blob_count", "blob_used"},
         [](const Event& e, Row& r) {
-          vision_t m;
+          vision_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime),        double(m.frame_number),
                       m.process_time_ms,      double(m.line_found),
@@ -66,7 +66,7 @@ const std::map<std::string, TypeColumns>& table() {
        {{"utime", "cycle", "action", "mode", "line_offset_m", "curve_angle_rad",
          "correction_threshold_m", "warning", "off_track", "finished", "line_lost"},
         [](const Event& e, Row& r) {
-          decision_t m;
+          decision_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime),          double(m.cycle),    double(m.action),
                       double(m.mode),           m.line_offset_m,    m.curve_angle_rad,
@@ -80,7 +80,7 @@ const std::map<std::string, TypeColumns>& table() {
             Columns{"total_energy", "reaches_goal", "end_x_m", "end_y_m", "end_theta_rad",
                     "plan_time_ms"},
         [](const Event& e, Row& r) {
-          plan_t m;
+          plan_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime), double(m.cycle),  double(m.planner), m.goal_x_m,
                       m.goal_y_m,      m.goal_theta_rad, double(m.length)};
@@ -95,7 +95,7 @@ const std::map<std::string, TypeColumns>& table() {
                 "retries", "failures", "crc_errors", "resyncs"} +
             indexed("target_rad", 24) + indexed("measured_rad", 24) + indexed("responding", 24),
         [](const Event& e, Row& r) {
-          servo_cmd_t m;
+          servo_cmd_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime),      double(m.move_time_ms), double(m.motion_code),
                       double(m.link),       double(m.status),       double(m.requests),
@@ -109,7 +109,7 @@ const std::map<std::string, TypeColumns>& table() {
       {host::kChannelImu,
        {{"utime", "roll_rad", "pitch_rad"},
         [](const Event& e, Row& r) {
-          imu_t m;
+          imu_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime), m.roll_rad, m.pitch_rad};
           return true;
@@ -118,7 +118,7 @@ const std::map<std::string, TypeColumns>& table() {
        {{"utime", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "line_distance_m",
          "distance_along_m", "off_track", "fallen"},
         [](const Event& e, Row& r) {
-          truth_t m;
+          truth_t m{};
           if (!decode(e, m)) return false;
           r.values = {double(m.utime),
                       m.x_m,
