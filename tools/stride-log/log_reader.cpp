@@ -42,97 +42,117 @@ struct TypeColumns {
   std::function<bool(const Event&, Row&)> fill;
 };
 
+// STRIDE_VISION's columns, in its message's field order.
+TypeColumns vision_columns() {
+  return {
+      {"utime", "frame_number", "process_time_ms", "line_found", "line_offset_m", "line_angle_rad",
+       "curve_angle_rad", "finish_seen", "line_curvature_per_m", "line_runs_out_of_view",
+       "line_end_m", "marker_direction", "marker_distance_m", "blob_count", "blob_used"},
+      [](const Event& e, Row& r) {
+        vision_t m{};
+        if (!decode(e, m)) return false;
+        r.values = {double(m.utime),        double(m.frame_number),
+                    m.process_time_ms,      double(m.line_found),
+                    m.line_offset_m,        m.line_angle_rad,
+                    m.curve_angle_rad,      double(m.finish_seen),
+                    m.line_curvature_per_m, double(m.line_runs_out_of_view),
+                    m.line_end_m,           double(m.marker_direction),
+                    m.marker_distance_m,    double(m.blob_count),
+                    double(m.blob_used)};
+        return true;
+      }};
+}
+
+// STRIDE_DECISION's columns, in its message's field order.
+TypeColumns decision_columns() {
+  return {{"utime", "cycle", "action", "mode", "line_offset_m", "curve_angle_rad",
+           "correction_threshold_m", "warning", "off_track", "finished", "line_lost"},
+          [](const Event& e, Row& r) {
+            decision_t m{};
+            if (!decode(e, m)) return false;
+            r.values = {double(m.utime),          double(m.cycle),    double(m.action),
+                        double(m.mode),           m.line_offset_m,    m.curve_angle_rad,
+                        m.correction_threshold_m, double(m.warning),  double(m.off_track),
+                        double(m.finished),       double(m.line_lost)};
+            return true;
+          }};
+}
+
+// STRIDE_PLAN's columns, in its message's field order.
+TypeColumns plan_columns() {
+  return {Columns{"utime", "cycle", "planner", "goal_x_m", "goal_y_m", "goal_theta_rad", "length"} +
+              indexed("motion_id", 8) + indexed("motion_energy", 8) +
+              Columns{"total_energy", "reaches_goal", "end_x_m", "end_y_m", "end_theta_rad",
+                      "plan_time_ms"},
+          [](const Event& e, Row& r) {
+            plan_t m{};
+            if (!decode(e, m)) return false;
+            r.values = {double(m.utime), double(m.cycle),  double(m.planner), m.goal_x_m,
+                        m.goal_y_m,      m.goal_theta_rad, double(m.length)};
+            for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_id[n]);
+            for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_energy[n]);
+            r.values.insert(r.values.end(), {m.total_energy, double(m.reaches_goal), m.end_x_m,
+                                             m.end_y_m, m.end_theta_rad, m.plan_time_ms});
+            return true;
+          }};
+}
+
+// STRIDE_SERVO_CMD's columns, in its message's field order.
+TypeColumns servo_cmd_columns() {
+  return {Columns{"utime", "move_time_ms", "motion_code", "link", "status", "requests", "timeouts",
+                  "retries", "failures", "crc_errors", "resyncs"} +
+              indexed("target_rad", 24) + indexed("measured_rad", 24) + indexed("responding", 24),
+          [](const Event& e, Row& r) {
+            servo_cmd_t m{};
+            if (!decode(e, m)) return false;
+            r.values = {double(m.utime),      double(m.move_time_ms), double(m.motion_code),
+                        double(m.link),       double(m.status),       double(m.requests),
+                        double(m.timeouts),   double(m.retries),      double(m.failures),
+                        double(m.crc_errors), double(m.resyncs)};
+            for (float v : m.target_rad) r.values.push_back(v);
+            for (float v : m.measured_rad) r.values.push_back(v);
+            for (bool v : m.responding) r.values.push_back(v ? 1 : 0);
+            return true;
+          }};
+}
+
+// STRIDE_IMU's columns, in its message's field order.
+TypeColumns imu_columns() {
+  return {{"utime", "roll_rad", "pitch_rad"}, [](const Event& e, Row& r) {
+            imu_t m{};
+            if (!decode(e, m)) return false;
+            r.values = {double(m.utime), m.roll_rad, m.pitch_rad};
+            return true;
+          }};
+}
+
+// STRIDE_TRUTH's columns, in its message's field order.
+TypeColumns truth_columns() {
+  return {{"utime", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "line_distance_m",
+           "distance_along_m", "off_track", "fallen"},
+          [](const Event& e, Row& r) {
+            truth_t m{};
+            if (!decode(e, m)) return false;
+            r.values = {double(m.utime),
+                        m.x_m,
+                        m.y_m,
+                        m.z_m,
+                        m.roll_rad,
+                        m.pitch_rad,
+                        m.yaw_rad,
+                        m.line_distance_m,
+                        m.distance_along_m,
+                        double(m.off_track),
+                        double(m.fallen)};
+            return true;
+          }};
+}
+
 const std::map<std::string, TypeColumns>& table() {
   static const std::map<std::string, TypeColumns> kTable = {
-      {host::kChannelVision,
-       {{"utime", "frame_number", "process_time_ms", "line_found", "line_offset_m",
-         "line_angle_rad", "curve_angle_rad", "finish_seen", "line_curvature_per_m",
-         "line_runs_out_of_view", "line_end_m", "marker_direction", "marker_distance_m",
-         "blob_count", "blob_used"},
-        [](const Event& e, Row& r) {
-          vision_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime),        double(m.frame_number),
-                      m.process_time_ms,      double(m.line_found),
-                      m.line_offset_m,        m.line_angle_rad,
-                      m.curve_angle_rad,      double(m.finish_seen),
-                      m.line_curvature_per_m, double(m.line_runs_out_of_view),
-                      m.line_end_m,           double(m.marker_direction),
-                      m.marker_distance_m,    double(m.blob_count),
-                      double(m.blob_used)};
-          return true;
-        }}},
-      {host::kChannelDecision,
-       {{"utime", "cycle", "action", "mode", "line_offset_m", "curve_angle_rad",
-         "correction_threshold_m", "warning", "off_track", "finished", "line_lost"},
-        [](const Event& e, Row& r) {
-          decision_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime),          double(m.cycle),    double(m.action),
-                      double(m.mode),           m.line_offset_m,    m.curve_angle_rad,
-                      m.correction_threshold_m, double(m.warning),  double(m.off_track),
-                      double(m.finished),       double(m.line_lost)};
-          return true;
-        }}},
-      {host::kChannelPlan,
-       {Columns{"utime", "cycle", "planner", "goal_x_m", "goal_y_m", "goal_theta_rad", "length"} +
-            indexed("motion_id", 8) + indexed("motion_energy", 8) +
-            Columns{"total_energy", "reaches_goal", "end_x_m", "end_y_m", "end_theta_rad",
-                    "plan_time_ms"},
-        [](const Event& e, Row& r) {
-          plan_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime), double(m.cycle),  double(m.planner), m.goal_x_m,
-                      m.goal_y_m,      m.goal_theta_rad, double(m.length)};
-          for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_id[n]);
-          for (int n = 0; n < 8; ++n) r.values.push_back(m.motion_energy[n]);
-          r.values.insert(r.values.end(), {m.total_energy, double(m.reaches_goal), m.end_x_m,
-                                           m.end_y_m, m.end_theta_rad, m.plan_time_ms});
-          return true;
-        }}},
-      {host::kChannelServoCmd,
-       {Columns{"utime", "move_time_ms", "motion_code", "link", "status", "requests", "timeouts",
-                "retries", "failures", "crc_errors", "resyncs"} +
-            indexed("target_rad", 24) + indexed("measured_rad", 24) + indexed("responding", 24),
-        [](const Event& e, Row& r) {
-          servo_cmd_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime),      double(m.move_time_ms), double(m.motion_code),
-                      double(m.link),       double(m.status),       double(m.requests),
-                      double(m.timeouts),   double(m.retries),      double(m.failures),
-                      double(m.crc_errors), double(m.resyncs)};
-          for (float v : m.target_rad) r.values.push_back(v);
-          for (float v : m.measured_rad) r.values.push_back(v);
-          for (bool v : m.responding) r.values.push_back(v ? 1 : 0);
-          return true;
-        }}},
-      {host::kChannelImu,
-       {{"utime", "roll_rad", "pitch_rad"},
-        [](const Event& e, Row& r) {
-          imu_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime), m.roll_rad, m.pitch_rad};
-          return true;
-        }}},
-      {host::kChannelTruth,
-       {{"utime", "x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad", "line_distance_m",
-         "distance_along_m", "off_track", "fallen"},
-        [](const Event& e, Row& r) {
-          truth_t m{};
-          if (!decode(e, m)) return false;
-          r.values = {double(m.utime),
-                      m.x_m,
-                      m.y_m,
-                      m.z_m,
-                      m.roll_rad,
-                      m.pitch_rad,
-                      m.yaw_rad,
-                      m.line_distance_m,
-                      m.distance_along_m,
-                      double(m.off_track),
-                      double(m.fallen)};
-          return true;
-        }}},
+      {host::kChannelVision, vision_columns()}, {host::kChannelDecision, decision_columns()},
+      {host::kChannelPlan, plan_columns()},     {host::kChannelServoCmd, servo_cmd_columns()},
+      {host::kChannelImu, imu_columns()},       {host::kChannelTruth, truth_columns()},
   };
   return kTable;
 }
