@@ -35,3 +35,5 @@ endif()
 if(host_with_opencv)
   target_link_libraries(stride_host PUBLIC stride_opencv)
 endif()
+# The tools' --version (cli.cpp).
+target_compile_definitions(stride_host PRIVATE STRIDE_VERSION="${PROJECT_VERSION}")

@@ -8,9 +8,11 @@ namespace stride::host {
 
 int run_tool(CLI::App& app, int argc, char** argv) {
   const std::string name = app.get_name();
+  // Every tool answers --version with its name and the project's version.
+  app.set_version_flag("--version", name + " " + STRIDE_VERSION);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::Success& e) {  // --help
+  } catch (const CLI::Success& e) {  // --help, --version
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // CLI11 would print the whole usage; a script wants one line naming the flag.

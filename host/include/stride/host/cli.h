@@ -13,7 +13,8 @@ namespace stride::host {
 
 /// Parses argv into `app` and runs the selected callbacks. Returns the process exit code: 0 on
 /// success, 1 for bad input (a host::Error or any other exception; one line "TOOL: message" on
-/// stderr), 2 for usage errors (a flag CLI11 refuses).
+/// stderr), 2 for usage errors (a flag CLI11 refuses). Every tool gets `--version`: it prints
+/// "TOOL VERSION" (the project's version) and exits 0.
 int run_tool(CLI::App& app, int argc, char** argv);
 
 /// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
