@@ -20,6 +20,7 @@ option(STRIDE_BUILD_TESTS "Build the test suite" ON)
 option(STRIDE_BUILD_BENCH "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(StrideFlags)
 include(StrideSubdirs)
 
@@ -35,6 +36,8 @@ else()
   # Cross trees: stride-robot too when STRIDE_BUILD_ROBOT=ON (make cross; docs/robot.md).
   include(StrideRobotCross)
 endif()
+# cmake --install: the libraries, headers, tools and data, and the CMake and pkg-config packages.
+include(StrideInstall)
 if(STRIDE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,6 +1,6 @@
 # The two commands of the README, and the developer's others. Each installs what is missing
 # (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
-.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf clean
+.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf install clean
 
 JOBS ?= $(shell nproc)
 ARMEL_SIZE = arm-linux-gnueabi-size
@@ -53,6 +53,13 @@ cross: cross-deps
 	  arm-linux-gnueabi-size -t build/$$a/src/libstride_core.a | tail -n 1; \
 	  ls -l build/$$a/bin/stride-robot | awk '{print $$5, $$9}'; \
 	  file -b build/$$a/bin/stride-robot; done
+
+# make install [PREFIX=DIR]: the host build's libraries, headers, tools, data and the CMake and
+# pkg-config packages under PREFIX (docs/install.md).
+PREFIX ?= /usr/local
+
+install: host
+	@cmake --install build --prefix $(PREFIX)
 
 bench: host
 	@bash scripts/run-bench.sh

@@ -25,10 +25,11 @@ if(host_with_opencv)
 endif()
 
 add_library(stride_host STATIC ${host_sources})
-target_include_directories(stride_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(stride_host PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_host PUBLIC stride_core yaml-cpp nlohmann_json::nlohmann_json
                                          CLI11::CLI11 PkgConfig::URDFDOM
-                                  PRIVATE stride_warnings)
+                                  PRIVATE $<BUILD_INTERFACE:stride_warnings>)
 if(host_with_lcm)
   target_link_libraries(stride_host PUBLIC stride_lcm_types)
 endif()
@@ -37,3 +38,11 @@ if(host_with_opencv)
 endif()
 # The tools' --version (cli.cpp).
 target_compile_definitions(stride_host PRIVATE STRIDE_VERSION="${PROJECT_VERSION}")
+
+# Installed as stride::host in host trees (cmake/StrideInstall.cmake exports it); the cross trees
+# install the core only.
+if(NOT STRIDE_CORE_ONLY)
+  set_target_properties(stride_host PROPERTIES EXPORT_NAME host)
+  install(TARGETS stride_host EXPORT strideHostTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY include/stride/host DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stride)
+endif()

@@ -19,7 +19,9 @@ add_custom_command(
 add_custom_target(stride_lcm_gen DEPENDS ${stride_lcm_headers})
 
 add_library(stride_lcm_types INTERFACE)
-target_include_directories(stride_lcm_types SYSTEM INTERFACE ${stride_lcm_gen_dir})
+target_include_directories(stride_lcm_types SYSTEM INTERFACE $<BUILD_INTERFACE:${stride_lcm_gen_dir}>)
+# Installed, beside the other headers (an imported target's headers count as SYSTEM anyway).
+target_include_directories(stride_lcm_types INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_lcm_types INTERFACE PkgConfig::LCM)
 # LCM 1.3.1's lcm_coretypes.h decodes float/double arrays through an int32_t*/int64_t* cast: at
 # -O2 GCC 12's strict aliasing makes every decoded float 0 (checked: plan_t.total_energy = 12.5
@@ -27,6 +29,15 @@ target_link_libraries(stride_lcm_types INTERFACE PkgConfig::LCM)
 # generated types compiles without strict aliasing.
 target_compile_options(stride_lcm_types INTERFACE -fno-strict-aliasing)
 add_dependencies(stride_lcm_types stride_lcm_gen)
+
+# Host trees install the generated headers (as stride/<type>.hpp, where lcm-gen puts them, for
+# stride::host) and the definitions (share/stride/lcm, for lcm-gen in other languages).
+if(NOT STRIDE_CORE_ONLY)
+  set_target_properties(stride_lcm_types PROPERTIES EXPORT_NAME lcm_types)
+  install(TARGETS stride_lcm_types EXPORT strideHostTargets)
+  install(FILES ${stride_lcm_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/stride)
+  install(FILES ${stride_lcm_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/stride/lcm)
+endif()
 
 find_program(STRIDE_JAVAC javac)
 find_program(STRIDE_JAR jar)

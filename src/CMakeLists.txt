@@ -4,7 +4,8 @@
 
 # Headers and flags every core part compiles with.
 add_library(stride_core_interface INTERFACE)
-target_include_directories(stride_core_interface INTERFACE ${PROJECT_SOURCE_DIR}/include)
+target_include_directories(stride_core_interface INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_core_interface INTERFACE stride_eigen)
 target_compile_features(stride_core_interface INTERFACE cxx_std_17)
 
@@ -43,3 +44,10 @@ endforeach()
 add_library(stride_core STATIC ${core_objects})
 target_link_libraries(stride_core PUBLIC stride_core_interface)
 set_target_properties(stride_core PROPERTIES LINKER_LANGUAGE CXX)
+
+# Installed as stride::core (cmake/StrideInstall.cmake exports it): the archive and the headers.
+set_target_properties(stride_core PROPERTIES EXPORT_NAME core)
+set_target_properties(stride_core_interface PROPERTIES EXPORT_NAME core_interface)
+install(TARGETS stride_core stride_core_interface EXPORT strideCoreTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/stride DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
