@@ -1,10 +1,13 @@
 # The install and the packages (cmake/StrideInstall.cmake, docs/install.md), used from outside
-# the tree: install_consumer installs this build into build/tests/install/... and builds and runs
-# tests/install/consumer against it (in cross trees: configures and builds its core part with the
-# toolchain). Both need the whole tree built, as `make test` has it (ctest after the build).
+# the tree: install_consumer installs this build under build/.../tests/install/ and builds and
+# runs tests/install/consumer against it (cross trees: its core part, with the toolchain, under
+# the emulator). The tests need the whole tree built, as `make test` has it (ctest after the
+# build).
 set(work_dir ${CMAKE_CURRENT_BINARY_DIR}/install_consumer)
 if(CMAKE_CROSSCOMPILING)
-  set(check_args -DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE})
+  # The emulator (qemu-arm and its arguments) joined with commas, to reach the script whole.
+  list(JOIN CMAKE_CROSSCOMPILING_EMULATOR "," emulator)
+  set(check_args -DTOOLCHAIN_FILE=${CMAKE_TOOLCHAIN_FILE} -DEMULATOR=${emulator})
 else()
   find_program(STRIDE_PKG_CONFIG pkg-config REQUIRED)
   set(check_args -DPKG_CONFIG=${STRIDE_PKG_CONFIG})

@@ -4,7 +4,8 @@
 #   WORK_DIR                scratch directory (emptied first): WORK_DIR/prefix is the install
 #   GENERATOR, CXX          the generator and C++ compiler of the build tree
 #   CORE_ONLY               the tree holds the core alone (STRIDE_CORE_ONLY): the consumer's core part
-#   TOOLCHAIN_FILE          cross trees: configure and build the consumer with it, run nothing
+#   TOOLCHAIN_FILE          cross trees: configure and build the consumer with it, and
+#   EMULATOR                run its core program under this (commas between the arguments)
 #   PKG_CONFIG              other trees: pkg-config, to compile the core program from stride.pc
 # Other trees build and run the consumer (stride::core, and stride::host on the colours of the
 # installed share/stride/data) and compile the core program from `pkg-config --cflags --libs`.
@@ -51,12 +52,12 @@ endif()
 run(${CMAKE_COMMAND} -S ${consumer_src} -B ${WORK_DIR}/consumer -G ${GENERATOR}
     -DCMAKE_BUILD_TYPE=Release ${consumer_args})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/consumer)
+string(REPLACE "," ";" EMULATOR "${EMULATOR}")
+run(${EMULATOR} ${WORK_DIR}/consumer/core_consumer)
+message(STATUS "${run_output}")
 if(TOOLCHAIN_FILE)
-  message(STATUS "cross consumer configured and built against ${prefix}")
   return()
 endif()
-run(${WORK_DIR}/consumer/core_consumer)
-message(STATUS "${run_output}")
 if(NOT CORE_ONLY)
   run(${WORK_DIR}/consumer/host_consumer ${prefix}/share/stride/data/colors/marathon.yaml)
   message(STATUS "${run_output}")
