@@ -21,7 +21,8 @@ target_compile_definitions(stride_core_flags INTERFACE EIGEN_NO_MALLOC EIGEN_NO_
 find_path(STRIDE_EIGEN_INCLUDE_DIR Eigen/Core
   PATHS /usr/include/eigen3 NO_CMAKE_FIND_ROOT_PATH REQUIRED)
 add_library(stride_eigen INTERFACE)
-target_include_directories(stride_eigen SYSTEM INTERFACE $<BUILD_INTERFACE:${STRIDE_EIGEN_INCLUDE_DIR}>)
+target_include_directories(stride_eigen SYSTEM INTERFACE
+  $<BUILD_INTERFACE:${STRIDE_EIGEN_INCLUDE_DIR}>)
 # Installed as stride::eigen; strideConfig.cmake finds the headers on the consumer's machine.
 set_target_properties(stride_eigen PROPERTIES EXPORT_NAME eigen)
 install(TARGETS stride_eigen EXPORT strideCoreTargets)

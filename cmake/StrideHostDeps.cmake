@@ -11,7 +11,8 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 
 # OpenCV as a SYSTEM dependency, so its headers do not trip our warnings.
 add_library(stride_opencv INTERFACE)
-target_include_directories(stride_opencv SYSTEM INTERFACE "$<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>")
+target_include_directories(stride_opencv SYSTEM INTERFACE
+  "$<BUILD_INTERFACE:${OpenCV_INCLUDE_DIRS}>")
 target_link_libraries(stride_opencv INTERFACE ${OpenCV_LIBS})
 # Installed as stride::opencv: OpenCV's own imported targets carry its headers there.
 set_target_properties(stride_opencv PROPERTIES EXPORT_NAME opencv)

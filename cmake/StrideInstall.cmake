@@ -41,7 +41,8 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/strideConfig.cmake.in
   ${PROJECT_BINARY_DIR}/strideConfig.cmake INSTALL_DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
   COMPATIBILITY SameMajorVersion)
-install(FILES ${PROJECT_BINARY_DIR}/strideConfig.cmake ${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
+install(FILES ${PROJECT_BINARY_DIR}/strideConfig.cmake
+              ${PROJECT_BINARY_DIR}/strideConfigVersion.cmake
         DESTINATION ${STRIDE_INSTALL_CMAKEDIR})
 
 # The .pc files name their prefix relative to their own directory, so any --prefix works.

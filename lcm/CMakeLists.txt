@@ -19,9 +19,11 @@ add_custom_command(
 add_custom_target(stride_lcm_gen DEPENDS ${stride_lcm_headers})
 
 add_library(stride_lcm_types INTERFACE)
-target_include_directories(stride_lcm_types SYSTEM INTERFACE $<BUILD_INTERFACE:${stride_lcm_gen_dir}>)
+target_include_directories(stride_lcm_types SYSTEM INTERFACE
+  $<BUILD_INTERFACE:${stride_lcm_gen_dir}>)
 # Installed, beside the other headers (an imported target's headers count as SYSTEM anyway).
-target_include_directories(stride_lcm_types INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(stride_lcm_types INTERFACE
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(stride_lcm_types INTERFACE PkgConfig::LCM)
 # LCM 1.3.1's lcm_coretypes.h decodes float/double arrays through an int32_t*/int64_t* cast: at
 # -O2 GCC 12's strict aliasing makes every decoded float 0 (checked: plan_t.total_energy = 12.5

@@ -3,7 +3,7 @@
 #   BUILD_DIR, SOURCE_DIR   the Stride build and source trees
 #   WORK_DIR                scratch directory (emptied first): WORK_DIR/prefix is the install
 #   GENERATOR, CXX          the generator and C++ compiler of the build tree
-#   CORE_ONLY               the tree holds the core alone (STRIDE_CORE_ONLY): the consumer's core part
+#   CORE_ONLY               the tree holds the core alone (STRIDE_CORE_ONLY): use only that
 #   TOOLCHAIN_FILE          cross trees: configure and build the consumer with it, and
 #   EMULATOR                run its core program under this (commas between the arguments)
 #   PKG_CONFIG              other trees: pkg-config, to compile the core program from stride.pc
