@@ -429,7 +429,7 @@ void add_motion(CLI::App& app, int& result) {
       ->add_option("--rest", args->rest_s,
                    "Stand this long after each repetition, measured with it, s (default 0; the "
                    "marathon stands 0.3)")
-      ->check(CLI::Range(0.0, 5.0));
+      ->check(stride::host::FiniteRange(0.0, 5.0));
   motion->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
   motion->add_option("--library", args->library, "Motion library (default data/motions/hit2.yaml)");
   motion->add_flag("--update", args->update,
@@ -484,24 +484,24 @@ struct MarathonTuningFlags {
                .add_option("--tilt-gain", tilt_gain,
                            "On-line tilt correction gain (default: the params' "
                            "loop.tilt_gain_pitch/_roll, 0: off)")
-               ->check(CLI::Range(0.0, 2.0));
+               ->check(stride::host::FiniteRange(0.0, 2.0));
     marathon.add_option("--command-period", run.command_period_s,
                         "Servo controller command period, s (default 0.02)");
     look_ahead = marathon
                      .add_option("--look-ahead", look_ahead_s,
                                  "Look and decide this long before a motion ends, s (default: "
                                  "the params' loop.look_ahead_s, 0: after it)")
-                     ->check(CLI::Range(0.0, 2.0));
+                     ->check(stride::host::FiniteRange(0.0, 2.0));
     settle = marathon
                  .add_option("--settle", settle_s,
                              "Stand this long before looking when idle, s (default: the "
                              "params' loop.settle_s, 0.3)")
-                 ->check(CLI::Range(0.0, 2.0));
+                 ->check(stride::host::FiniteRange(0.0, 2.0));
     watch_period = marathon
                        .add_option("--watch-period", watch_period_s,
                                    "Look for gap markers this often while walking, s (default: "
                                    "the params' loop.watch_period_s, 0.25; 0: never)")
-                       ->check(CLI::Range(0.0, 5.0));
+                       ->check(stride::host::FiniteRange(0.0, 5.0));
   }
 
   void apply(MarathonOptions& run) const {

@@ -90,10 +90,13 @@ TEST(StrideGaitTool, BadInputIsOneLineAndLeavesTheOldFile) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err.rfind("stride-gait: motion '", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
-  r = run("generate --robot " + kRobot + " --out " + out + " --step-length 5");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--step-length"), std::string::npos) << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+  // Out of range, NaN or infinite: the flag is named, nothing written.
+  for (const char* value : {"5", "nan", "-inf"}) {
+    r = run("generate --robot " + kRobot + " --out " + out + " --step-length " + value);
+    EXPECT_EQ(r.exit_code, 2) << value;
+    EXPECT_NE(r.err.find("--step-length"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
   EXPECT_EQ(slurp(out), "previous contents\n");
   std::remove(out.c_str());
   std::remove(bad.c_str());

@@ -113,6 +113,10 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
        "bad_params.yaml: decision.lookahead_m: 7 is out of range [0.05, 2]"},
       {"marathon --look-ahead 3 --max-seconds 1", "--look-ahead"},
       {"marathon --tilt-gain 5 --max-seconds 1", "--tilt-gain"},
+      // NaN and infinities fail every float flag's range (CLI11's own Range lets NaN through).
+      {"marathon --tilt-gain nan --max-seconds 1", "--tilt-gain"},
+      {"marathon --look-ahead inf --max-seconds 1", "--look-ahead"},
+      {"motion --name forward --rest nan", "--rest"},
   };
   for (const auto& [args, expect] : cases) {
     const Result r = run(args);

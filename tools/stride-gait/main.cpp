@@ -166,57 +166,58 @@ int main(int argc, char** argv) {
   gen->add_flag("--fixture", o.fixture, "use the built-in HIT-2 numbers instead of a URDF");
   gen->add_option("--out", o.out, "motion library to write");
   gen->add_option("--step-length", o.library.step_length_m, "forward/curve step length, m")
-      ->check(CLI::Range(0.001f, 0.12f));
+      ->check(stride::host::FiniteRange(0.001f, 0.12f));
   gen->add_option("--forward-steps", o.library.forward_steps, "steps of forward and curve motions")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->add_option("--long-steps", o.library.long_steps, "steps of forward_long and the long curves")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->add_option("--back-step", o.library.back_step_m, "backward step length, m")
-      ->check(CLI::Range(0.001f, 0.08f));
+      ->check(stride::host::FiniteRange(0.001f, 0.08f));
   gen->add_option("--side-step", o.library.side_step_m, "left/right step, m")
-      ->check(CLI::Range(0.001f, 0.06f));
+      ->check(stride::host::FiniteRange(0.001f, 0.06f));
   gen->add_option("--turn-deg", o.turn_deg, "turn of turn_left/turn_right, deg")
-      ->check(CLI::Range(1.0f, 45.0f));
+      ->check(stride::host::FiniteRange(1.0f, 45.0f));
   gen->add_option("--curve-radius", o.library.curve_radius_m, "radius of the curve motions, m")
-      ->check(CLI::Range(0.3f, 10.0f));
+      ->check(stride::host::FiniteRange(0.3f, 10.0f));
   gen->add_option("--veer-radius", o.library.veer_radius_m,
                   "radius of veer_left_long / veer_right_long, m")
-      ->check(CLI::Range(1.0f, 50.0f));
-  gen->add_option("--step-time", o.gait.step_time_s, "one step, s")->check(CLI::Range(0.2f, 1.5f));
+      ->check(stride::host::FiniteRange(1.0f, 50.0f));
+  gen->add_option("--step-time", o.gait.step_time_s, "one step, s")
+      ->check(stride::host::FiniteRange(0.2f, 1.5f));
   gen->add_option("--double-support", o.gait.double_support_ratio, "double-support fraction")
-      ->check(CLI::Range(0.05f, 0.9f));
+      ->check(stride::host::FiniteRange(0.05f, 0.9f));
   gen->add_option("--step-height", o.gait.step_height_m, "swing-foot lift, m")
-      ->check(CLI::Range(0.0f, 0.06f));
+      ->check(stride::host::FiniteRange(0.0f, 0.06f));
   gen->add_option("--swing-lift", o.gait.swing_lift_fraction,
                   "fraction of single support at each end of a swing without travel")
-      ->check(CLI::Range(0.0f, 0.4f));
+      ->check(stride::host::FiniteRange(0.0f, 0.4f));
   gen->add_option("--start-time", o.gait.start_time_s, "first double support, s")
-      ->check(CLI::Range(0.05f, 2.0f));
+      ->check(stride::host::FiniteRange(0.05f, 2.0f));
   gen->add_option("--settle-time", o.gait.settle_time_s, "last double support, s")
-      ->check(CLI::Range(0.05f, 2.0f));
+      ->check(stride::host::FiniteRange(0.05f, 2.0f));
   gen->add_option("--foot-separation", o.gait.foot_separation_m, "feet centre to centre, m")
-      ->check(CLI::Range(0.06f, 0.12f));
+      ->check(stride::host::FiniteRange(0.06f, 0.12f));
   gen->add_option("--speed-margin", o.gait.speed_margin, "fraction of the servo speed allowed")
-      ->check(CLI::Range(0.1f, 1.0f));
+      ->check(stride::host::FiniteRange(0.1f, 1.0f));
   gen->add_option("--zmp-outward", o.gait.zmp_outward_m,
                   "ZMP reference moved outward under a stance foot, m")
-      ->check(CLI::Range(0.0f, 0.03f));
+      ->check(stride::host::FiniteRange(0.0f, 0.03f));
   gen->add_option("--step-double-support", o.library.step_double_support_ratio,
                   "double-support fraction of the two-step motions")
-      ->check(CLI::Range(0.05f, 0.9f));
+      ->check(stride::host::FiniteRange(0.05f, 0.9f));
   gen->add_option("--step-zmp-outward", o.library.step_zmp_outward_m,
                   "ZMP outward shift of the two-step motions, m")
-      ->check(CLI::Range(0.0f, 0.03f));
+      ->check(stride::host::FiniteRange(0.0f, 0.03f));
   gen->add_option("--zmp-weight", o.gait.zmp_weight, "ZMP preview weight q")
-      ->check(CLI::Range(1e-6f, 1e6f));
+      ->check(stride::host::FiniteRange(1e-6f, 1e6f));
   gen->add_option("--jerk-weight", o.gait.jerk_weight, "ZMP preview jerk weight r")
-      ->check(CLI::Range(1e-12f, 1.0f));
+      ->check(stride::host::FiniteRange(1e-12f, 1.0f));
   gen->add_option("--pelvis-height", o.gait.pelvis_height_m, "pelvis above the floor, m")
-      ->check(CLI::Range(0.15f, 0.265f));
+      ->check(stride::host::FiniteRange(0.15f, 0.265f));
   gen->add_option("--neck-pitch", o.gait.neck_pitch_rad, "camera tilt down, rad")
-      ->check(CLI::Range(-0.4f, 1.3f));
+      ->check(stride::host::FiniteRange(-0.4f, 1.3f));
   gen->add_option("--short-step", o.library.short_step_m, "step_forward length, m")
-      ->check(CLI::Range(0.001f, 0.08f));
+      ->check(stride::host::FiniteRange(0.001f, 0.08f));
   gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->callback([&]() { generate(o); });

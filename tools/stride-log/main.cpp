@@ -203,7 +203,7 @@ int main(int argc, char** argv) {
   summary
       ->add_option("--gap-factor", gap_factor,
                    "an interval longer than this many median intervals is a gap")
-      ->check(CLI::Range(1.0, 1000.0));
+      ->check(stride::host::FiniteRange(1.0, 1000.0));
   summary->callback([&] {
     stride::host::print_json(summarise(log_path, stride::log::read_log(log_path), gap_factor));
   });

@@ -33,13 +33,13 @@ int main(int argc, char** argv) {
   app.add_option("--record", o.record_dir,
                  "write each frame looked at to this directory as PPM (replay with --images)");
   app.add_option("--rate-hz", o.rate_hz, "control rate (default 50)")
-      ->check(CLI::Range(1.0, 200.0));
+      ->check(stride::host::FiniteRange(1.0, 200.0));
   app.add_option("--duration-s", o.duration_s, "stop after this long (0: until stopped)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(stride::host::FiniteRange(0.0, 1e6));
   app.add_option("--status-every", o.status_every, "READ_STATUS and tilt every N ticks (0: never)")
       ->check(CLI::Range(0, 1000));
   app.add_option("--stand-s", o.stand_s, "time to move to the start pose (default 1)")
-      ->check(CLI::Range(0.0, 60.0));
+      ->check(stride::host::FiniteRange(0.0, 60.0));
   bool no_planner = false, no_markers = false;
   app.add_flag("--no-planner", no_planner, "the intent's motion, without the local planner");
   app.add_flag("--no-markers", no_markers, "do not look for arrow markers");
@@ -48,15 +48,15 @@ int main(int argc, char** argv) {
   auto* tilt = app.add_option("--tilt-gain", tilt_gain,
                               "gain of the gait's tilt correction (default: the params' "
                               "loop.tilt_gain_*, 0: off)")
-                   ->check(CLI::Range(0.0, 2.0));
+                   ->check(stride::host::FiniteRange(0.0, 2.0));
   auto* look_ahead = app.add_option("--look-ahead", look_ahead_s,
                                     "look and decide this long before a motion ends, s "
                                     "(default: the params' loop.look_ahead_s, 0: after it)")
-                         ->check(CLI::Range(0.0, 2.0));
+                         ->check(stride::host::FiniteRange(0.0, 2.0));
   auto* settle = app.add_option("--settle", settle_s,
                                 "stand this long before looking when idle, s (default: the "
                                 "params' loop.settle_s, 0.3)")
-                     ->check(CLI::Range(0.0, 2.0));
+                     ->check(stride::host::FiniteRange(0.0, 2.0));
   app.add_flag("--keep-torque", o.keep_torque, "leave the servos powered at exit");
   app.callback([&] {
     if (no_planner) o.use_planner = false;

@@ -102,20 +102,20 @@ void add_options(CLI::App& app, EmuOptions& o) {
   app.add_flag("--no-pace", o.no_pace, "answer instantly instead of at the wire's speed");
   stride::emu::FaultConfig& faults = o.faults;
   app.add_option("--drop", faults.drop_rate, "probability a reply is lost")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--corrupt", faults.corrupt_rate, "probability a reply has a flipped bit")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--truncate", faults.truncate_rate, "probability a reply is cut short")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--garbage", faults.garbage_rate, "probability of junk bytes before a reply")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--delay-rate", faults.delay_rate, "probability a reply is held back")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--delay-ms", faults.delay_ms, "how long a delayed reply is held back")
       ->check(CLI::Range(0u, 10000u));
   app.add_option("--request-byte-loss", faults.request_byte_loss,
                  "probability a byte from the host is lost")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   app.add_option("--dead-servo", o.dead_servo, "joint name of a servo that stops answering");
   app.add_option("--seed", faults.seed, "seed of the fault generator");
   app.add_option("--link-path", o.link_path, "also make a symlink to the pty here");
@@ -123,7 +123,7 @@ void add_options(CLI::App& app, EmuOptions& o) {
                  "motion library (YAML): code k plays motions[k-1] (default: 3 demo motions)")
       ->check(CLI::ExistingFile);
   app.add_option("--duration-s", o.duration_s, "stop after this many seconds (0: run until killed)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(stride::host::FiniteRange(0.0, 1e6));
 }
 
 // The link kind and baud rate from the config, --link and --baud; the dead servo's index.

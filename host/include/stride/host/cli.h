@@ -5,7 +5,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "stride/host/error.h"
 
@@ -16,6 +19,29 @@ namespace stride::host {
 /// stderr), 2 for usage errors (a flag CLI11 refuses). Every tool gets `--version`: it prints
 /// "TOOL VERSION" (the project's version) and exits 0.
 int run_tool(CLI::App& app, int argc, char** argv);
+
+/// A closed range check for a floating-point flag that also refuses NaN and infinities: CLI11's
+/// Range lets NaN through, since every comparison with NaN is false. Same help text as Range.
+class FiniteRange : public CLI::Validator {
+ public:
+  template <typename T>
+  FiniteRange(T min, T max) {
+    static_assert(std::is_floating_point_v<T>, "FiniteRange is for floating-point flags");
+    std::ostringstream text;
+    text << CLI::detail::type_name<T>() << " in [" << min << " - " << max << "]";
+    description(text.str());
+    func_ = [min, max](std::string& input) {
+      T value{};
+      if (!CLI::detail::lexical_cast(input, value) || !std::isfinite(value) ||
+          !(value >= min && value <= max)) {
+        std::ostringstream why;
+        why << "Value " << input << " not in range " << min << " to " << max;
+        return why.str();
+      }
+      return std::string{};
+    };
+  }
+};
 
 /// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
 void print_json(const nlohmann::json& object);
