@@ -461,7 +461,8 @@ void add_render(CLI::App& app, int& result) {
   render->add_option("--width", args->width, "Image width (default 640)");
   render->add_option("--height", args->height, "Image height (default 480)");
   render->add_option("--distractors", args->distractors, "Distractor patches on the floor");
-  render->add_option("--neck-pitch-deg", args->neck_pitch_deg, "Head pitch down (default 35)");
+  render->add_option("--neck-pitch-deg", args->neck_pitch_deg, "Head pitch down (default 35)")
+      ->check(stride::host::FiniteRange(-90.0, 90.0));
   render->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
   render->add_flag("--strict", args->strict, "Treat a breach of the marathon laws as an error");
   render->callback([args, &result] {

@@ -1,3 +1,5 @@
 # Host loaders of the marathon's files (yaml-cpp: host only).
 stride_add_test(marathon_params_file_test SOURCES marathon_params_file_test.cpp LIBS stride_host
                 HOST_ONLY)
+# The host's atomic file write (temporary made by mkstemp, renamed into place).
+stride_add_test(file_write_test SOURCES file_write_test.cpp LIBS stride_host HOST_ONLY)

@@ -117,6 +117,8 @@ TEST(StrideSimCli, BadInputIsOneLineAndNonZero) {
       {"marathon --tilt-gain nan --max-seconds 1", "--tilt-gain"},
       {"marathon --look-ahead inf --max-seconds 1", "--look-ahead"},
       {"motion --name forward --rest nan", "--rest"},
+      {"render --track circle --pose 0,0,0 --neck-pitch-deg nan --out " + dir + "/x.png",
+       "--neck-pitch-deg"},
   };
   for (const auto& [args, expect] : cases) {
     const Result r = run(args);

@@ -176,9 +176,11 @@ TEST(StrideVision, CalibrateMakesAnEntryThatLoadsAndAPlot) {
   EXPECT_TRUE(stride::vision::box_inside(c.seed, c.grow));
   const cv::Mat plot = cv::imread(tmp("hist.png"));
   EXPECT_GT(plot.rows, 300);
-  expect_one_line_error(run("calibrate --image " + kImages +
-                            "fira-marathon_image560.png --roi 600,400,100,100 --name x"),
-                        "--roi");
+  for (const char* roi : {"600,400,100,100", "1,1,2147483647,1", "1,1,1,2147483647"}) {
+    expect_one_line_error(run("calibrate --image " + kImages + "fira-marathon_image560.png --roi " +
+                              roi + " --name x"),
+                          "--roi");
+  }
 }
 
 TEST(StrideVision, MarkerOnTheRealFrames) {

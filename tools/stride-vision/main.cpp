@@ -363,8 +363,9 @@ Roi parse_roi(const std::string& text, const cv::Mat& image) {
       !in.eof()) {
     throw Error("--roi: expected X,Y,W,H (pixels), got '" + text + "'");
   }
-  if (r.x < 0 || r.y < 0 || r.w < 1 || r.h < 1 || r.x + r.w > image.cols ||
-      r.y + r.h > image.rows) {
+  // Compared as w > cols - x, not x + w > cols: the sum of two large ints overflows.
+  if (r.x < 0 || r.y < 0 || r.w < 1 || r.h < 1 || r.x >= image.cols || r.y >= image.rows ||
+      r.w > image.cols - r.x || r.h > image.rows - r.y) {
     throw Error("--roi: " + text + " does not lie inside the " + std::to_string(image.cols) + "x" +
                 std::to_string(image.rows) + " image");
   }
