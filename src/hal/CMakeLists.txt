@@ -9,7 +9,8 @@ stride_add_core_part(hal
     c3024/link_config.cpp
     c3024/streaming_link.cpp
     c3024/motion_code_link.cpp
-    c3024/c3024_bus.cpp)
+    c3024/c3024_bus.cpp
+    gyro.cpp)
 
 # The Linux back-ends (termios, V4L2, CLOCK_MONOTONIC) are a sibling library, not part of
 # stride_core: the core stays free of OS calls, and these need libc only, so they build with the

@@ -5,6 +5,7 @@ stride_add_test(frame_test SOURCES frame_test.cpp LIBS stride_hal)
 stride_add_test(messages_test SOURCES messages_test.cpp LIBS stride_hal)
 stride_add_test(streaming_link_test SOURCES streaming_link_test.cpp LIBS stride_hal)
 stride_add_test(motion_code_link_test SOURCES motion_code_link_test.cpp LIBS stride_hal)
+stride_add_test(gyro_test SOURCES gyro_test.cpp LIBS stride_hal)
 
 # stride_hal_linux keeps the core's promises too: the same symbol gate on its archive.
 add_test(NAME hal_linux_symbols_no_heap_no_exceptions
@@ -14,6 +15,7 @@ set_tests_properties(hal_linux_symbols_no_heap_no_exceptions PROPERTIES LABELS "
 stride_add_test(v4l2_camera_test SOURCES v4l2_camera_test.cpp LIBS stride_hal_linux)
 stride_add_test(termios_serial_port_test SOURCES termios_serial_port_test.cpp
                 LIBS stride_hal_linux)
+stride_add_test(iio_gyro_test SOURCES iio_gyro_test.cpp LIBS stride_hal_linux)
 # The termios back-end and the C3024 links against the emulator on a real pty (host only).
 stride_add_test(c3024_pty_test SOURCES c3024_pty_test.cpp
                 LIBS stride_hal_linux stride_c3024_emulator stride_host HOST_ONLY TIMEOUT 60)
