@@ -45,9 +45,10 @@ Status validate(const ControllerConfig& config, const planner::MotionTable& tabl
 
 Status control_step(const ControllerConfig& config, const planner::MotionTable& table,
                     MarathonState& state, const LineCue& line, const MarkerCue& marker,
-                    const TiltCue& tilt, bool finish_crossed, ControllerStep& out) {
+                    const TiltCue& tilt, bool finish_crossed, ControllerStep& out,
+                    const HeadingCue& heading) {
   ControllerStep step;
-  step.decision = decide(config.decision, state, line, marker, tilt, finish_crossed);
+  step.decision = decide(config.decision, state, line, marker, tilt, finish_crossed, heading);
   step.motion = intent_motion(config, step.decision.intent);
   Status status = Status::kOk;
   if (config.plan.use_planner && step.decision.plan) {

@@ -16,6 +16,9 @@ constexpr float kMinArcBendRad = 1e-3f;
 // A lost line is searched for toward its side, then back past where the search began as far
 // the other way: three sweeps of search_cycles_max turns, then the search has run out.
 constexpr int kSearchSweeps = 3;
+// With a gyro the search ends when it has swept its angle; turns that do not turn (a robot
+// stuck on something) still end it after this many times the turns of the sweeps.
+constexpr int kSearchTurnSlack = 2;
 
 // The nominal turn of one turning motion, as far as the parameters tell.
 float turn_step_rad(const MotionSteps& steps) {
@@ -24,21 +27,27 @@ float turn_step_rad(const MotionSteps& steps) {
 }
 
 // Accounts for last cycle's motion: carries the course heading and the marker's distance
-// along with the robot.
-void dead_reckon(MarathonState& state) {
+// along with the robot. The turn is the gyro's where it measured both decisions, else the
+// motion's.
+void dead_reckon(MarathonState& state, const HeadingCue& heading) {
   Odometry& o = state.odometry;
   if (o.pending) {
+    const float turn = heading.valid && state.heading.valid
+                           ? math::wrap_angle(heading.heading_rad - state.heading.heading_rad)
+                           : o.dtheta_rad;
     // The course (a line n . p = offset in the robot frame, n = (-sin h, cos h)) seen from
     // where the motion took the robot: moved by (dx, dy), then turned.
     const float h = state.course_heading_rad;
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
-    state.course_heading_rad = math::wrap_angle(h - o.dtheta_rad);
+    state.course_heading_rad = math::wrap_angle(h - turn);
+    if (state.search_cycles > 0) state.search_turned_rad += turn;
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
     if (state.line_end_ahead_m < 0.0f) state.line_end_ahead = false;  // walked past it
     if (state.crossing) state.gap_walked_m += o.dx_m;
     o.pending = false;
   }
+  state.heading = heading;
 }
 
 // Past a gap's corner, a line far off the course's dead-reckoned direction is the one the robot
@@ -192,7 +201,7 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
   return d;
 }
 
-Decision without_line(const DecisionParams& params, MarathonState& state) {
+Decision without_line(const DecisionParams& params, MarathonState& state, bool by_heading) {
   if (state.marker != MarkerDirection::kNone && state.crossing &&
       (state.gap_cycles >= params.gap_cycles_max || state.gap_walked_m > params.gap_max_m)) {
     // Walked farther than a gap can be (the laws: 2 m) without the line: the crossing missed
@@ -253,17 +262,34 @@ Decision without_line(const DecisionParams& params, MarathonState& state) {
     d.intent = Intent::kForward;
     return d;
   }
-  if (state.search_cycles >= kSearchSweeps * params.steps.search_cycles_max) {
-    return stopped(Mode::kLost);
-  }
-  ++state.search_cycles;
   // Turn toward where the line was last seen (or where the marker pointed); not there, back
   // the other way as far past where the search began (a bend taken too far, or a line that
   // straightens past the view, leaves it on the other side).
-  bool left = state.last_offset_m >= 0.0f;
-  if (state.marker == MarkerDirection::kLeft) left = true;
-  if (state.marker == MarkerDirection::kRight) left = false;
-  if (state.search_cycles > params.steps.search_cycles_max) left = !left;
+  bool first_left = state.last_offset_m >= 0.0f;
+  if (state.marker == MarkerDirection::kLeft) first_left = true;
+  if (state.marker == MarkerDirection::kRight) first_left = false;
+  if (state.search_cycles == 0) {
+    state.search_turned_rad = 0.0f;
+    state.search_back = false;
+  }
+  const int sweep_cycles = kSearchSweeps * params.steps.search_cycles_max;
+  bool left = first_left;
+  if (by_heading) {
+    // Each sweep ends where the gyro says it has turned the search angle, to within half a
+    // turn motion (the nearest a turn can stop to it).
+    const float reach = params.search_angle_rad - 0.5f * turn_step_rad(params.steps);
+    const float toward = first_left ? state.search_turned_rad : -state.search_turned_rad;
+    if (toward >= reach) state.search_back = true;
+    if ((state.search_back && -toward >= reach) ||
+        state.search_cycles >= kSearchTurnSlack * sweep_cycles) {
+      return stopped(Mode::kLost);
+    }
+    if (state.search_back) left = !first_left;
+  } else {
+    if (state.search_cycles >= sweep_cycles) return stopped(Mode::kLost);
+    if (state.search_cycles >= params.steps.search_cycles_max) left = !first_left;
+  }
+  ++state.search_cycles;
   Decision d;
   d.mode = Mode::kSearch;
   d.intent = left ? Intent::kTurnLeft : Intent::kTurnRight;
@@ -286,7 +312,8 @@ Status validate(const DecisionParams& params) {
 }
 
 Decision decide(const DecisionParams& params, MarathonState& state, const LineCue& line,
-                const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed) {
+                const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed,
+                const HeadingCue& heading) {
   ++state.cycles;
   if (is_final(state.mode)) return stopped(state.mode);
   Decision d;
@@ -296,7 +323,7 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
              std::fabs(tilt.pitch_rad) > params.fall_tilt_rad) {
     d = stopped(Mode::kFallen);
   } else {
-    dead_reckon(state);
+    dead_reckon(state, heading);
     LineCue seen = line;
     seen.found = is_course_line(params, state, line);
     see_line(state, seen);
@@ -306,7 +333,7 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
       state.marker_ahead_m = marker.distance_m;
       state.gap_turns = 0;
     }
-    d = seen.found ? follow_line(params, state, seen) : without_line(params, state);
+    d = seen.found ? follow_line(params, state, seen) : without_line(params, state, heading.valid);
   }
   state.mode = d.mode;
   expect_motion(params.steps, state, d.intent);

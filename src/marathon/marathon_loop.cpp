@@ -23,7 +23,7 @@ bool to_vision_format(hal::PixelFormat format, vision::PixelFormat& out) {
 MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config,
                            hal::Camera& camera, hal::TiltSensor& tilt_sensor, hal::ServoBus& servos,
                            const hal::Clock& clock, hal::FrameBuffer frame,
-                           decision::PerceptionWork& work)
+                           decision::PerceptionWork& work, hal::Gyro* gyro)
     : model_(model),
       config_(config),
       camera_(camera),
@@ -32,13 +32,16 @@ MarathonLoop::MarathonLoop(const gait::RobotModel& model, const MarathonLoopConf
       clock_(clock),
       frame_(frame),
       work_(work),
+      gyro_(gyro),
+      heading_(config.heading),
       player_(model, config.player) {}
 
 Status MarathonLoop::validate() const {
   if (marathon::validate(config_.loop) != Status::kOk || frame_.data == nullptr) {
     return report_error(Status::kInvalidArgument, "marathon_loop.validate");
   }
-  if (!(config_.perception_delay_s >= 0.0f && config_.perception_delay_s <= 2.0f)) {
+  if (!(config_.perception_delay_s >= 0.0f && config_.perception_delay_s <= 2.0f) ||
+      hal::validate(config_.heading) != Status::kOk) {
     return report_error(Status::kInvalidArgument, "marathon_loop.validate");
   }
   if (decision::validate(config_.controller, config_.table) != Status::kOk ||
@@ -65,6 +68,30 @@ void MarathonLoop::reset(const JointArray<float>& pose_rad) {
   watched_marker_ = decision::MarkerCue{};
   watched_during_ = kNotLooked;
   in_flight_ = false;
+  heading_.reset();
+  heading_now_ = decision::HeadingCue{};
+  stood_since_s_ = -1.0f;
+}
+
+void MarathonLoop::read_gyro(float time_s, LoopTick& out) {
+  if (gyro_ == nullptr) return;
+  if (player_.current() != nullptr) {
+    stood_since_s_ = -1.0f;
+  } else if (stood_since_s_ < 0.0f) {
+    stood_since_s_ = time_s;
+  }
+  hal::YawRate rate;
+  out.gyro_status = gyro_->read(rate);
+  if (out.gyro_status == Status::kOk) {
+    const bool standing =
+        stood_since_s_ >= 0.0f && time_s - stood_since_s_ >= config_.heading.still_after_s;
+    heading_.update(time_s, rate.rate_rad_s, standing);
+    out.yaw_rate_rad_s = rate.rate_rad_s;
+  }
+  heading_now_.valid = out.gyro_status == Status::kOk && heading_.bias_known();
+  heading_now_.heading_rad = heading_.heading_rad();
+  out.integrated_heading = heading_now_;
+  out.gyro_bias_rad_s = heading_.bias_rad_s();
 }
 
 float MarathonLoop::remaining_forward_m() const {
@@ -81,6 +108,7 @@ void MarathonLoop::read_frame(float time_s, bool for_look) {
   sight_.arrives_s = time_s + config_.perception_delay_s;
   sight_.motion = player_.motions_completed();
   sight_.remaining_forward_m = remaining_forward_m();
+  sight_.heading = heading_now_;
   in_flight_ = true;
   hal::FrameBuffer frame = frame_;
   vision::PixelFormat format = vision::PixelFormat::kRgb24;
@@ -154,8 +182,10 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
   watched_marker_ = decision::MarkerCue{};
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = hal::Tilt{};
   const decision::TiltCue tilt_cue{out.tilt.roll_rad, out.tilt.pitch_rad};
-  out.plan_status = decision::control_step(config_.controller, config_.table, state_, out.seen.line,
-                                           out.marker, tilt_cue, finish_crossed, out.step);
+  out.heading = sight_.heading;
+  out.plan_status =
+      decision::control_step(config_.controller, config_.table, state_, out.seen.line, out.marker,
+                             tilt_cue, finish_crossed, out.step, out.heading);
   ++cycles_;
   looked_during_ = player_.current() != nullptr ? player_.motions_completed() : kNotLooked;
   idle_since_s_ = -1.0f;
@@ -172,6 +202,7 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
 
 void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
   out = LoopTick{};
+  read_gyro(time_s, out);
   // One perception at a time: a frame is read only when none is under way, and a look due
   // meanwhile waits for it.
   const bool look_due = time_to_look(time_s);

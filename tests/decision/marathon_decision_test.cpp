@@ -291,6 +291,88 @@ TEST_F(MarathonDecisionTest, TurnsAreReckonedAtTheirLibraryAngleWhateverTheLineS
   EXPECT_NEAR(state_.course_heading_rad, heading - nominal, 1e-5f);
 }
 
+// A right-marker corner where each turn motion turns only 12 deg though the library says 18.
+// Returns the turns made before the crossing walks on; `gyro`: the decision gets the heading.
+int right_corner_turns(DecisionParams params, MarathonState& state, bool gyro, float& turned) {
+  const float nominal = -0.5f * math::kPi / 5.0f, real = -12.0f * math::kPi / 180.0f;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kRight;
+  HeadingCue heading;
+  heading.valid = gyro;
+  heading.heading_rad = 1.0f;  // any origin
+  LineCue line;
+  line.found = true;
+  (void)decide(params, state, line, marker, TiltCue{}, false, heading);
+  note_motion(state, 0.0f, 0.0f, 0.0f);  // at the corner already
+  turned = 0.0f;
+  int turns = 0;
+  for (int n = 0; n < 20; ++n) {
+    const Decision d = decide(params, state, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+    if (d.mode != Mode::kCrossGap || d.intent == Intent::kForward) break;
+    if (d.intent != Intent::kTurnRight) return -1;
+    note_motion(state, 0.0f, 0.0f, nominal);
+    heading.heading_rad = math::wrap_angle(heading.heading_rad + real);
+    turned += real;
+    ++turns;
+  }
+  return turns;
+}
+
+TEST_F(MarathonDecisionTest, WithAGyroTheGapTurnGoesOnUntilTheHeadingSaysItIsDone) {
+  float turned = 0.0f;
+  MarathonState blind;
+  EXPECT_EQ(right_corner_turns(params_, blind, false, turned), 5) << "the library's count";
+  EXPECT_NEAR(turned, -60.0f * math::kPi / 180.0f, 1e-4f) << "30 deg short of the corner";
+  MarathonState with_gyro;
+  EXPECT_EQ(right_corner_turns(params_, with_gyro, true, turned), 7);
+  // 7 x 12 = 84 deg: within the heading tolerance of the quarter turn.
+  EXPECT_NEAR(turned, -0.5f * math::kPi, params_.heading_tolerance_rad);
+  EXPECT_NEAR(with_gyro.course_heading_rad, -0.5f * math::kPi - turned, 1e-4f);
+}
+
+TEST_F(MarathonDecisionTest, WithAGyroTheSearchSweepsItsAngleNotItsCount) {
+  // Each search turn turns only 10 deg (the library says 18): 75 deg takes 7 of them, less
+  // half a turn's 9 deg: 7 x 10 = 70 >= 66.
+  const float real = 10.0f * math::kPi / 180.0f;
+  HeadingCue heading;
+  heading.valid = true;
+  LineCue line = on_line(0.08f);  // the line was to the left
+  (void)decide(params_, state_, line, MarkerCue{}, TiltCue{}, false, heading);
+  int left = 0, right = 0;
+  Decision d;
+  for (int n = 0; n < 100; ++n) {
+    d = decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+    if (d.mode != Mode::kSearch) break;
+    if (d.intent == Intent::kTurnLeft) {
+      ASSERT_EQ(right, 0) << "left first, then right";
+      ++left;
+      heading.heading_rad += real;
+    } else {
+      ASSERT_EQ(d.intent, Intent::kTurnRight);
+      ++right;
+      heading.heading_rad -= real;
+    }
+  }
+  EXPECT_EQ(d.mode, Mode::kLost);
+  EXPECT_EQ(left, 7);
+  EXPECT_EQ(right, 14) << "back past the start as far";
+}
+
+TEST_F(MarathonDecisionTest, WithAGyroTurnsThatDoNotTurnStillEndTheSearch) {
+  HeadingCue heading;
+  heading.valid = true;
+  (void)decide(params_, state_, on_line(0.08f), MarkerCue{}, TiltCue{}, false, heading);
+  int turns = 0;
+  while (decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading).mode ==
+             Mode::kSearch &&
+         turns < 1000) {
+    ++turns;
+  }
+  EXPECT_EQ(state_.mode, Mode::kLost);
+  EXPECT_EQ(turns, 2 * 3 * params_.steps.search_cycles_max);
+}
+
 TEST_F(MarathonDecisionTest, TheOldLineBackInViewPastTheCornerIsNotFollowed) {
   MarkerCue marker;
   marker.found = true;

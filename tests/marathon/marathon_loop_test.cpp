@@ -75,6 +75,20 @@ class FakeTilt : public TiltSensor {
   Tilt value{};
 };
 
+// A gyro reading `bias` plus `rate` (set by the test as the robot turns); `fail` refuses.
+class FakeGyro : public hal::Gyro {
+ public:
+  Status read(hal::YawRate& out) override {
+    ++reads;
+    if (fail) return Status::kIoError;
+    out.rate_rad_s = bias + rate;
+    return Status::kOk;
+  }
+  float bias = 0.0f, rate = 0.0f;
+  bool fail = false;
+  int reads = 0;
+};
+
 class FakeServos : public ServoBus {
  public:
   Status set_targets(const JointArray<float>& target_rad, std::uint16_t move_time_ms) override {
@@ -162,9 +176,9 @@ class MarathonLoopTest : public test::CoreTest {
     config_.player.control_period_s = kPeriodS;
   }
 
-  MarathonLoop make_loop() {
+  MarathonLoop make_loop(hal::Gyro* gyro = nullptr) {
     return MarathonLoop(model_, config_, camera_, tilt_, servos_, clock_,
-                        FrameBuffer{frame_.data(), frame_.size()}, work_);
+                        FrameBuffer{frame_.data(), frame_.size()}, work_, gyro);
   }
 
   // Runs `ticks` periods; returns the ticks at which the loop looked.
@@ -213,6 +227,51 @@ TEST_F(MarathonLoopTest, IdleItSettlesThenLooksAndWalksForwardOnAStraightLine) {
   EXPECT_GT(tick.perception_us, 0u);
   EXPECT_EQ(camera_.grabs, 1);
   EXPECT_EQ(servos_.last_move_ms, 10);
+}
+
+TEST_F(MarathonLoopTest, TheGyroIsReadEachTickItsBiasLearntStandingAndItsHeadingDecided) {
+  config_.loop.settle_s = 0.3f;
+  FakeGyro gyro;
+  gyro.bias = 0.2f;
+  MarathonLoop loop = make_loop(&gyro);
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  int i = 0;
+  for (; i < 40 && !tick.looked; ++i) {
+    loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+    // Standing, but not yet for still_after_s: the bias is not learnt.
+    if (static_cast<float>(i) * kPeriodS < config_.heading.still_after_s - 0.005f) {
+      EXPECT_FALSE(tick.integrated_heading.valid) << i;
+    }
+  }
+  ASSERT_TRUE(tick.looked);
+  EXPECT_EQ(gyro.reads, i);
+  EXPECT_TRUE(tick.heading.valid) << "the frame's heading, the bias learnt by then";
+  EXPECT_NEAR(tick.gyro_bias_rad_s, 0.2f, 1e-6f);
+  EXPECT_NEAR(tick.integrated_heading.heading_rad, 0.0f, 1e-5f) << "nothing before the bias";
+  EXPECT_NEAR(tick.yaw_rate_rad_s, 0.2f, 1e-6f);
+  EXPECT_TRUE(loop.state().heading.valid);
+  // Turning at 0.5 rad/s while the forward motion plays: the bias is taken off.
+  gyro.rate = 0.5f;
+  for (int k = 0; k < 20; ++k, ++i) loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+  EXPECT_NEAR(tick.integrated_heading.heading_rad, 0.1f, 1e-4f);
+  EXPECT_NEAR(loop.heading().bias_rad_s(), 0.2f, 1e-6f);
+}
+
+TEST_F(MarathonLoopTest, AFailingGyroLeavesTheHeadingInvalid) {
+  FakeGyro gyro;
+  gyro.fail = true;
+  MarathonLoop loop = make_loop(&gyro);
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  for (int i = 0; i < 60 && !tick.looked; ++i) {
+    loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
+    EXPECT_EQ(tick.gyro_status, Status::kIoError);
+  }
+  ASSERT_TRUE(tick.looked);
+  EXPECT_FALSE(tick.heading.valid);
+  EXPECT_TRUE(tick.queued) << "the walk goes on without it";
 }
 
 TEST_F(MarathonLoopTest, WithoutLookAheadEachMotionEndsInARestOfSettleSeconds) {

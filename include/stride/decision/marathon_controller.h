@@ -82,6 +82,7 @@ Status validate(const ControllerConfig& config, const planner::MotionTable& tabl
 /// motion and the error is returned after `out` is filled, so the robot never stalls silently).
 Status control_step(const ControllerConfig& config, const planner::MotionTable& table,
                     MarathonState& state, const LineCue& line, const MarkerCue& marker,
-                    const TiltCue& tilt, bool finish_crossed, ControllerStep& out);
+                    const TiltCue& tilt, bool finish_crossed, ControllerStep& out,
+                    const HeadingCue& heading = {});
 
 }  // namespace stride::decision

@@ -41,6 +41,13 @@ struct TiltCue {
   float pitch_rad = 0.0f;
 };
 
+/// The heading integrated from the yaw-rate gyro when the frame was taken (+: left), from any
+/// fixed origin: what the robot turned between two decisions is the difference of theirs.
+struct HeadingCue {
+  bool valid = false;  // a working gyro, its bias learnt (else the motions' nominal turns count)
+  float heading_rad = 0.0f;
+};
+
 /// What the decision reckons one motion of each kind does (dead reckoning before note_motion()
 /// says, the blind walk's and the corner's distances, the search's and the gap turn's counts).
 /// Not tuning: derived from the motion library in one place, host::make_marathon_controller(),
@@ -199,10 +206,11 @@ struct Decision {
 };
 
 /// Dead reckoning between decisions: the motion chosen last cycle, at its library displacement
-/// (measured in the simulator where the library says so). Across a gap it is all the robot
-/// has. Turns are not corrected by what the line shows: learnt from the line in view, the
-/// turns on the spot came out short of what the robot turned (18 of 34 hurocup laps lost at
-/// a gap), and learnt from all turning motions, the veers' gain spoilt the turns.
+/// (measured in the simulator where the library says so), turned by what the gyro measured
+/// when there is one. Across a gap it is all the robot has. Without a gyro, turns are not
+/// corrected by what the line shows: learnt from the line in view, the turns on the spot came
+/// out short of what the robot turned (18 of 34 hurocup laps lost at a gap), and learnt from
+/// all turning motions, the veers' gain spoilt the turns.
 struct Odometry {
   bool pending = false;     // a motion was chosen last cycle and is not yet accounted for
   float dx_m = 0.0f;        // its nominal displacement in the robot frame (forward, ...
@@ -217,6 +225,10 @@ struct MarathonState {
   MarkerDirection marker = MarkerDirection::kNone;  // last marker seen, until the line returns
   float marker_ahead_m = 0.0f;  // dead-reckoned distance still to walk to the marker
   std::uint16_t search_cycles = 0;
+  // With a gyro the search turns by angle, not by count: turned so far toward the side it
+  // began on (+), and whether it has swung back the other way.
+  float search_turned_rad = 0.0f;
+  bool search_back = false;
   std::uint16_t gap_cycles = 0;
   std::uint16_t gap_turns = 0;  // turn motions made at the current marker
   float blind_walked_m = 0.0f;  // walked on since the line was lost straight ahead
@@ -234,13 +246,17 @@ struct MarathonState {
   bool line_end_ahead = false;
   float line_end_ahead_m = 0.0f;
   Odometry odometry{};
+  HeadingCue heading{};  // the gyro's heading at the last decision
 };
 
 /// One decision cycle. `finish_crossed` comes from outside (the referee, or the simulator's
 /// track): the robot cannot see the finish itself. Stopped modes (kLost, kFallen, kFinished)
-/// are final and keep answering kStop.
+/// are final and keep answering kStop. With a valid `heading` in this cycle and the last, the
+/// dead reckoning turns by the heading's change, and a search turns until it has swept its
+/// angle.
 Decision decide(const DecisionParams& params, MarathonState& state, const LineCue& line,
-                const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed);
+                const MarkerCue& marker, const TiltCue& tilt, bool finish_crossed,
+                const HeadingCue& heading = {});
 
 /// Tells the decision which motion the controller chose this cycle (its nominal displacement
 /// in the robot frame at the motion's start, as in the motion library), for the dead reckoning

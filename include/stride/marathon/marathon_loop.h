@@ -3,8 +3,9 @@
 // every control period the keyframe player's targets go to the servo bus; when the motion being
 // played nears its end, the camera is read, the line perceived, the decision and the planner
 // choose the next motion, and the player queues it so it follows without a stop; while it plays,
-// the camera is also watched for gap markers. The loop reports what it saw and chose each tick;
-// the application publishes that as telemetry.
+// the camera is also watched for gap markers. Every period the gyro, when there is one, is read
+// and its heading integrated, the bias learnt while the robot stands. The loop reports what it saw
+// and chose each tick; the application publishes that as telemetry.
 #pragma once
 
 #include <array>
@@ -19,6 +20,7 @@
 #include "stride/gait/robot_model.h"
 #include "stride/hal/camera.h"
 #include "stride/hal/clock.h"
+#include "stride/hal/gyro.h"
 #include "stride/hal/servo_bus.h"
 #include "stride/hal/tilt_sensor.h"
 #include "stride/marathon/marathon_params.h"
@@ -41,6 +43,7 @@ struct MarathonLoopConfig {
   /// no simulated time, sets the board's figure. Meanwhile the robot plays on and no other
   /// frame is read (one perception at a time).
   float perception_delay_s = 0.0f;
+  hal::HeadingParams heading{};  // the gyro's heading and bias
 };
 
 /// What one tick did. A look's or watch's frame is read perception_delay_s before the tick
@@ -58,8 +61,16 @@ struct LoopTick {
   decision::MarkerCue marker{};
   bool watched = false;  // a watch's perception (a marker looked for while walking) arrived
   hal::Tilt tilt{};      // when looked: the tilt the decision was given
-  bool queued = false;   // when looked: step.motion was queued
-  bool stopped = false;  // the decision stands the robot still for good
+  /// When looked: the heading the decision was given (the gyro's at the frame).
+  decision::HeadingCue heading{};
+  /// With a gyro, every tick: its reading's status and rate, and the heading integrated so
+  /// far and its bias (integrated_heading.valid: the read was fine and the bias is known).
+  Status gyro_status = Status::kOk;
+  float yaw_rate_rad_s = 0.0f;
+  decision::HeadingCue integrated_heading{};
+  float gyro_bias_rad_s = 0.0f;
+  bool queued = false;              // when looked: step.motion was queued
+  bool stopped = false;             // the decision stands the robot still for good
   JointArray<float> targets_rad{};  // what went to the servo bus
   /// Status of the perception (kOk when looked and fine), the plan (a planner error falls
   /// back to the intent's motion), and the servo bus write.
@@ -71,13 +82,15 @@ struct LoopTick {
 /// The loop. No heap: the frame memory and the perception's work are the caller's.
 class MarathonLoop {
  public:
-  /// `clock` times the perception (a wall clock, also in the simulator).
+  /// `clock` times the perception (a wall clock, also in the simulator). `gyro` may be null:
+  /// the decision then dead-reckons with the motions' nominal turns.
   MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config, hal::Camera& camera,
                hal::TiltSensor& tilt_sensor, hal::ServoBus& servos, const hal::Clock& clock,
-               hal::FrameBuffer frame, decision::PerceptionWork& work);
+               hal::FrameBuffer frame, decision::PerceptionWork& work, hal::Gyro* gyro = nullptr);
 
   /// Checks the configuration: controller against the table, perception, every table entry's
-  /// motion set and valid for the player, the loop's params. kInvalidArgument otherwise.
+  /// motion set and valid for the player, the loop's and the heading's params.
+  /// kInvalidArgument otherwise.
   Status validate() const;
 
   /// Starts from standing at `pose_rad` (the servos' present positions).
@@ -90,6 +103,7 @@ class MarathonLoop {
 
   const decision::MarathonState& state() const { return state_; }
   const gait::KeyframePlayer& player() const { return player_; }
+  const hal::HeadingEstimator& heading() const { return heading_; }
   /// The decision stands the robot still for good (finished, fallen or lost).
   bool stopped() const { return stopped_; }
   /// Cycles (looks) so far.
@@ -103,6 +117,7 @@ class MarathonLoop {
     float arrives_s = 0.0f;
     bool frame_ok = false;  // the camera gave a usable frame
     decision::Perception seen{};
+    decision::HeadingCue heading{};  // the gyro's heading at the frame
     Status status = Status::kOk;
     std::uint64_t perception_us = 0;
     std::size_t motion = 0;            // player_.motions_completed() at the frame
@@ -118,6 +133,8 @@ class MarathonLoop {
   void decide(bool finish_crossed, LoopTick& out);
   // How far the playing motion has still to take the robot forward (0 when none plays).
   float remaining_forward_m() const;
+  // Reads the gyro and integrates its sample (standing: idle for heading.still_after_s).
+  void read_gyro(float time_s, LoopTick& out);
 
   const gait::RobotModel& model_;
   const MarathonLoopConfig& config_;
@@ -127,6 +144,10 @@ class MarathonLoop {
   const hal::Clock& clock_;
   hal::FrameBuffer frame_;
   decision::PerceptionWork& work_;
+  hal::Gyro* gyro_;
+  hal::HeadingEstimator heading_;
+  decision::HeadingCue heading_now_{};  // the last tick's heading, for the next frame
+  float stood_since_s_ = -1.0f;         // no motion playing since (-1: one plays)
   gait::KeyframePlayer player_;
   decision::MarathonState state_{};
   // player_.motions_completed() when the playing motion's successor was chosen; a new value
