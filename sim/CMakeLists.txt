@@ -14,7 +14,7 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 
 # URDF loader and the ODE world with its servos and sensors.
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp
-                                     world/servo.cpp)
+                                     world/servo.cpp world/gyro_model.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where a robot's servo side file finds servo models named without a path.
 target_compile_definitions(stride_simulation PRIVATE

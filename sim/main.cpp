@@ -621,7 +621,8 @@ void add_marathon(CLI::App& app, int& result) {
                        "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
   marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)");
   marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)");
-  marathon->add_option("--max-seconds", run.max_seconds, "Simulated time limit (default 600)");
+  marathon->add_option("--max-seconds", run.max_seconds,
+                       "Simulated time limit (default 3600, the laws' hour)");
   marathon->add_option("--out", run.out_dir, "Output folder (default marathon-out)");
   marathon->add_option("--lcm-url", run.lcm_url, "Telemetry LCM URL (default OUT/telemetry.lcm)");
   marathon->add_option("--robot", run.robot, "URDF (default data/robots/hit2.urdf)");

@@ -16,6 +16,7 @@
 #include "robot/urdf_loader.h"
 #include "stride/gait/energy.h"
 #include "stride/hal/linux/monotonic_clock.h"
+#include "stride/heading_t.hpp"
 #include "stride/host/camera_config.h"
 #include "stride/host/cli.h"
 #include "stride/host/marathon_params.h"
@@ -28,6 +29,7 @@
 #include "stride/marathon/marathon_loop.h"
 #include "stride/servo_cmd_t.hpp"
 #include "stride/truth_t.hpp"
+#include "world/gyro_model.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
 
@@ -39,6 +41,7 @@ constexpr float kControlPeriodS = 0.01f;                     // the gait player'
 constexpr double kLeaveTrackM = ProgressTracker::kOnTrackM;  // docs/method.md §9 / §11
 constexpr double kPlayOutS = 6.0;   // longest wait for the last motion after the decision stops
 constexpr double kWarningM = 0.30;  // the paper's yellow band, for the referee's marks
+constexpr double kDegPerRad = 180.0 / math::kPiDouble;
 
 double yaw_of(const Eigen::Isometry3d& pose) {
   const Eigen::Vector3d x = pose.linear().col(0);
@@ -145,8 +148,8 @@ class Walk {
  public:
   Walk(const MarathonOptions& options, const Track& track, const RobotFiles& robot, Simulation& sim,
        marathon::MarathonLoop& loop, const marathon::MarathonLoopConfig& loop_config,
-       const decision::PerceptionWork& work, const SimCamera& camera, host::Telemetry& telemetry,
-       VideoRecorder& video, MarathonResult& result)
+       const decision::PerceptionWork& work, const SimCamera& camera, const SimGyro& gyro,
+       host::Telemetry& telemetry, VideoRecorder& video, MarathonResult& result)
       : options_(options),
         track_(track),
         robot_(robot),
@@ -155,6 +158,7 @@ class Walk {
         loop_config_(loop_config),
         work_(work),
         camera_(camera),
+        gyro_(gyro),
         telemetry_(telemetry),
         video_(video),
         result_(result),
@@ -166,22 +170,27 @@ class Walk {
   void run() {
     const auto wall_start = std::chrono::steady_clock::now();
     t0_ = sim_.time_s();
-    while (sim_.time_s() - t0_ < options_.max_seconds) {
+    true_yaw0_ = gyro_.true_yaw_rad();
+    bool ended = false;
+    while (!ended && sim_.time_s() - t0_ < options_.max_seconds) {
       const double t = sim_.time_s() - t0_;
       const double deviation = judge(t);
       if (sim_.fallen()) {
         ++result_.falls;
+        ended = true;
         break;
       }
       // One control period of the loop: when a motion nears its end, look, decide, plan and
       // queue the next; the player's targets go through the HAL's servo bus.
       marathon::LoopTick tick;
       loop_.tick(static_cast<float>(t), referee_.finished(), tick);
+      publish_heading(tick);
       if (tick.looked) record_look(tick);
       // Stopped: the motion under way is played out (a few seconds at most) before the end.
       if (loop_.stopped() && stopped_at_ < 0.0) stopped_at_ = t;
       if (loop_.stopped() && (!loop_.player().busy() || t - stopped_at_ > kPlayOutS)) {
         result_.finished = loop_.state().mode == decision::Mode::kFinished;
+        ended = true;
         break;
       }
       publish_command(tick);
@@ -193,6 +202,7 @@ class Walk {
       show_progress(t, deviation);
     }
     if (options_.progress) std::fputc('\n', stderr);
+    if (!ended) result_.end_mode = "time_limit";
     summarize(wall_start);
   }
 
@@ -226,8 +236,47 @@ class Walk {
     if (tick.step.planned) ++result_.planned_cycles;
     if (tick.queued) ++result_.steps;
     result_.end_mode = decision::to_string(tick.step.decision.mode);
+    measure_gap_turn(tick);
     if (video_.enabled()) last_view_ = camera_.last_image().clone();
     ++frame_;
+  }
+
+  // The heading's error over a gap: from the first decision crossing it to the first one
+  // with the line again, the integrated heading's turn against the true turn.
+  void measure_gap_turn(const marathon::LoopTick& tick) {
+    const bool crossing = tick.step.decision.mode == decision::Mode::kCrossGap;
+    const double true_yaw = gyro_.true_yaw_rad();
+    const double heading = static_cast<double>(tick.integrated_heading.heading_rad);
+    if (crossing && !in_gap_) {
+      in_gap_ = true;
+      gap_marker_ = vision::to_string(loop_.state().marker);
+      gap_true_yaw0_ = true_yaw;
+      gap_heading0_ = heading;
+    } else if (!crossing && in_gap_) {
+      in_gap_ = false;
+      if (tick.step.decision.mode != decision::Mode::kSearch) {
+        const double turned = wrap_rad(true_yaw - gap_true_yaw0_);
+        const double error = wrap_rad(heading - gap_heading0_ - turned);
+        result_.gap_turns.push_back(
+            {sim_.time_s() - t0_, gap_marker_, turned * kDegPerRad, error * kDegPerRad});
+      }
+    }
+    result_.heading_error_deg = wrap_rad(heading - (true_yaw - true_yaw0_)) * kDegPerRad;
+  }
+
+  static double wrap_rad(double angle_rad) {
+    return std::remainder(angle_rad, 2.0 * math::kPiDouble);
+  }
+
+  void publish_heading(const marathon::LoopTick& tick) {
+    heading_t m{};
+    m.utime = utime(sim_);
+    m.yaw_rate_rad_s = tick.yaw_rate_rad_s;
+    m.bias_rad_s = tick.gyro_bias_rad_s;
+    m.heading_rad = tick.integrated_heading.heading_rad;
+    m.valid = tick.integrated_heading.valid;
+    m.status = static_cast<std::int8_t>(tick.gyro_status);
+    telemetry_.publish(host::kChannelHeading, m);
   }
 
   void publish_command(const marathon::LoopTick& tick) {
@@ -324,6 +373,7 @@ class Walk {
   const marathon::MarathonLoopConfig& loop_config_;
   const decision::PerceptionWork& work_;
   const SimCamera& camera_;
+  const SimGyro& gyro_;
   host::Telemetry& telemetry_;
   VideoRecorder& video_;
   MarathonResult& result_;
@@ -335,6 +385,10 @@ class Walk {
   double t0_ = 0.0, next_progress_ = 0.0, next_sample_ = 0.0, finish_time_ = -1.0;
   double stopped_at_ = -1.0;
   int frame_ = 0;
+  // The gap being crossed, for measure_gap_turn().
+  double true_yaw0_ = 0.0, gap_true_yaw0_ = 0.0, gap_heading0_ = 0.0;
+  bool in_gap_ = false;
+  std::string gap_marker_;
   cv::Mat last_view_;
 };
 
@@ -385,6 +439,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const FloorRenderer renderer(track, render_options);
   SimServoBus servos(sim);
   SimTiltSensor tilt_sensor(sim);
+  SimGyro gyro(sim, GyroConfig{}, options.seed);
   SimCamera head_camera(sim, renderer, intrinsics);
   const auto vision_setup = host::make_marathon_vision(
       options.colors, intrinsics, calibrate_camera(sim, robot.camera_frame, drawn.calibration),
@@ -398,7 +453,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const hal::FrameBuffer frame_buffer{frame_bytes.data(), frame_bytes.size()};
   hal::MonotonicClock wall_clock;
   marathon::MarathonLoop loop(robot.gait, loop_config, head_camera, tilt_sensor, servos, wall_clock,
-                              frame_buffer, *work);
+                              frame_buffer, *work, &gyro);
   if (loop.validate() != Status::kOk) {
     throw Error(options.motions + ": motions unusable by the marathon loop");
   }
@@ -408,7 +463,8 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
                                                     : options.lcm_url);
   VideoRecorder video(options.video, track, intrinsics);
-  Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, telemetry, video, result)
+  Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, gyro, telemetry, video,
+       result)
       .run();
   host::write_file_atomically(options.out_dir + "/summary.json", summary_json(result) + "\n");
   write_png(options.out_dir + "/trajectory.png", draw_top_view(track, result));
@@ -437,6 +493,15 @@ std::string summary_json(const MarathonResult& r) {
   j["track_warnings"] = r.track_warnings;
   j["perception_ms"] = r.perception_ms;
   j["world"] = r.world;
+  nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
+  for (const GapTurn& g : r.gap_turns) {
+    gaps.push_back({{"t_s", g.t_s},
+                    {"marker", g.marker},
+                    {"turned_deg", g.turned_deg},
+                    {"heading_error_deg", g.heading_error_deg}});
+  }
+  j["gyro"] = {
+      {"part", "MPU-6050"}, {"heading_error_deg", r.heading_error_deg}, {"gap_turns", gaps}};
   return j.dump();
 }
 

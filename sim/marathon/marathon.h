@@ -27,7 +27,7 @@ struct MarathonOptions {
   bool strict = false;           // track law breaches are errors, not warnings
   std::uint64_t light_seed = 0;  // the renderer's lighting (0: clean light)
   std::uint64_t seed = 1;        // physics and sensor noise
-  double max_seconds = 600.0;    // simulated time limit
+  double max_seconds = 3600.0;   // simulated time limit (the laws' hour)
   std::string out_dir = "marathon-out";
   std::string lcm_url;        // "" = file://OUT/telemetry.lcm?mode=w
   std::string robot;          // URDF
@@ -73,6 +73,15 @@ struct PathSample {
   double deviation_m = 0.0;
 };
 
+/// One gap crossed: what the robot turned from its first decision in the gap to the line found
+/// again (truth, the gyro's sensor frame), and what the integrated heading got wrong of it.
+struct GapTurn {
+  double t_s = 0.0;  // when the line was found again
+  std::string marker;
+  double turned_deg = 0.0;
+  double heading_error_deg = 0.0;
+};
+
 /// A footprint: where a foot stood when it took weight.
 struct Footprint {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
@@ -96,7 +105,9 @@ struct MarathonResult {
   int warnings = 0;                // decision cycles that raised the warning band
   int lost_cycles = 0;             // decision cycles without the line in view
   int planned_cycles = 0;          // decision cycles the local planner chose the motion
-  std::string end_mode;            // the decision's last mode
+  std::string end_mode;            // the decision's last mode, or "time_limit"
+  std::vector<GapTurn> gap_turns;  // every gap crossed, with the heading's error
+  double heading_error_deg = 0.0;  // the integrated heading's error at the end of the run
   bool measured_energies = false;  // planner costs: measured energies (else durations)
   std::vector<std::string> track_warnings;
   std::vector<PathSample> path;

@@ -7,6 +7,7 @@ stride_add_test(simulation_test SOURCES simulation_test.cpp LIBS stride_simulati
 stride_add_test(servo_test SOURCES servo_test.cpp LIBS stride_simulation HOST_ONLY TIMEOUT 120)
 stride_add_test(track_test SOURCES track_test.cpp LIBS stride_track HOST_ONLY)
 stride_add_test(randomize_test SOURCES randomize_test.cpp LIBS stride_randomize HOST_ONLY)
+stride_add_test(gyro_model_test SOURCES gyro_model_test.cpp LIBS stride_simulation HOST_ONLY)
 stride_add_test(render_test SOURCES render_test.cpp LIBS stride_render HOST_ONLY)
 if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   stride_add_test(stride_sim_cli_test SOURCES stride_sim_cli_test.cpp HOST_ONLY TIMEOUT 300)

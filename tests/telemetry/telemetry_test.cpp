@@ -14,6 +14,7 @@
 
 #include "allocation_guard.h"
 #include "stride/decision_t.hpp"
+#include "stride/heading_t.hpp"
 #include "stride/host/error.h"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
@@ -61,6 +62,29 @@ struct Received {
     by_channel[channel].emplace_back(data, data + rbuf->data_size);
   }
 };
+
+TEST(Telemetry, TheHeadingRoundTripsOverMemq) {
+  Telemetry telemetry("memq://");
+  Received received;
+  telemetry.lcm().subscribe(kChannelHeading, &Received::handle, &received);
+  heading_t heading{};
+  heading.utime = 120000;
+  heading.yaw_rate_rad_s = -0.25f;
+  heading.bias_rad_s = 0.01f;
+  heading.heading_rad = 1.5f;
+  heading.valid = true;
+  ASSERT_TRUE(telemetry.publish(kChannelHeading, heading));
+  for (int n = 0; n < 20 && received.by_channel.empty(); ++n) telemetry.lcm().handleTimeout(50);
+  ASSERT_EQ(received.by_channel.size(), 1u);
+  heading_t h{};
+  const auto& hb = received.by_channel[kChannelHeading].at(0);
+  ASSERT_EQ(h.decode(hb.data(), 0, static_cast<int>(hb.size())), static_cast<int>(hb.size()));
+  EXPECT_EQ(h.utime, 120000);
+  EXPECT_FLOAT_EQ(h.yaw_rate_rad_s, -0.25f);
+  EXPECT_FLOAT_EQ(h.heading_rad, 1.5f);
+  EXPECT_TRUE(h.valid);
+  EXPECT_EQ(heading.getEncodedSize(), 30);
+}
 
 TEST(Telemetry, EveryChannelRoundTripsOverMemq) {
   Telemetry telemetry("memq://");

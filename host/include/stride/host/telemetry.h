@@ -22,6 +22,7 @@ inline constexpr const char* kChannelPlan = "STRIDE_PLAN";           // stride::
 inline constexpr const char* kChannelServoCmd = "STRIDE_SERVO_CMD";  // stride::servo_cmd_t
 inline constexpr const char* kChannelImu = "STRIDE_IMU";             // stride::imu_t
 inline constexpr const char* kChannelTruth = "STRIDE_TRUTH";         // stride::truth_t
+inline constexpr const char* kChannelHeading = "STRIDE_HEADING";     // stride::heading_t
 
 class Telemetry {
  public:
