@@ -10,7 +10,8 @@ Status validate(const HeadingParams& params) {
                         params.still_max_rate_rad_s >= 0.001f &&
                         params.still_max_rate_rad_s <= 10.0f && params.max_sample_gap_s >= 0.001f &&
                         params.max_sample_gap_s <= 1.0f && params.still_after_s >= 0.0f &&
-                        params.still_after_s <= 2.0f;
+                        params.still_after_s <= 5.0f && params.start_stand_s >= 0.0f &&
+                        params.start_stand_s <= 10.0f;
   return in_range ? Status::kOk : report_error(Status::kOutOfRange, "HeadingParams");
 }
 

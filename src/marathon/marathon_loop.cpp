@@ -146,7 +146,11 @@ bool MarathonLoop::time_to_look(float time_s) {
     return playing->duration_s - player_.motion_time_s() <= config_.loop.look_ahead_s + kTimeSlackS;
   }
   if (idle_since_s_ < 0.0f) idle_since_s_ = time_s;
-  return time_s - idle_since_s_ >= config_.loop.settle_s - kTimeSlackS;
+  // With a gyro the first look waits for its bias, learnt while the robot stands at the start.
+  const float settle_s = gyro_ != nullptr && cycles_ == 0
+                             ? std::fmax(config_.loop.settle_s, config_.heading.start_stand_s)
+                             : config_.loop.settle_s;
+  return time_s - idle_since_s_ >= settle_s - kTimeSlackS;
 }
 
 void MarathonLoop::arrive(bool finish_crossed, LoopTick& out) {

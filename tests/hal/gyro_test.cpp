@@ -90,7 +90,7 @@ TEST_F(HeadingEstimatorTest, ParamsOutsideTheirRangesAreRefused) {
   expect_core_error(Status::kOutOfRange);
   EXPECT_EQ(validate(params), Status::kOutOfRange);
   params = HeadingParams{};
-  params.still_after_s = NAN;
+  params.start_stand_s = NAN;
   expect_core_error(Status::kOutOfRange);
   EXPECT_EQ(validate(params), Status::kOutOfRange);
 }

@@ -231,6 +231,7 @@ TEST_F(MarathonLoopTest, IdleItSettlesThenLooksAndWalksForwardOnAStraightLine) {
 
 TEST_F(MarathonLoopTest, TheGyroIsReadEachTickItsBiasLearntStandingAndItsHeadingDecided) {
   config_.loop.settle_s = 0.3f;
+  config_.heading.start_stand_s = 0.8f;
   FakeGyro gyro;
   gyro.bias = 0.2f;
   MarathonLoop loop = make_loop(&gyro);
@@ -238,7 +239,7 @@ TEST_F(MarathonLoopTest, TheGyroIsReadEachTickItsBiasLearntStandingAndItsHeading
   loop.reset(JointArray<float>{});
   LoopTick tick;
   int i = 0;
-  for (; i < 40 && !tick.looked; ++i) {
+  for (; i < 200 && !tick.looked; ++i) {
     loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
     // Standing, but not yet for still_after_s: the bias is not learnt.
     if (static_cast<float>(i) * kPeriodS < config_.heading.still_after_s - 0.005f) {
@@ -246,6 +247,7 @@ TEST_F(MarathonLoopTest, TheGyroIsReadEachTickItsBiasLearntStandingAndItsHeading
     }
   }
   ASSERT_TRUE(tick.looked);
+  EXPECT_EQ(i, 81) << "the first look after standing start_stand_s, not settle_s";
   EXPECT_EQ(gyro.reads, i);
   EXPECT_TRUE(tick.heading.valid) << "the frame's heading, the bias learnt by then";
   EXPECT_NEAR(tick.gyro_bias_rad_s, 0.2f, 1e-6f);
@@ -265,7 +267,7 @@ TEST_F(MarathonLoopTest, AFailingGyroLeavesTheHeadingInvalid) {
   MarathonLoop loop = make_loop(&gyro);
   loop.reset(JointArray<float>{});
   LoopTick tick;
-  for (int i = 0; i < 60 && !tick.looked; ++i) {
+  for (int i = 0; i < 300 && !tick.looked; ++i) {
     loop.tick(static_cast<float>(i) * kPeriodS, false, tick);
     EXPECT_EQ(tick.gyro_status, Status::kIoError);
   }

@@ -33,8 +33,13 @@ struct HeadingParams {
   // kept, and the gap shows in sample_gaps(). [0.001, 1]
   float max_sample_gap_s = 0.1f;
   // The robot stands still this long after its last motion ends before its samples count as
-  // standing: until then it sways on from the motion. s [0, 2]
-  float still_after_s = 0.2f;
+  // standing: until then it sways on from the motion (measured in the simulator: learnt from
+  // the loop's 0.3 s settles after 0.2 s, the bias took up a third of a deg/s of the turns).
+  // s [0, 5]
+  float still_after_s = 0.5f;
+  // With a gyro the robot stands this long at the start before its first look, so that its
+  // bias is learnt (from the last start_stand_s - still_after_s of it). s [0, 10]
+  float start_stand_s = 2.0f;
 };
 
 /// kOutOfRange for a field outside its range.

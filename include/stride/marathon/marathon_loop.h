@@ -83,7 +83,8 @@ struct LoopTick {
 class MarathonLoop {
  public:
   /// `clock` times the perception (a wall clock, also in the simulator). `gyro` may be null:
-  /// the decision then dead-reckons with the motions' nominal turns.
+  /// the decision then dead-reckons with the motions' nominal turns; with one, the robot
+  /// stands config.heading.start_stand_s at the start before its first look.
   MarathonLoop(const gait::RobotModel& model, const MarathonLoopConfig& config, hal::Camera& camera,
                hal::TiltSensor& tilt_sensor, hal::ServoBus& servos, const hal::Clock& clock,
                hal::FrameBuffer frame, decision::PerceptionWork& work, hal::Gyro* gyro = nullptr);
