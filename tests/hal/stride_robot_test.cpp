@@ -297,6 +297,9 @@ TEST(StrideRobot, BadDevicesAreOneLine) {
   expect_one_line_error(run_robot("--device /dev/stride-no-such-tty --camera "
                                   "/dev/stride-no-such-video --duration-s 1"),
                         "--camera: /dev/stride-no-such-video");
+  expect_one_line_error(run_robot("--device /dev/stride-no-such-tty --images " + kFrames +
+                                  " --gyro /sys/bus/iio/devices/iio:device99 --duration-s 1"),
+                        "--gyro: /sys/bus/iio/devices/iio:device99: no IIO gyro");
   // A pty with no board behind it: the streaming link's first command times out.
   C3024Emulator silent(LinkKind::kMotionCode, 9600, false, {});  // speaks the other link
   silent.start();

@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
                  "marathon parameters: decision, perception, plan, loop (YAML; default "
                  "data/marathon.yaml)");
   app.add_option("--camera", o.camera_device, "V4L2 webcam, e.g. /dev/video0");
+  app.add_option("--gyro", o.gyro_device,
+                 "IIO yaw-rate gyro, e.g. /sys/bus/iio/devices/iio:device0 (default: none)");
   app.add_option("--images", o.images,
                  "frames instead of the webcam: a directory or a glob (.ppm; .png/.jpg on hosts)");
   app.add_flag("--images-loop", o.images_loop, "start the frames again after the last one");

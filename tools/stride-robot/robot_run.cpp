@@ -19,6 +19,7 @@
 #include "stride/decision/marathon_decision.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/hal/c3024/c3024_bus.h"
+#include "stride/hal/linux/iio_gyro.h"
 #include "stride/hal/linux/monotonic_clock.h"
 #include "stride/hal/linux/termios_serial_port.h"
 #include "stride/hal/linux/v4l2_camera.h"
@@ -233,7 +234,7 @@ class RobotRun {
  public:
   RobotRun(const RobotOptions& o, const CameraSource& camera, RobotSetup& setup,
            c3024::C3024Bus& bus, c3024::C3024TiltSensor& tilt_sensor, hal::Clock& clock,
-           RobotTelemetry& telemetry)
+           RobotTelemetry& telemetry, hal::Gyro* gyro)
       : o_(o),
         camera_(camera),
         setup_(setup),
@@ -251,7 +252,7 @@ class RobotRun {
     }
     loop_ = std::make_unique<marathon::MarathonLoop>(
         setup.model, setup.loop_config, *camera.camera, tilt_sensor, bus, clock,
-        hal::FrameBuffer{setup.frame_bytes.data(), setup.frame_bytes.size()}, *setup.work);
+        hal::FrameBuffer{setup.frame_bytes.data(), setup.frame_bytes.size()}, *setup.work, gyro);
     if (loop_->validate() != Status::kOk) {
       throw Error(o.motions_path + ": the marathon loop refuses this configuration");
     }
@@ -510,6 +511,15 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   CameraSource camera;
   if (o.replay_motion.empty()) open_camera(o, camera);
   check_outputs(o);
+  hal::IioGyro gyro;
+  if (!o.gyro_device.empty()) {
+    const Status opened_gyro = gyro.open(o.gyro_device.c_str());
+    if (opened_gyro != Status::kOk) {
+      throw Error("--gyro: " + o.gyro_device +
+                  ": no IIO gyro (in_anglvel_z_raw, in_anglvel_scale: " + to_string(opened_gyro) +
+                  ", " + std::strerror(gyro.last_errno()) + ")");
+    }
+  }
   const host::C3024Settings settings = host::load_c3024_settings(o.c3024_path, o.link);
   const std::string device = o.device.empty() ? settings.device : o.device;
   hal::MonotonicClock clock;
@@ -524,7 +534,8 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   RobotTelemetry telemetry(o.lcm_url);
   c3024::C3024Bus bus(port, clock, settings.link);
   c3024::C3024TiltSensor tilt_sensor(bus);
-  RobotRun run(o, camera, setup, bus, tilt_sensor, clock, telemetry);
+  RobotRun run(o, camera, setup, bus, tilt_sensor, clock, telemetry,
+               o.gyro_device.empty() ? nullptr : &gyro);
   run.stand_up(device, settings);
   run.run();
   std::signal(SIGINT, SIG_DFL);

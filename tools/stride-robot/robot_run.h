@@ -27,6 +27,7 @@ struct RobotOptions {
   std::string colors_path = "data/colors/marathon.yaml";
   std::string camera_model_path = "data/cameras/pro5000.yaml";
   std::string camera_device;  // V4L2, e.g. /dev/video0
+  std::string gyro_device;    // IIO device directory of the yaw-rate gyro ("" = none)
   std::string images;         // directory or glob of frames (instead of the webcam)
   bool images_loop = false;
   std::string frame_size = "320x240";  // the webcam's capture size
