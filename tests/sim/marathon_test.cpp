@@ -56,6 +56,19 @@ TEST(Marathon, TheSummaryReportsTheWorldTheCalibrationErrorAndThePerceptionTime)
   EXPECT_NE(summary.find("\"world\":{\"index\":0"), std::string::npos) << summary;
 }
 
+TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
+  MarathonOptions o = options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  o.max_seconds = 3.0;
+  const MarathonResult r = run_marathon(o);
+  EXPECT_FALSE(r.finished);
+  EXPECT_EQ(r.end_mode, "time_limit");
+  EXPECT_NEAR(r.time_s, 3.0, 0.02);
+  const std::string summary = summary_json(r);
+  EXPECT_NE(summary.find("\"end_mode\":\"time_limit\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"gyro\":{\"part\":\"MPU-6050\""), std::string::npos) << summary;
+  EXPECT_EQ(MarathonOptions{}.max_seconds, 3600.0) << "the laws' hour by default";
+}
+
 TEST(Marathon, AnUnknownTrackIsABadInputNotACrash) {
   EXPECT_THROW(run_marathon(options_for("no-such-track")), host::Error);
 }
