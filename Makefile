@@ -1,6 +1,6 @@
 # The two commands of the README, and the developer's others. Each installs what is missing
 # (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
-.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf install clean
+.PHONY: sim test bench bench-arm cross cross-deps format tidy deps host armel armhf install clean
 
 JOBS ?= $(shell nproc)
 ARMEL_SIZE = arm-linux-gnueabi-size
@@ -63,6 +63,12 @@ install: host
 
 bench: host
 	@bash scripts/run-bench.sh
+
+# make bench-arm: each core call of the loop counted in ARM instructions under qemu-arm, the
+# table, build/armel/bench-arm.json, and a failure when a call exceeds tests/bench-arm/budgets.json
+# (docs/bench-arm.md).
+bench-arm: armel
+	@cmake --build --preset armel --target bench-arm
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -11,7 +11,7 @@ if [ "${1:-}" = "--cross-sysroot" ]; then
 fi
 
 packages=(
-  build-essential cmake ninja-build pkg-config git python3
+  build-essential cmake ninja-build pkg-config git python3 python3-yaml
   clang-format clang-tidy
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libopencv-dev libode-dev liburdfdom-dev liburdfdom-headers-dev
