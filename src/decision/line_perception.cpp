@@ -5,18 +5,12 @@
 namespace stride::decision {
 namespace {
 
-// Grow mask of one colour inside the blob's box (the only part extract_line reads).
+// Grow mask of one colour inside the blob's box (the only part extract_line reads), from the
+// seed fill's runs: the frame is classified once.
 void fill_line_mask(const PerceptionConfig& config, const vision::ImageView& image,
                     const vision::Blob& blob, PerceptionWork& work) {
-  const std::uint32_t bit = vision::grow_bit(config.line_color);
-  const auto width = static_cast<std::size_t>(image.width_px);
-  for (int y = blob.y0; y <= blob.y1; ++y) {
-    vision::classify_row(*config.table, image, y, work.row_masks.data());
-    std::uint8_t* row = work.line_mask.data() + static_cast<std::size_t>(y) * width;
-    for (int x = blob.x0; x <= blob.x1; ++x) {
-      row[x] = (work.row_masks[static_cast<std::size_t>(x)] & bit) != 0 ? 1 : 0;
-    }
-  }
+  vision::paint_color_mask(work.vision.fill, work.vision.blobs, config.line_color, blob.x0, blob.y0,
+                           blob.x1, blob.y1, work.line_mask.data(), image.width_px);
 }
 
 // Floor distance ahead of an image fit's point on row `v`.

@@ -19,7 +19,8 @@ bool hue_full(const HsiBox& b) {
 __attribute__((noinline)) std::uint32_t finish_pixel(const ColorTable& t, std::uint32_t m,
                                                      std::uint32_t r, std::uint32_t g,
                                                      std::uint32_t b, std::uint32_t s,
-                                                     std::uint32_t i) {
+                                                     std::uint32_t sum) {
+  const std::uint32_t i = detail::third(sum);
   if ((m & t.hue_bits) != 0) {
     const auto x = static_cast<std::int32_t>(2 * r) - static_cast<std::int32_t>(g + b);
     const auto y = static_cast<std::int32_t>(g) - static_cast<std::int32_t>(b);
@@ -37,41 +38,85 @@ __attribute__((noinline)) std::uint32_t finish_pixel(const ColorTable& t, std::u
   return m;
 }
 
+// `slow_bits` is t.slow_bits, passed in a register: the rows' stores could alias the table.
 __attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTable& t,
+                                                                   std::uint32_t slow_bits,
                                                                    std::uint32_t r, std::uint32_t g,
                                                                    std::uint32_t b) {
   const std::uint32_t sum = r + g + b;
   std::uint32_t lowest = r < g ? r : g;
   lowest = b < lowest ? b : lowest;
-  const std::uint32_t i = detail::third(sum);
   const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
-  const std::uint32_t m = t.s_class[s] & t.i_class[i];
-  if (__builtin_expect((m & t.slow_bits) == 0, 1)) return m;
-  return finish_pixel(t, m, r, g, b, s, i);
-}
-
-inline std::uint8_t clamp_u8(int v) {
-  return static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  const std::uint32_t m = t.s_class[s] & t.i_class_by_sum[sum];
+  if (__builtin_expect((m & slow_bits) == 0, 1)) return m;
+  return finish_pixel(t, m, r, g, b, s, sum);
 }
 
 // OpenCV's BT.601 integer coefficients (imgproc color_yuv), 20-bit fixed point.
 constexpr int kCy = 1220542, kCub = 2116026, kCug = -409993, kCvg = -852492, kCvr = 1673527;
 constexpr int kShift = 20, kHalf = 1 << (kShift - 1);
 
+// A channel before clamping, (yv + chroma) >> kShift, lies in [-259, 537] for any Y, U, V
+// (the extremes of the coefficients above): a table clamps it in one load.
+constexpr int kClampLow = -259, kClampHigh = 537;
+struct ClampTable {
+  std::uint8_t value[kClampHigh - kClampLow + 1];
+};
+constexpr ClampTable make_clamp_table() {
+  ClampTable t{};
+  for (int v = kClampLow; v <= kClampHigh; ++v) {
+    t.value[v - kClampLow] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  }
+  return t;
+}
+constexpr ClampTable kClamp = make_clamp_table();
+
+// The conversion's terms by sample value, so a pair costs look-ups instead of multiplies:
+// luma (Y - 16, floored at 0, times kCy) and each channel's chroma term with the rounding half.
+struct YuvTerms {
+  std::int32_t luma[256];
+  std::int32_t red_v[256];
+  std::int32_t green_u[256];
+  std::int32_t green_v[256];
+  std::int32_t blue_u[256];
+};
+constexpr YuvTerms make_yuv_terms() {
+  YuvTerms t{};
+  for (int c = 0; c < 256; ++c) {
+    t.luma[c] = (c > 16 ? c - 16 : 0) * kCy;
+    t.red_v[c] = kHalf + kCvr * (c - 128);
+    t.green_u[c] = kCug * (c - 128);
+    t.green_v[c] = kHalf + kCvg * (c - 128);
+    t.blue_u[c] = kHalf + kCub * (c - 128);
+  }
+  return t;
+}
+constexpr YuvTerms kYuv = make_yuv_terms();
+static_assert(((255 - 16) * kCy + kHalf + kCub * 127) >> kShift <= kClampHigh);
+static_assert((kHalf + kCub * -128) >> kShift >= kClampLow);
+static_assert((kHalf + kCvr * -128) >> kShift >= kClampLow);
+static_assert(((255 - 16) * kCy + kHalf + kCvr * 127) >> kShift <= kClampHigh);
+static_assert((kHalf + kCvg * 127 + kCug * 127) >> kShift >= kClampLow);
+static_assert(((255 - 16) * kCy + kHalf + kCvg * -128 + kCug * -128) >> kShift <= kClampHigh);
+
 template <int kR, int kB>
 void classify_rgb_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
-  for (int x = 0; x < width; ++x, p += 3) out[x] = classify_pixel(t, p[kR], p[1], p[kB]);
+  const std::uint32_t slow_bits = t.slow_bits;
+  for (int x = 0; x < width; ++x, p += 3) {
+    out[x] = classify_pixel(t, slow_bits, p[kR], p[1], p[kB]);
+  }
 }
 
 void classify_yuyv_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
+  const std::uint8_t* clamp = kClamp.value - kClampLow;
+  const std::uint32_t slow_bits = t.slow_bits;
   for (int x = 0; x + 1 < width; x += 2, p += 4) {
-    const int u = int{p[1]} - 128, v = int{p[3]} - 128;
-    const int ruv = kHalf + kCvr * v, guv = kHalf + kCvg * v + kCug * u, buv = kHalf + kCub * u;
+    const int ruv = kYuv.red_v[p[3]], guv = kYuv.green_v[p[3]] + kYuv.green_u[p[1]];
+    const int buv = kYuv.blue_u[p[1]];
     for (int k = 0; k < 2; ++k) {
-      const int yy = int{p[2 * k]} - 16;
-      const int yv = (yy > 0 ? yy : 0) * kCy;
-      out[x + k] = classify_pixel(t, clamp_u8((yv + ruv) >> kShift), clamp_u8((yv + guv) >> kShift),
-                                  clamp_u8((yv + buv) >> kShift));
+      const int yv = kYuv.luma[p[2 * k]];
+      out[x + k] = classify_pixel(t, slow_bits, clamp[(yv + ruv) >> kShift],
+                                  clamp[(yv + guv) >> kShift], clamp[(yv + buv) >> kShift]);
     }
   }
 }
@@ -186,29 +231,44 @@ Status build_color_table(const ColorConfig& cfg, ColorTable& out) {
       }
     }
   }
+  for (std::uint32_t sum = 0; sum < t.i_class_by_sum.size(); ++sum) {
+    t.i_class_by_sum[sum] = t.i_class[detail::third(sum)];
+  }
   out = t;
   return Status::kOk;
 }
 
 std::uint32_t classify_rgb(const ColorTable& t, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-  return classify_pixel(t, r, g, b);
+  return classify_pixel(t, t.slow_bits, r, g, b);
 }
 
 void yuv_to_rgb(std::uint8_t y, std::uint8_t u, std::uint8_t v, std::uint8_t rgb[3]) {
-  const int uu = int{u} - 128, vv = int{v} - 128;
-  const int yy = int{y} - 16;
-  const int yv = (yy > 0 ? yy : 0) * kCy;
-  rgb[0] = clamp_u8((yv + kHalf + kCvr * vv) >> kShift);
-  rgb[1] = clamp_u8((yv + kHalf + kCvg * vv + kCug * uu) >> kShift);
-  rgb[2] = clamp_u8((yv + kHalf + kCub * uu) >> kShift);
+  const std::uint8_t* clamp = kClamp.value - kClampLow;
+  const int yv = kYuv.luma[y];
+  rgb[0] = clamp[(yv + kYuv.red_v[v]) >> kShift];
+  rgb[1] = clamp[(yv + kYuv.green_v[v] + kYuv.green_u[u]) >> kShift];
+  rgb[2] = clamp[(yv + kYuv.blue_u[u]) >> kShift];
 }
 
 void classify_row(const ColorTable& t, const ImageView& image, int y, std::uint32_t* masks) {
+  classify_span(t, image, y, 0, image.width_px - 1, masks);
+}
+
+void classify_span(const ColorTable& t, const ImageView& image, int y, int x0, int x1,
+                   std::uint32_t* masks) {
   const std::uint8_t* row = image.data + static_cast<long>(y) * image.stride_bytes;
   switch (image.format) {
-    case PixelFormat::kRgb24: classify_rgb_row<0, 2>(t, row, image.width_px, masks); break;
-    case PixelFormat::kBgr24: classify_rgb_row<2, 0>(t, row, image.width_px, masks); break;
-    case PixelFormat::kYuyv: classify_yuyv_row(t, row, image.width_px, masks); break;
+    case PixelFormat::kRgb24:
+      classify_rgb_row<0, 2>(t, row + 3 * x0, x1 - x0 + 1, masks + x0);
+      break;
+    case PixelFormat::kBgr24:
+      classify_rgb_row<2, 0>(t, row + 3 * x0, x1 - x0 + 1, masks + x0);
+      break;
+    case PixelFormat::kYuyv: {
+      const int pair0 = x0 & ~1, end = x1 | 1;  // whole pairs: a pair shares its chroma
+      classify_yuyv_row(t, row + 2 * pair0, end - pair0 + 1, masks + pair0);
+      break;
+    }
   }
 }
 

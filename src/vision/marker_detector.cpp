@@ -11,23 +11,26 @@ namespace {
 constexpr int kGrid = 16;
 constexpr int kCells = kGrid * kGrid;
 
+constexpr float abs_of(float v) { return v < 0.0f ? -v : v; }
+
 // Arrow shapes in the square's unit box (u right, v down), pointing up.
-bool straight_up(float u, float v) {
-  if (v >= 0.12f && v <= 0.5f && std::fabs(u - 0.5f) <= 0.34f * (v - 0.12f) / 0.38f) return true;
-  return v > 0.5f && v <= 0.88f && std::fabs(u - 0.5f) <= 0.11f;
+constexpr bool straight_up(float u, float v) {
+  if (v >= 0.12f && v <= 0.5f && abs_of(u - 0.5f) <= 0.34f * (v - 0.12f) / 0.38f) return true;
+  return v > 0.5f && v <= 0.88f && abs_of(u - 0.5f) <= 0.11f;
 }
 // The "turn right" arrow: a stem up from the bottom, a bar to the right, a head pointing right.
-bool bent_right(float u, float v) {
+constexpr bool bent_right(float u, float v) {
   if (u >= 0.14f && u <= 0.36f && v >= 0.36f && v <= 0.88f) return true;
   if (u >= 0.14f && u <= 0.66f && v >= 0.36f && v <= 0.58f) return true;
-  return u >= 0.62f && u <= 0.9f && std::fabs(v - 0.47f) <= 0.3f * (0.9f - u) / 0.28f;
+  return u >= 0.62f && u <= 0.9f && abs_of(v - 0.47f) <= 0.3f * (0.9f - u) / 0.28f;
 }
 
 enum class Shape : std::uint8_t { kUp, kRight, kLeft, kBentRight, kBentLeft };
 constexpr Shape kShapes[] = {Shape::kUp, Shape::kRight, Shape::kLeft, Shape::kBentRight,
                              Shape::kBentLeft};
+constexpr std::size_t kShapeCount = sizeof kShapes / sizeof kShapes[0];
 
-bool shape_at(Shape s, float u, float v) {
+constexpr bool shape_at(Shape s, float u, float v) {
   switch (s) {
     case Shape::kUp: return straight_up(u, v);
     case Shape::kRight: return straight_up(v, 1.0f - u);  // rotated a quarter turn clockwise
@@ -47,31 +50,55 @@ MarkerDirection direction_of(Shape s) {
   }
 }
 
-// Normalised cross-correlation of a grid with a template sampled 2 x 2 per cell.
-float correlate(const float* grid, Shape s) {
-  float t[kCells];
-  float tm = 0.0f, gm = 0.0f;
+// A template sampled 2 x 2 per cell, as counts 0..4 of its samples inside the arrow, with the
+// sums its correlation needs: sum T and N sum T^2 - (sum T)^2 over the N cells.
+struct Template {
+  std::uint8_t quarters[kCells] = {};
+  std::int32_t sum = 0;
+  std::int32_t spread = 0;
+};
+
+constexpr Template make_template(Shape s) {
+  Template t{};
+  std::int32_t squares = 0;
   for (int c = 0; c < kCells; ++c) {
     const int gx = c % kGrid, gy = c / kGrid;
-    float acc = 0.0f;
+    int inside = 0;
     for (int k = 0; k < 4; ++k) {
       const float u = (static_cast<float>(gx) + 0.25f + 0.5f * static_cast<float>(k % 2)) / kGrid;
       const float v = (static_cast<float>(gy) + 0.25f + 0.5f * static_cast<float>(k / 2)) / kGrid;
-      acc += shape_at(s, u, v) ? 0.25f : 0.0f;
+      inside += shape_at(s, u, v) ? 1 : 0;
     }
-    t[c] = acc;
-    tm += acc;
-    gm += grid[c];
+    t.quarters[c] = static_cast<std::uint8_t>(inside);
+    t.sum += inside;
+    squares += inside * inside;
   }
-  tm /= kCells;
-  gm /= kCells;
-  float dot = 0.0f, tt = 0.0f, gg = 0.0f;
-  for (int c = 0; c < kCells; ++c) {
-    const float a = grid[c] - gm, b = t[c] - tm;
-    dot += a * b, tt += b * b, gg += a * a;
-  }
-  if (tt <= 0.0f || gg <= 1e-9f) return 0.0f;
-  return dot / std::sqrt(tt * gg);
+  t.spread = kCells * squares - t.sum * t.sum;
+  return t;
+}
+
+struct Templates {
+  Template shape[kShapeCount];
+};
+constexpr Templates make_templates() {
+  Templates all{};
+  for (std::size_t k = 0; k < kShapeCount; ++k) all.shape[k] = make_template(kShapes[k]);
+  return all;
+}
+// Built by the compiler: the templates are constants, so no frame pays for them.
+constexpr Templates kTemplates = make_templates();
+
+// Normalised cross-correlation of a grid (per cell, samples 0..kSub^2 inside the arrow) with a
+// template. The correlation is invariant to the two scales, so it is formed from integer sums:
+// (N sum GT - sum G sum T) / sqrt((N sum T^2 - (sum T)^2) (N sum G^2 - (sum G)^2)).
+float correlate(const std::uint8_t* grid, std::int32_t grid_sum, std::int32_t grid_spread,
+                const Template& t) {
+  if (t.spread <= 0 || grid_spread <= 0) return 0.0f;
+  std::int32_t dot = 0;
+  for (int c = 0; c < kCells; ++c) dot += grid[c] * t.quarters[c];
+  const std::int32_t covariance = kCells * dot - grid_sum * t.sum;
+  return static_cast<float>(covariance) /
+         std::sqrt(static_cast<float>(t.spread) * static_cast<float>(grid_spread));
 }
 
 // The RGB of pixel (x, y) of any format; false outside the image.
@@ -124,17 +151,21 @@ constexpr float kMinSolidShare = 0.6f;
 // of both classes.
 void otsu(const std::uint16_t histogram[256], int total, int& split, float& low_mean,
           float& high_mean) {
-  float sum = 0.0f;
-  for (int i = 0; i < 256; ++i) sum += static_cast<float>(i) * histogram[i];
-  float low_sum = 0.0f, best = -1.0f;
+  // The sums are integers below 2^24, as floats would hold them exactly. A level without
+  // samples leaves both classes as they were, so it cannot beat the level before it.
+  std::int32_t sum = 0;
+  for (int i = 0; i < 256; ++i) sum += i * histogram[i];
+  std::int32_t low_sum = 0;
+  float best = -1.0f;
   int low_count = 0;
   for (int t = 0; t < 255; ++t) {
+    if (histogram[t] == 0) continue;
     low_count += histogram[t];
-    low_sum += static_cast<float>(t) * histogram[t];
+    low_sum += t * histogram[t];
     const int high_count = total - low_count;
-    if (low_count == 0 || high_count == 0) continue;
-    const float ml = low_sum / static_cast<float>(low_count);
-    const float mh = (sum - low_sum) / static_cast<float>(high_count);
+    if (high_count == 0) continue;
+    const float ml = static_cast<float>(low_sum) / static_cast<float>(low_count);
+    const float mh = static_cast<float>(sum - low_sum) / static_cast<float>(high_count);
     const float between =
         static_cast<float>(low_count) * static_cast<float>(high_count) * (mh - ml) * (mh - ml);
     if (between > best) {
@@ -169,44 +200,65 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
   // is told from the square by intensity, split where Otsu's rule puts it for this square:
   // under dim, bright or uneven light a white arrow on black may fall out of the light
   // colour's box while it still stands well apart from its square.
+  // The samples lie at u = (2 i + 1) / 96, i = 0..47 (and v alike), so in 1/64 px the map is
+  // exact in integers: 9216 * 64 * P(u, v) = A(v) + 96 u B(v), linear along a row.
   constexpr int kSub = 3;
-  constexpr int kSamples = kCells * kSub * kSub;
+  constexpr int kSide = kGrid * kSub;  // samples along a side
+  constexpr int kSamples = kSide * kSide;
+  constexpr std::int32_t kFix = 64, kDen = 4 * kSide * kSide * kFix;
+  std::int32_t cx[4], cy[4];
+  for (int q = 0; q < 4; ++q) {
+    cx[q] = static_cast<std::int32_t>(std::lround(corner[q][0] * static_cast<float>(kFix)));
+    cy[q] = static_cast<std::int32_t>(std::lround(corner[q][1] * static_cast<float>(kFix)));
+  }
   std::uint8_t level[kSamples];
   std::uint16_t histogram[256] = {};
-  for (int n = 0; n < kSamples; ++n) {
-    const int c = n / (kSub * kSub), sub = n % (kSub * kSub);
-    const float u =
-        (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) / kGrid;
-    const float v =
-        (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) / kGrid;
-    const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
-    float px = 0.0f, py = 0.0f;
-    for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
-    std::uint8_t rgb[3] = {0, 0, 0};
-    (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
-                    rgb);  // the corners lie inside the image
-    level[n] = intensity(rgb[0], rgb[1], rgb[2]);
-    ++histogram[level[n]];
+  for (int vi = 0; vi < kSide; ++vi) {
+    const std::int32_t v = 2 * vi + 1, rv = 2 * kSide - v;
+    const std::int32_t ax = 2 * kSide * (rv * cx[0] + v * cx[2]);
+    const std::int32_t ay = 2 * kSide * (rv * cy[0] + v * cy[2]);
+    const std::int32_t bx = rv * (cx[1] - cx[0]) + v * (cx[3] - cx[2]);
+    const std::int32_t by = rv * (cy[1] - cy[0]) + v * (cy[3] - cy[2]);
+    std::int32_t nx = ax + bx, ny = ay + by;  // at u index 0: 2 i + 1 = 1
+    for (int ui = 0; ui < kSide; ++ui, nx += 2 * bx, ny += 2 * by) {
+      // Rounded half up, as lround for the non-negative coordinates inside the image.
+      std::uint8_t rgb[3] = {0, 0, 0};
+      (void)pixel_rgb(image, (nx + kDen / 2) / kDen, (ny + kDen / 2) / kDen, rgb);
+      const std::uint8_t i = intensity(rgb[0], rgb[1], rgb[2]);
+      level[vi * kSide + ui] = i;
+      ++histogram[i];
+    }
   }
   int split = 0;
   float low_mean = 0.0f, high_mean = 0.0f;
   otsu(histogram, kSamples, split, low_mean, high_mean);
   if (high_mean - low_mean < kMinContrast) return;  // one tone: no arrow inside
   if (surround >= 0.0f && surround <= static_cast<float>(split)) return;
-  float grid[kCells] = {};
-  float arrow_share = 0.0f;
-  for (int n = 0; n < kSamples; ++n) {
-    const bool arrow = dark_square ? level[n] > split : level[n] <= split;
-    if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
-    arrow_share += arrow ? 1.0f / kSamples : 0.0f;
+  // Per cell, how many of its kSub^2 samples are arrow.
+  std::uint8_t grid[kCells] = {};
+  std::int32_t arrow_samples = 0;
+  const std::uint8_t* at = level;
+  for (int vi = 0; vi < kSide; ++vi) {
+    std::uint8_t* cells = grid + (vi / kSub) * kGrid;
+    for (int gx = 0; gx < kGrid; ++gx) {
+      for (int sub = 0; sub < kSub; ++sub, ++at) {
+        const bool arrow = dark_square ? *at > split : *at <= split;
+        cells[gx] = static_cast<std::uint8_t>(cells[gx] + (arrow ? 1 : 0));
+        arrow_samples += arrow ? 1 : 0;
+      }
+    }
   }
+  const float arrow_share = static_cast<float>(arrow_samples) / kSamples;
   if (arrow_share < kMinArrowShare || arrow_share > kMaxArrowShare) return;
-  for (Shape s : kShapes) {
-    const float score = correlate(grid, s);
+  std::int32_t grid_sum = 0, grid_squares = 0;
+  for (int c = 0; c < kCells; ++c) grid_sum += grid[c], grid_squares += grid[c] * grid[c];
+  const std::int32_t grid_spread = kCells * grid_squares - grid_sum * grid_sum;
+  for (std::size_t k = 0; k < kShapeCount; ++k) {
+    const float score = correlate(grid, grid_sum, grid_spread, kTemplates.shape[k]);
     if (cut && score < kCutMinConfidence) continue;
     if (score > best.confidence) {
       best.confidence = score;
-      best.direction = direction_of(s);
+      best.direction = direction_of(kShapes[k]);
       best.light_arrow = dark_square;
       best.x0 = box[0], best.y0 = box[1], best.x1 = box[2], best.y1 = box[3];
     }
@@ -229,16 +281,56 @@ struct SquareOutline {
   std::uint32_t arrow_px = 0, square_px = 0;
 };
 
+// Whether one pixel can carry both mask bits `bits` (on every axis some value has both).
+bool may_share(const ColorTable& table, std::uint32_t bits) {
+  const auto any_has = [bits](const std::array<std::uint32_t, 256>& axis) {
+    for (std::uint32_t m : axis) {
+      if ((m & bits) == bits) return true;
+    }
+    return false;
+  };
+  return any_has(table.h_class) && any_has(table.s_class) && any_has(table.i_class);
+}
+
+// Keeps (x, y) as corner q when its score beats the best so far, or ties it earlier in scan
+// order (rows, then columns): the first pixel of the box's scan with the highest score.
+void keep_corner(SquareOutline& out, int best_score[4], int q, int score, int x, int y) {
+  const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+  if (score > best_score[q] ||
+      (score == best_score[q] &&
+       (fy < out.corner[q][1] || (fy == out.corner[q][1] && fx < out.corner[q][0])))) {
+    best_score[q] = score;
+    out.corner[q][0] = fx;
+    out.corner[q][1] = fy;
+  }
+}
+
 // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
-// rotations well under 45 deg).
+// rotations well under 45 deg). From the seed fill's runs when no pixel can be both colours:
+// along a row the scores are monotone, so each run's ends are its only candidates.
 SquareOutline trace_square(const ColorTable& table, const ImageView& image, const Blob& sq,
-                           std::uint32_t arrow_bit, MarkerWork& work) {
-  const std::uint32_t square_bit = grow_bit(sq.color);
+                           std::uint8_t arrow_color, MarkerWork& work) {
+  const std::uint32_t square_bit = grow_bit(sq.color), arrow_bit = grow_bit(arrow_color);
   SquareOutline out;
   // Scores to maximise: -(x+y) for ul, x-y for ur, y-x for ll, x+y for lr.
   int best_score[4] = {-(1 << 30), -(1 << 30), -(1 << 30), -(1 << 30)};
+  if (!may_share(table, square_bit | arrow_bit)) {
+    for (std::uint32_t k = first_run_from_row(work.fill, work.blobs, sq.y0);
+         k < work.blobs.runs && int{work.fill.runs[k].y} <= sq.y1; ++k) {
+      const Run& r = work.fill.runs[k];
+      const bool arrow = r.color == arrow_color;
+      if ((!arrow && r.color != sq.color) || r.x1 < sq.x0 || r.x0 > sq.x1) continue;
+      const int y = r.y, from = r.x0 > sq.x0 ? r.x0 : sq.x0, to = r.x1 < sq.x1 ? r.x1 : sq.x1;
+      (arrow ? out.arrow_px : out.square_px) += static_cast<std::uint32_t>(to - from + 1);
+      keep_corner(out, best_score, 0, -(from + y), from, y);
+      keep_corner(out, best_score, 1, to - y, to, y);
+      keep_corner(out, best_score, 2, y - from, from, y);
+      keep_corner(out, best_score, 3, to + y, to, y);
+    }
+    return out;
+  }
   for (int y = sq.y0; y <= sq.y1; ++y) {
-    classify_row(table, image, y, work.fill.row_masks.data());
+    classify_span(table, image, y, sq.x0, sq.x1, work.fill.row_masks.data());
     for (int x = sq.x0; x <= sq.x1; ++x) {
       const std::uint32_t m = work.fill.row_masks[static_cast<std::size_t>(x)];
       const bool arrow = (m & arrow_bit) != 0, square = (m & square_bit) != 0;
@@ -277,8 +369,8 @@ void score_coloured_squares(const ColorTable& table, const ImageView& image,
     // of its walk, and may walk up to 0.82 m between two looks.)
     const bool cut =
         sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
-    const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
-    const SquareOutline outline = trace_square(table, image, sq, arrow_bit, work);
+    const std::uint8_t arrow_color = dark_square ? params.light_color : params.dark_color;
+    const SquareOutline outline = trace_square(table, image, sq, arrow_color, work);
     // Shares of the square's own area (its four corners', not its box's: a square turned by
     // 20 deg and seen in perspective fills only some 55 % of its box).
     const float area = quad_area(outline.corner);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace stride::vision {
 namespace {
@@ -256,6 +257,35 @@ Status seed_fill_masks(const ColorConfig& cfg, const std::uint32_t* masks, int w
   const Status status = collect(cfg, work.runs.data(), scanner.run_count(), out);
   if (!ok(status)) return report_error(status, "vision::seed_fill blobs");
   return status;
+}
+
+std::uint32_t first_run_from_row(const SeedFillWork& work, const BlobList& blobs, int y) {
+  std::uint32_t lo = 0, hi = blobs.runs;
+  while (lo < hi) {
+    const std::uint32_t mid = lo + (hi - lo) / 2;
+    if (int{work.runs[mid].y} < y) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+void paint_color_mask(const SeedFillWork& work, const BlobList& blobs, std::uint8_t color, int x0,
+                      int y0, int x1, int y1, std::uint8_t* mask, int stride_bytes) {
+  const auto width = static_cast<std::size_t>(x1 - x0 + 1);
+  for (int y = y0; y <= y1; ++y) {
+    std::memset(mask + static_cast<long>(y) * stride_bytes + x0, 0, width);
+  }
+  for (std::uint32_t k = first_run_from_row(work, blobs, y0);
+       k < blobs.runs && int{work.runs[k].y} <= y1; ++k) {
+    const Run& r = work.runs[k];
+    if (r.color != color || int{r.x1} < x0 || int{r.x0} > x1) continue;
+    const int from = r.x0 > x0 ? int{r.x0} : x0, to = r.x1 < x1 ? int{r.x1} : x1;
+    std::memset(mask + static_cast<long>(r.y) * stride_bytes + from, 1,
+                static_cast<std::size_t>(to - from + 1));
+  }
 }
 
 }  // namespace stride::vision

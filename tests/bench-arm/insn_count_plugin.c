@@ -7,6 +7,9 @@
  * region's count is every instruction from just after the begin marker's block to the end
  * marker's block, inclusive: a constant offset, which the probe's empty region measures.
  *
+ * With `profile=FILE` it also writes, at exit, the instructions of the whole run per function
+ * (each block counted to the symbol of its first instruction), for finding where a call spends.
+ *
  * The plugin API's header (qemu-plugin.h) is not packaged with Debian's qemu-user: the few
  * declarations used are written out here, as in QEMU 7.2's include/qemu/qemu-plugin.h. */
 #include <stdint.h>
@@ -49,6 +52,25 @@ static const char kBegin[] = "stride_probe_begin";
 static const char kEnd[] = "stride_probe_end";
 static char marker_begin, marker_end; /* their addresses tell the callbacks apart */
 
+/* The profile: per symbol (qemu's symbol strings are stable, so their addresses are the keys). */
+#define PROFILE_SLOTS 8192
+static struct {
+  const char* symbol;
+  uint64_t executed;
+} profile[PROFILE_SLOTS];
+static FILE* profile_out;
+
+static uint64_t* profile_counter(const char* symbol) {
+  size_t slot = ((uintptr_t)symbol >> 3) % PROFILE_SLOTS;
+  for (size_t n = 0; n < PROFILE_SLOTS; ++n, slot = (slot + 1) % PROFILE_SLOTS) {
+    if (profile[slot].symbol == symbol || profile[slot].symbol == NULL) {
+      profile[slot].symbol = symbol;
+      return &profile[slot].executed;
+    }
+  }
+  return NULL;
+}
+
 static void on_marker(unsigned int vcpu_index, void* userdata) {
   (void)vcpu_index;
   if (userdata == &marker_begin) {
@@ -71,6 +93,12 @@ static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
   qemu_plugin_register_vcpu_tb_exec_inline(tb, QEMU_PLUGIN_INLINE_ADD_U64, &executed, n);
   /* A call starts a block: a marker's entry is the first instruction of its block. */
   const char* symbol = qemu_plugin_insn_symbol(qemu_plugin_tb_get_insn(tb, 0));
+  if (profile_out != NULL) {
+    uint64_t* counter = profile_counter(symbol != NULL ? symbol : "?");
+    if (counter != NULL) {
+      qemu_plugin_register_vcpu_tb_exec_inline(tb, QEMU_PLUGIN_INLINE_ADD_U64, counter, n);
+    }
+  }
   if (symbol == NULL) return;
   void* marker = strcmp(symbol, kBegin) == 0 ? &marker_begin
                  : strcmp(symbol, kEnd) == 0 ? &marker_end
@@ -84,6 +112,14 @@ static void on_translate(qemu_plugin_id_t id, struct qemu_plugin_tb* tb) {
 static void on_exit(qemu_plugin_id_t id, void* userdata) {
   (void)id, (void)userdata;
   if (out != stderr) fclose(out);
+  if (profile_out == NULL) return;
+  for (size_t slot = 0; slot < PROFILE_SLOTS; ++slot) {
+    if (profile[slot].symbol != NULL && profile[slot].executed != 0) {
+      fprintf(profile_out, "%llu %s\n", (unsigned long long)profile[slot].executed,
+              profile[slot].symbol);
+    }
+  }
+  fclose(profile_out);
 }
 
 STRIDE_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_info_t* info, int argc,
@@ -97,8 +133,15 @@ STRIDE_PLUGIN_EXPORT int qemu_plugin_install(qemu_plugin_id_t id, const qemu_inf
         fprintf(stderr, "stride insn_count: cannot write %s\n", argv[i] + 4);
         return 1;
       }
+    } else if (strncmp(argv[i], "profile=", 8) == 0) {
+      profile_out = fopen(argv[i] + 8, "w");
+      if (profile_out == NULL) {
+        fprintf(stderr, "stride insn_count: cannot write %s\n", argv[i] + 8);
+        return 1;
+      }
     } else {
-      fprintf(stderr, "stride insn_count: unknown argument '%s' (only out=FILE)\n", argv[i]);
+      fprintf(stderr, "stride insn_count: unknown argument '%s' (out=FILE, profile=FILE)\n",
+              argv[i]);
       return 1;
     }
   }

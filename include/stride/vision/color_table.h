@@ -81,9 +81,11 @@ struct ColorTable {
   std::array<std::uint32_t, 256> h_class{};  ///< paper's HClass
   std::array<std::uint32_t, 256> s_class{};  ///< paper's SClass
   std::array<std::uint32_t, 256> i_class{};  ///< paper's IClass (gate-impossible I cleared)
-  std::uint32_t hue_bits = 0;                ///< bits whose hue interval is not the whole circle
-  std::uint32_t gated_bits = 0;              ///< bits of all gated colours
-  std::uint32_t slow_bits = 0;  ///< hue_bits | gated_bits: pixels needing more than two look-ups
+  /// i_class by channel sum R+G+B (I = floor(sum / 3)), so a pixel needs no division for it.
+  std::array<std::uint32_t, 766> i_class_by_sum{};
+  std::uint32_t hue_bits = 0;    ///< bits whose hue interval is not the whole circle
+  std::uint32_t gated_bits = 0;  ///< bits of all gated colours
+  std::uint32_t slow_bits = 0;   ///< hue_bits | gated_bits: pixels needing more than two look-ups
   std::size_t gate_count = 0;
   /// Per gated colour: its bits, its kind, and the S threshold per I.
   struct Gate {
@@ -125,6 +127,11 @@ std::uint32_t classify_rgb(const ColorTable& t, std::uint8_t r, std::uint8_t g, 
 /// Class masks of row `y` of `image` into `masks[0 .. width_px)`, straight from its format
 /// (YUYV is converted per pixel, as OpenCV's COLOR_YUV2RGB_YUYV, never as a whole frame).
 void classify_row(const ColorTable& t, const ImageView& image, int y, std::uint32_t* masks);
+
+/// The same for columns x0..x1 of row `y` only (0 <= x0 <= x1 < width_px), into masks[x0 .. x1]
+/// (a YUYV span widens to whole pixel pairs): for callers that need a box, not the row.
+void classify_span(const ColorTable& t, const ImageView& image, int y, int x0, int x1,
+                   std::uint32_t* masks);
 
 /// The RGB of a YUYV sample (BT.601 limited range, OpenCV's integer coefficients).
 void yuv_to_rgb(std::uint8_t y, std::uint8_t u, std::uint8_t v, std::uint8_t rgb[3]);

@@ -71,4 +71,15 @@ Status seed_fill(const ColorTable& table, const ColorConfig& cfg, const ImageVie
 Status seed_fill_masks(const ColorConfig& cfg, const std::uint32_t* masks, int width_px,
                        int height_px, int stride, SeedFillWork& work, BlobList& out);
 
+/// Index of the first run of row `y` or below among those the last successful seed_fill() left
+/// in `work` (they lie in row order); blobs.runs when there is none.
+std::uint32_t first_run_from_row(const SeedFillWork& work, const BlobList& blobs, int y);
+
+/// Colour `color`'s grow mask over the box x0..x1, y0..y1 (inclusive, inside the frame) as 0/1
+/// bytes into `mask` (row-major, `stride_bytes` a row; only the box is written), from the runs
+/// the last successful seed_fill() left in `work` and `blobs`: the same bytes as classifying
+/// the box again, without looking at a pixel.
+void paint_color_mask(const SeedFillWork& work, const BlobList& blobs, std::uint8_t color, int x0,
+                      int y0, int x1, int y1, std::uint8_t* mask, int stride_bytes);
+
 }  // namespace stride::vision
