@@ -7,6 +7,11 @@
 namespace stride::vision {
 namespace {
 
+using detail::kClamp;
+using detail::kClampLow;
+using detail::kShift;
+using detail::kYuv;
+
 bool box_valid(const HsiBox& b) { return b.s_min <= b.s_max && b.i_min <= b.i_max; }
 
 bool hue_full(const HsiBox& b) {
@@ -47,57 +52,10 @@ __attribute__((always_inline)) inline std::uint32_t classify_pixel(const ColorTa
   std::uint32_t lowest = r < g ? r : g;
   lowest = b < lowest ? b : lowest;
   const std::uint32_t s = detail::saturation_sum_min(sum, lowest);
-  const std::uint32_t m = t.s_class[s] & t.i_class_by_sum[sum];
+  const std::uint32_t m = t.s_class[s] & t.i_class[detail::kThirds.of[sum]];
   if (__builtin_expect((m & slow_bits) == 0, 1)) return m;
   return finish_pixel(t, m, r, g, b, s, sum);
 }
-
-// OpenCV's BT.601 integer coefficients (imgproc color_yuv), 20-bit fixed point.
-constexpr int kCy = 1220542, kCub = 2116026, kCug = -409993, kCvg = -852492, kCvr = 1673527;
-constexpr int kShift = 20, kHalf = 1 << (kShift - 1);
-
-// A channel before clamping, (yv + chroma) >> kShift, lies in [-259, 537] for any Y, U, V
-// (the extremes of the coefficients above): a table clamps it in one load.
-constexpr int kClampLow = -259, kClampHigh = 537;
-struct ClampTable {
-  std::uint8_t value[kClampHigh - kClampLow + 1];
-};
-constexpr ClampTable make_clamp_table() {
-  ClampTable t{};
-  for (int v = kClampLow; v <= kClampHigh; ++v) {
-    t.value[v - kClampLow] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
-  }
-  return t;
-}
-constexpr ClampTable kClamp = make_clamp_table();
-
-// The conversion's terms by sample value, so a pair costs look-ups instead of multiplies:
-// luma (Y - 16, floored at 0, times kCy) and each channel's chroma term with the rounding half.
-struct YuvTerms {
-  std::int32_t luma[256];
-  std::int32_t red_v[256];
-  std::int32_t green_u[256];
-  std::int32_t green_v[256];
-  std::int32_t blue_u[256];
-};
-constexpr YuvTerms make_yuv_terms() {
-  YuvTerms t{};
-  for (int c = 0; c < 256; ++c) {
-    t.luma[c] = (c > 16 ? c - 16 : 0) * kCy;
-    t.red_v[c] = kHalf + kCvr * (c - 128);
-    t.green_u[c] = kCug * (c - 128);
-    t.green_v[c] = kHalf + kCvg * (c - 128);
-    t.blue_u[c] = kHalf + kCub * (c - 128);
-  }
-  return t;
-}
-constexpr YuvTerms kYuv = make_yuv_terms();
-static_assert(((255 - 16) * kCy + kHalf + kCub * 127) >> kShift <= kClampHigh);
-static_assert((kHalf + kCub * -128) >> kShift >= kClampLow);
-static_assert((kHalf + kCvr * -128) >> kShift >= kClampLow);
-static_assert(((255 - 16) * kCy + kHalf + kCvr * 127) >> kShift <= kClampHigh);
-static_assert((kHalf + kCvg * 127 + kCug * 127) >> kShift >= kClampLow);
-static_assert(((255 - 16) * kCy + kHalf + kCvg * -128 + kCug * -128) >> kShift <= kClampHigh);
 
 template <int kR, int kB>
 void classify_rgb_row(const ColorTable& t, const std::uint8_t* p, int width, std::uint32_t* out) {
@@ -205,8 +163,6 @@ Status build_color_table(const ColorConfig& cfg, ColorTable& out) {
       ColorTable::Gate& g = t.gates[t.gate_count++];
       g.bits = grow_bit(j) | seed_bit(j);
       g.kind = c.kind;
-      t.gated_bits |= g.bits;
-      t.slow_bits |= g.bits;
       for (std::uint32_t i = 0; i < 256; ++i) {
         // Largest S failing the chromatic test 1000 S + a I > 255000, i.e. largest S with
         // 1000 S <= 255000 - a I (-1 when none): achromatic passes S <= it, chromatic S > it.
@@ -229,10 +185,20 @@ Status build_color_table(const ColorConfig& cfg, ColorTable& out) {
           g.s_threshold[i] = static_cast<std::uint8_t>(th);
         }
       }
+      // A gate that passes every S of the grow box at every I the box keeps (the seed box lies
+      // inside it) never clears a bit: its pixels need no second look.
+      bool redundant = true;
+      for (std::size_t i = 0; i < 256; ++i) {
+        if ((t.i_class[i] & grow_bit(j)) == 0) continue;
+        redundant =
+            redundant && (c.kind == ColorKind::kChromatic ? g.s_threshold[i] <= c.grow.s_min
+                                                          : g.s_threshold[i] >= c.grow.s_max);
+      }
+      if (!redundant) {
+        t.gated_bits |= g.bits;
+        t.slow_bits |= g.bits;
+      }
     }
-  }
-  for (std::uint32_t sum = 0; sum < t.i_class_by_sum.size(); ++sum) {
-    t.i_class_by_sum[sum] = t.i_class[detail::third(sum)];
   }
   out = t;
   return Status::kOk;

@@ -148,4 +148,71 @@ inline std::uint8_t saturation_sum_min(std::uint32_t sum, std::uint32_t lowest) 
 /// floor(sum / 3) for sum <= 765.
 constexpr std::uint32_t third(std::uint32_t sum) { return (sum * 43691u) >> 17; }
 
+/// The same as a table, one load (for the per-pixel loops; outside ColorTable, which stays small).
+struct Thirds {
+  std::uint8_t of[766];
+};
+constexpr Thirds make_thirds() {
+  Thirds t{};
+  for (std::uint32_t sum = 0; sum < 766; ++sum) t.of[sum] = static_cast<std::uint8_t>(third(sum));
+  return t;
+}
+inline constexpr Thirds kThirds = make_thirds();
+
+// OpenCV's BT.601 integer coefficients (imgproc color_yuv), 20-bit fixed point.
+inline constexpr int kCy = 1220542, kCub = 2116026, kCug = -409993, kCvg = -852492, kCvr = 1673527;
+inline constexpr int kShift = 20, kHalf = 1 << (kShift - 1);
+
+// A channel before clamping, (yv + chroma) >> kShift, lies in [-259, 537] for any Y, U, V
+// (the extremes of the coefficients above): a table clamps it in one load.
+inline constexpr int kClampLow = -259, kClampHigh = 537;
+struct ClampTable {
+  std::uint8_t value[kClampHigh - kClampLow + 1];
+};
+constexpr ClampTable make_clamp_table() {
+  ClampTable t{};
+  for (int v = kClampLow; v <= kClampHigh; ++v) {
+    t.value[v - kClampLow] = static_cast<std::uint8_t>(v < 0 ? 0 : (v > 255 ? 255 : v));
+  }
+  return t;
+}
+inline constexpr ClampTable kClamp = make_clamp_table();
+
+// The conversion's terms by sample value, so a pair costs look-ups instead of multiplies:
+// luma (Y - 16, floored at 0, times kCy) and each channel's chroma term with the rounding half.
+struct YuvTerms {
+  std::int32_t luma[256];
+  std::int32_t red_v[256];
+  std::int32_t green_u[256];
+  std::int32_t green_v[256];
+  std::int32_t blue_u[256];
+};
+constexpr YuvTerms make_yuv_terms() {
+  YuvTerms t{};
+  for (int c = 0; c < 256; ++c) {
+    t.luma[c] = (c > 16 ? c - 16 : 0) * kCy;
+    t.red_v[c] = kHalf + kCvr * (c - 128);
+    t.green_u[c] = kCug * (c - 128);
+    t.green_v[c] = kHalf + kCvg * (c - 128);
+    t.blue_u[c] = kHalf + kCub * (c - 128);
+  }
+  return t;
+}
+inline constexpr YuvTerms kYuv = make_yuv_terms();
+static_assert(((255 - 16) * kCy + kHalf + kCub * 127) >> kShift <= kClampHigh);
+static_assert((kHalf + kCub * -128) >> kShift >= kClampLow);
+static_assert((kHalf + kCvr * -128) >> kShift >= kClampLow);
+static_assert(((255 - 16) * kCy + kHalf + kCvr * 127) >> kShift <= kClampHigh);
+static_assert((kHalf + kCvg * 127 + kCug * 127) >> kShift >= kClampLow);
+static_assert(((255 - 16) * kCy + kHalf + kCvg * -128 + kCug * -128) >> kShift <= kClampHigh);
+
+/// The RGB channel sum of a YUYV sample (BT.601 limited range, OpenCV's integer coefficients).
+inline std::uint32_t yuv_channel_sum(std::uint8_t y, std::uint8_t u, std::uint8_t v) {
+  const std::uint8_t* clamp = kClamp.value - kClampLow;
+  const int yv = kYuv.luma[y];
+  return std::uint32_t{clamp[(yv + kYuv.red_v[v]) >> kShift]} +
+         clamp[(yv + kYuv.green_v[v] + kYuv.green_u[u]) >> kShift] +
+         clamp[(yv + kYuv.blue_u[u]) >> kShift];
+}
+
 }  // namespace stride::vision::detail

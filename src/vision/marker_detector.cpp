@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "hsi_fast.h"
 #include "stride/vision/color_space.h"
 
 namespace stride::vision {
@@ -147,34 +148,56 @@ constexpr int kMaxSquareAspect = 3;
 constexpr float kMinCornerAreaShare = 0.25f;
 constexpr float kMinSolidShare = 0.6f;
 
+// a * b for a < 2^63, b < 2^32, as high and low words, to compare products exactly.
+struct Wide {
+  std::uint64_t high;
+  std::uint32_t low;
+};
+Wide multiply(std::uint64_t a, std::uint32_t b) {
+  const std::uint64_t low = (a & 0xFFFFFFFFu) * b;
+  return Wide{(a >> 32) * b + (low >> 32), static_cast<std::uint32_t>(low)};
+}
+bool greater(const Wide& a, const Wide& b) {
+  return a.high != b.high ? a.high > b.high : a.low > b.low;
+}
+
 // Otsu's threshold of a histogram of `total` samples: levels <= split are one class; the means
-// of both classes.
+// of both classes. The between-class variance n_low n_high (m_high - m_low)^2 is
+// (s_high n_low - s_low n_high)^2 / (n_low n_high) with the classes' sums s, compared in
+// integers: the first level of the largest wins. A level without samples leaves both classes
+// as they were, so it cannot beat the level before it.
 void otsu(const std::uint16_t histogram[256], int total, int& split, float& low_mean,
           float& high_mean) {
-  // The sums are integers below 2^24, as floats would hold them exactly. A level without
-  // samples leaves both classes as they were, so it cannot beat the level before it.
-  std::int32_t sum = 0;
+  std::int64_t sum = 0;
   for (int i = 0; i < 256; ++i) sum += i * histogram[i];
-  std::int32_t low_sum = 0;
-  float best = -1.0f;
-  int low_count = 0;
+  std::int64_t low_sum = 0;
+  std::int64_t low_count = 0;
+  bool found = false;
+  std::uint64_t best_square = 0;  // (s_high n_low - s_low n_high)^2 of the best split ...
+  std::uint32_t best_weight = 1;  // ... and its n_low n_high
+  std::int64_t best_low_sum = 0, best_low_count = 0;
   for (int t = 0; t < 255; ++t) {
     if (histogram[t] == 0) continue;
     low_count += histogram[t];
     low_sum += t * histogram[t];
-    const int high_count = total - low_count;
+    const std::int64_t high_count = total - low_count;
     if (high_count == 0) continue;
-    const float ml = static_cast<float>(low_sum) / static_cast<float>(low_count);
-    const float mh = static_cast<float>(sum - low_sum) / static_cast<float>(high_count);
-    const float between =
-        static_cast<float>(low_count) * static_cast<float>(high_count) * (mh - ml) * (mh - ml);
-    if (between > best) {
-      best = between;
+    const std::int64_t diff = (sum - low_sum) * low_count - low_sum * high_count;
+    const auto square = static_cast<std::uint64_t>(diff * diff);
+    const auto weight = static_cast<std::uint32_t>(low_count * high_count);
+    // square / weight > best_square / best_weight, cross-multiplied.
+    if (!found || greater(multiply(square, best_weight), multiply(best_square, weight))) {
+      found = true;
+      best_square = square;
+      best_weight = weight;
       split = t;
-      low_mean = ml;
-      high_mean = mh;
+      best_low_sum = low_sum;
+      best_low_count = low_count;
     }
   }
+  if (!found) return;
+  low_mean = static_cast<float>(best_low_sum) / static_cast<float>(best_low_count);
+  high_mean = static_cast<float>(sum - best_low_sum) / static_cast<float>(total - best_low_count);
 }
 
 // Area of the quadrilateral ul, ur, lr, ll (shoelace), px^2.
@@ -189,6 +212,57 @@ float quad_area(const float corner[4][2]) {
   return 0.5f * std::fabs(twice);
 }
 
+// The square's samples: kSide x kSide points of the bilinear map of the unit square onto the
+// corners (cx, cy in 1/kFix px), at u = (2 i + 1) / (2 kSide), i = 0..kSide-1 (and v alike).
+// In integers the map is exact: 4 kSide^2 kFix P(u, v) = A(v) + 2 kSide u B(v), linear along a
+// row. Each sample's intensity goes to `level` (row-major) and `histogram`; a point outside the
+// image reads as black.
+constexpr int kSub = 3;
+constexpr int kSide = kGrid * kSub;  // samples along a side
+constexpr int kSamples = kSide * kSide;
+constexpr std::int32_t kFix = 64, kDen = 4 * kSide * kSide * kFix;
+
+// The RGB channel sum at (x, y), inside the image.
+template <bool kYuyv>
+std::uint32_t channel_sum(const ImageView& image, int x, int y) {
+  const std::uint8_t* row = image.data + static_cast<long>(y) * image.stride_bytes;
+  if (kYuyv) {
+    const std::uint8_t* p = row + 4 * (x / 2);
+    return detail::yuv_channel_sum(p[(x % 2) * 2], p[1], p[3]);
+  }
+  return 0u + row[3 * x] + row[3 * x + 1] + row[3 * x + 2];  // RGB24 and BGR24 alike
+}
+
+template <bool kYuyv>
+void sample_levels(const ImageView& image, const std::int32_t cx[4], const std::int32_t cy[4],
+                   std::uint8_t* level, std::uint16_t histogram[256]) {
+  // The samples lie in the corners' convex hull: with every corner inside the image, so is
+  // every sample, and none needs a check.
+  bool inside = true;
+  for (int q = 0; q < 4; ++q) {
+    inside = inside && cx[q] >= 0 && cy[q] >= 0 && cx[q] <= kFix * (image.width_px - 1) &&
+             cy[q] <= kFix * (image.height_px - 1);
+  }
+  for (int vi = 0; vi < kSide; ++vi) {
+    const std::int32_t v = 2 * vi + 1, rv = 2 * kSide - v;
+    const std::int32_t ax = 2 * kSide * (rv * cx[0] + v * cx[2]);
+    const std::int32_t ay = 2 * kSide * (rv * cy[0] + v * cy[2]);
+    const std::int32_t bx = rv * (cx[1] - cx[0]) + v * (cx[3] - cx[2]);
+    const std::int32_t by = rv * (cy[1] - cy[0]) + v * (cy[3] - cy[2]);
+    std::int32_t nx = ax + bx, ny = ay + by;  // at u index 0: 2 i + 1 = 1
+    for (int ui = 0; ui < kSide; ++ui, nx += 2 * bx, ny += 2 * by, ++level) {
+      // Rounded half up, as lround for the non-negative coordinates inside the image.
+      const int x = (nx + kDen / 2) / kDen, y = (ny + kDen / 2) / kDen;
+      std::uint32_t sum = 0;
+      if (inside || (x >= 0 && y >= 0 && x < image.width_px && y < image.height_px)) {
+        sum = channel_sum<kYuyv>(image, x, y);
+      }
+      *level = detail::kThirds.of[sum];
+      ++histogram[*level];
+    }
+  }
+}
+
 // Scores the square with corners `corner` (ul, ur, ll, lr; inside the image) against the arrow
 // templates and keeps the best in `best`. `surround`: for a square inferred from its arrow, the
 // darkest of the floor just outside it, which must fall on the square's (light) side of the
@@ -200,12 +274,6 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
   // is told from the square by intensity, split where Otsu's rule puts it for this square:
   // under dim, bright or uneven light a white arrow on black may fall out of the light
   // colour's box while it still stands well apart from its square.
-  // The samples lie at u = (2 i + 1) / 96, i = 0..47 (and v alike), so in 1/64 px the map is
-  // exact in integers: 9216 * 64 * P(u, v) = A(v) + 96 u B(v), linear along a row.
-  constexpr int kSub = 3;
-  constexpr int kSide = kGrid * kSub;  // samples along a side
-  constexpr int kSamples = kSide * kSide;
-  constexpr std::int32_t kFix = 64, kDen = 4 * kSide * kSide * kFix;
   std::int32_t cx[4], cy[4];
   for (int q = 0; q < 4; ++q) {
     cx[q] = static_cast<std::int32_t>(std::lround(corner[q][0] * static_cast<float>(kFix)));
@@ -213,21 +281,10 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
   }
   std::uint8_t level[kSamples];
   std::uint16_t histogram[256] = {};
-  for (int vi = 0; vi < kSide; ++vi) {
-    const std::int32_t v = 2 * vi + 1, rv = 2 * kSide - v;
-    const std::int32_t ax = 2 * kSide * (rv * cx[0] + v * cx[2]);
-    const std::int32_t ay = 2 * kSide * (rv * cy[0] + v * cy[2]);
-    const std::int32_t bx = rv * (cx[1] - cx[0]) + v * (cx[3] - cx[2]);
-    const std::int32_t by = rv * (cy[1] - cy[0]) + v * (cy[3] - cy[2]);
-    std::int32_t nx = ax + bx, ny = ay + by;  // at u index 0: 2 i + 1 = 1
-    for (int ui = 0; ui < kSide; ++ui, nx += 2 * bx, ny += 2 * by) {
-      // Rounded half up, as lround for the non-negative coordinates inside the image.
-      std::uint8_t rgb[3] = {0, 0, 0};
-      (void)pixel_rgb(image, (nx + kDen / 2) / kDen, (ny + kDen / 2) / kDen, rgb);
-      const std::uint8_t i = intensity(rgb[0], rgb[1], rgb[2]);
-      level[vi * kSide + ui] = i;
-      ++histogram[i];
-    }
+  if (image.format == PixelFormat::kYuyv) {
+    sample_levels<true>(image, cx, cy, level, histogram);
+  } else {
+    sample_levels<false>(image, cx, cy, level, histogram);
   }
   int split = 0;
   float low_mean = 0.0f, high_mean = 0.0f;

@@ -81,10 +81,8 @@ struct ColorTable {
   std::array<std::uint32_t, 256> h_class{};  ///< paper's HClass
   std::array<std::uint32_t, 256> s_class{};  ///< paper's SClass
   std::array<std::uint32_t, 256> i_class{};  ///< paper's IClass (gate-impossible I cleared)
-  /// i_class by channel sum R+G+B (I = floor(sum / 3)), so a pixel needs no division for it.
-  std::array<std::uint32_t, 766> i_class_by_sum{};
-  std::uint32_t hue_bits = 0;    ///< bits whose hue interval is not the whole circle
-  std::uint32_t gated_bits = 0;  ///< bits of all gated colours
+  std::uint32_t hue_bits = 0;                ///< bits whose hue interval is not the whole circle
+  std::uint32_t gated_bits = 0;  ///< bits of the gated colours whose gate can clear a bit
   std::uint32_t slow_bits = 0;   ///< hue_bits | gated_bits: pixels needing more than two look-ups
   std::size_t gate_count = 0;
   /// Per gated colour: its bits, its kind, and the S threshold per I.
