@@ -4,23 +4,28 @@ counting plugin, checks the counter against the calibration loop, prints a table
 instructions per call with the estimated time on the HIT-2's board, writes them as JSON, and
 fails when a call exceeds its budget.
 
-  run.py --qemu qemu-arm --plugin libstride_insn_count.so --probe stride-arm-probe \
-         --frames DIR [--budgets budgets.json] [--json OUT] [--markdown] [PREFIX...]
+  run.py --build-dir build/armel [--budgets budgets.json] [--json OUT] [--markdown]
+         [--results FILE] [PREFIX...]
+  (or --qemu qemu-arm --plugin libstride_insn_count.so --probe stride-arm-probe --frames DIR)
 
 Counts are of the region between the markers less the empty region's (the markers' own
 instructions). A call repeated in a region (reps > 1) reports its mean per rep; a call made in
 many regions (the loop's ticks) reports the mean and the largest. The budget check takes the
-largest.
+largest. --results FILE writes the table as FILE's section "## ARM cost" (replaced in place, or
+appended), with the command that made it.
 """
 import argparse
 import fnmatch
 import json
 import os
+import shlex
 import subprocess
 import sys
 import tempfile
+import textwrap
 
 CALIBRATION = "calibration"
+SECTION = "## ARM cost"
 SMALL, LARGE = 1000, 100000  # the probe's calibration loop turns, 2 n + 1 instructions each
 
 
@@ -99,21 +104,51 @@ def budget_of(budgets, call):
     return None
 
 
+def write_section(path, lines):
+    """Replaces (or appends) the SECTION of the Markdown file `path`, up to the next '## '."""
+    try:
+        text = open(path).read()
+    except OSError as e:
+        fail(f"--results {path}: {e}")
+    body = "\n".join(lines) + "\n"
+    start = text.find("\n" + SECTION + "\n")
+    if start < 0:
+        text = text.rstrip("\n") + "\n\n" + body
+    else:
+        end = text.find("\n## ", start + 1)
+        text = text[:start + 1] + body + (text[end:] if end >= 0 else "")
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
 def human(n):
     return f"{n / 1e6:.2f} M" if n >= 1e6 else (f"{n / 1e3:.1f} k" if n >= 1e3 else str(n))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--qemu", required=True)
-    ap.add_argument("--plugin", required=True)
-    ap.add_argument("--probe", required=True)
-    ap.add_argument("--frames", required=True)
+    ap.add_argument("--build-dir", help="the armel tree: the plugin, probe and frames in it")
+    ap.add_argument("--qemu", default="qemu-arm")
+    ap.add_argument("--plugin")
+    ap.add_argument("--probe")
+    ap.add_argument("--frames")
     ap.add_argument("--budgets", help="budget file (JSON); without it nothing is checked")
     ap.add_argument("--json", help="write the results here")
     ap.add_argument("--markdown", action="store_true", help="print the table as Markdown")
+    ap.add_argument("--results", help="write the table as this Markdown file's ARM section")
     ap.add_argument("prefixes", nargs="*", help="calls to run (name prefixes; default all)")
     a = ap.parse_args()
+    if a.build_dir:
+        a.plugin = a.plugin or os.path.join(a.build_dir, "tests/bench-arm/libstride_insn_count.so")
+        a.probe = a.probe or os.path.join(a.build_dir, "bin/stride-arm-probe")
+        a.frames = a.frames or os.path.join(a.build_dir, "tests/bench-arm/frames")
+    for flag, value in (("--plugin", a.plugin), ("--probe", a.probe), ("--frames", a.frames)):
+        if not value:
+            fail(f"{flag} (or --build-dir) is required")
+        if not os.path.exists(value):
+            fail(f"{flag} {value}: not found (build the armel tree: make armel)")
 
     clock_mhz, cpi, budgets = 400.0, 1.3, []
     if a.budgets:
@@ -150,11 +185,22 @@ def main():
     print(head)
     print(f"(counter checked: calibration loop exact; marker overhead {overhead} instructions, "
           f"subtracted)")
+    # The Markdown table leaves out the results (the terminal's table and the JSON hold them).
+    markdown = ["| call | instructions | ~ms | budget |", "|---|---|---|---|"]
+    for r in rows[1:]:
+        count = r[1] + (f" (max {r[2]})" if r[2] else "")
+        markdown.append(f"| `{r[0]}` | {count} | {r[3]} | {r[4]} |")
+    if a.results:
+        command = "python3 tests/bench-arm/run.py " + " ".join(
+            shlex.quote(x) for x in sys.argv[1:])
+        about = textwrap.fill(
+            f"Guest instructions per call of the core, counted under qemu-arm (armel tree: "
+            f"ARMv5TE, soft float) as `make bench-arm` does (`docs/bench-arm.md`); ~ms at "
+            f"{clock_mhz:g} MHz and {cpi:g} cycles per instruction, a lower bound on the "
+            f"HIT-2's ARM920T. The loop's ticks are means (max beside). Written by", 100)
+        write_section(a.results, [SECTION, "", about, "", "    " + command, ""] + markdown)
     if a.markdown:
-        print("| " + " | ".join(rows[0]) + " |")
-        print("|" + "---|" * len(rows[0]))
-        for r in rows[1:]:
-            print("| " + " | ".join(f"`{r[0]}`" if i == 0 else v for i, v in enumerate(r)) + " |")
+        print("\n".join(markdown))
     else:
         widths = [max(len(r[i]) for r in rows) for i in range(5)]
         for r in rows:

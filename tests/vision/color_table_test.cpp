@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "core_errors.h"
@@ -186,6 +187,42 @@ TEST_F(ColorTableTest, RowsOfEveryFormatAgreeWithThePixelClassifier) {
     yuv_to_rgb(q[x % 2 == 0 ? 0 : 2], q[1], q[3], c);
     EXPECT_EQ(m_yuyv[x], classify_rgb(t, c[0], c[1], c[2]));
   }
+}
+
+TEST_F(ColorTableTest, SpansClassifyAsTheirRowDoes) {
+  const ColorConfig cfg = test_config();
+  ColorTable t;
+  ASSERT_EQ(build_color_table(cfg, t), Status::kOk);
+  constexpr int kW = 40;
+  std::vector<std::uint8_t> rgb(kW * 3), yuyv(kW * 2);
+  std::uint32_t seed = 777;
+  for (auto* v : {&rgb, &yuyv}) {
+    for (auto& b : *v) b = static_cast<std::uint8_t>((seed = seed * 1103515245u + 12345u) >> 24);
+  }
+  const ImageView views[] = {{rgb.data(), kW, 1, kW * 3, PixelFormat::kRgb24},
+                             {rgb.data(), kW, 1, kW * 3, PixelFormat::kBgr24},
+                             {yuyv.data(), kW, 1, kW * 2, PixelFormat::kYuyv}};
+  for (const ImageView& view : views) {
+    std::uint32_t row[kW];
+    classify_row(t, view, 0, row);
+    for (const auto& [x0, x1] : {std::pair{0, kW - 1}, {3, 3}, {5, 12}, {7, kW - 1}, {0, 0}}) {
+      std::uint32_t span[kW] = {};
+      classify_span(t, view, 0, x0, x1, span);
+      for (int x = x0; x <= x1; ++x) EXPECT_EQ(span[x], row[x]) << x0 << ".." << x1 << " at " << x;
+    }
+  }
+}
+
+TEST_F(ColorTableTest, AGateThatPassesItsWholeBoxNeedsNoSecondLook) {
+  // Colour 2's gate (achromatic, a = 0.7) keeps every S <= 45 of its box up to I = 230; the
+  // chromatic gates of colours 0 and 4 cut into their boxes. (The lattice test above checks
+  // the masks against eq. 2 itself.)
+  const ColorConfig cfg = test_config();
+  ColorTable t;
+  ASSERT_EQ(build_color_table(cfg, t), Status::kOk);
+  EXPECT_EQ(t.gated_bits & (grow_bit(2) | seed_bit(2)), 0u);
+  EXPECT_EQ(t.gated_bits, grow_bit(0) | seed_bit(0) | grow_bit(4) | seed_bit(4));
+  EXPECT_EQ(t.gate_count, 3u);
 }
 
 TEST_F(ColorTableTest, YuvConversionHitsTheBt601Anchors) {

@@ -144,6 +144,34 @@ TEST_F(SeedFillTest, BlobsAreTheSeededComponentsOfTheGrowMask) {
   }
 }
 
+TEST_F(SeedFillTest, PaintedMasksAreTheGrowMasksInTheirBox) {
+  constexpr int kW = 61, kH = 47;
+  const auto masks = random_masks(kW, kH, 3, 5u);
+  const ColorConfig cfg = config(Connectivity::kEight, 1);
+  ASSERT_EQ(seed_fill_masks(cfg, masks.data(), kW, kH, kW, *work, *blobs), Status::kOk);
+  for (const auto& [x0, y0, x1, y1] :
+       {std::tuple{0, 0, kW - 1, kH - 1}, {10, 5, 30, 40}, {60, 46, 60, 46}, {0, 20, 0, 20}}) {
+    for (std::uint8_t c = 0; c < 3; ++c) {
+      std::vector<std::uint8_t> painted(static_cast<std::size_t>(kW * kH), 7);
+      paint_color_mask(*work, *blobs, c, x0, y0, x1, y1, painted.data(), kW);
+      for (int y = 0; y < kH; ++y) {
+        for (int x = 0; x < kW; ++x) {
+          const auto at = static_cast<std::size_t>(y * kW + x);
+          const bool inside = x >= x0 && x <= x1 && y >= y0 && y <= y1;
+          const int want = !inside ? 7 : ((masks[at] & grow_bit(c)) != 0 ? 1 : 0);
+          ASSERT_EQ(painted[at], want) << int{c} << " at " << x << "," << y;
+        }
+      }
+    }
+  }
+  // The runs lie in row order: the first of a row, and none past the last row.
+  const std::uint32_t first = first_run_from_row(*work, *blobs, 20);
+  ASSERT_LT(first, blobs->runs);
+  EXPECT_EQ(work->runs[first].y, 20);
+  EXPECT_TRUE(first == 0 || work->runs[first - 1].y < 20);
+  EXPECT_EQ(first_run_from_row(*work, *blobs, kH), blobs->runs);
+}
+
 TEST_F(SeedFillTest, DiagonalTouchJoinsOnlyWithEightConnectivity) {
   // Two single-pixel-wide bars meeting at a corner; the seed only in the first.
   constexpr int kW = 8, kH = 8;

@@ -62,7 +62,6 @@ struct PerceptionConfig {
 /// The seed fill's work and blob list are the marker detector's, shared.
 struct PerceptionWork {
   vision::MarkerWork vision;
-  std::array<std::uint32_t, config::kMaxImageWidth> row_masks;
   std::array<std::uint8_t, config::kMaxImagePixels> line_mask;
 };
 
