@@ -85,22 +85,20 @@ void add_dual_point(Bounds& b, const BasicMotion* motions, std::size_t n, float 
 }  // namespace
 
 float shortfall(const Bounds& b, float d, float a, float k, float weight) {
-  auto f = [&](float x, float y) {
-    return std::fmax(0.0f, d - x) + weight * std::fmax(0.0f, a - y);
-  };
+  auto f = [&](float x, float y) { return larger(0.0f, d - x) + weight * larger(0.0f, a - y); };
   float best = f(0.0f, 0.0f);
   for (std::size_t j = 0; j < b.frontier; ++j) {
     const float x = k * b.fx[j];
     const float y = k * b.fy[j];
-    best = std::fmin(best, f(x, y));
+    best = smaller(best, f(x, y));
     if (j + 1 == b.frontier) break;
     const float x2 = k * b.fx[j + 1];
     const float y2 = k * b.fy[j + 1];
     if (x < d && d < x2) {  // where the edge crosses D = d
-      best = std::fmin(best, f(d, y + (d - x) / (x2 - x) * (y2 - y)));
+      best = smaller(best, f(d, y + (d - x) / (x2 - x) * (y2 - y)));
     }
     if (y2 < a && a < y) {  // where the edge crosses A = a
-      best = std::fmin(best, f(x + (y - a) / (y - y2) * (x2 - x), a));
+      best = smaller(best, f(x + (y - a) / (y - y2) * (x2 - x), a));
     }
   }
   return best;

@@ -52,6 +52,7 @@ namespace {
 using detail::better_nearest;
 using detail::better_reaching;
 using detail::Bounds;
+using detail::larger;
 using detail::lex_less;
 using detail::make_bounds;
 using detail::motion_pose;
@@ -148,14 +149,14 @@ class ExactSearch {
     float k_min = 1.0f;
     if (d_need > 0.0f) {
       if (d_need > frem * bounds_.r_max) return false;  // (a), (c): too far for rem motions
-      k_min = std::fmax(k_min, std::ceil(d_need / bounds_.r_max - 1e-3f));
+      k_min = larger(k_min, std::ceil(d_need / bounds_.r_max - 1e-3f));
     }
     if (a_need > 0.0f) {
       if (a_need > frem * bounds_.t_max) return false;  // (b), (c): too much turn
-      k_min = std::fmax(k_min, std::ceil(a_need / bounds_.t_max - 1e-3f));
+      k_min = larger(k_min, std::ceil(a_need / bounds_.t_max - 1e-3f));
     }
-    const float dn = std::fmax(d_need, 0.0f);
-    const float an = std::fmax(a_need, 0.0f);
+    const float dn = larger(d_need, 0.0f);
+    const float an = larger(a_need, 0.0f);
     // (d): (d_need, a_need) must lie under rem times the frontier. The threshold only absorbs
     // the rounding of shortfall() itself.
     if ((dn > 0.0f || an > 0.0f) &&
@@ -164,7 +165,7 @@ class ExactSearch {
     }
     float lb = k_min * bounds_.e_min;
     for (std::size_t k = 0; k < bounds_.dual_points; ++k) {
-      lb = std::fmax(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
+      lb = larger(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
     }
     at_least = (energy + lb) * kEnergyShrink;
     return true;

@@ -16,6 +16,12 @@ inline math::Pose2 motion_pose(const BasicMotion& m) {
 
 inline bool finite(float v) { return std::isfinite(v); }
 
+// The larger and smaller of two floats by one comparison: std::fmax and std::fmin also handle
+// NaN, which costs a library call of soft-float compares on an FPU-less ARM; the planner's
+// values are finite (validate()).
+inline float larger(float a, float b) { return a > b ? a : b; }
+inline float smaller(float a, float b) { return a < b ? a : b; }
+
 // True when a is lexicographically before b (same length n).
 inline bool lex_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
   for (std::size_t i = 0; i < n; ++i) {
