@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "hsi_fast.h"
 #include "stride/vision/color_space.h"
 
 namespace stride::vision {
@@ -11,23 +12,26 @@ namespace {
 constexpr int kGrid = 16;
 constexpr int kCells = kGrid * kGrid;
 
+constexpr float abs_of(float v) { return v < 0.0f ? -v : v; }
+
 // Arrow shapes in the square's unit box (u right, v down), pointing up.
-bool straight_up(float u, float v) {
-  if (v >= 0.12f && v <= 0.5f && std::fabs(u - 0.5f) <= 0.34f * (v - 0.12f) / 0.38f) return true;
-  return v > 0.5f && v <= 0.88f && std::fabs(u - 0.5f) <= 0.11f;
+constexpr bool straight_up(float u, float v) {
+  if (v >= 0.12f && v <= 0.5f && abs_of(u - 0.5f) <= 0.34f * (v - 0.12f) / 0.38f) return true;
+  return v > 0.5f && v <= 0.88f && abs_of(u - 0.5f) <= 0.11f;
 }
 // The "turn right" arrow: a stem up from the bottom, a bar to the right, a head pointing right.
-bool bent_right(float u, float v) {
+constexpr bool bent_right(float u, float v) {
   if (u >= 0.14f && u <= 0.36f && v >= 0.36f && v <= 0.88f) return true;
   if (u >= 0.14f && u <= 0.66f && v >= 0.36f && v <= 0.58f) return true;
-  return u >= 0.62f && u <= 0.9f && std::fabs(v - 0.47f) <= 0.3f * (0.9f - u) / 0.28f;
+  return u >= 0.62f && u <= 0.9f && abs_of(v - 0.47f) <= 0.3f * (0.9f - u) / 0.28f;
 }
 
 enum class Shape : std::uint8_t { kUp, kRight, kLeft, kBentRight, kBentLeft };
 constexpr Shape kShapes[] = {Shape::kUp, Shape::kRight, Shape::kLeft, Shape::kBentRight,
                              Shape::kBentLeft};
+constexpr std::size_t kShapeCount = sizeof kShapes / sizeof kShapes[0];
 
-bool shape_at(Shape s, float u, float v) {
+constexpr bool shape_at(Shape s, float u, float v) {
   switch (s) {
     case Shape::kUp: return straight_up(u, v);
     case Shape::kRight: return straight_up(v, 1.0f - u);  // rotated a quarter turn clockwise
@@ -47,31 +51,55 @@ MarkerDirection direction_of(Shape s) {
   }
 }
 
-// Normalised cross-correlation of a grid with a template sampled 2 x 2 per cell.
-float correlate(const float* grid, Shape s) {
-  float t[kCells];
-  float tm = 0.0f, gm = 0.0f;
+// A template sampled 2 x 2 per cell, as counts 0..4 of its samples inside the arrow, with the
+// sums its correlation needs: sum T and N sum T^2 - (sum T)^2 over the N cells.
+struct Template {
+  std::uint8_t quarters[kCells] = {};
+  std::int32_t sum = 0;
+  std::int32_t spread = 0;
+};
+
+constexpr Template make_template(Shape s) {
+  Template t{};
+  std::int32_t squares = 0;
   for (int c = 0; c < kCells; ++c) {
     const int gx = c % kGrid, gy = c / kGrid;
-    float acc = 0.0f;
+    int inside = 0;
     for (int k = 0; k < 4; ++k) {
       const float u = (static_cast<float>(gx) + 0.25f + 0.5f * static_cast<float>(k % 2)) / kGrid;
       const float v = (static_cast<float>(gy) + 0.25f + 0.5f * static_cast<float>(k / 2)) / kGrid;
-      acc += shape_at(s, u, v) ? 0.25f : 0.0f;
+      inside += shape_at(s, u, v) ? 1 : 0;
     }
-    t[c] = acc;
-    tm += acc;
-    gm += grid[c];
+    t.quarters[c] = static_cast<std::uint8_t>(inside);
+    t.sum += inside;
+    squares += inside * inside;
   }
-  tm /= kCells;
-  gm /= kCells;
-  float dot = 0.0f, tt = 0.0f, gg = 0.0f;
-  for (int c = 0; c < kCells; ++c) {
-    const float a = grid[c] - gm, b = t[c] - tm;
-    dot += a * b, tt += b * b, gg += a * a;
-  }
-  if (tt <= 0.0f || gg <= 1e-9f) return 0.0f;
-  return dot / std::sqrt(tt * gg);
+  t.spread = kCells * squares - t.sum * t.sum;
+  return t;
+}
+
+struct Templates {
+  Template shape[kShapeCount];
+};
+constexpr Templates make_templates() {
+  Templates all{};
+  for (std::size_t k = 0; k < kShapeCount; ++k) all.shape[k] = make_template(kShapes[k]);
+  return all;
+}
+// Built by the compiler: the templates are constants, so no frame pays for them.
+constexpr Templates kTemplates = make_templates();
+
+// Normalised cross-correlation of a grid (per cell, samples 0..kSub^2 inside the arrow) with a
+// template. The correlation is invariant to the two scales, so it is formed from integer sums:
+// (N sum GT - sum G sum T) / sqrt((N sum T^2 - (sum T)^2) (N sum G^2 - (sum G)^2)).
+float correlate(const std::uint8_t* grid, std::int32_t grid_sum, std::int32_t grid_spread,
+                const Template& t) {
+  if (t.spread <= 0 || grid_spread <= 0) return 0.0f;
+  std::int32_t dot = 0;
+  for (int c = 0; c < kCells; ++c) dot += grid[c] * t.quarters[c];
+  const std::int32_t covariance = kCells * dot - grid_sum * t.sum;
+  return static_cast<float>(covariance) /
+         std::sqrt(static_cast<float>(t.spread) * static_cast<float>(grid_spread));
 }
 
 // The RGB of pixel (x, y) of any format; false outside the image.
@@ -120,30 +148,56 @@ constexpr int kMaxSquareAspect = 3;
 constexpr float kMinCornerAreaShare = 0.25f;
 constexpr float kMinSolidShare = 0.6f;
 
+// a * b for a < 2^63, b < 2^32, as high and low words, to compare products exactly.
+struct Wide {
+  std::uint64_t high;
+  std::uint32_t low;
+};
+Wide multiply(std::uint64_t a, std::uint32_t b) {
+  const std::uint64_t low = (a & 0xFFFFFFFFu) * b;
+  return Wide{(a >> 32) * b + (low >> 32), static_cast<std::uint32_t>(low)};
+}
+bool greater(const Wide& a, const Wide& b) {
+  return a.high != b.high ? a.high > b.high : a.low > b.low;
+}
+
 // Otsu's threshold of a histogram of `total` samples: levels <= split are one class; the means
-// of both classes.
+// of both classes. The between-class variance n_low n_high (m_high - m_low)^2 is
+// (s_high n_low - s_low n_high)^2 / (n_low n_high) with the classes' sums s, compared in
+// integers: the first level of the largest wins. A level without samples leaves both classes
+// as they were, so it cannot beat the level before it.
 void otsu(const std::uint16_t histogram[256], int total, int& split, float& low_mean,
           float& high_mean) {
-  float sum = 0.0f;
-  for (int i = 0; i < 256; ++i) sum += static_cast<float>(i) * histogram[i];
-  float low_sum = 0.0f, best = -1.0f;
-  int low_count = 0;
+  std::int64_t sum = 0;
+  for (int i = 0; i < 256; ++i) sum += i * histogram[i];
+  std::int64_t low_sum = 0;
+  std::int64_t low_count = 0;
+  bool found = false;
+  std::uint64_t best_square = 0;  // (s_high n_low - s_low n_high)^2 of the best split ...
+  std::uint32_t best_weight = 1;  // ... and its n_low n_high
+  std::int64_t best_low_sum = 0, best_low_count = 0;
   for (int t = 0; t < 255; ++t) {
+    if (histogram[t] == 0) continue;
     low_count += histogram[t];
-    low_sum += static_cast<float>(t) * histogram[t];
-    const int high_count = total - low_count;
-    if (low_count == 0 || high_count == 0) continue;
-    const float ml = low_sum / static_cast<float>(low_count);
-    const float mh = (sum - low_sum) / static_cast<float>(high_count);
-    const float between =
-        static_cast<float>(low_count) * static_cast<float>(high_count) * (mh - ml) * (mh - ml);
-    if (between > best) {
-      best = between;
+    low_sum += t * histogram[t];
+    const std::int64_t high_count = total - low_count;
+    if (high_count == 0) continue;
+    const std::int64_t diff = (sum - low_sum) * low_count - low_sum * high_count;
+    const auto square = static_cast<std::uint64_t>(diff * diff);
+    const auto weight = static_cast<std::uint32_t>(low_count * high_count);
+    // square / weight > best_square / best_weight, cross-multiplied.
+    if (!found || greater(multiply(square, best_weight), multiply(best_square, weight))) {
+      found = true;
+      best_square = square;
+      best_weight = weight;
       split = t;
-      low_mean = ml;
-      high_mean = mh;
+      best_low_sum = low_sum;
+      best_low_count = low_count;
     }
   }
+  if (!found) return;
+  low_mean = static_cast<float>(best_low_sum) / static_cast<float>(best_low_count);
+  high_mean = static_cast<float>(sum - best_low_sum) / static_cast<float>(total - best_low_count);
 }
 
 // Area of the quadrilateral ul, ur, lr, ll (shoelace), px^2.
@@ -158,6 +212,57 @@ float quad_area(const float corner[4][2]) {
   return 0.5f * std::fabs(twice);
 }
 
+// The square's samples: kSide x kSide points of the bilinear map of the unit square onto the
+// corners (cx, cy in 1/kFix px), at u = (2 i + 1) / (2 kSide), i = 0..kSide-1 (and v alike).
+// In integers the map is exact: 4 kSide^2 kFix P(u, v) = A(v) + 2 kSide u B(v), linear along a
+// row. Each sample's intensity goes to `level` (row-major) and `histogram`; a point outside the
+// image reads as black.
+constexpr int kSub = 3;
+constexpr int kSide = kGrid * kSub;  // samples along a side
+constexpr int kSamples = kSide * kSide;
+constexpr std::int32_t kFix = 64, kDen = 4 * kSide * kSide * kFix;
+
+// The RGB channel sum at (x, y), inside the image.
+template <bool kYuyv>
+std::uint32_t channel_sum(const ImageView& image, int x, int y) {
+  const std::uint8_t* row = image.data + static_cast<long>(y) * image.stride_bytes;
+  if (kYuyv) {
+    const std::uint8_t* p = row + 4 * (x / 2);
+    return detail::yuv_channel_sum(p[(x % 2) * 2], p[1], p[3]);
+  }
+  return 0u + row[3 * x] + row[3 * x + 1] + row[3 * x + 2];  // RGB24 and BGR24 alike
+}
+
+template <bool kYuyv>
+void sample_levels(const ImageView& image, const std::int32_t cx[4], const std::int32_t cy[4],
+                   std::uint8_t* level, std::uint16_t histogram[256]) {
+  // The samples lie in the corners' convex hull: with every corner inside the image, so is
+  // every sample, and none needs a check.
+  bool inside = true;
+  for (int q = 0; q < 4; ++q) {
+    inside = inside && cx[q] >= 0 && cy[q] >= 0 && cx[q] <= kFix * (image.width_px - 1) &&
+             cy[q] <= kFix * (image.height_px - 1);
+  }
+  for (int vi = 0; vi < kSide; ++vi) {
+    const std::int32_t v = 2 * vi + 1, rv = 2 * kSide - v;
+    const std::int32_t ax = 2 * kSide * (rv * cx[0] + v * cx[2]);
+    const std::int32_t ay = 2 * kSide * (rv * cy[0] + v * cy[2]);
+    const std::int32_t bx = rv * (cx[1] - cx[0]) + v * (cx[3] - cx[2]);
+    const std::int32_t by = rv * (cy[1] - cy[0]) + v * (cy[3] - cy[2]);
+    std::int32_t nx = ax + bx, ny = ay + by;  // at u index 0: 2 i + 1 = 1
+    for (int ui = 0; ui < kSide; ++ui, nx += 2 * bx, ny += 2 * by, ++level) {
+      // Rounded half up, as lround for the non-negative coordinates inside the image.
+      const int x = (nx + kDen / 2) / kDen, y = (ny + kDen / 2) / kDen;
+      std::uint32_t sum = 0;
+      if (inside || (x >= 0 && y >= 0 && x < image.width_px && y < image.height_px)) {
+        sum = channel_sum<kYuyv>(image, x, y);
+      }
+      *level = detail::kThirds.of[sum];
+      ++histogram[*level];
+    }
+  }
+}
+
 // Scores the square with corners `corner` (ul, ur, ll, lr; inside the image) against the arrow
 // templates and keeps the best in `best`. `surround`: for a square inferred from its arrow, the
 // darkest of the floor just outside it, which must fall on the square's (light) side of the
@@ -169,44 +274,48 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
   // is told from the square by intensity, split where Otsu's rule puts it for this square:
   // under dim, bright or uneven light a white arrow on black may fall out of the light
   // colour's box while it still stands well apart from its square.
-  constexpr int kSub = 3;
-  constexpr int kSamples = kCells * kSub * kSub;
+  std::int32_t cx[4], cy[4];
+  for (int q = 0; q < 4; ++q) {
+    cx[q] = static_cast<std::int32_t>(std::lround(corner[q][0] * static_cast<float>(kFix)));
+    cy[q] = static_cast<std::int32_t>(std::lround(corner[q][1] * static_cast<float>(kFix)));
+  }
   std::uint8_t level[kSamples];
   std::uint16_t histogram[256] = {};
-  for (int n = 0; n < kSamples; ++n) {
-    const int c = n / (kSub * kSub), sub = n % (kSub * kSub);
-    const float u =
-        (static_cast<float>(c % kGrid) + (0.5f + static_cast<float>(sub % kSub)) / kSub) / kGrid;
-    const float v =
-        (static_cast<float>(c / kGrid) + (0.5f + static_cast<float>(sub / kSub)) / kSub) / kGrid;
-    const float wu[4] = {(1 - u) * (1 - v), u * (1 - v), (1 - u) * v, u * v};
-    float px = 0.0f, py = 0.0f;
-    for (int q = 0; q < 4; ++q) px += wu[q] * corner[q][0], py += wu[q] * corner[q][1];
-    std::uint8_t rgb[3] = {0, 0, 0};
-    (void)pixel_rgb(image, static_cast<int>(std::lround(px)), static_cast<int>(std::lround(py)),
-                    rgb);  // the corners lie inside the image
-    level[n] = intensity(rgb[0], rgb[1], rgb[2]);
-    ++histogram[level[n]];
+  if (image.format == PixelFormat::kYuyv) {
+    sample_levels<true>(image, cx, cy, level, histogram);
+  } else {
+    sample_levels<false>(image, cx, cy, level, histogram);
   }
   int split = 0;
   float low_mean = 0.0f, high_mean = 0.0f;
   otsu(histogram, kSamples, split, low_mean, high_mean);
   if (high_mean - low_mean < kMinContrast) return;  // one tone: no arrow inside
   if (surround >= 0.0f && surround <= static_cast<float>(split)) return;
-  float grid[kCells] = {};
-  float arrow_share = 0.0f;
-  for (int n = 0; n < kSamples; ++n) {
-    const bool arrow = dark_square ? level[n] > split : level[n] <= split;
-    if (arrow) grid[n / (kSub * kSub)] += 1.0f / (kSub * kSub);
-    arrow_share += arrow ? 1.0f / kSamples : 0.0f;
+  // Per cell, how many of its kSub^2 samples are arrow.
+  std::uint8_t grid[kCells] = {};
+  std::int32_t arrow_samples = 0;
+  const std::uint8_t* at = level;
+  for (int vi = 0; vi < kSide; ++vi) {
+    std::uint8_t* cells = grid + (vi / kSub) * kGrid;
+    for (int gx = 0; gx < kGrid; ++gx) {
+      for (int sub = 0; sub < kSub; ++sub, ++at) {
+        const bool arrow = dark_square ? *at > split : *at <= split;
+        cells[gx] = static_cast<std::uint8_t>(cells[gx] + (arrow ? 1 : 0));
+        arrow_samples += arrow ? 1 : 0;
+      }
+    }
   }
+  const float arrow_share = static_cast<float>(arrow_samples) / kSamples;
   if (arrow_share < kMinArrowShare || arrow_share > kMaxArrowShare) return;
-  for (Shape s : kShapes) {
-    const float score = correlate(grid, s);
+  std::int32_t grid_sum = 0, grid_squares = 0;
+  for (int c = 0; c < kCells; ++c) grid_sum += grid[c], grid_squares += grid[c] * grid[c];
+  const std::int32_t grid_spread = kCells * grid_squares - grid_sum * grid_sum;
+  for (std::size_t k = 0; k < kShapeCount; ++k) {
+    const float score = correlate(grid, grid_sum, grid_spread, kTemplates.shape[k]);
     if (cut && score < kCutMinConfidence) continue;
     if (score > best.confidence) {
       best.confidence = score;
-      best.direction = direction_of(s);
+      best.direction = direction_of(kShapes[k]);
       best.light_arrow = dark_square;
       best.x0 = box[0], best.y0 = box[1], best.x1 = box[2], best.y1 = box[3];
     }
@@ -229,16 +338,56 @@ struct SquareOutline {
   std::uint32_t arrow_px = 0, square_px = 0;
 };
 
+// Whether one pixel can carry both mask bits `bits` (on every axis some value has both).
+bool may_share(const ColorTable& table, std::uint32_t bits) {
+  const auto any_has = [bits](const std::array<std::uint32_t, 256>& axis) {
+    for (std::uint32_t m : axis) {
+      if ((m & bits) == bits) return true;
+    }
+    return false;
+  };
+  return any_has(table.h_class) && any_has(table.s_class) && any_has(table.i_class);
+}
+
+// Keeps (x, y) as corner q when its score beats the best so far, or ties it earlier in scan
+// order (rows, then columns): the first pixel of the box's scan with the highest score.
+void keep_corner(SquareOutline& out, int best_score[4], int q, int score, int x, int y) {
+  const float fx = static_cast<float>(x), fy = static_cast<float>(y);
+  if (score > best_score[q] ||
+      (score == best_score[q] &&
+       (fy < out.corner[q][1] || (fy == out.corner[q][1] && fx < out.corner[q][0])))) {
+    best_score[q] = score;
+    out.corner[q][0] = fx;
+    out.corner[q][1] = fy;
+  }
+}
+
 // The square's corners: extreme pixels of square-or-arrow along the diagonals (valid for
-// rotations well under 45 deg).
+// rotations well under 45 deg). From the seed fill's runs when no pixel can be both colours:
+// along a row the scores are monotone, so each run's ends are its only candidates.
 SquareOutline trace_square(const ColorTable& table, const ImageView& image, const Blob& sq,
-                           std::uint32_t arrow_bit, MarkerWork& work) {
-  const std::uint32_t square_bit = grow_bit(sq.color);
+                           std::uint8_t arrow_color, MarkerWork& work) {
+  const std::uint32_t square_bit = grow_bit(sq.color), arrow_bit = grow_bit(arrow_color);
   SquareOutline out;
   // Scores to maximise: -(x+y) for ul, x-y for ur, y-x for ll, x+y for lr.
   int best_score[4] = {-(1 << 30), -(1 << 30), -(1 << 30), -(1 << 30)};
+  if (!may_share(table, square_bit | arrow_bit)) {
+    for (std::uint32_t k = first_run_from_row(work.fill, work.blobs, sq.y0);
+         k < work.blobs.runs && int{work.fill.runs[k].y} <= sq.y1; ++k) {
+      const Run& r = work.fill.runs[k];
+      const bool arrow = r.color == arrow_color;
+      if ((!arrow && r.color != sq.color) || r.x1 < sq.x0 || r.x0 > sq.x1) continue;
+      const int y = r.y, from = r.x0 > sq.x0 ? r.x0 : sq.x0, to = r.x1 < sq.x1 ? r.x1 : sq.x1;
+      (arrow ? out.arrow_px : out.square_px) += static_cast<std::uint32_t>(to - from + 1);
+      keep_corner(out, best_score, 0, -(from + y), from, y);
+      keep_corner(out, best_score, 1, to - y, to, y);
+      keep_corner(out, best_score, 2, y - from, from, y);
+      keep_corner(out, best_score, 3, to + y, to, y);
+    }
+    return out;
+  }
   for (int y = sq.y0; y <= sq.y1; ++y) {
-    classify_row(table, image, y, work.fill.row_masks.data());
+    classify_span(table, image, y, sq.x0, sq.x1, work.fill.row_masks.data());
     for (int x = sq.x0; x <= sq.x1; ++x) {
       const std::uint32_t m = work.fill.row_masks[static_cast<std::size_t>(x)];
       const bool arrow = (m & arrow_bit) != 0, square = (m & square_bit) != 0;
@@ -277,8 +426,8 @@ void score_coloured_squares(const ColorTable& table, const ImageView& image,
     // of its walk, and may walk up to 0.82 m between two looks.)
     const bool cut =
         sq.x0 <= 0 || sq.y0 <= 0 || sq.x1 >= image.width_px - 1 || sq.y1 >= image.height_px - 1;
-    const std::uint32_t arrow_bit = grow_bit(dark_square ? params.light_color : params.dark_color);
-    const SquareOutline outline = trace_square(table, image, sq, arrow_bit, work);
+    const std::uint8_t arrow_color = dark_square ? params.light_color : params.dark_color;
+    const SquareOutline outline = trace_square(table, image, sq, arrow_color, work);
     // Shares of the square's own area (its four corners', not its box's: a square turned by
     // 20 deg and seen in perspective fills only some 55 % of its box).
     const float area = quad_area(outline.corner);
