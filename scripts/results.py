@@ -148,6 +148,18 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
+def with_other_sections(doc, path):
+    """`doc` followed by the sections of the present `path` that `doc` lacks (other scripts'
+    tables, e.g. tests/bench-arm/run.py's "## ARM cost"), so a rerun keeps them."""
+    try:
+        old = open(path, encoding="utf-8").read()
+    except OSError:
+        return doc
+    headers = {line for line in doc.splitlines() if line.startswith("## ")}
+    kept = [part for part in old.split("\n## ")[1:] if "## " + part.splitlines()[0] not in headers]
+    return doc.rstrip("\n") + "".join("\n\n## " + part.rstrip("\n") for part in kept) + "\n"
+
+
 def git_revision(repo_root):
     try:
         return subprocess.run(["git", "-C", repo_root, "describe", "--always", "--dirty"],
@@ -283,7 +295,7 @@ and arrow markers (`docs/formats.md`), nominal world, at most {LAP_MAX_S} s each
 
 {table(lap, "physics, light seed")}
 """
-    write_atomically(args.out, doc)
+    write_atomically(args.out, with_other_sections(doc, args.out))
     print(f"results: wrote {args.out}", file=sys.stderr)
     return 0
 
