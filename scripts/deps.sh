@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libopencv-dev libode-dev liburdfdom-dev liburdfdom-headers-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
+  libmujoco-dev libqhull-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   crossbuild-essential-armel crossbuild-essential-armhf qemu-user
 )

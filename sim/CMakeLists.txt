@@ -14,7 +14,7 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 
 # URDF loader and the ODE world with its servos and sensors.
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp
-                                     world/servo.cpp)
+                                     world/servo.cpp world/world.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Where a robot's servo side file finds servo models named without a path.
 target_compile_definitions(stride_simulation PRIVATE
@@ -26,8 +26,11 @@ target_link_libraries(stride_simulation PUBLIC stride_host stride_render PkgConf
 add_library(stride_randomize STATIC world/randomize.cpp)
 target_link_libraries(stride_randomize PUBLIC stride_simulation PRIVATE stride_warnings)
 
+# The same world in MuJoCo (stride-sim stand|motion --engine mujoco, stride-sim compare).
+add_subdirectory(mujoco)
+
 add_executable(stride-sim main.cpp)
-target_link_libraries(stride-sim PRIVATE stride_simulation stride_render stride_host
+target_link_libraries(stride-sim PRIVATE stride_simulation stride_mujoco stride_render stride_host
                                          stride_sim_marathon stride_warnings)
 target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 

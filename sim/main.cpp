@@ -1,6 +1,7 @@
 // stride-sim: the simulator's command line (docs/tools.md "stride-sim").
 //   stand   [--seconds N] [--robot URDF]
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
+//   compare --name NAME [--repeat N] [--rest S] [--robot URDF] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
 //   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
 //            [--out DIR] [--lcm-url URL] [--robot URDF] [--params FILE] [--video FILE]
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "marathon/marathon.h"
+#include "mujoco/mujoco_world.h"
 #include "render/render.h"
 #include "stride/gait/energy.h"
 #include "stride/gait/keyframe_player.h"
@@ -75,16 +77,25 @@ WorldConfig robot_world(const RobotModel& model, WorldConfig world = {}) {
   return world;
 }
 
-Eigen::Vector3d planar_pose(const Simulation& sim) {
+// The world of `engine` ("ode" or "mujoco", as --engine checks).
+std::unique_ptr<World> make_world(const std::string& engine, const RobotModel& model,
+                                  const WorldConfig& config) {
+  if (engine == "mujoco") return std::make_unique<MujocoWorld>(model, config);
+  return std::make_unique<Simulation>(model, config);
+}
+
+Eigen::Vector3d planar_pose(const World& sim) {
   const Eigen::Isometry3d p = sim.body_pose(0);
   const Eigen::Vector3d x = p.linear().col(0);
   return {p.translation().x(), p.translation().y(), std::atan2(x.y(), x.x())};
 }
 
-int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world) {
+int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world,
+              const std::string& engine) {
   if (!(seconds > 0.0) || seconds > 36000.0) throw Error("--seconds: must be in (0, 36000]");
   const RobotModel model = load_urdf(robot);
-  Simulation sim(model, robot_world(model, world));
+  const std::unique_ptr<World> world_ptr = make_world(engine, model, robot_world(model, world));
+  World& sim = *world_ptr;
   sim.place(stand_pose(model));
   const Eigen::Vector3d c0 = sim.com();
   double min_z = c0.z(), drift = 0.0;
@@ -107,7 +118,8 @@ int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world
                             {"max_torque_ratio", sim.max_torque_ratio()},
                             {"wall_s", wall},
                             {"realtime_factor", sim.time_s() / std::max(wall, 1e-9)},
-                            {"robot", robot}});
+                            {"robot", robot},
+                            {"engine", engine}});
   return 0;
 }
 
@@ -126,7 +138,8 @@ const stride::gait::Motion& find_library_motion(const stride::gait::MotionLibrar
 // What `stride-sim motion` measured: sums over the repetitions completed.
 struct MotionTally {
   double dx = 0, dy = 0, dtheta = 0, e = 0, p_av = 0, d_av = 0, p_l = 0, time = 0;
-  double max_tilt_rad = 0;  // the trunk's largest angle from upright while playing
+  double max_tilt_rad = 0;      // the trunk's largest angle from upright while playing
+  double max_foot_force_n = 0;  // the largest vertical floor force on either foot
   int done = 0;
   bool fell = false;
 };
@@ -135,9 +148,9 @@ struct MotionTally {
 // (docs/method.md §6), each repetition's displacement and energy (§7) measured, as on the robot.
 class MotionTrial {
  public:
-  MotionTrial(Simulation& sim, const RobotModel& model,
-              const std::array<int, stride::kNumJoints>& map, stride::gait::KeyframePlayer& player,
-              const stride::gait::Motion& motion, int repeat, double rest_s, bool trace)
+  MotionTrial(World& sim, const RobotModel& model, const std::array<int, stride::kNumJoints>& map,
+              stride::gait::KeyframePlayer& player, const stride::gait::Motion& motion, int repeat,
+              double rest_s, bool trace)
       : sim_(sim),
         map_(map),
         player_(player),
@@ -198,6 +211,8 @@ class MotionTrial {
     const TiltReading tilt = sim_.true_tilt();
     tally_.max_tilt_rad = std::max(tally_.max_tilt_rad,
                                    std::acos(std::cos(tilt.roll_rad) * std::cos(tilt.pitch_rad)));
+    tally_.max_foot_force_n =
+        std::max({tally_.max_foot_force_n, foot_force_n(l_foot_), foot_force_n(r_foot_)});
     if (trace_ && sim_.steps() % 10 == 0) {
       const Eigen::Vector3d c = sim_.com();
       trace_text_ << sim_.time_s() - 0.5 << ',' << tilt.roll_rad * 180.0 / kPiDouble << ','
@@ -234,7 +249,7 @@ class MotionTrial {
     ++tally_.done;
   }
 
-  Simulation& sim_;
+  World& sim_;
   const std::array<int, stride::kNumJoints>& map_;
   stride::gait::KeyframePlayer& player_;
   const stride::gait::Motion& motion_;
@@ -270,12 +285,12 @@ bool update_library(stride::gait::MotionLibrary& library, const std::string& nam
   return true;
 }
 
-void print_motion(const std::string& name, int repeat, const stride::gait::Motion& motion,
-                  const Simulation& sim, const MotionTally& t, bool updated, double wall_s,
-                  const nlohmann::ordered_json& world) {
+nlohmann::json motion_json(const std::string& name, int repeat, const stride::gait::Motion& motion,
+                           const World& sim, const MotionTally& t, bool updated, double wall_s,
+                           const nlohmann::ordered_json& world, const std::string& engine) {
   const double n = std::max(t.done, 1);
   const double duration = static_cast<double>(motion.duration_s);
-  stride::host::print_json(
+  return nlohmann::json(
       {{"name", name},
        {"repeat", repeat},
        {"completed", t.done},
@@ -300,17 +315,34 @@ void print_motion(const std::string& name, int repeat, const stride::gait::Motio
          {"dtheta_deg", motion.displacement.dtheta_rad * 180.0f / static_cast<float>(kPiDouble)}}},
        {"max_torque_ratio", sim.max_torque_ratio()},
        {"max_tilt_deg", t.max_tilt_rad * 180.0 / kPiDouble},
+       {"max_foot_force_n", t.max_foot_force_n},
        {"wall_s", wall_s},
        {"realtime_factor", sim.time_s() / std::max(wall_s, 1e-9)},
        {"updated", updated},
-       {"world", world}});
+       {"world", world},
+       {"engine", engine}});
 }
 
-int cmd_motion(const std::string& name, int repeat, double rest_s, const std::string& robot,
-               bool update, const std::string& library_path, const std::string& trace_path,
-               std::uint64_t randomize, const WorldConfig& solver_world) {
+// What `motion` plays: the motion and its repetitions, the robot, the world and its engine.
+struct MotionRequest {
+  std::string name, library_path = kDefaultLibrary, robot = kDefaultRobot, trace_path;
+  std::string engine = "ode";
+  int repeat = 1;
+  double rest_s = 0.0;
+  bool update = false;
+  std::uint64_t randomize = 0;
+  WorldConfig solver_world;
+};
+
+// Plays the motion as `stride-sim motion` does; its JSON ("updated": written to the library).
+nlohmann::json play_motion(const MotionRequest& request) {
+  const std::string& name = request.name;
+  const std::string& robot = request.robot;
+  const std::string& library_path = request.library_path;
+  const std::string& trace_path = request.trace_path;
+  const int repeat = request.repeat;
   if (repeat < 1 || repeat > 10000) throw Error("--repeat: must be in 1..10000");
-  if (update && randomize != 0) {
+  if (request.update && request.randomize != 0) {
     throw Error("--update: measures the nominal world only (without --randomize)");
   }
   auto library = stride::host::load_motion_library(library_path);
@@ -323,11 +355,12 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
                   "' that the motion library drives");
     }
   }
-  WorldConfig world = robot_world(model, solver_world);
-  const RandomWorld drawn = draw_world(randomize, model, world);
+  WorldConfig world = robot_world(model, request.solver_world);
+  const RandomWorld drawn = draw_world(request.randomize, model, world);
   apply_world(drawn, model, world);
   const double t0 = wall_now();
-  Simulation sim(model, world);
+  const std::unique_ptr<World> world_ptr = make_world(request.engine, model, world);
+  World& sim = *world_ptr;
   const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
   stride::gait::PlayerParams params;
   params.control_period_s = static_cast<float>(sim.config().servo.command_period_s);
@@ -344,18 +377,73 @@ int cmd_motion(const std::string& name, int repeat, double rest_s, const std::st
   if (player.play_now(motion) != stride::Status::kOk) {
     throw Error(library_path + ": motion '" + name + "' is not playable");
   }
-  MotionTrial trial(sim, model, map, player, motion, repeat, rest_s, !trace_path.empty());
+  MotionTrial trial(sim, model, map, player, motion, repeat, request.rest_s, !trace_path.empty());
   const MotionTally tally = trial.run();
   if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trial.trace());
-  const bool updated = update && !tally.fell && tally.done > 0 &&
+  const bool updated = request.update && !tally.fell && tally.done > 0 &&
                        update_library(*library, name, library_path, tally);
-  print_motion(name, repeat, motion, sim, tally, updated, wall_now() - t0,
-               world_json(drawn, model, world));
-  if (update && !updated) {
-    std::cerr << "stride-sim: motion '" << name << "' fell; energy and displacement not written to "
-              << library_path << "\n";
+  return motion_json(name, repeat, motion, sim, tally, updated, wall_now() - t0,
+                     world_json(drawn, model, world), request.engine);
+}
+
+int cmd_motion(const MotionRequest& request) {
+  const nlohmann::json result = play_motion(request);
+  stride::host::print_json(result);
+  if (request.update && !result["updated"].get<bool>()) {
+    std::cerr << "stride-sim: motion '" << request.name
+              << "' fell; energy and displacement not written to " << request.library_path << "\n";
     return 1;
   }
+  return 0;
+}
+
+// Two engines agree on a motion when neither falls, the displacement per repeat differs by at
+// most this share of ODE's (compared from 1 cm on) and the heading by at most this.
+constexpr double kEngineDisplacementTolerance = 0.15;
+constexpr double kEngineMinDisplacementM = 0.01;
+constexpr double kEngineHeadingToleranceDeg = 3.0;
+
+// The motion played in ODE and in MuJoCo: per engine what it measured, and the differences
+// (MuJoCo's minus ODE's).
+int cmd_compare(MotionRequest request) {
+  nlohmann::json engines;
+  for (const char* engine : {"ode", "mujoco"}) {
+    request.engine = engine;
+    const nlohmann::json run = play_motion(request);
+    nlohmann::json summary;
+    for (const char* key :
+         {"fell", "fell_at_s", "completed", "dx", "dy", "dtheta_deg", "max_tilt_deg",
+          "max_torque_ratio", "max_foot_force_n", "realtime_factor"}) {
+      summary[key] = run[key];
+    }
+    engines[engine] = summary;
+  }
+  const nlohmann::json& ode = engines["ode"];
+  const nlohmann::json& mj = engines["mujoco"];
+  auto diff = [&](const char* key) { return mj[key].get<double>() - ode[key].get<double>(); };
+  const double ode_m = std::hypot(ode["dx"].get<double>(), ode["dy"].get<double>());
+  const double apart_m = std::hypot(diff("dx"), diff("dy"));
+  const bool compared = ode_m >= kEngineMinDisplacementM;
+  const double share = compared ? apart_m / ode_m : 0.0;
+  const bool agree = !ode["fell"].get<bool>() && !mj["fell"].get<bool>() &&
+                     share <= kEngineDisplacementTolerance &&
+                     std::abs(diff("dtheta_deg")) <= kEngineHeadingToleranceDeg;
+  stride::host::print_json({{"name", request.name},
+                            {"repeat", request.repeat},
+                            {"ode", ode},
+                            {"mujoco", mj},
+                            {"difference",
+                             {{"displacement_m", apart_m},
+                              {"displacement", compared ? nlohmann::json(share) : nlohmann::json()},
+                              {"dtheta_deg", diff("dtheta_deg")},
+                              {"max_tilt_deg", diff("max_tilt_deg")},
+                              {"max_torque_ratio", diff("max_torque_ratio")},
+                              {"max_foot_force_n", diff("max_foot_force_n")}}},
+                            {"tolerance",
+                             {{"displacement", kEngineDisplacementTolerance},
+                              {"min_displacement_m", kEngineMinDisplacementM},
+                              {"dtheta_deg", kEngineHeadingToleranceDeg}}},
+                            {"agree", agree}});
   return 0;
 }
 
@@ -477,55 +565,82 @@ struct WorldFlags {
   }
 };
 
+// --engine of stand and motion (docs/simulator.md "MuJoCo").
+void add_engine(CLI::App& command, std::string& engine) {
+  command
+      .add_option("--engine", engine,
+                  "Physics engine: ode (the default, the marathon's) or mujoco (--step-ms "
+                  "applies; --solver and --iterations are ODE's)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"ode", "mujoco"}));
+}
+
 void add_stand(CLI::App& app, int& result) {
   struct Args {
     double seconds = 10.0;
     std::string robot = kDefaultRobot;
+    std::string engine = "ode";
     WorldFlags world;
   };
   auto args = std::make_shared<Args>();
   auto* stand = app.add_subcommand("stand", "Hold the standing pose; print fall and COM drift");
   stand->add_option("--seconds", args->seconds, "Simulated seconds (default 10)");
   stand->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
+  add_engine(*stand, args->engine);
   args->world.add(*stand);
   stand->callback([args, &result] {
-    result = cmd_stand(args->seconds, args->robot, args->world.apply(WorldConfig{}));
+    result = cmd_stand(args->seconds, args->robot, args->world.apply(WorldConfig{}), args->engine);
   });
 }
 
+// The flags motion and compare share.
+struct MotionFlags {
+  MotionRequest request;
+  WorldFlags world;
+
+  void add(CLI::App& command) {
+    command.add_option("--name", request.name, "Motion name")->required();
+    command.add_option("--repeat", request.repeat, "Repetitions in a row (default 1)");
+    command
+        .add_option("--rest", request.rest_s,
+                    "Stand this long after each repetition, measured with it, s (default 0; the "
+                    "marathon stands 0.3)")
+        ->check(stride::host::FiniteRange(0.0, 5.0));
+    command.add_option("--robot", request.robot, "URDF (default data/robots/hit2.urdf)");
+    command.add_option("--library", request.library_path,
+                       "Motion library (default data/motions/hit2.yaml)");
+    command
+        .add_option("--randomize", request.randomize,
+                    "Randomised world K (default 0: the nominal world; docs/simulator.md)")
+        ->check(world_index());
+    world.add(command);
+  }
+
+  MotionRequest apply() const {
+    MotionRequest r = request;
+    r.solver_world = world.apply(WorldConfig{});
+    return r;
+  }
+};
+
 void add_motion(CLI::App& app, int& result) {
-  struct Args {
-    std::string name, library = kDefaultLibrary, robot = kDefaultRobot, trace;
-    int repeat = 1;
-    double rest_s = 0.0;
-    bool update = false;
-    std::uint64_t randomize = 0;
-    WorldFlags world;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<MotionFlags>();
   auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
-  motion->add_option("--name", args->name, "Motion name")->required();
-  motion->add_option("--repeat", args->repeat, "Repetitions in a row (default 1)");
-  motion
-      ->add_option("--rest", args->rest_s,
-                   "Stand this long after each repetition, measured with it, s (default 0; the "
-                   "marathon stands 0.3)")
-      ->check(stride::host::FiniteRange(0.0, 5.0));
-  motion->add_option("--robot", args->robot, "URDF (default data/robots/hit2.urdf)");
-  motion->add_option("--library", args->library, "Motion library (default data/motions/hit2.yaml)");
-  motion->add_flag("--update", args->update,
+  args->add(*motion);
+  motion->add_flag("--update", args->request.update,
                    "Write the measured energy and displacement into the library");
-  motion->add_option("--trace", args->trace, "CSV of trunk tilt, COM and foot forces every 10 ms");
-  motion
-      ->add_option("--randomize", args->randomize,
-                   "Randomised world K (default 0: the nominal world; docs/simulator.md)")
-      ->check(world_index());
-  args->world.add(*motion);
-  motion->callback([args, &result] {
-    const Args& a = *args;
-    result = cmd_motion(a.name, a.repeat, a.rest_s, a.robot, a.update, a.library, a.trace,
-                        a.randomize, a.world.apply(WorldConfig{}));
-  });
+  motion->add_option("--trace", args->request.trace_path,
+                     "CSV of trunk tilt, COM and foot forces every 10 ms");
+  add_engine(*motion, args->request.engine);
+  motion->callback([args, &result] { result = cmd_motion(args->apply()); });
+}
+
+void add_compare(CLI::App& app, int& result) {
+  auto args = std::make_shared<MotionFlags>();
+  auto* compare = app.add_subcommand(
+      "compare", "Play a basic motion in ODE and in MuJoCo; print both and their differences");
+  args->add(*compare);
+  compare->callback([args, &result] { result = cmd_compare(args->apply()); });
 }
 
 void add_render(CLI::App& app, int& result) {
@@ -665,6 +780,7 @@ int main(int argc, char** argv) {
   int result = 0;
   add_stand(app, result);
   add_motion(app, result);
+  add_compare(app, result);
   add_render(app, result);
   add_marathon(app, result);
   if (const int code = stride::host::run_tool(app, argc, argv); code != 0) return code;

@@ -205,4 +205,69 @@ double ServoDrive::current_a() const {
   return spec_.idle_current_a + std::max(0.0, motor);
 }
 
+std::vector<ServoDrive> make_servo_drives(const RobotModel& model, const ServoConfig& servo) {
+  const std::size_t nj = model.joints.size();
+  if (!servo.joints.empty() && servo.joints.size() != nj) {
+    throw host::Error(model.source + ": " + std::to_string(servo.joints.size()) +
+                      " servos given for " + std::to_string(nj) + " joints");
+  }
+  // The URDF's effort and velocity, when no servo file names the servos, at the pack's
+  // nominal voltage (3.7 V a cell).
+  const double nominal_v = 3.7 * servo.battery.cells;
+  std::vector<ServoDrive> drives;
+  for (std::size_t j = 0; j < nj; ++j) {
+    const JointSpec& joint = model.joints[j];
+    const host::ServoSpec spec =
+        servo.joints.empty() ? generic_servo(joint.effort_nm, joint.velocity_radps, nominal_v)
+                             : servo.joints[j];
+    drives.emplace_back(
+        spec, servo.strength_scale,
+        servo.backlash_override_rad >= 0.0 ? servo.backlash_override_rad : spec.backlash_rad);
+  }
+  return drives;
+}
+
+void CommandLatch::reset(const std::vector<double>& q_rad) {
+  setpoint_ = ramp_from_ = ramp_to_ = pending_ = q_rad;
+  ramp_start_s_ = ramp_time_s_ = pending_move_s_ = 0.0;
+  has_pending_ = false;
+  next_command_s_ = 0.0;
+}
+
+void CommandLatch::command(const RobotModel& model, const std::vector<double>& target,
+                           double move_time_s) {
+  pending_ = setpoint_;
+  for (std::size_t j = 0; j < pending_.size() && j < target.size(); ++j) {
+    const JointSpec& spec = model.joints[j];
+    pending_[j] = spec.limited ? std::clamp(target[j], spec.lower_rad, spec.upper_rad) : target[j];
+  }
+  pending_move_s_ = std::max(0.0, move_time_s);
+  has_pending_ = true;
+}
+
+void CommandLatch::update(double t, double command_period_s) {
+  if (has_pending_ && t + 1e-12 >= next_command_s_) {
+    ramp_from_ = setpoint_;
+    ramp_to_ = pending_;
+    ramp_start_s_ = t;
+    ramp_time_s_ = pending_move_s_;
+    has_pending_ = false;
+    next_command_s_ = t + command_period_s;
+  }
+  const double k =
+      ramp_time_s_ > 0.0 ? std::clamp((t - ramp_start_s_) / ramp_time_s_, 0.0, 1.0) : 1.0;
+  for (std::size_t j = 0; j < setpoint_.size(); ++j) {
+    setpoint_[j] = ramp_from_[j] + k * (ramp_to_[j] - ramp_from_[j]);
+  }
+}
+
+void ServoPeaks::add(const JointSpec& spec, const ServoDrive& servo, double qj, double speed) {
+  const bool at_stop = spec.limited && (qj < spec.lower_rad + 0.01 || qj > spec.upper_rad - 0.01);
+  if (!at_stop) torque_ratio = std::max(torque_ratio, servo.torque_ratio());
+  speed_ratio = std::max(speed_ratio, std::abs(speed) / servo.motor().no_load_rad_s);
+  if (spec.limited) {
+    limit_excess_rad = std::max({limit_excess_rad, spec.lower_rad - qj, qj - spec.upper_rad});
+  }
+}
+
 }  // namespace stride::sim

@@ -135,4 +135,37 @@ class ServoDrive {
   bool torque_on_ = true;
 };
 
+/// Every joint's servo of `model` (model order): `servo`'s, or generic ones from the URDF's
+/// efforts and speeds at the pack's nominal voltage, with its strength and backlash overrides.
+/// Throws host::Error naming the model when `servo` names a different number of joints.
+std::vector<ServoDrive> make_servo_drives(const RobotModel& model, const ServoConfig& servo);
+
+/// The C3024's command link: a target set is latched at the board's next command tick (at most
+/// one every command period), then the setpoints ramp to it linearly over its move time.
+class CommandLatch {
+ public:
+  /// Setpoints `q_rad`, nothing pending, the next tick at once.
+  void reset(const std::vector<double>& q_rad);
+  /// New targets (missing entries: the present setpoints), clamped to the joints' limits.
+  void command(const RobotModel& model, const std::vector<double>& target_rad, double move_time_s);
+  /// The setpoints at time `t_s`, latching a pending target set when the board's tick is due.
+  void update(double t_s, double command_period_s);
+  const std::vector<double>& setpoints() const { return setpoint_; }
+
+ private:
+  std::vector<double> setpoint_, ramp_from_, ramp_to_, pending_;
+  double ramp_start_s_ = 0.0, ramp_time_s_ = 0.0, pending_move_s_ = 0.0;
+  bool has_pending_ = false;
+  double next_command_s_ = 0.0;
+};
+
+/// A run's peaks over every joint and step: the torque ratio (ServoDrive::torque_ratio) of the
+/// joints off their stops (within 0.01 rad of a stop the stop carries the load), |speed| / the
+/// present no-load speed, and the excursion beyond a joint limit (rad).
+struct ServoPeaks {
+  double torque_ratio = 0.0, speed_ratio = 0.0, limit_excess_rad = 0.0;
+  /// After a step: the joint, its servo, its angle and speed.
+  void add(const JointSpec& joint, const ServoDrive& servo, double angle_rad, double speed_rad_s);
+};
+
 }  // namespace stride::sim

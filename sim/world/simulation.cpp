@@ -154,14 +154,9 @@ struct Simulation::Ode {
   void mark_collision_pairs(const RobotModel& model, bool self_collision) {
     const std::size_t nb = model.bodies.size();
     may_collide.assign(nb, std::vector<char>(nb, self_collision ? 1 : 0));
-    auto parent = [&](int b) {
-      return b < 0 ? -1 : model.bodies[static_cast<std::size_t>(b)].parent;
-    };
     for (std::size_t a = 0; a < nb; ++a) {
       for (std::size_t b = 0; b < nb; ++b) {
-        const int ia = static_cast<int>(a), ib = static_cast<int>(b);
-        if (ia == ib || parent(ia) == ib || parent(ib) == ia || parent(parent(ia)) == ib ||
-            parent(parent(ib)) == ia || (parent(ia) == parent(ib) && parent(ia) >= 0)) {
+        if (!may_self_collide(model, static_cast<int>(a), static_cast<int>(b))) {
           may_collide[a][b] = 0;
         }
       }
@@ -227,26 +222,8 @@ Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
 
   const std::size_t nb = model_.bodies.size();
   const std::size_t nj = model_.joints.size();
-  setpoint_.assign(nj, 0.0);
-  ramp_from_ = ramp_to_ = pending_ = setpoint_;
   floor_force_.assign(nb, 0.0);
-  const ServoConfig& servo = config_.servo;
-  if (!servo.joints.empty() && servo.joints.size() != nj) {
-    throw host::Error(model_.source + ": " + std::to_string(servo.joints.size()) +
-                      " servos given for " + std::to_string(nj) + " joints");
-  }
-  // The URDF's effort and velocity, when no servo file names the servos, at the pack's
-  // nominal voltage (3.7 V a cell).
-  const double nominal_v = 3.7 * servo.battery.cells;
-  for (std::size_t j = 0; j < nj; ++j) {
-    const JointSpec& joint = model_.joints[j];
-    const host::ServoSpec spec =
-        servo.joints.empty() ? generic_servo(joint.effort_nm, joint.velocity_radps, nominal_v)
-                             : servo.joints[j];
-    servos_.emplace_back(
-        spec, servo.strength_scale,
-        servo.backlash_override_rad >= 0.0 ? servo.backlash_override_rad : spec.backlash_rad);
-  }
+  servos_ = make_servo_drives(model_, config_.servo);
   stop_motor_torque_.assign(nj, std::numeric_limits<double>::quiet_NaN());
   imu_frame_ = model_.find_frame("imu_link");
   trunk_body_ = imu_frame_ >= 0 ? model_.frames[static_cast<std::size_t>(imu_frame_)].body : 0;
@@ -298,15 +275,11 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
     const dReal* p = dBodyGetPosition(body);
     dBodySetPosition(body, p[0], p[1], p[2] + lift);
   }
-  setpoint_ = q;
+  latch_.reset(q);
   for (std::size_t j = 0; j < q.size(); ++j) servos_[j].reset(q[j]);
   battery_ = Battery(config_.servo.battery, config_.servo.initial_charge);
-  ramp_from_ = ramp_to_ = q;
-  ramp_time_s_ = 0.0;
-  has_pending_ = false;
   steps_ = 0;
-  next_command_s_ = 0.0;
-  max_torque_ratio_ = max_speed_ratio_ = max_limit_excess_ = 0.0;
+  peaks_ = ServoPeaks{};
   start_com_z_ = com().z();
   ode_rand_ = static_cast<unsigned long>(config_.seed);
   rng_.seed(config_.seed);
@@ -316,13 +289,7 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
 }
 
 void Simulation::command(const std::vector<double>& target, double move_time_s) {
-  pending_ = setpoint_;
-  for (std::size_t j = 0; j < pending_.size() && j < target.size(); ++j) {
-    const JointSpec& spec = model_.joints[j];
-    pending_[j] = spec.limited ? std::clamp(target[j], spec.lower_rad, spec.upper_rad) : target[j];
-  }
-  pending_move_s_ = std::max(0.0, move_time_s);
-  has_pending_ = true;
+  latch_.command(model_, target, move_time_s);
 }
 
 void Simulation::set_torque(bool on) { torque_on_ = on; }
@@ -361,23 +328,13 @@ double Simulation::gear_torque(std::size_t j) const {
 
 void Simulation::control() {
   Ode& o = *ode_;
-  const double t = time_s();
-  if (has_pending_ && t + 1e-12 >= next_command_s_) {
-    ramp_from_ = setpoint_;
-    ramp_to_ = pending_;
-    ramp_start_s_ = t;
-    ramp_time_s_ = pending_move_s_;
-    has_pending_ = false;
-    next_command_s_ = t + config_.servo.command_period_s;
-  }
-  const double k =
-      ramp_time_s_ > 0.0 ? std::clamp((t - ramp_start_s_) / ramp_time_s_, 0.0, 1.0) : 1.0;
+  latch_.update(time_s(), config_.servo.command_period_s);
+  const std::vector<double>& setpoint = latch_.setpoints();
   const double volts = battery_.voltage_v();
   for (std::size_t j = 0; j < o.hinges.size(); ++j) {
-    setpoint_[j] = ramp_from_[j] + k * (ramp_to_[j] - ramp_from_[j]);
     const JointSpec& spec = model_.joints[j];
     const double q = joint_angle(j), w = joint_velocity(j);
-    const ServoRows rows = servos_[j].plan(setpoint_[j], q, w, volts, torque_on_, config_.step_s);
+    const ServoRows rows = servos_[j].plan(setpoint[j], q, w, volts, torque_on_, config_.step_s);
     // The DC motor as the hinge's motor row: a damper of stall / no-load speed (CFM = its
     // inverse) pulling towards u * no-load speed, capped at stall; off while the gears are apart.
     // Its cap is the torque available at the step's start speed in the direction it pushes,
@@ -444,14 +401,7 @@ void Simulation::step() {
     ServoDrive& servo = servos_[j];
     servo.finish(qj, joint_velocity(j), motor, motor + gear_torque(j), config_.step_s);
     current_a += servo.current_a();
-    // At a stop the axial torque is the stop's, not the servo's: count only joints off them.
-    const bool at_stop = spec.limited && (qj < spec.lower_rad + 0.01 || qj > spec.upper_rad - 0.01);
-    if (!at_stop) max_torque_ratio_ = std::max(max_torque_ratio_, servo.torque_ratio());
-    max_speed_ratio_ =
-        std::max(max_speed_ratio_, std::abs(joint_velocity(j)) / servo.motor().no_load_rad_s);
-    if (spec.limited) {
-      max_limit_excess_ = std::max({max_limit_excess_, spec.lower_rad - qj, qj - spec.upper_rad});
-    }
+    peaks_.add(spec, servo, qj, joint_velocity(j));
   }
   battery_.draw(current_a, config_.step_s);
   update_tilt();
@@ -483,37 +433,21 @@ Eigen::Vector3d Simulation::body_velocity(std::size_t b) const {
 }
 
 Eigen::Isometry3d Simulation::frame_pose(int frame) const {
-  const FrameSpec& f = model_.frames[static_cast<std::size_t>(frame < 0 ? 0 : frame)];
-  const auto b = static_cast<std::size_t>(f.body);
-  // Current body pose x (zero-pose body frame)^-1 x zero-pose frame.
-  return body_pose(b) * Eigen::Translation3d(-model_.bodies[b].com) * f.pose;
+  return frame_pose_of(*this, model_, frame);
 }
 
 TiltReading Simulation::true_tilt() const {
-  const Eigen::Matrix3d r = frame_pose(imu_frame_ >= 0 ? imu_frame_ : 0).linear();
-  TiltReading t;
-  t.roll_rad = std::atan2(r(2, 1), r(2, 2));
-  t.pitch_rad = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
-  return t;
+  return tilt_of(frame_pose(imu_frame_ >= 0 ? imu_frame_ : 0).linear());
 }
 
 void Simulation::update_tilt() {
-  const TiltReading truth = true_tilt();
-  const double a = 1.0 - std::exp(-config_.step_s / std::max(config_.tilt.lag_s, 1e-6));
-  tilt_state_.roll_rad += a * (truth.roll_rad - tilt_state_.roll_rad);
-  tilt_state_.pitch_rad += a * (truth.pitch_rad - tilt_state_.pitch_rad);
-  if (time_s() + 1e-12 >= next_tilt_s_) {
-    std::normal_distribution<double> noise(0.0, config_.tilt.noise_rad);
-    tilt_reading_.roll_rad = tilt_state_.roll_rad + noise(rng_);
-    tilt_reading_.pitch_rad = tilt_state_.pitch_rad + noise(rng_);
-    next_tilt_s_ += config_.tilt.sample_period_s;
-  }
+  update_tilt_sensor(config_.tilt, config_.step_s, time_s(), true_tilt(), tilt_state_,
+                     tilt_reading_, next_tilt_s_, rng_);
 }
 
 bool Simulation::fallen() const {
-  const Eigen::Matrix3d r = body_pose(static_cast<std::size_t>(trunk_body_)).linear();
-  const double up = std::clamp(r(2, 2), -1.0, 1.0);
-  return std::acos(up) > 50.0 * kPi / 180.0 || com().z() < 0.55 * start_com_z_;
+  return fallen_rule(body_pose(static_cast<std::size_t>(trunk_body_)).linear(), com().z(),
+                     start_com_z_);
 }
 
 }  // namespace stride::sim

@@ -18,15 +18,9 @@
 
 #include "robot/urdf_loader.h"
 #include "world/servo.h"
+#include "world/world.h"
 
 namespace stride::sim {
-
-/// The tilt sensor on the trunk (imu_link): first-order lag and white noise, sampled.
-struct TiltConfig {
-  double noise_rad = 0.5 * 3.14159265358979323846 / 180.0;  // standard deviation
-  double lag_s = 0.03;                                      // time constant
-  double sample_period_s = 0.01;
-};
 
 /// Everything about the world that is a choice (docs/simulator.md explains each).
 struct WorldConfig {
@@ -56,17 +50,11 @@ struct WorldConfig {
 /// The largest WorldConfig::max_contacts_per_pair.
 constexpr int kMaxContactsPerPair = 8;
 
-/// Trunk roll/pitch (rad), as stride::hal::Tilt defines them.
-struct TiltReading {
-  double roll_rad = 0.0;
-  double pitch_rad = 0.0;
-};
-
 /// A simulated robot in its world. Not copyable (owns the ODE world).
-class Simulation {
+class Simulation : public World {
  public:
   Simulation(const RobotModel& model, const WorldConfig& config = {});
-  ~Simulation();
+  ~Simulation() override;
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
@@ -75,59 +63,59 @@ class Simulation {
   /// its lowest point `clearance_m` above the floor at (x_m, y_m). Velocities are zeroed,
   /// servo targets set to `q_rad`, time reset to 0.
   void place(const std::vector<double>& q_rad, double x_m = 0.0, double y_m = 0.0,
-             double yaw_rad = 0.0, double clearance_m = 0.0005);
+             double yaw_rad = 0.0, double clearance_m = 0.0005) override;
 
   /// Advances one physics step (servo control included).
-  void step();
+  void step() override;
   /// Advances by `seconds` (rounded to whole steps).
-  void run(double seconds);
+  void run(double seconds) override;
 
   /// Servo targets (model joint order), as the C3024 takes them: latched at its next command
   /// tick, then reached through a linear ramp over `move_time_s` (0: at once).
-  void command(const std::vector<double>& target_rad, double move_time_s);
+  void command(const std::vector<double>& target_rad, double move_time_s) override;
   /// Switches every servo's torque on or off (off: only the gear train's rotor and friction
   /// act on the joints).
   void set_torque(bool on);
 
   const RobotModel& model() const { return model_; }
-  const WorldConfig& config() const { return config_; }
-  double time_s() const { return static_cast<double>(steps_) * config_.step_s; }
-  std::uint64_t steps() const { return steps_; }
+  const WorldConfig& config() const override { return config_; }
+  double time_s() const override { return static_cast<double>(steps_) * config_.step_s; }
+  std::uint64_t steps() const override { return steps_; }
 
   std::size_t joint_count() const { return model_.joints.size(); }
   double joint_angle(std::size_t j) const;
-  double joint_velocity(std::size_t j) const;
+  double joint_velocity(std::size_t j) const override;
   /// Torque the servo applied to the child link about the joint axis in the last step (N m),
   /// from ODE's joint feedback: motor, rotor inertia and gear friction (and the stop, when the
   /// joint rests on one).
-  double joint_torque(std::size_t j) const;
+  double joint_torque(std::size_t j) const override;
   /// A joint's servo (its motor at the present voltage, the gear play) and the pack.
   const ServoDrive& servo(std::size_t j) const { return servos_[j]; }
   const Battery& battery() const { return battery_; }
   /// The servo's current setpoint (after the C3024 latch and ramp).
-  double joint_setpoint(std::size_t j) const { return setpoint_[j]; }
+  double joint_setpoint(std::size_t j) const override { return latch_.setpoints()[j]; }
 
   /// Ground truth.
-  Eigen::Vector3d com() const;
-  Eigen::Isometry3d body_pose(std::size_t body) const;
+  Eigen::Vector3d com() const override;
+  Eigen::Isometry3d body_pose(std::size_t body) const override;
   Eigen::Vector3d body_velocity(std::size_t body) const;
   /// Pose of a URDF link's frame (e.g. "camera_link", "imu_link"), -1 -> root.
   Eigen::Isometry3d frame_pose(int frame) const;
   /// Trunk roll/pitch without noise or lag (the truth), and as the sensor reports it.
-  TiltReading true_tilt() const;
+  TiltReading true_tilt() const override;
   TiltReading tilt() const { return tilt_reading_; }
   /// Vertical floor force on a body in the last step (N); a foot's contact force.
-  double floor_force_n(std::size_t body) const { return floor_force_[body]; }
+  double floor_force_n(std::size_t body) const override { return floor_force_[body]; }
   /// True once the trunk tilts more than 50 deg or the COM sinks below 55 % of its start.
-  bool fallen() const;
+  bool fallen() const override;
   /// Largest |motor torque| / the torque available at the motor's present speed (the DC line
   /// at full drive, capped at stall; 1 means full drive), and |velocity| / the present no-load
   /// speed, over every joint and step so far. Joints resting on a stop (within 0.01 rad) are
   /// left out of the torque ratio, since there the stop carries the load.
-  double max_torque_ratio() const { return max_torque_ratio_; }
-  double max_speed_ratio() const { return max_speed_ratio_; }
+  double max_torque_ratio() const override { return peaks_.torque_ratio; }
+  double max_speed_ratio() const { return peaks_.speed_ratio; }
   /// Largest excursion beyond a joint limit seen so far (rad, 0 if none).
-  double max_limit_excess_rad() const { return max_limit_excess_; }
+  double max_limit_excess_rad() const { return peaks_.limit_excess_rad; }
 
  private:
   struct Ode;
@@ -143,15 +131,12 @@ class Simulation {
   std::unique_ptr<Ode> ode_;
   std::uint64_t steps_ = 0;
   bool torque_on_ = true;
-  std::vector<double> setpoint_, ramp_from_, ramp_to_, pending_;
-  double ramp_start_s_ = 0.0, ramp_time_s_ = 0.0, pending_move_s_ = 0.0;
-  bool has_pending_ = false;
-  double next_command_s_ = 0.0;
+  CommandLatch latch_;
   std::vector<double> floor_force_;
   std::vector<ServoDrive> servos_;
   std::vector<double> stop_motor_torque_;  // the motor's torque at a stop (NaN: off the stops)
   Battery battery_;
-  double max_torque_ratio_ = 0.0, max_speed_ratio_ = 0.0, max_limit_excess_ = 0.0;
+  ServoPeaks peaks_;
   double start_com_z_ = 0.0;
   int trunk_body_ = 0;
   int imu_frame_ = -1;
