@@ -36,6 +36,7 @@ COMMANDS = [
     ("stride-sim",),
     ("stride-sim", "marathon"),
     ("stride-sim", "motion"),
+    ("stride-sim", "compare"),
     ("stride-sim", "stand"),
     ("stride-sim", "render"),
     ("stride-vision",),

@@ -598,7 +598,8 @@ struct MotionFlags {
   MotionRequest request;
   WorldFlags world;
 
-  void add(CLI::App& command) {
+  // The motion and the robot.
+  void add_motion(CLI::App& command) {
     command.add_option("--name", request.name, "Motion name")->required();
     command.add_option("--repeat", request.repeat, "Repetitions in a row (default 1)");
     command
@@ -609,6 +610,10 @@ struct MotionFlags {
     command.add_option("--robot", request.robot, "URDF (default data/robots/hit2.urdf)");
     command.add_option("--library", request.library_path,
                        "Motion library (default data/motions/hit2.yaml)");
+  }
+
+  // The world.
+  void add_world(CLI::App& command) {
     command
         .add_option("--randomize", request.randomize,
                     "Randomised world K (default 0: the nominal world; docs/simulator.md)")
@@ -626,11 +631,12 @@ struct MotionFlags {
 void add_motion(CLI::App& app, int& result) {
   auto args = std::make_shared<MotionFlags>();
   auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
-  args->add(*motion);
+  args->add_motion(*motion);
   motion->add_flag("--update", args->request.update,
                    "Write the measured energy and displacement into the library");
   motion->add_option("--trace", args->request.trace_path,
                      "CSV of trunk tilt, COM and foot forces every 10 ms");
+  args->add_world(*motion);
   add_engine(*motion, args->request.engine);
   motion->callback([args, &result] { result = cmd_motion(args->apply()); });
 }
@@ -639,7 +645,8 @@ void add_compare(CLI::App& app, int& result) {
   auto args = std::make_shared<MotionFlags>();
   auto* compare = app.add_subcommand(
       "compare", "Play a basic motion in ODE and in MuJoCo; print both and their differences");
-  args->add(*compare);
+  args->add_motion(*compare);
+  args->add_world(*compare);
   compare->callback([args, &result] { result = cmd_compare(args->apply()); });
 }
 

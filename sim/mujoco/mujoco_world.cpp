@@ -23,6 +23,10 @@ constexpr const char* kModelFile = "robot.xml";
 constexpr int kMaxContacts = 200;
 constexpr int kMaxConstraintRows = 1000;
 
+// MuJoCo prints its warnings on stdout, where the JSON goes; the world reads them from its
+// counters instead (MujocoWorld::step).
+void quiet_warning(const char*) {}
+
 std::string body_name(std::size_t b) { return "b" + std::to_string(b); }
 std::string joint_name(std::size_t j) { return "j" + std::to_string(j); }
 
@@ -137,6 +141,7 @@ MujocoWorld::MujocoWorld(const RobotModel& model, const WorldConfig& config)
       config_(config),
       battery_(config.servo.battery, config.servo.initial_charge),
       rng_(config.seed) {
+  mju_user_warning = quiet_warning;
   const std::string xml = mujoco_mjcf(model_, config_);
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -160,11 +165,10 @@ MujocoWorld::MujocoWorld(const RobotModel& model, const WorldConfig& config)
     dof_adr_.push_back(m_->jnt_dofadr[id]);
   }
   geom_body_.assign(static_cast<std::size_t>(m_->ngeom), -1);
-  for (std::size_t b = 0; b < nb; ++b) {
-    for (int g = 0; g < m_->ngeom; ++g) {
-      if (m_->geom_bodyid[g] == body_id_[b])
-        geom_body_[static_cast<std::size_t>(g)] = static_cast<int>(b);
-    }
+  for (int g = 0; g < m_->ngeom; ++g) {
+    const auto b = std::find(body_id_.begin(), body_id_.end(), m_->geom_bodyid[g]);
+    if (b != body_id_.end())
+      geom_body_[static_cast<std::size_t>(g)] = static_cast<int>(b - body_id_.begin());
   }
   servos_ = make_servo_drives(model_, config_.servo);
   rows_.assign(nj, ServoRows{});
@@ -283,6 +287,14 @@ void MujocoWorld::control() {
 void MujocoWorld::step() {
   control();
   mj_step(m_, d_);
+  // MuJoCo notes a full contact buffer, or an unstable step (which it answers by resetting the
+  // robot to its zero pose), in its warning counters: either ends the run.
+  for (int w = 0; w < mjNWARNING; ++w) {
+    if (d_->warning[w].number > 0) {
+      throw host::Error(model_.source + ": MuJoCo at " + std::to_string(time_s()) +
+                        " s: " + mju_warningText(w, d_->warning[w].lastinfo));
+    }
+  }
   // mj_step leaves the poses of the step's start: bring them to its end (the contacts and
   // constraint forces stay the step's).
   mj_kinematics(m_, d_);
