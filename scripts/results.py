@@ -148,6 +148,19 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
+def kept_engines_table(path):
+    """The table scripts/compare-engines.py wrote into `path`, kept when `path` is rewritten."""
+    begin, end = "<!-- engines:begin -->", "<!-- engines:end -->"
+    try:
+        with open(path, encoding="utf-8") as f:
+            old = f.read()
+    except OSError:
+        return ""
+    if begin not in old or end not in old:
+        return ""
+    return "\n" + old[old.index(begin):old.index(end) + len(end)] + "\n"
+
+
 def git_revision(repo_root):
     try:
         return subprocess.run(["git", "-C", repo_root, "describe", "--always", "--dirty"],
@@ -283,7 +296,7 @@ and arrow markers (`docs/formats.md`), nominal world, at most {LAP_MAX_S} s each
 
 {table(lap, "physics, light seed")}
 """
-    write_atomically(args.out, doc)
+    write_atomically(args.out, doc + kept_engines_table(args.out))
     print(f"results: wrote {args.out}", file=sys.stderr)
     return 0
 
