@@ -42,7 +42,6 @@ class MujocoWorld : public World {
   void place(const std::vector<double>& q_rad, double x_m = 0.0, double y_m = 0.0,
              double yaw_rad = 0.0, double clearance_m = 0.0005) override;
   void step() override;
-  void run(double seconds) override;
   void command(const std::vector<double>& target_rad, double move_time_s) override;
 
   const WorldConfig& config() const override { return config_; }

@@ -407,11 +407,6 @@ void Simulation::step() {
   update_tilt();
 }
 
-void Simulation::run(double seconds) {
-  const auto n = static_cast<std::uint64_t>(std::llround(seconds / config_.step_s));
-  for (std::uint64_t i = 0; i < n; ++i) step();
-}
-
 Eigen::Vector3d Simulation::com() const {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   double m = 0.0;

@@ -67,8 +67,6 @@ class Simulation : public World {
 
   /// Advances one physics step (servo control included).
   void step() override;
-  /// Advances by `seconds` (rounded to whole steps).
-  void run(double seconds) override;
 
   /// Servo targets (model joint order), as the C3024 takes them: latched at its next command
   /// tick, then reached through a linear ramp over `move_time_s` (0: at once).

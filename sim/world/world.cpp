@@ -3,10 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "stride/math/se2.h"
+#include "world/simulation.h"  // WorldConfig
 
 namespace stride::sim {
+
+void World::run(double seconds) {
+  const auto n = static_cast<std::uint64_t>(std::llround(seconds / config().step_s));
+  for (std::uint64_t i = 0; i < n; ++i) step();
+}
 
 Eigen::Isometry3d frame_pose_of(const World& world, const RobotModel& model, int frame) {
   const FrameSpec& f = model.frames[static_cast<std::size_t>(frame < 0 ? 0 : frame)];

@@ -46,7 +46,7 @@ class World {
   /// Advances one physics step (servo control included).
   virtual void step() = 0;
   /// Advances by `seconds` (rounded to whole steps).
-  virtual void run(double seconds) = 0;
+  void run(double seconds);
   /// Servo targets (model joint order), latched at the C3024's next command tick, then reached
   /// through a linear ramp over `move_time_s` (0: at once).
   virtual void command(const std::vector<double>& target_rad, double move_time_s) = 0;
