@@ -1,6 +1,7 @@
 // stride-sim: the simulator's command line (docs/tools.md "stride-sim").
-//   stand   [--seconds N] [--robot URDF]
+//   stand   [--seconds N] [--robot URDF] [--engine ode|mujoco]
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
+//           [--engine ode|mujoco]
 //   compare --name NAME [--repeat N] [--rest S] [--robot URDF] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
 //   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
