@@ -1,8 +1,5 @@
 #include "stride/host/image_io.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -12,11 +9,13 @@
 #include <sstream>
 
 #include "stride/host/cli.h"
+#include "stride/host/file_io.h"
 
 namespace stride::host {
 
-cv::Mat load_image_rgb(const std::string& path) {
-  const std::string data = read_file(path);
+cv::Mat load_image_rgb(const std::string& path) { return decode_image_rgb(read_file(path), path); }
+
+cv::Mat decode_image_rgb(const std::string& data, const std::string& path) {
   const auto starts = [&](const char* magic, std::size_t n) {
     return data.size() >= n && data.compare(0, n, magic, n) == 0;
   };
@@ -25,23 +24,16 @@ cv::Mat load_image_rgb(const std::string& path) {
   if (!png && !jpeg && !ppm) throw Error(path + ": not a PNG, JPEG or PPM image");
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   cv::Mat bgr;
-  // libpng and libjpeg print their own complaints on stderr; the tool's one line says it all.
-  std::fflush(stderr);
-  const int saved = dup(2);
-  const int devnull = open("/dev/null", O_WRONLY);
-  if (saved >= 0 && devnull >= 0) dup2(devnull, 2);
-  try {
-    const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8UC1, const_cast<char*>(data.data()));
-    bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
-  } catch (const cv::Exception&) {
-    bgr.release();
+  {
+    const StderrSilenced quiet;  // libpng and libjpeg complain on stderr
+    try {
+      const cv::Mat buffer(1, static_cast<int>(data.size()), CV_8UC1,
+                           const_cast<char*>(data.data()));
+      bgr = cv::imdecode(buffer, cv::IMREAD_COLOR);
+    } catch (const cv::Exception&) {
+      bgr.release();
+    }
   }
-  std::fflush(stderr);
-  if (saved >= 0) {
-    dup2(saved, 2);
-    close(saved);
-  }
-  if (devnull >= 0) close(devnull);
   if (bgr.empty()) throw Error(path + ": corrupt or truncated image");
   cv::Mat rgb;
   cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);

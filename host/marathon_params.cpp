@@ -107,7 +107,7 @@ void read_group(const YAML::Node& node, const std::string& where, const std::str
                 Params& params) {
   if (!node.IsMap()) throw Error(where + ": " + group + ": expected a mapping of keys");
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = yaml_key(entry.first, where, group);
     bool known = false;
     visit_params(params, [&](const char* name, auto& field, auto min, auto max) {
       if (key != name) return;
@@ -159,26 +159,28 @@ void check_marathon_params(const marathon::MarathonParams& params, const std::st
 }
 
 marathon::MarathonParams parse_marathon_params(const std::string& text, const std::string& where) {
-  const YAML::Node root = parse_yaml_text(text, where);
-  marathon::MarathonParams params;
-  if (!root.IsNull()) {
-    if (!root.IsMap()) throw Error(where + ": expected a mapping of groups at the top");
-    for (const auto& entry : root) {
-      const std::string group = entry.first.as<std::string>();
-      bool known = false;
-      marathon::visit_groups(params, [&](const char* name, auto& group_params) {
-        if (group != name) return;
-        known = true;
-        read_group(entry.second, where, group, group_params);
-      });
-      if (!known) {
-        throw Error(where + ": " + group +
-                    ": unknown group (the groups are decision, perception, plan, loop)");
+  return yaml_guarded(where, [&] {
+    const YAML::Node root = parse_yaml_text(text, where);
+    marathon::MarathonParams params;
+    if (!root.IsNull()) {
+      if (!root.IsMap()) throw Error(where + ": expected a mapping of groups at the top");
+      for (const auto& entry : root) {
+        const std::string group = yaml_key(entry.first, where, "");
+        bool known = false;
+        marathon::visit_groups(params, [&](const char* name, auto& group_params) {
+          if (group != name) return;
+          known = true;
+          read_group(entry.second, where, group, group_params);
+        });
+        if (!known) {
+          throw Error(where + ": " + group +
+                      ": unknown group (the groups are decision, perception, plan, loop)");
+        }
       }
     }
-  }
-  check_marathon_params(params, where);
-  return params;
+    check_marathon_params(params, where);
+    return params;
+  });
 }
 
 marathon::MarathonParams load_marathon_params(const std::string& path) {

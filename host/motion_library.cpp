@@ -5,10 +5,10 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "stride/host/cli.h"
+#include "stride/host/file_io.h"
 #include "stride/host/yaml_text.h"
 #include "stride/math/se2.h"
 
@@ -19,44 +19,28 @@ namespace {
 using math::kPiDouble;
 constexpr double kTimeTolerance_s = 1e-4;
 
-[[noreturn]] void fail(const std::string& source, const std::string& field,
-                       const std::string& what) {
-  throw Error(source + ": " + field + ": " + what);
-}
-
 double read_number(const YAML::Node& node, const std::string& source, const std::string& field) {
-  if (!node || node.IsNull()) fail(source, field, "missing");
-  if (!node.IsScalar()) fail(source, field, "expected a number");
-  double value = 0.0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(source, field, "expected a number, got '" + node.Scalar() + "'");
-  }
-  if (!std::isfinite(value)) fail(source, field, "not a finite number");
-  return value;
+  return yaml_number(node, source, field);
 }
 
+// Within float's range, so the narrowing keeps the value finite.
 float read_float(const YAML::Node& node, const std::string& source, const std::string& field) {
-  const double value = read_number(node, source, field);
-  if (std::fabs(value) > 1e30) fail(source, field, "out of range");
-  return static_cast<float>(value);
+  return static_cast<float>(yaml_number(node, source, field, -1e30, 1e30));
 }
 
 std::string read_string(const YAML::Node& node, const std::string& source,
                         const std::string& field) {
-  if (!node || node.IsNull()) fail(source, field, "missing");
-  if (!node.IsScalar()) fail(source, field, "expected a string");
-  return node.Scalar();
+  return yaml_string(node, source, field);
 }
 
 void read_name(gait::Name& name, const YAML::Node& node, const std::string& source,
                const std::string& field) {
   const std::string text = read_string(node, source, field);
-  if (text.empty()) fail(source, field, "empty");
+  if (text.empty()) yaml_fail(source, field, "empty");
   if (!ok(gait::set_name(name, text.c_str()))) {
-    fail(source, field,
-         "longer than " + std::to_string(gait::kMaxNameLength) + " characters: '" + text + "'");
+    yaml_fail(
+        source, field,
+        "longer than " + std::to_string(gait::kMaxNameLength) + " characters: '" + text + "'");
   }
 }
 
@@ -66,10 +50,11 @@ std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
   std::array<std::size_t, kNumJoints> order{};
   for (std::size_t j = 0; j < kNumJoints; ++j) order[j] = j;
   if (!node || node.IsNull()) return order;
-  if (!node.IsSequence()) fail(source, "joints", "expected a list of joint names");
+  if (!node.IsSequence()) yaml_fail(source, "joints", "expected a list of joint names");
   if (node.size() != kNumJoints) {
-    fail(source, "joints",
-         "expected " + std::to_string(kNumJoints) + " names, got " + std::to_string(node.size()));
+    yaml_fail(
+        source, "joints",
+        "expected " + std::to_string(kNumJoints) + " names, got " + std::to_string(node.size()));
   }
   std::array<bool, kNumJoints> seen{};
   for (std::size_t c = 0; c < kNumJoints; ++c) {
@@ -79,8 +64,8 @@ std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
     for (std::size_t j = 0; j < kNumJoints; ++j) {
       if (name == kJointNames[j]) joint = j;
     }
-    if (joint == kNumJoints) fail(source, field, "unknown joint '" + name + "'");
-    if (seen[joint]) fail(source, field, "joint '" + name + "' listed twice");
+    if (joint == kNumJoints) yaml_fail(source, field, "unknown joint '" + name + "'");
+    if (seen[joint]) yaml_fail(source, field, "joint '" + name + "' listed twice");
     seen[joint] = true;
     order[c] = joint;
   }
@@ -89,7 +74,7 @@ std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
 
 gait::Displacement read_displacement(const YAML::Node& node, const std::string& source,
                                      const std::string& at) {
-  if (!node.IsMap()) fail(source, at, "expected {dx, dy, dtheta_deg}");
+  if (!node.IsMap()) yaml_fail(source, at, "expected {dx, dy, dtheta_deg}");
   gait::Displacement d;
   d.dx_m = read_float(node["dx"], source, at + ".dx");
   d.dy_m = read_float(node["dy"], source, at + ".dy");
@@ -100,14 +85,14 @@ gait::Displacement read_displacement(const YAML::Node& node, const std::string& 
 
 void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string& source,
                  const std::string& at, const std::array<std::size_t, kNumJoints>& order) {
-  if (!node.IsMap()) fail(source, at, "expected a map");
+  if (!node.IsMap()) yaml_fail(source, at, "expected a map");
   read_name(motion.name, node["name"], source, at + ".name");
   const double duration_s = read_number(node["duration_s"], source, at + ".duration_s");
-  if (!(duration_s > 0.0)) fail(source, at + ".duration_s", "must be > 0");
+  if (!(duration_s > 0.0)) yaml_fail(source, at + ".duration_s", "must be > 0");
   motion.duration_s = static_cast<float>(duration_s);
 
   const YAML::Node displacement = node["displacement"];
-  if (!displacement || displacement.IsNull()) fail(source, at + ".displacement", "missing");
+  if (!displacement || displacement.IsNull()) yaml_fail(source, at + ".displacement", "missing");
   motion.displacement = read_displacement(displacement, source, at + ".displacement");
   const YAML::Node measured = node["measured"];
   motion.has_measured = measured && !measured.IsNull();
@@ -124,47 +109,47 @@ void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string
 
   const YAML::Node keyframes = node["keyframes"];
   const std::string kf_at = at + ".keyframes";
-  if (!keyframes || keyframes.IsNull()) fail(source, kf_at, "missing");
+  if (!keyframes || keyframes.IsNull()) yaml_fail(source, kf_at, "missing");
   if (!keyframes.IsSequence() || keyframes.size() == 0) {
-    fail(source, kf_at, "expected a non-empty list of {t, q_rad}");
+    yaml_fail(source, kf_at, "expected a non-empty list of {t, q_rad}");
   }
   if (keyframes.size() > config::kMaxKeyframes) {
-    fail(source, kf_at,
-         std::to_string(keyframes.size()) + " keyframes, more than the capacity " +
-             std::to_string(config::kMaxKeyframes));
+    yaml_fail(source, kf_at,
+              std::to_string(keyframes.size()) + " keyframes, more than the capacity " +
+                  std::to_string(config::kMaxKeyframes));
   }
   motion.keyframe_count = 0;
   for (std::size_t k = 0; k < keyframes.size(); ++k) {
     const std::string f_at = kf_at + "[" + std::to_string(k) + "]";
     const YAML::Node frame = keyframes[k];
-    if (!frame.IsMap()) fail(source, f_at, "expected {t, q_rad}");
+    if (!frame.IsMap()) yaml_fail(source, f_at, "expected {t, q_rad}");
     gait::Keyframe keyframe;
     const double t = read_number(frame["t"], source, f_at + ".t");
     keyframe.time_s = static_cast<float>(t);
-    if (k == 0 && std::fabs(t) > kTimeTolerance_s) fail(source, f_at + ".t", "must be 0");
+    if (k == 0 && std::fabs(t) > kTimeTolerance_s) yaml_fail(source, f_at + ".t", "must be 0");
     if (k > 0 && !(keyframe.time_s > motion.keyframes[k - 1].time_s)) {
-      fail(source, f_at + ".t", "not after the previous keyframe's time");
+      yaml_fail(source, f_at + ".t", "not after the previous keyframe's time");
     }
     const YAML::Node q = frame["q_rad"];
-    if (!q || q.IsNull()) fail(source, f_at + ".q_rad", "missing");
+    if (!q || q.IsNull()) yaml_fail(source, f_at + ".q_rad", "missing");
     if (!q.IsSequence() || q.size() != kNumJoints) {
-      fail(source, f_at + ".q_rad",
-           "expected " + std::to_string(kNumJoints) + " numbers, got " +
-               (q.IsSequence() ? std::to_string(q.size()) : std::string("a non-list")));
+      yaml_fail(source, f_at + ".q_rad",
+                "expected " + std::to_string(kNumJoints) + " numbers, got " +
+                    (q.IsSequence() ? std::to_string(q.size()) : std::string("a non-list")));
     }
     for (std::size_t c = 0; c < kNumJoints; ++c) {
       keyframe.angle_rad[order[c]] =
           read_float(q[c], source, f_at + ".q_rad[" + std::to_string(c) + "]");
     }
-    if (!ok(gait::add_keyframe(motion, keyframe))) fail(source, f_at, "rejected");
+    if (!ok(gait::add_keyframe(motion, keyframe))) yaml_fail(source, f_at, "rejected");
   }
   const double last_s = motion.keyframes[motion.keyframe_count - 1].time_s;
   if (std::fabs(last_s - duration_s) > kTimeTolerance_s) {
-    fail(source, kf_at,
-         "last keyframe at t = " + std::to_string(last_s) +
-             " s, not at duration_s = " + std::to_string(duration_s) + " s");
+    yaml_fail(source, kf_at,
+              "last keyframe at t = " + std::to_string(last_s) +
+                  " s, not at duration_s = " + std::to_string(duration_s) + " s");
   }
-  if (!ok(gait::validate(motion))) fail(source, at, "invalid motion");
+  if (!ok(gait::validate(motion))) yaml_fail(source, at, "invalid motion");
 }
 
 // Shortest text that reads back as the same float ("0.02", not "0.0199999996").
@@ -188,38 +173,36 @@ void write_displacement(YAML::Emitter& out, const gait::Displacement& d) {
 
 std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yaml_text,
                                                           const std::string& source) {
-  const YAML::Node root = parse_yaml_text(yaml_text, source);
-  if (!root.IsMap()) throw Error(source + ": not a motion library (expected a YAML map)");
-  auto library = std::make_unique<gait::MotionLibrary>();
-  read_name(library->robot, root["robot"], source, "robot");
-  const auto order = read_joint_order(root["joints"], source);
-  const YAML::Node motions = root["motions"];
-  if (!motions || motions.IsNull()) fail(source, "motions", "missing");
-  if (!motions.IsSequence()) fail(source, "motions", "expected a list");
-  if (motions.size() > config::kMaxMotions) {
-    fail(source, "motions",
-         std::to_string(motions.size()) + " motions, more than the capacity " +
-             std::to_string(config::kMaxMotions));
-  }
-  for (std::size_t i = 0; i < motions.size(); ++i) {
-    const std::string at = "motions[" + std::to_string(i) + "]";
-    gait::Motion& motion = library->motions[i];
-    read_motion(motion, motions[i], source, at, order);
-    if (gait::find_motion(*library, motion.name.data()) != nullptr) {
-      fail(source, at + ".name", "duplicate motion name '" + std::string(motion.name.data()) + "'");
+  return yaml_guarded(source, [&] {
+    const YAML::Node root = parse_yaml_text(yaml_text, source);
+    if (!root.IsMap()) throw Error(source + ": not a motion library (expected a YAML map)");
+    auto library = std::make_unique<gait::MotionLibrary>();
+    read_name(library->robot, root["robot"], source, "robot");
+    const auto order = read_joint_order(root["joints"], source);
+    const YAML::Node motions = root["motions"];
+    if (!motions || motions.IsNull()) yaml_fail(source, "motions", "missing");
+    if (!motions.IsSequence()) yaml_fail(source, "motions", "expected a list");
+    if (motions.size() > config::kMaxMotions) {
+      yaml_fail(source, "motions",
+                std::to_string(motions.size()) + " motions, more than the capacity " +
+                    std::to_string(config::kMaxMotions));
     }
-    library->count = i + 1;
-  }
-  return library;
+    for (std::size_t i = 0; i < motions.size(); ++i) {
+      const std::string at = "motions[" + std::to_string(i) + "]";
+      gait::Motion& motion = library->motions[i];
+      read_motion(motion, motions[i], source, at, order);
+      if (gait::find_motion(*library, motion.name.data()) != nullptr) {
+        yaml_fail(source, at + ".name",
+                  "duplicate motion name '" + std::string(motion.name.data()) + "'");
+      }
+      library->count = i + 1;
+    }
+    return library;
+  });
 }
 
 std::unique_ptr<gait::MotionLibrary> load_motion_library(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open motion library");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw Error(path + ": read failed");
-  return parse_motion_library(text.str(), path);
+  return parse_motion_library(read_file(path), path);
 }
 
 std::string motion_library_to_yaml(const gait::MotionLibrary& library) {

@@ -24,7 +24,7 @@ YAML::Node load_yaml_file(const std::string& path) {
 void refuse_unknown(const YAML::Node& node, const std::string& where,
                     const std::set<std::string>& known) {
   for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
+    const std::string key = yaml_key(entry.first, where, "");
     if (known.count(key) == 0) throw Error(where + ": " + key + ": unknown key");
   }
 }
@@ -46,19 +46,7 @@ double sourced(const YAML::Node& parent, const std::string& key, const std::stri
                 ".source: must name where the value comes from, or say "
                 "'estimate: why'");
   }
-  const YAML::Node value = node["value"];
-  double v = 0.0;
-  bool ok = value.IsScalar();
-  if (ok) {
-    std::string text = value.Scalar();
-    if (text == ".nan" || text == ".NaN" || text == ".NAN") text = "nan";
-    if (text == ".inf" || text == ".Inf" || text == ".INF" || text == "+.inf") text = "inf";
-    char* end = nullptr;
-    v = std::strtod(text.c_str(), &end);
-    ok = !text.empty() && *end == '\0';
-  }
-  if (!ok) throw Error(where + ": " + key + ".value: not a number");
-  if (!std::isfinite(v)) throw Error(where + ": " + key + ".value: must be a finite number");
+  const double v = yaml_number(node["value"], where, key + ".value");
   if (sign == Sign::kPositive && !(v > 0.0)) {
     throw Error(where + ": " + key + ".value: must be positive");
   }
@@ -140,15 +128,8 @@ ServoSpec named_servo(const YAML::Node& node, const std::string& where,
 double positive(const YAML::Node& section, const char* key, const std::string& where) {
   const YAML::Node node = section[key];
   if (!node) throw Error(where + ": missing key '" + std::string(key) + "'");
-  double v = 0.0;
-  try {
-    v = node.as<double>();
-  } catch (const YAML::Exception&) {
-    throw Error(where + ": " + key + ": not a number");
-  }
-  if (!std::isfinite(v) || !(v > 0.0)) {
-    throw Error(where + ": " + key + ": must be a positive finite number");
-  }
+  const double v = yaml_number(node, where, key);
+  if (!(v > 0.0)) throw Error(where + ": " + key + ": must be a positive finite number");
   return v;
 }
 
@@ -169,11 +150,11 @@ BatterySpec read_battery(const YAML::Node& node, const std::string& where) {
 }  // namespace
 
 ServoSpec parse_servo_file(const std::string& text, const std::string& where) {
-  return read_servo(parse_yaml_text(text, where), where);
+  return yaml_guarded(where, [&] { return read_servo(parse_yaml_text(text, where), where); });
 }
 
 ServoSpec load_servo_file(const std::string& path) {
-  return read_servo(load_yaml_file(path), path);
+  return yaml_guarded(path, [&] { return read_servo(load_yaml_file(path), path); });
 }
 
 std::string robot_servos_path(const std::string& urdf_path) {
@@ -183,25 +164,27 @@ std::string robot_servos_path(const std::string& urdf_path) {
 }
 
 RobotServos load_robot_servos(const std::string& path, const std::string& servo_dir) {
-  const YAML::Node root = load_yaml_file(path);
-  if (!root.IsMap()) throw Error(path + ": expected a mapping at the top");
-  refuse_unknown(root, path, {"servo", "joints", "battery"});
-  RobotServos robot;
-  robot.source = path;
-  if (!root["servo"]) throw Error(path + ": missing key 'servo'");
-  robot.default_servo = named_servo(root["servo"], path + ": servo", path, servo_dir);
-  if (const YAML::Node joints = root["joints"]) {
-    if (!joints.IsMap()) throw Error(path + ": joints: expected a mapping joint -> servo");
-    for (const auto& entry : joints) {
-      const std::string joint = entry.first.as<std::string>();
-      robot.joint_servos.emplace_back(
-          joint, named_servo(entry.second, path + ": joints." + joint, path, servo_dir));
+  return yaml_guarded(path, [&] {
+    const YAML::Node root = load_yaml_file(path);
+    if (!root.IsMap()) throw Error(path + ": expected a mapping at the top");
+    refuse_unknown(root, path, {"servo", "joints", "battery"});
+    RobotServos robot;
+    robot.source = path;
+    if (!root["servo"]) throw Error(path + ": missing key 'servo'");
+    robot.default_servo = named_servo(root["servo"], path + ": servo", path, servo_dir);
+    if (const YAML::Node joints = root["joints"]) {
+      if (!joints.IsMap()) throw Error(path + ": joints: expected a mapping joint -> servo");
+      for (const auto& entry : joints) {
+        const std::string joint = yaml_key(entry.first, path, "joints");
+        robot.joint_servos.emplace_back(
+            joint, named_servo(entry.second, path + ": joints." + joint, path, servo_dir));
+      }
     }
-  }
-  if (const YAML::Node battery = root["battery"]) {
-    robot.battery = read_battery(battery, path + ": battery");
-  }
-  return robot;
+    if (const YAML::Node battery = root["battery"]) {
+      robot.battery = read_battery(battery, path + ": battery");
+    }
+    return robot;
+  });
 }
 
 }  // namespace stride::host

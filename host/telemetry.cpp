@@ -7,6 +7,7 @@
 namespace stride::host {
 
 Telemetry::Telemetry(const std::string& url) : lcm_(url) {
+  quiet_.restore();
   if (!lcm_.good()) {
     throw Error("telemetry: LCM cannot start with URL '" +
                 (url.empty() ? std::string("(LCM_DEFAULT_URL or default)") : url) + "'");

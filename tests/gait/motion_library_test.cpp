@@ -111,7 +111,7 @@ TEST(MotionLibrary, SaveAndLoadThroughAFile) {
   try {
     load_motion_library(path);
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": cannot open motion library");
+    EXPECT_EQ(std::string(e.what()), path + ": cannot open (missing)");
   }
 }
 
@@ -159,7 +159,7 @@ TEST(MotionLibrary, MeasuredDisplacementIsReadAndOptional) {
   EXPECT_FALSE(library->motions[1].has_measured) << "a missing measurement is not measured";
   std::string bad = yaml;
   bad.replace(bad.find("dx: 0.031"), 9, "dx: far");
-  EXPECT_EQ(error_of(bad), "lib.yaml: motions[0].measured.dx: expected a number, got 'far'");
+  EXPECT_EQ(error_of(bad), "lib.yaml: motions[0].measured.dx: 'far' is not a number");
   bad = yaml;
   bad.replace(bad.find("measured: {"), 11, "measured: [");
   bad.replace(bad.find("-3.5}"), 5, "-3.5]");
@@ -176,8 +176,7 @@ TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {
             "lib.yaml: motions[1].name: duplicate motion name 'a'");
   std::string bad_number = std::string(kHeader) + motion("a");
   bad_number.replace(bad_number.find("dx: 0.05"), 8, "dx: fast");
-  EXPECT_EQ(error_of(bad_number),
-            "lib.yaml: motions[0].displacement.dx: expected a number, got 'fast'");
+  EXPECT_EQ(error_of(bad_number), "lib.yaml: motions[0].displacement.dx: 'fast' is not a number");
   EXPECT_EQ(error_of(std::string(kHeader) + motion("a", frame(0.04, 23), "0.04")),
             "lib.yaml: motions[0].keyframes[2].q_rad: expected 24 numbers, got 23");
   EXPECT_EQ(error_of(std::string(kHeader) + motion("a", frame(0.01))),
@@ -186,7 +185,7 @@ TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {
                 .rfind("lib.yaml: motions[0].keyframes: last keyframe at t = 0.02", 0),
             0u);
   EXPECT_EQ(error_of(std::string(kHeader) + motion("a", frame(0.04, 24, ".nan"), "0.04")),
-            "lib.yaml: motions[0].keyframes[2].q_rad[0]: not a finite number");
+            "lib.yaml: motions[0].keyframes[2].q_rad[0]: '.nan' is not a finite number");
   EXPECT_EQ(error_of(std::string(kHeader) + motion("a", "", "-1")),
             "lib.yaml: motions[0].duration_s: must be > 0");
   std::string no_disp = std::string(kHeader) + motion("a");

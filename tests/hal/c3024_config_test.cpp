@@ -66,7 +66,8 @@ TEST(C3024Config, ErrorsNameFileSectionAndKey) {
   p = write_temp(
       "link: streaming\nstreaming: {baud: fast, reply_timeout_ms: 20, "
       "write_timeout_ms: 100, retries: 2}\n");
-  EXPECT_NE(error_of(p).find("'baud' must be an integer"), std::string::npos) << error_of(p);
+  EXPECT_NE(error_of(p).find("streaming.baud: 'fast' is not an integer"), std::string::npos)
+      << error_of(p);
   p = write_temp("link: carrier_pigeon\n");
   EXPECT_NE(error_of(p).find("link 'carrier_pigeon' is neither"), std::string::npos);
   p = write_temp("link: motion_code\n");
@@ -75,7 +76,7 @@ TEST(C3024Config, ErrorsNameFileSectionAndKey) {
   EXPECT_NE(error_of(p).find("missing key 'link'"), std::string::npos);
   p = write_temp("link: [unclosed\n");
   EXPECT_NE(error_of(p).find("not valid YAML"), std::string::npos) << error_of(p);
-  EXPECT_NE(error_of("/nonexistent/c3024.yaml").find("cannot read file"), std::string::npos);
+  EXPECT_NE(error_of("/nonexistent/c3024.yaml").find("cannot open"), std::string::npos);
   p = write_temp(
       "link: motion_code\nmotion_code: {baud: 9600, reply_timeout_ms: 100, "
       "write_timeout_ms: 200, retries: 1, max_code: 127, torque_on_code: 300}\n");

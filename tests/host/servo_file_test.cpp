@@ -92,11 +92,11 @@ TEST(ServoFile, BadFilesNameFileAndKey) {
             "s.yaml: friction_nm.source: must name where the value comes from, or say "
             "'estimate: why'");
   EXPECT_EQ(error_of(edited("value: 0.05", "value: .nan")),
-            "s.yaml: friction_nm.value: must be a finite number");
+            "s.yaml: friction_nm.value: '.nan' is not a finite number");
   EXPECT_EQ(error_of(edited("value: 0.05", "value: -0.05")),
             "s.yaml: friction_nm.value: must not be negative");
   EXPECT_EQ(error_of(edited("value: 0.05", "value: lots")),
-            "s.yaml: friction_nm.value: not a number");
+            "s.yaml: friction_nm.value: 'lots' is not a number");
   EXPECT_EQ(
       error_of(edited("value: 2.0, source: a}\n    no_load", "value: 0, source: a}\n    no_load")),
       "s.yaml: ratings[0]: stall_torque_nm.value: must be positive");

@@ -17,6 +17,10 @@ struct C3024Settings {
 /// Throws Error naming the file and the key on any problem.
 C3024Settings load_c3024_settings(const std::string& path, const std::string& link_override = "");
 
+/// As load_c3024_settings, from the file's text (`path` names it in errors).
+C3024Settings parse_c3024_settings(const std::string& text, const std::string& path,
+                                   const std::string& link_override = "");
+
 /// Parses "motion_code" / "streaming" (also "motion-code"); throws Error otherwise.
 hal::c3024::LinkKind parse_link_kind(const std::string& name, const std::string& where);
 

@@ -14,6 +14,9 @@ namespace stride::host {
 /// Loads a PNG, JPEG or PPM file as 8-bit RGB (CV_8UC3, R first). Throws Error.
 cv::Mat load_image_rgb(const std::string& path);
 
+/// As load_image_rgb, from the file's bytes (`path` names it in errors).
+cv::Mat decode_image_rgb(const std::string& data, const std::string& path);
+
 /// Parses "WIDTHxHEIGHT" (both 1..8192) given to `flag`. Throws Error naming the flag.
 cv::Size parse_size(const std::string& text, const std::string& flag);
 

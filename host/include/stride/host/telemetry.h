@@ -11,6 +11,7 @@
 #include <string>
 
 #include "stride/hal/c3024/streaming_link.h"
+#include "stride/host/file_io.h"
 #include "stride/servo_cmd_t.hpp"
 
 namespace stride::host {
@@ -59,6 +60,7 @@ class Telemetry {
   static std::int64_t now_utime();
 
  private:
+  StderrSilenced quiet_;  // while LCM starts: its complaint about a bad URL is ours to say
   lcm::LCM lcm_;
   alignas(8) std::array<std::uint8_t, kBufferBytes> buffer_{};
   std::uint64_t published_ = 0;
