@@ -10,11 +10,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
 #include "stride/host/error.h"
+#include "stride/host/file_io.h"
 
 namespace stride::host {
 namespace {
@@ -43,9 +44,12 @@ bool ends_with(const std::string& file, const char* suffix) {
 
 // Bounds of an STL (binary or ASCII) or OBJ mesh; false when unreadable or another format.
 bool mesh_bounds(const std::string& file, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return false;
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data;
+  try {
+    data = read_file(file);
+  } catch (const Error&) {
+    return false;
+  }
   lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   hi = -lo;
   std::size_t points = 0;
@@ -93,8 +97,8 @@ std::string resolve_mesh(const std::string& filename, const std::string& base_di
     const auto slash = rest.find('/');
     const std::string tail = slash == std::string::npos ? rest : rest.substr(slash + 1);
     for (const std::string& dir : {base_dir, base_dir + "/..", base_dir + "/../.."}) {
-      std::ifstream probe(dir + "/" + tail);
-      if (probe) return dir + "/" + tail;
+      std::error_code error;
+      if (std::filesystem::is_regular_file(dir + "/" + tail, error)) return dir + "/" + tail;
     }
     return tail;
   }
@@ -151,6 +155,26 @@ UrdfShape mesh_as_box(const urdf::Link& link, const urdf::Mesh& mesh, const Eige
   return box;
 }
 
+// A collision shape's sizes must be positive, finite and of a kid-size robot: ODE aborts on a
+// negative or NaN size, and a zero one collides with nothing.
+constexpr double kMaxShapeSizeM = 10.0;
+
+void check_shape_size(const urdf::Link& link, const UrdfShape& shape, const UrdfRobot& robot) {
+  const char* const names[3][3] = {{"box size x", "box size y", "box size z"},
+                                   {"cylinder radius", "cylinder length", nullptr},
+                                   {"sphere radius", nullptr, nullptr}};
+  const auto kind = static_cast<std::size_t>(shape.kind);
+  for (int i = 0; i < 3; ++i) {
+    const char* name = names[kind][i];
+    const double size = shape.size[i];
+    if (name == nullptr || (size > 0.0 && size <= kMaxShapeSizeM)) continue;
+    std::ostringstream why;
+    why << robot.source << ": link '" << link.name << "': collision " << name << " " << size
+        << " m must be positive and at most " << kMaxShapeSizeM << " m";
+    throw Error(why.str());
+  }
+}
+
 UrdfShape read_shape(const urdf::Link& link, const urdf::Collision& c, const std::string& base_dir,
                      UrdfRobot& robot) {
   UrdfShape shape;
@@ -178,6 +202,7 @@ UrdfShape read_shape(const urdf::Link& link, const urdf::Collision& c, const std
                           robot);
       break;
   }
+  check_shape_size(link, shape, robot);
   return shape;
 }
 
@@ -188,7 +213,13 @@ UrdfLink read_link(const urdf::Link& link, const std::string& base_dir, UrdfRobo
   std::vector<urdf::CollisionSharedPtr> collisions = link.collision_array;
   if (collisions.empty() && link.collision) collisions.push_back(link.collision);
   for (const auto& c : collisions) {
-    if (c && c->geometry) out.collisions.push_back(read_shape(link, *c, base_dir, robot));
+    if (!c) continue;
+    // urdfdom keeps a collision whose geometry it could not read, without its geometry.
+    if (!c->geometry) {
+      throw Error(robot.source + ": link '" + link.name +
+                  "': a collision shape whose size urdfdom cannot read (not a number?)");
+    }
+    out.collisions.push_back(read_shape(link, *c, base_dir, robot));
   }
   if (link.inertial) {
     out.has_inertial = true;
@@ -355,14 +386,11 @@ UrdfRobot parse_urdf(const std::string& xml, const std::string& source,
 }
 
 UrdfRobot read_urdf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot read URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (text.str().find("<robot") == std::string::npos) {
+  const std::string text = read_file(path);
+  if (text.find("<robot") == std::string::npos) {
     throw Error(path + ": not a URDF (no <robot> element)");
   }
-  return parse_urdf(text.str(), path, dirname_of(path));
+  return parse_urdf(text, path, dirname_of(path));
 }
 
 }  // namespace stride::host

@@ -389,6 +389,11 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
                std::uint64_t light_seed, int width, int height, int distractors,
                double neck_pitch_deg, bool strict, const std::string& robot) {
   const auto pose = parse_numbers(pose_text, 3, "--pose");
+  if (std::abs(pose[0]) > Track::kMaxLengthM || std::abs(pose[1]) > Track::kMaxLengthM ||
+      std::abs(pose[2]) > 360.0) {
+    throw Error("--pose: '" + pose_text + "' lies beyond any track (|x|, |y| <= 10000 m, " +
+                "|heading| <= 360 deg)");
+  }
   if (!ends_with(out, ".png")) throw Error("--out: '" + out + "' must be a .png file");
   if (width < 16 || height < 16 || width > 4096 || height > 4096) {
     throw Error("--width/--height: must be 16..4096");
@@ -544,7 +549,8 @@ void add_render(CLI::App& app, int& result) {
                      "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
   render->add_option("--pose", args->pose, "X,Y,HEADING_DEG of the robot")->required();
   render->add_option("--out", args->out, "Output PNG")->required();
-  render->add_option("--light-seed", args->light_seed, "Lighting variation seed (0: clean)");
+  render->add_option("--light-seed", args->light_seed, "Lighting variation seed (0: clean)")
+      ->check(stride::host::NonNegativeInteger());
   render->add_option("--width", args->width, "Image width (default 640)");
   render->add_option("--height", args->height, "Image height (default 480)");
   render->add_option("--distractors", args->distractors, "Distractor patches on the floor");
@@ -573,8 +579,10 @@ struct MarathonTuningFlags {
                            "On-line tilt correction gain (default: the params' "
                            "loop.tilt_gain_pitch/_roll, 0: off)")
                ->check(stride::host::FiniteRange(0.0, 2.0));
-    marathon.add_option("--command-period", run.command_period_s,
-                        "Servo controller command period, s (default 0.02)");
+    marathon
+        .add_option("--command-period", run.command_period_s,
+                    "Servo controller command period, s (default 0.02)")
+        ->check(stride::host::FiniteRange(0.001, 1.0));
     look_ahead = marathon
                      .add_option("--look-ahead", look_ahead_s,
                                  "Look and decide this long before a motion ends, s (default: "
@@ -619,8 +627,10 @@ void add_marathon(CLI::App& app, int& result) {
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
   marathon->add_option("--laps", args->laps,
                        "Laps of a closed track (default 1; hurocup: 15 = 421.95 m)");
-  marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)");
-  marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)");
+  marathon->add_option("--light-seed", run.light_seed, "Lighting variation seed (0: clean)")
+      ->check(stride::host::NonNegativeInteger());
+  marathon->add_option("--seed", run.seed, "Physics and sensor noise seed (default 1)")
+      ->check(stride::host::NonNegativeInteger());
   marathon->add_option("--max-seconds", run.max_seconds, "Simulated time limit (default 600)");
   marathon->add_option("--out", run.out_dir, "Output folder (default marathon-out)");
   marathon->add_option("--lcm-url", run.lcm_url, "Telemetry LCM URL (default OUT/telemetry.lcm)");

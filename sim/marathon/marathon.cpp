@@ -405,9 +405,9 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   loop.reset(pose0);
 
   make_directory(options.out_dir);
+  VideoRecorder video(options.video, track, intrinsics);
   host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
                                                     : options.lcm_url);
-  VideoRecorder video(options.video, track, intrinsics);
   Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, telemetry, video, result)
       .run();
   host::write_file_atomically(options.out_dir + "/summary.json", summary_json(result) + "\n");

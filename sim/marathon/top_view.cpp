@@ -139,7 +139,7 @@ VideoRecorder::VideoRecorder(const std::string& path, const Track& track,
                              const vision::CameraIntrinsics& camera)
     : path_(path), track_(&track), half_(camera.width_px * 2, camera.height_px * 2) {
   if (path_.empty()) return;
-  writer_.open(path_, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+  writer_.open(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                cv::Size(half_.width * 2, half_.height));
   if (!writer_.isOpened()) throw host::Error(path_ + ": cannot open for video writing");
 }

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <map>
@@ -13,6 +13,7 @@
 #include <unordered_map>
 
 #include "stride/host/error.h"
+#include "stride/host/file_io.h"
 #include "stride/host/yaml_text.h"
 #include "stride/math/se2.h"
 
@@ -52,23 +53,23 @@ Pose2 point_on(const Segment& seg, double t) {
   return {cx + sg * r * std::sin(h), cy - sg * r * std::cos(h), h};
 }
 
-std::array<std::uint8_t, 3> parse_rgb(const YAML::Node& node, const std::string& where) {
-  if (!node || !node.IsSequence() || node.size() != 3) {
-    throw Error(where + ": expected [R, G, B]");
+std::array<std::uint8_t, 3> parse_rgb(const YAML::Node& node, const std::string& source,
+                                      const std::string& key) {
+  if (!node.IsSequence() || node.size() != 3) {
+    host::yaml_fail(source, key, "expected [R, G, B], got " + host::yaml_shown(node));
   }
   std::array<std::uint8_t, 3> rgb{};
   for (std::size_t i = 0; i < 3; ++i) {
-    const int v = node[i].as<int>();
-    if (v < 0 || v > 255) throw Error(where + ": colour component out of 0..255");
-    rgb[i] = static_cast<std::uint8_t>(v);
+    rgb[i] = static_cast<std::uint8_t>(
+        host::yaml_integer(node[i], source, key + "[" + std::to_string(i) + "]", 0, 255));
   }
   return rgb;
 }
 
-double positive(const YAML::Node& node, const std::string& where) {
-  if (!node) throw Error(where + " is missing");
-  const double v = node.as<double>();
-  if (!(v > 0.0) || !std::isfinite(v)) throw Error(where + " must be a positive number");
+// A length in metres: positive and no longer than a whole track may be.
+double positive(const YAML::Node& node, const std::string& source, const std::string& key) {
+  const double v = host::yaml_number(node, source, key, 0.0, Track::kMaxLengthM);
+  if (!(v > 0.0)) host::yaml_fail(source, key, "must be a positive number");
   return v;
 }
 
@@ -272,6 +273,16 @@ Track Track::from_spec(const Spec& spec) {
   track.floor_rgb_ = spec.floor_rgb;
   track.start_ = spec.start;
   if (spec.segments.empty()) throw Error(spec.name + ": a track needs at least one segment");
+  if (spec.segments.size() > kMaxSegments) {
+    throw Error(spec.name + ": " + std::to_string(spec.segments.size()) + " segments, at most " +
+                std::to_string(kMaxSegments));
+  }
+  if (!std::isfinite(spec.start.x_m) || !std::isfinite(spec.start.y_m) ||
+      !std::isfinite(spec.start.heading_rad) || std::abs(spec.start.x_m) > kMaxLengthM ||
+      std::abs(spec.start.y_m) > kMaxLengthM) {
+    throw Error(spec.name + ": the start must be finite and within " +
+                std::to_string(static_cast<int>(kMaxLengthM)) + " m of the origin");
+  }
   Pose2 at = spec.start;
   double s = 0.0;
   std::size_t gap_index = 0;
@@ -299,6 +310,12 @@ Track Track::from_spec(const Spec& spec) {
     track.segments_.push_back(seg);
     at = point_on(seg, seg.length_m);
     s += seg.length_m;
+    if (!(s <= kMaxLengthM)) {
+      std::ostringstream why;
+      why << spec.name << ": " << s << " m long by segment " << track.segments_.size() - 1
+          << ", longer than " << kMaxLengthM << " m";
+      throw Error(why.str());
+    }
   }
   track.length_m_ = s;
   track.finish_s_m_ = spec.finish_s_m < 0.0 ? s : std::min(spec.finish_s_m, s);
@@ -307,88 +324,97 @@ Track Track::from_spec(const Spec& spec) {
 }
 
 Track Track::from_yaml(const std::string& text, const std::string& source) {
-  const YAML::Node root = host::parse_yaml_text(text, source);
-  if (!root.IsMap()) throw Error(source + ": a track file is a YAML mapping");
-  Spec spec;
-  spec.name = source;
-  try {
+  return host::yaml_guarded(source, [&] {
+    const YAML::Node root = host::parse_yaml_text(text, source);
+    if (!root.IsMap()) throw Error(source + ": a track file is a YAML mapping");
+    Spec spec;
+    spec.name = source;
     if (const auto line = root["line"]) {
-      if (line["width_m"]) spec.line_width_m = positive(line["width_m"], source + ": line.width_m");
-      if (line["rgb"]) spec.line_rgb = parse_rgb(line["rgb"], source + ": line.rgb");
+      if (line["width_m"]) spec.line_width_m = positive(line["width_m"], source, "line.width_m");
+      if (line["rgb"]) spec.line_rgb = parse_rgb(line["rgb"], source, "line.rgb");
     }
     if (const auto floor = root["floor"]) {
-      if (floor["rgb"]) spec.floor_rgb = parse_rgb(floor["rgb"], source + ": floor.rgb");
+      if (floor["rgb"]) spec.floor_rgb = parse_rgb(floor["rgb"], source, "floor.rgb");
     }
     if (const auto start = root["start"]) {
-      spec.start.x_m = start["x"] ? start["x"].as<double>() : 0.0;
-      spec.start.y_m = start["y"] ? start["y"].as<double>() : 0.0;
+      if (!start.IsMap()) host::yaml_fail(source, "start", "expected {x, y, heading_deg}");
+      const auto coordinate = [&](const char* key) {
+        return start[key] ? host::yaml_number(start[key], source, std::string("start.") + key,
+                                              -kMaxLengthM, kMaxLengthM)
+                          : 0.0;
+      };
+      spec.start.x_m = coordinate("x");
+      spec.start.y_m = coordinate("y");
       spec.start.heading_rad =
-          (start["heading_deg"] ? start["heading_deg"].as<double>() : 0.0) * kDeg;
+          (start["heading_deg"]
+               ? host::yaml_number(start["heading_deg"], source, "start.heading_deg", -360.0, 360.0)
+               : 0.0) *
+          kDeg;
     }
     const auto segments = root["segments"];
     if (!segments || !segments.IsSequence() || segments.size() == 0) {
       throw Error(source + ": 'segments' must be a non-empty list");
     }
+    if (segments.size() > kMaxSegments) {
+      throw Error(source + ": segments: " + std::to_string(segments.size()) +
+                  " segments, at most " + std::to_string(kMaxSegments));
+    }
     std::size_t i = 0;
     for (const auto& node : segments) {
-      const std::string where = source + ": segments[" + std::to_string(i++) + "]";
+      const std::string where = "segments[" + std::to_string(i++) + "]";
       if (!node.IsMap() || node.size() != 1) {
-        throw Error(where + ": expected one of straight, arc, gap");
+        host::yaml_fail(source, where, "expected one of straight, arc, gap");
       }
-      const std::string kind = node.begin()->first.as<std::string>();
+      const std::string kind = host::yaml_key(node.begin()->first, source, where);
       const YAML::Node body = node.begin()->second;
       Segment seg;
       if (kind == "straight") {
         seg.kind = Segment::Kind::kStraight;
-        seg.length_m = positive(body, where + ".straight");
+        seg.length_m = positive(body, source, where + ".straight");
       } else if (kind == "arc") {
         seg.kind = Segment::Kind::kArc;
-        seg.radius_m = positive(body["radius"], where + ".arc.radius");
-        if (!body["angle_deg"]) throw Error(where + ".arc.angle_deg is missing");
-        seg.angle_rad = body["angle_deg"].as<double>() * kDeg;
-        if (seg.angle_rad == 0.0 || !std::isfinite(seg.angle_rad)) {
-          throw Error(where + ".arc.angle_deg must be non-zero");
-        }
+        if (!body.IsMap()) host::yaml_fail(source, where + ".arc", "expected {radius, angle_deg}");
+        seg.radius_m = positive(body["radius"], source, where + ".arc.radius");
+        seg.angle_rad = host::yaml_number(body["angle_deg"], source, where + ".arc.angle_deg",
+                                          -3600.0, 3600.0) *
+                        kDeg;
+        if (seg.angle_rad == 0.0)
+          host::yaml_fail(source, where + ".arc.angle_deg", "must be non-zero");
       } else if (kind == "gap") {
         seg.kind = Segment::Kind::kGap;
-        seg.length_m = positive(body["length"], where + ".gap.length");
+        if (!body.IsMap())
+          host::yaml_fail(source, where + ".gap", "expected {length, marker, style}");
+        seg.length_m = positive(body["length"], source, where + ".gap.length");
         Marker marker;
         marker.direction = parse_direction(
-            body["marker"] ? body["marker"].as<std::string>() : std::string("forward"),
-            where + ".gap");
+            body["marker"] ? host::yaml_string(body["marker"], source, where + ".gap.marker")
+                           : std::string("forward"),
+            source + ": " + where + ".gap");
         if (body["style"]) {
-          const std::string style = body["style"].as<std::string>();
+          const std::string style = host::yaml_string(body["style"], source, where + ".gap.style");
           if (style != "dark" && style != "light") {
-            throw Error(where + ".gap.style must be dark or light");
+            host::yaml_fail(source, where + ".gap.style", "must be dark or light");
           }
           marker.dark_square = style == "dark";
         }
         spec.gap_markers.push_back(marker);
       } else {
-        throw Error(where + ": unknown segment '" + kind + "' (straight, arc, gap)");
+        host::yaml_fail(source, where, "unknown segment '" + kind + "' (straight, arc, gap)");
       }
       spec.segments.push_back(seg);
     }
     if (const auto finish = root["finish"]) {
-      if (finish.IsScalar() && finish.as<std::string>() == "end") {
+      if (finish.IsScalar() && finish.Scalar() == "end") {
         spec.finish_s_m = -1.0;
       } else {
-        spec.finish_s_m = positive(finish, source + ": finish (end or metres)");
+        spec.finish_s_m = positive(finish, source, "finish (end or metres)");
       }
     }
-  } catch (const YAML::Exception& e) {
-    throw Error(source + ": " + e.msg);
-  }
-  return from_spec(spec);
+    return from_spec(spec);
+  });
 }
 
-Track Track::from_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot read track file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return from_yaml(text.str(), path);
-}
+Track Track::from_file(const std::string& path) { return from_yaml(host::read_file(path), path); }
 
 Track Track::builtin(const std::string& name) {
   const auto it = builtins().find(name);
@@ -412,13 +438,18 @@ Track Track::load(const std::string& name_or_file, bool strict, std::vector<std:
   check_laps(laps);
   const bool is_builtin = builtins().count(name_or_file) != 0;
   if (!is_builtin) {
-    std::ifstream probe(name_or_file);
-    if (!probe) {
+    // Asked without opening: a FIFO's open would wait for a writer (read_file refuses it).
+    std::error_code error;
+    if (!std::filesystem::exists(name_or_file, error)) {
       std::string base;
       int more = 1;
       if (split_laps(name_or_file, base, more)) {
         check_laps(more);
-        if (static_cast<long>(more) * laps > kMaxLaps) check_laps(kMaxLaps + 1);
+        if (static_cast<long>(more) * laps > kMaxLaps) {
+          throw Error("--laps: " + std::to_string(laps) + " laps of '" + name_or_file + "' are " +
+                      std::to_string(static_cast<long>(more) * laps) + " laps, at most " +
+                      std::to_string(kMaxLaps));
+        }
         return load(base, strict, warnings, more * laps);
       }
       throw Error("--track: '" + name_or_file + "' is neither a readable file nor a built-in (" +

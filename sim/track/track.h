@@ -86,6 +86,10 @@ class Track {
   static std::string with_laps(const std::string& name_or_file, int laps);
   /// Most laps repeat() makes: 100 laps of hurocup are 2.8 km, well past the marathon's 421.95 m.
   static constexpr int kMaxLaps = 100;
+  /// Bounds of any track, laps included, so every loop over its length or segments ends soon:
+  /// 10 km of line (23 marathons) in at most 10 000 segments.
+  static constexpr double kMaxLengthM = 10000.0;
+  static constexpr std::size_t kMaxSegments = 10000;
 
   /// Builds a track from parts (what the YAML and the built-ins do). `segments` need only
   /// kind, length_m, radius_m, angle_rad and, for gaps, `gap_markers` in the same order.

@@ -43,6 +43,19 @@ class FiniteRange : public CLI::Validator {
   }
 };
 
+/// For an unsigned integer flag: digits only. CLI11 would wrap "-1" into 2^64 - 1.
+class NonNegativeInteger : public CLI::Validator {
+ public:
+  NonNegativeInteger() {
+    description(">= 0");
+    func_ = [](std::string& input) {
+      return !input.empty() && input.find_first_not_of("0123456789") == std::string::npos
+                 ? std::string{}
+                 : "'" + input + "' is not an integer >= 0";
+    };
+  }
+};
+
 /// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
 void print_json(const nlohmann::json& object);
 
