@@ -1,13 +1,12 @@
 #include "log_reader.h"
 
-#include <lcm/eventlog.h>
-
 #include <cstdio>
 #include <functional>
 #include <map>
 
 #include "stride/decision_t.hpp"
 #include "stride/host/error.h"
+#include "stride/host/file_io.h"
 #include "stride/host/telemetry.h"
 #include "stride/imu_t.hpp"
 #include "stride/plan_t.hpp"
@@ -159,30 +158,98 @@ const std::map<std::string, TypeColumns>& table() {
 
 }  // namespace
 
-std::vector<Event> read_log(const std::string& path) {
-  std::FILE* probe = std::fopen(path.c_str(), "rb");
-  if (probe == nullptr) throw host::Error(path + ": cannot open log");
-  unsigned char magic[4] = {};
-  const std::size_t got = std::fread(magic, 1, 4, probe);
-  std::fclose(probe);
-  if (got != 4 || magic[0] != 0xED || magic[1] != 0xA1 || magic[2] != 0xDA || magic[3] != 0x01) {
-    throw host::Error(path + ": not an LCM event log (no 0xEDA1DA01 sync word at the start)");
+namespace {
+
+constexpr std::uint32_t kSyncWord = 0xEDA1DA01;
+constexpr std::size_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;  // sync, number, time, lengths
+// LCM's own reader refuses channel names this long (lcm/eventlog.c).
+constexpr std::uint32_t kMaxChannelBytes = 1000;
+
+std::uint64_t big_endian(const std::string& data, std::size_t at, std::size_t bytes) {
+  std::uint64_t value = 0;
+  for (std::size_t k = 0; k < bytes; ++k) {
+    value = (value << 8) | static_cast<unsigned char>(data[at + k]);
   }
-  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
-  if (log == nullptr) throw host::Error(path + ": cannot open log");
-  std::vector<Event> events;
-  while (lcm_eventlog_event_t* e = lcm_eventlog_read_next_event(log)) {
+  return value;
+}
+
+// Reads the event at `at` into `event` and the offset after it into `next`; false, with `why`,
+// when the bytes there are no whole event.
+bool read_event(const std::string& data, std::size_t at, Event& event, std::size_t& next,
+                std::string& why) {
+  const std::size_t left = data.size() - at;
+  if (left < kHeaderBytes) {
+    why = "truncated event header (" + std::to_string(left) + " of " +
+          std::to_string(kHeaderBytes) + " bytes)";
+    return false;
+  }
+  if (big_endian(data, at, 4) != kSyncWord) {
+    why = "no 0xEDA1DA01 sync word";
+    return false;
+  }
+  event.event_number = static_cast<std::int64_t>(big_endian(data, at + 4, 8));
+  event.timestamp_us = static_cast<std::int64_t>(big_endian(data, at + 12, 8));
+  const std::uint64_t channel_bytes = big_endian(data, at + 20, 4);
+  const std::uint64_t data_bytes = big_endian(data, at + 24, 4);
+  if (channel_bytes == 0 || channel_bytes > kMaxChannelBytes) {
+    why = "channel name of " + std::to_string(channel_bytes) + " bytes";
+    return false;
+  }
+  if (channel_bytes + data_bytes > left - kHeaderBytes) {
+    why = "truncated event (" + std::to_string(channel_bytes + data_bytes) +
+          " bytes of channel and data announced, " + std::to_string(left - kHeaderBytes) + " left)";
+    return false;
+  }
+  const std::size_t body = at + kHeaderBytes;
+  event.channel = data.substr(body, channel_bytes);
+  event.data.assign(data.begin() + static_cast<std::ptrdiff_t>(body + channel_bytes),
+                    data.begin() + static_cast<std::ptrdiff_t>(body + channel_bytes + data_bytes));
+  next = body + channel_bytes + data_bytes;
+  return true;
+}
+
+}  // namespace
+
+Log parse_log(const std::string& data, const std::string& where) {
+  if (data.size() < 4 || big_endian(data, 0, 4) != kSyncWord) {
+    throw host::Error(where + ": not an LCM event log (no 0xEDA1DA01 sync word at the start)");
+  }
+  Log log;
+  log.bytes = data.size();
+  std::size_t at = 0;
+  while (at < data.size()) {
     Event event;
-    event.event_number = e->eventnum;
-    event.timestamp_us = e->timestamp;
-    event.channel.assign(e->channel, static_cast<std::size_t>(e->channellen));
-    const auto* data = static_cast<const std::uint8_t*>(e->data);
-    event.data.assign(data, data + e->datalen);
-    events.push_back(std::move(event));
-    lcm_eventlog_free_event(e);
+    std::size_t next = at;
+    if (!read_event(data, at, event, next, log.broken)) break;
+    if (!log.events.empty() && event.timestamp_us < log.events.back().timestamp_us) {
+      if (log.backwards == 0) log.first_backwards_event = event.event_number;
+      ++log.backwards;
+    }
+    log.events.push_back(std::move(event));
+    at = next;
   }
-  lcm_eventlog_destroy(log);
-  return events;
+  log.valid_bytes = at;
+  if (log.events.empty()) {
+    throw host::Error(where + ": not a valid LCM event log: no valid event (broken at byte 0: " +
+                      log.broken + ")");
+  }
+  return log;
+}
+
+Log read_log(const std::string& path) { return parse_log(host::read_file(path), path); }
+
+std::vector<std::string> log_warnings(const Log& log, const std::string& where) {
+  std::vector<std::string> lines;
+  if (!log.broken.empty()) {
+    lines.push_back(where + ": corrupt or truncated after " + std::to_string(log.events.size()) +
+                    " events, at byte " + std::to_string(log.valid_bytes) + " of " +
+                    std::to_string(log.bytes) + ": " + log.broken);
+  }
+  if (log.backwards > 0) {
+    lines.push_back(where + ": timestamps go backwards " + std::to_string(log.backwards) +
+                    (log.backwards == 1 ? " time" : " times") + " (first at event " + std::to_string(log.first_backwards_event) + ")");
+  }
+  return lines;
 }
 
 std::vector<std::string> columns_for(const std::string& channel) {

@@ -15,9 +15,29 @@ struct Event {
   std::vector<std::uint8_t> data;
 };
 
-/// Reads every event of `path`. Throws Error naming the file if it cannot be opened or is
-/// not an LCM log (no event at all, or garbage before the first sync word).
-std::vector<Event> read_log(const std::string& path);
+/// An LCM event log as read: its whole events from the start, and what stopped the reading
+/// before the file's end (corrupt or truncated data; a logger killed mid-write leaves a partial
+/// last event).
+struct Log {
+  std::vector<Event> events;
+  std::size_t bytes = 0;        // the file's size
+  std::size_t valid_bytes = 0;  // bytes of the whole events read
+  std::string broken;           // why reading stopped at valid_bytes; empty at the file's end
+  std::size_t backwards = 0;    // events stamped before the event ahead of them
+  std::int64_t first_backwards_event = -1;
+};
+
+/// Reads the events of the log text `data` (`where` names it in errors). Throws Error when it
+/// is not an LCM log (no sync word at the start) or holds no valid event; reads no further than
+/// the first corrupt or truncated event.
+Log parse_log(const std::string& data, const std::string& where);
+
+/// parse_log() of the file at `path` (a regular file: a FIFO or device is refused).
+Log read_log(const std::string& path);
+
+/// One line per problem of a log that was still read: "WHERE: corrupt or truncated after N
+/// events, at byte B of S: why", "WHERE: timestamps go backwards N times (first at event K)".
+std::vector<std::string> log_warnings(const Log& log, const std::string& where);
 
 /// A decoded message as columns: names and values (numbers; booleans as 0/1).
 struct Row {

@@ -3,6 +3,7 @@
 // lcm-logger alike.
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -16,8 +17,16 @@ namespace {
 using stride::host::Error;
 using stride::log::Event;
 
-nlohmann::json summarise(const std::string& path, const std::vector<Event>& events,
-                         double gap_factor) {
+// What the log's reading could not take in, said once on stderr.
+const std::vector<Event>& checked(const stride::log::Log& log, const std::string& path) {
+  for (const std::string& line : stride::log::log_warnings(log, path)) {
+    std::cerr << "stride-log: warning: " << line << "\n";
+  }
+  return log.events;
+}
+
+nlohmann::json summarise(const std::string& path, const stride::log::Log& log, double gap_factor) {
+  const std::vector<Event>& events = checked(log, path);
   struct Channel {
     std::vector<std::int64_t> times_us;
     std::size_t bytes = 0;
@@ -27,8 +36,13 @@ nlohmann::json summarise(const std::string& path, const std::vector<Event>& even
     channels[e.channel].times_us.push_back(e.timestamp_us);
     channels[e.channel].bytes += e.data.size();
   }
-  const std::int64_t start = events.empty() ? 0 : events.front().timestamp_us;
-  const std::int64_t end = events.empty() ? 0 : events.back().timestamp_us;
+  // From the earliest to the latest stamp: with stamps out of order the first and last events
+  // need not be those.
+  std::int64_t start = events.front().timestamp_us, end = start;
+  for (const Event& e : events) {
+    start = std::min(start, e.timestamp_us);
+    end = std::max(end, e.timestamp_us);
+  }
   nlohmann::json list = nlohmann::json::array();
   for (auto& [name, c] : channels) {
     std::vector<double> intervals_ms;
@@ -47,13 +61,14 @@ nlohmann::json summarise(const std::string& path, const std::vector<Event>& even
       max_gap_ms = *std::max_element(intervals_ms.begin(), intervals_ms.end());
       for (double i : intervals_ms) gaps += i > gap_factor * median_ms && i > 0.0 ? 1 : 0;
     }
-    const double span_s = static_cast<double>(c.times_us.back() - c.times_us.front()) / 1e6;
+    const auto [first, last] = std::minmax_element(c.times_us.begin(), c.times_us.end());
+    const double span_s = static_cast<double>(*last - *first) / 1e6;
     list.push_back(
         {{"channel", name},
          {"count", c.times_us.size()},
          {"bytes", c.bytes},
-         {"first_s", static_cast<double>(c.times_us.front() - start) / 1e6},
-         {"last_s", static_cast<double>(c.times_us.back() - start) / 1e6},
+         {"first_s", static_cast<double>(*first - start) / 1e6},
+         {"last_s", static_cast<double>(*last - start) / 1e6},
          {"rate_hz", span_s > 0.0 ? static_cast<double>(c.times_us.size() - 1) / span_s : 0.0},
          {"median_interval_ms", median_ms},
          {"max_gap_ms", max_gap_ms},
@@ -63,6 +78,10 @@ nlohmann::json summarise(const std::string& path, const std::vector<Event>& even
           {"events", events.size()},
           {"duration_s", static_cast<double>(end - start) / 1e6},
           {"gap_factor", gap_factor},
+          {"bytes", log.bytes},
+          {"valid_bytes", log.valid_bytes},
+          {"corrupt", log.broken.empty() ? nlohmann::json() : nlohmann::json(log.broken)},
+          {"backwards_timestamps", log.backwards},
           {"channels", list}};
 }
 
@@ -215,8 +234,8 @@ int main(int argc, char** argv) {
   csv->add_option("--channel", channel, "e.g. STRIDE_SERVO_CMD")->required();
   csv->add_option("--out", out_path, "CSV file to write")->required();
   csv->callback([&] {
-    const auto events = stride::log::read_log(log_path);
-    const std::string text = to_csv(channel, events);
+    const stride::log::Log log = stride::log::read_log(log_path);
+    const std::string text = to_csv(channel, checked(log, log_path));
     stride::host::write_file_atomically(out_path, text);
     stride::host::print_json({{"log", log_path},
                               {"channel", channel},
@@ -228,7 +247,7 @@ int main(int argc, char** argv) {
   png->add_option("log", log_path, "LCM event log")->required();
   png->add_option("--out", out_path, "PNG file to write")->required();
   png->callback([&] {
-    plot(stride::log::read_log(log_path), out_path);
+    plot(checked(stride::log::read_log(log_path), log_path), out_path);
     stride::host::print_json({{"log", log_path}, {"out", out_path}});
   });
   return stride::host::run_tool(app, argc, argv);

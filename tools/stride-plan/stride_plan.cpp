@@ -187,7 +187,9 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--horizon", o.horizon, "at most this many motions (1..8)")->required();
   app.add_option("--method", o.method, "exact | random")->required();
-  app.add_option("--seed", o.seed, "random planner: PRNG seed")->capture_default_str();
+  app.add_option("--seed", o.seed, "random planner: PRNG seed")
+      ->capture_default_str()
+      ->check(stride::host::NonNegativeInteger());
   app.add_option("--samples", o.samples, "random planner: motion draws in total")
       ->capture_default_str();
   app.add_option("--pos-tol", o.pos_tol_m, "position tolerance, metres")->capture_default_str();

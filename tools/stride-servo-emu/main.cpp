@@ -1,11 +1,14 @@
 // stride-servo-emu: a C3024 board with 24 simulated servos on a pseudo-terminal, for users
 // without hardware and for the tests. Prints one JSON line with the pty path when ready, and one
 // with its statistics when stopped (SIGINT, SIGTERM or --duration-s).
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 
 #include "c3024/emulator.h"
@@ -153,6 +156,30 @@ stride::hal::c3024::LinkKind resolve_link(EmuOptions& o) {
   return kind;
 }
 
+// The target of the symlink at `path`; empty when there is none (no file, or not a symlink).
+std::string link_target(const std::string& path) {
+  char target[4096];
+  const ssize_t n = ::readlink(path.c_str(), target, sizeof target - 1);
+  return n > 0 ? std::string(target, static_cast<std::size_t>(n)) : std::string();
+}
+
+// --link-path takes the place of nothing or of a pty link (an earlier emulator's, left behind
+// by a kill): any other file there is someone's, and is neither replaced nor deleted.
+void make_link(const std::string& path, const std::string& device) {
+  struct stat info {};
+  if (::lstat(path.c_str(), &info) == 0) {
+    if (!S_ISLNK(info.st_mode) || link_target(path).rfind("/dev/pts/", 0) != 0) {
+      throw stride::host::Error("--link-path: " + path +
+                                " exists and is not a pty link; it is left as it is");
+    }
+    ::unlink(path.c_str());
+  }
+  if (::symlink(device.c_str(), path.c_str()) != 0) {
+    throw stride::host::Error("--link-path: cannot create symlink " + path + " (" +
+                              std::strerror(errno) + ")");
+  }
+}
+
 // Runs the emulator until a signal or --duration-s; prints the device, then the statistics.
 void run(EmuOptions& o) {
   const stride::hal::c3024::LinkKind kind = resolve_link(o);
@@ -170,12 +197,7 @@ void run(EmuOptions& o) {
   } catch (const std::runtime_error& e) {
     throw stride::host::Error(e.what());
   }
-  if (!o.link_path.empty()) {
-    ::unlink(o.link_path.c_str());
-    if (::symlink(emu.device_path().c_str(), o.link_path.c_str()) != 0) {
-      throw stride::host::Error("--link-path: cannot create symlink " + o.link_path);
-    }
-  }
+  if (!o.link_path.empty()) make_link(o.link_path, emu.device_path());
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   stride::host::print_json({{"device", emu.device_path()},
@@ -192,7 +214,10 @@ void run(EmuOptions& o) {
   }
   const auto stats = emu.stats();
   emu.stop();
-  if (!o.link_path.empty()) ::unlink(o.link_path.c_str());
+  // Only the link made above, if it is still there.
+  if (!o.link_path.empty() && link_target(o.link_path) == emu.device_path()) {
+    ::unlink(o.link_path.c_str());
+  }
   stride::host::print_json({{"stats", stats_json(stats)}});
 }
 
