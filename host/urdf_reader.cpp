@@ -369,14 +369,34 @@ int UrdfRobot::find_link(const std::string& link_name) const {
   return -1;
 }
 
+namespace {
+
+// Collects urdfdom's error messages, each on one line.
+struct UrdfErrors : console_bridge::OutputHandler {
+  std::string text;  // "message; message; ..."
+  void log(const std::string& message, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    text += (text.empty() ? "" : "; ") + message.substr(0, message.find('\n'));
+  }
+};
+
+}  // namespace
+
 UrdfRobot parse_urdf(const std::string& xml, const std::string& source,
                      const std::string& base_dir) {
-  // urdfdom logs its own multi-line complaints; we report one line instead.
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  // urdfdom logs its own multi-line complaints; we report one line instead. It also drops a
+  // link's visual and collision elements it cannot read (a size of nan) with no more than such a
+  // complaint, so any error refuses the file.
+  UrdfErrors errors;
+  console_bridge::useOutputHandler(&errors);
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_ERROR);
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  console_bridge::restorePreviousOutputHandler();
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   if (!model || !model->getRoot()) {
     throw Error(source + ": not a valid URDF (urdfdom could not parse it)");
   }
+  if (!errors.text.empty()) throw Error(source + ": " + errors.text);
   UrdfRobot robot;
   robot.name = model->getName();
   robot.source = source;
