@@ -1,0 +1,2 @@
+segments:
+  - arc: {radius: 2, angle_deg: [1]}
