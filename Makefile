@@ -1,6 +1,6 @@
 # The two commands of the README, and the developer's others. Each installs what is missing
 # (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
-.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf install clean
+.PHONY: sim test bench cross cross-deps format tidy deps host armel armhf install clean fuzz
 
 JOBS ?= $(shell nproc)
 ARMEL_SIZE = arm-linux-gnueabi-size
@@ -63,6 +63,14 @@ install: host
 
 bench: host
 	@bash scripts/run-bench.sh
+
+# make fuzz [FUZZ_SECONDS=N]: every libFuzzer target of the fuzz preset (clang, ASan + UBSan), N
+# seconds each on its seed corpus (tests/fuzz/run_fuzzers.sh); make test replays the same
+# harnesses on the corpora without clang.
+FUZZ_SECONDS ?= 120
+
+fuzz: deps
+	@bash tests/fuzz/run_fuzzers.sh $(FUZZ_SECONDS)
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

@@ -12,7 +12,7 @@ fi
 
 packages=(
   build-essential cmake ninja-build pkg-config git python3
-  clang-format clang-tidy
+  clang-format clang-tidy clang libclang-rt-14-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libeigen3-dev libopencv-dev libode-dev liburdfdom-dev liburdfdom-headers-dev
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev

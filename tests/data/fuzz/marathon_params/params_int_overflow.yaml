@@ -1,0 +1,2 @@
+decision:
+  gap_cycles_max: 99999999999999999999

@@ -1,0 +1,2 @@
+loop:
+  look_ahead_s: .nan

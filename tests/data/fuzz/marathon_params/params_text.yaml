@@ -1,0 +1,2 @@
+decision:
+  correction_offset_m: abc

@@ -1,0 +1,2 @@
+segments:
+  - arc: {radius: 1e300, angle_deg: 90}

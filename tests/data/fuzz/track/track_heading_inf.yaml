@@ -1,0 +1,3 @@
+segments:
+  - straight: 2
+start: {heading_deg: .inf}

@@ -1,0 +1,3 @@
+segments:
+  - straight: 2
+line: {rgb: [1, 2, 1e10]}

@@ -1,0 +1,2 @@
+segments:
+  - straight: 1e300
