@@ -1,6 +1,6 @@
 # The two commands of the README, and the developer's others. Each installs what is missing
 # (scripts/deps.sh, idempotent) and builds with the CMake presets into build/.
-.PHONY: sim test bench bench-arm cross cross-deps format tidy deps host armel armhf install clean
+.PHONY: sim test bench bench-arm cross cross-deps format tidy deps host armel armhf install clean fuzz
 
 JOBS ?= $(shell nproc)
 ARMEL_SIZE = arm-linux-gnueabi-size
@@ -69,6 +69,14 @@ bench: host
 # (docs/bench-arm.md).
 bench-arm: armel
 	@cmake --build --preset armel --target bench-arm
+
+# make fuzz [FUZZ_SECONDS=N]: every libFuzzer target of the fuzz preset (clang, ASan + UBSan), N
+# seconds each on its seed corpus (tests/fuzz/run_fuzzers.sh); make test replays the same
+# harnesses on the corpora without clang.
+FUZZ_SECONDS ?= 120
+
+fuzz: deps
+	@bash tests/fuzz/run_fuzzers.sh $(FUZZ_SECONDS)
 
 format:
 	@git ls-files '*.h' '*.cpp' | xargs clang-format -i

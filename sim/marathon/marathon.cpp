@@ -460,9 +460,9 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   loop.reset(pose0);
 
   make_directory(options.out_dir);
+  VideoRecorder video(options.video, track, intrinsics);
   host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
                                                     : options.lcm_url);
-  VideoRecorder video(options.video, track, intrinsics);
   Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, gyro, telemetry, video,
        result)
       .run();
