@@ -26,12 +26,13 @@
 // answer. They are visited by increasing bound, the most promising first, which finds a good
 // incumbent early.
 // A node that reaches is not extended: extensions cost at least as much (energies are >= 0 and
-// float addition is monotone) and have more motions.
+// the micro-unit sums are exact) and have more motions.
 //
-// The maths above is in real numbers; the planner's values are floats. To stay exact for the
-// float objective, d_need and a_need are reduced by a slack far above the rounding of <= 8
-// compositions, the energy bound is shrunk by a relative 1e-4, and ties in the bound are not
-// pruned unless the tie rule already decides them.
+// The maths above is in real numbers; the planner's poses are floats and its bounds too. To stay
+// exact for the objective, d_need and a_need are reduced by a slack far above the rounding of
+// <= 8 compositions, the energy bound is shrunk by a relative 1e-4 and by the rounding of each
+// motion's energy to micro-units, and ties in the bound are not pruned unless the tie rule
+// already decides them.
 //
 // Phase 2 (only when nothing reaches) looks for the nearest end pose. For an extension of at most
 // rem motions with (D, A) = (sum r_i, sum t_i): dist_end >= dist(P, goal) - D and angle_end >=
@@ -61,7 +62,9 @@ using detail::shortfall;
 using math::Pose2;
 
 constexpr float kEnergyShrink = 1.0f - 1e-4f;  // relative slack on energy bounds
-constexpr float kSlackRad = 1e-4f;             // absolute slack on angle bounds
+// Absolute slack on energy bounds: half a micro-unit of rounding per motion of the horizon.
+constexpr float kUnitsSlack = 0.5e-6f * static_cast<float>(config::kMaxHorizon);
+constexpr float kSlackRad = 1e-4f;  // absolute slack on angle bounds
 
 // Inserts child `i` at the end of order[0..count) and moves it forward past every child of a
 // larger key (an insertion sort step: equal keys keep their visiting order).
@@ -81,20 +84,21 @@ class ExactSearch {
   ExactSearch(const MotionTable& table, const PlanRequest& request)
       : motions_(table.motions), n_(table.count), request_(request) {
     make_bounds(table, request, bounds_);
+    for (std::size_t i = 0; i < n_; ++i) units_[i] = energy_units(motions_[i].energy);
   }
 
   void run(Plan& out) {
     const Pose2 origin{};
     const GoalError root = goal_error(origin, request_);
     evaluated_ = 1;
-    record(best_, seq_.data(), 0, 0.0f, origin, root);
+    record(best_, seq_.data(), 0, 0, origin, root);
     if (!root.reached) {
       have_best_ = false;
-      reach(0, origin, 0.0f, root);
+      reach(0, origin, 0, root);
       if (!have_best_) {
-        record(best_, seq_.data(), 0, 0.0f, origin, root);  // the empty sequence is a candidate
+        record(best_, seq_.data(), 0, 0, origin, root);  // the empty sequence is a candidate
         greedy_incumbent(origin, root);
-        nearest(0, origin, 0.0f, root);
+        nearest(0, origin, 0, root);
       }
     }
     out = best_;
@@ -102,8 +106,9 @@ class ExactSearch {
   }
 
  private:
-  // Phase 1 below a non-reaching node at `depth` with end pose `pose` and energy `energy`.
-  void reach(std::size_t depth, const Pose2& pose, float energy, const GoalError& error) {
+  // Phase 1 below a non-reaching node at `depth` with end pose `pose` and energy `energy`
+  // (micro-units).
+  void reach(std::size_t depth, const Pose2& pose, std::int64_t energy, const GoalError& error) {
     float at_least = 0.0f;
     if (!reach_bound(depth, energy, error, at_least) || pruned(depth, at_least)) return;
     const float c = std::cos(pose.theta_rad);
@@ -115,7 +120,7 @@ class ExactSearch {
     std::size_t open = 0;
     for (std::size_t i = 0; i < n_; ++i) {
       child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
-      const float child_energy = energy + motions_[i].energy;
+      const std::int64_t child_energy = energy + units_[i];
       seq_[depth] = static_cast<std::uint8_t>(i);
       ++evaluated_;
       child_error[i] = goal_error(child[i], request_);
@@ -134,13 +139,14 @@ class ExactSearch {
       const std::size_t i = order[k];
       seq_[depth] = static_cast<std::uint8_t>(i);
       if (pruned(depth + 1, child_bound[i])) continue;
-      reach(depth + 1, child[i], energy + motions_[i].energy, child_error[i]);
+      reach(depth + 1, child[i], energy + units_[i], child_error[i]);
     }
   }
 
   // False when no extension of the node can reach (a)-(d); else `at_least` = a lower bound on
   // the energy of any reaching extension, shrunk for rounding.
-  bool reach_bound(std::size_t depth, float energy, const GoalError& error, float& at_least) {
+  bool reach_bound(std::size_t depth, std::int64_t energy, const GoalError& error,
+                   float& at_least) {
     const std::size_t rem = request_.horizon - depth;
     if (rem == 0) return false;
     const float d_need = error.distance_m - request_.pos_tol_m - bounds_.slack_m;
@@ -167,7 +173,7 @@ class ExactSearch {
     for (std::size_t k = 0; k < bounds_.dual_points; ++k) {
       lb = larger(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
     }
-    at_least = (energy + lb) * kEnergyShrink;
+    at_least = (energy_of_units(energy) + lb) * kEnergyShrink - kUnitsSlack;
     return true;
   }
 
@@ -186,7 +192,7 @@ class ExactSearch {
   // that always takes the motion ending nearest the goal. It is only a candidate; the search
   // below compares every node by the full rule, so the answer does not depend on it.
   void greedy_incumbent(Pose2 pose, GoalError error) {
-    float energy = 0.0f;
+    std::int64_t energy = 0;
     for (std::size_t depth = 0; depth < request_.horizon; ++depth) {
       const float c = std::cos(pose.theta_rad);
       const float s = std::sin(pose.theta_rad);
@@ -205,7 +211,7 @@ class ExactSearch {
       }
       if (!(pick_error.miss < error.miss)) break;  // no motion helps any more
       seq_[depth] = static_cast<std::uint8_t>(pick);
-      energy += motions_[pick].energy;
+      energy += units_[pick];
       pose = pick_pose;
       error = pick_error;
       if (better_nearest(error.miss, energy, depth + 1, seq_.data(), best_)) {
@@ -216,7 +222,7 @@ class ExactSearch {
 
   // Phase 2: the node at `depth` is a candidate; then its extensions, unless none can be nearer.
   // Children are visited nearest first, so good incumbents come early.
-  void nearest(std::size_t depth, const Pose2& pose, float energy, const GoalError& error) {
+  void nearest(std::size_t depth, const Pose2& pose, std::int64_t energy, const GoalError& error) {
     if (depth > 0 && better_nearest(error.miss, energy, depth, seq_.data(), best_)) {
       record(best_, seq_.data(), depth, energy, pose, error);
     }
@@ -236,7 +242,7 @@ class ExactSearch {
     for (std::size_t k = 0; k < n_; ++k) {
       const std::size_t i = order[k];
       seq_[depth] = static_cast<std::uint8_t>(i);
-      nearest(depth + 1, child[i], energy + motions_[i].energy, child_error[i]);
+      nearest(depth + 1, child[i], energy + units_[i], child_error[i]);
     }
   }
 
@@ -248,6 +254,7 @@ class ExactSearch {
 
   const BasicMotion* motions_;
   std::size_t n_;
+  std::array<std::int64_t, config::kMaxMotions> units_{};  // the motions' energies, micro-units
   const PlanRequest& request_;
   Bounds bounds_;
   std::array<std::uint8_t, config::kMaxHorizon> seq_{};

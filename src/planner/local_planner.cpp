@@ -22,7 +22,7 @@ Status validate(const MotionTable& table, const PlanRequest& request) {
     const BasicMotion& m = table.motions[i];
     if (!finite(m.dx_m) || !finite(m.dy_m) || !finite(m.dtheta_rad) || !finite(m.duration_s) ||
         !finite(m.energy) || std::fabs(m.dtheta_rad) > math::kPi || m.energy < 0.0f ||
-        m.duration_s < 0.0f) {
+        m.energy > kMaxEnergy || m.duration_s < 0.0f) {
       return report_error(Status::kInvalidArgument, "planner: malformed motion");
     }
   }

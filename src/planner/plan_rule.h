@@ -30,27 +30,28 @@ inline bool lex_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t n
   return false;
 }
 
-// The answer rule among reaching sequences: energy, then count, then indices.
-inline bool better_reaching(float energy, std::size_t count, const std::uint8_t* seq,
+// The answer rule among reaching sequences: energy (micro-units), then count, then indices.
+inline bool better_reaching(std::int64_t energy, std::size_t count, const std::uint8_t* seq,
                             const Plan& best) {
-  if (energy != best.energy) return energy < best.energy;
+  if (energy != best.energy_units) return energy < best.energy_units;
   if (count != best.count) return count < best.count;
   return lex_less(seq, best.motion.data(), count);
 }
 
 // The fallback rule: miss, then energy, count, indices.
-inline bool better_nearest(float miss, float energy, std::size_t count, const std::uint8_t* seq,
-                           const Plan& best) {
+inline bool better_nearest(float miss, std::int64_t energy, std::size_t count,
+                           const std::uint8_t* seq, const Plan& best) {
   if (miss != best.miss) return miss < best.miss;
   return better_reaching(energy, count, seq, best);
 }
 
-inline void record(Plan& plan, const std::uint8_t* seq, std::size_t count, float energy,
+inline void record(Plan& plan, const std::uint8_t* seq, std::size_t count, std::int64_t energy,
                    const math::Pose2& pose, const GoalError& error) {
   for (std::size_t i = 0; i < count; ++i) plan.motion[i] = seq[i];
   for (std::size_t i = count; i < plan.motion.size(); ++i) plan.motion[i] = 0;
   plan.count = count;
-  plan.energy = energy;
+  plan.energy_units = energy;
+  plan.energy = energy_of_units(energy);
   plan.end_pose = pose;
   plan.miss = error.miss;
   plan.reached = error.reached;

@@ -33,14 +33,14 @@ Status plan_random(const MotionTable& table, const PlanRequest& request,
   Plan reaching;  // cheapest feasible sequence so far
   bool have_reaching = root.reached;
   Plan nearest;  // nearest sequence so far (used when none is feasible)
-  record(nearest, seq.data(), 0, 0.0f, origin, root);
+  record(nearest, seq.data(), 0, 0, origin, root);
   if (root.reached) reaching = nearest;
 
   std::uint32_t draws = 0;
   while (!root.reached && draws < params.samples) {
     // One trial: a sequence grown from the start pose.
     Pose2 pose = origin;
-    float energy = 0.0f;
+    std::int64_t energy = 0;  // micro-units
     float miss = root.miss;
     std::size_t count = 0;
     std::uint32_t rejections = 0;
@@ -62,7 +62,7 @@ Status plan_random(const MotionTable& table, const PlanRequest& request,
       pose = next;
       c = std::cos(pose.theta_rad);
       s = std::sin(pose.theta_rad);
-      energy += table.motions[k].energy;
+      energy += energy_units(table.motions[k].energy);
       miss = e.miss;
       rejections = 0;
       if (better_nearest(e.miss, energy, count, seq.data(), nearest)) {

@@ -1,8 +1,9 @@
 // Oracles and baselines for the exact planner.
 //
 // brute_force_plan(): enumerate every sequence of 0..horizon motions (an odometer over the motion
-// indices), compose its end pose left to right from the identity, sum its energy left to right,
-// and keep the best by docs/method.md §8 written out as one comparison of keys. No pruning.
+// indices), compose its end pose left to right from the identity, sum its energy in micro-units
+// (energy_units()), and keep the best by docs/method.md §8 written out as one comparison of keys.
+// No pruning.
 //
 // exhaustive_dfs_plan(): the same answer by a depth-first walk that reuses each prefix's pose
 // (still no pruning): the fair speed baseline for the branch and bound.
@@ -22,7 +23,7 @@ struct Candidate {
   std::array<std::uint8_t, config::kMaxHorizon> motions{};
   std::size_t count = 0;
   math::Pose2 end_pose{};
-  float energy = 0.0f;
+  std::int64_t energy = 0;  // micro-units
   GoalError error{};
 };
 
@@ -53,7 +54,7 @@ inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& r
       for (std::size_t i = 0; i < length; ++i) {
         const BasicMotion& m = table.motions[digits[i]];
         c.end_pose = math::compose(c.end_pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
-        c.energy += m.energy;
+        c.energy += energy_units(m.energy);
       }
       c.error = goal_error(c.end_pose, request);
       ++seen;
@@ -83,7 +84,7 @@ inline void dfs(const MotionTable& table, const PlanRequest& request, Candidate&
   for (std::size_t k = 0; k < table.count; ++k) {
     const BasicMotion& m = table.motions[k];
     node.end_pose = math::compose(parent.end_pose, c, s, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
-    node.energy = parent.energy + m.energy;
+    node.energy = parent.energy + energy_units(m.energy);
     node.motions[parent.count] = static_cast<std::uint8_t>(k);
     node.count = parent.count + 1;
     node.error = goal_error(node.end_pose, request);

@@ -69,16 +69,18 @@ std::vector<std::uint8_t> sequence_of(const Candidate& c) {
 ::testing::AssertionResult self_consistent(const MotionTable& table, const PlanRequest& request,
                                            const Plan& plan) {
   Pose2 pose;
-  float energy = 0.0f;
+  std::int64_t energy = 0;
   for (std::size_t i = 0; i < plan.count; ++i) {
     if (plan.motion[i] >= table.count) return ::testing::AssertionFailure() << "bad index";
     const BasicMotion& m = table.motions[plan.motion[i]];
     pose = math::compose(pose, Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
-    energy += m.energy;
+    energy += energy_units(m.energy);
   }
   const GoalError e = goal_error(pose, request);
   if (plan.count > request.horizon) return ::testing::AssertionFailure() << "too long";
-  if (energy != plan.energy) return ::testing::AssertionFailure() << "energy " << plan.energy;
+  if (energy != plan.energy_units || plan.energy != energy_of_units(energy)) {
+    return ::testing::AssertionFailure() << "energy " << plan.energy;
+  }
   if (pose.x_m != plan.end_pose.x_m || pose.y_m != plan.end_pose.y_m ||
       pose.theta_rad != plan.end_pose.theta_rad) {
     return ::testing::AssertionFailure() << "end pose differs";
@@ -90,7 +92,7 @@ std::vector<std::uint8_t> sequence_of(const Candidate& c) {
 }
 
 ::testing::AssertionResult same_answer(const Plan& plan, const Candidate& oracle) {
-  if (plan.reached != oracle.error.reached || plan.energy != oracle.energy ||
+  if (plan.reached != oracle.error.reached || plan.energy_units != oracle.energy ||
       sequence_of(plan) != sequence_of(oracle) || plan.miss != oracle.error.miss) {
     auto failure = ::testing::AssertionFailure();
     failure << "planner: reached " << plan.reached << " energy " << plan.energy << " miss "
@@ -261,6 +263,26 @@ TEST_F(LocalPlannerTest, TheAngleWeightDecidesBetweenPositionAndHeading) {
   request.angle_weight_m_per_rad = 0.1f;
   ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), request, plan)));
   EXPECT_EQ(sequence_of(plan), (std::vector<std::uint8_t>{0}));
+}
+
+TEST_F(LocalPlannerTest, TheSameMotionsInAnotherOrderTieExactly) {
+  // Three straight steps whose permutations, and nothing else of up to three steps, reach
+  // 0.63 m within 0.03 m. In float, left to right, the order 1, 2, 0 sums to 23.1549988 and
+  // 0, 1, 2 to 23.1550007; in micro-units every order is the same energy, so the tie rule takes
+  // the lowest indices.
+  const std::vector<BasicMotion> steps = {{0.11f, 0.0f, 0.0f, 1.0f, 18.719f},
+                                          {0.23f, 0.0f, 0.0f, 1.0f, 1.002f},
+                                          {0.29f, 0.0f, 0.0f, 1.0f, 3.434f}};
+  ASSERT_LT((steps[1].energy + steps[2].energy) + steps[0].energy,
+            (steps[0].energy + steps[1].energy) + steps[2].energy);
+  const PlanRequest request = request_for(0.63f, 0.0f, 0.0f, 3);
+  Plan plan;
+  ASSERT_TRUE(ok(plan_exact(table_of(steps), request, plan)));
+  EXPECT_EQ(sequence_of(plan), (std::vector<std::uint8_t>{0, 1, 2}));
+  EXPECT_TRUE(same_answer(plan, brute_force_plan(table_of(steps), request)));
+  Plan random;
+  ASSERT_TRUE(ok(plan_random(table_of(steps), request, RandomPlannerParams{}, random)));
+  EXPECT_EQ(sequence_of(random), (std::vector<std::uint8_t>{0, 1, 2}));
 }
 
 TEST_F(LocalPlannerTest, ExactEqualsBruteForceOnRandomLibrariesAndGoals) {
@@ -440,6 +462,8 @@ TEST_F(LocalPlannerTest, BadInputIsRefusedAndLeavesThePlanUntouched) {
   bad[2].energy = NAN;  // not measured
   EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));
   bad[2].energy = -1.0f;
+  EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));
+  bad[2].energy = 2.0f * kMaxEnergy;  // micro-unit sums would overflow
   EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));
   bad[2].energy = 1.0f;
   bad[2].dtheta_rad = 4.0f;

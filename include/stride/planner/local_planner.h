@@ -14,15 +14,18 @@
 // sequence whose end pose is nearest the goal, by miss = distance_m + angle_weight_m_per_rad *
 // |heading error|, then least energy, then fewer motions, then lower indices.
 //
-// Energies are summed left to right in float and end poses are composed left to right from the
-// identity with math::compose(), exactly as a plain enumeration would, so "least" and "equal"
-// refer to those float values.
+// Energies are compared in whole micro-units (energy_units(): each motion's energy rounded once
+// to 1e-6 of its unit), whose sums are exact: the same motions in another order have equal
+// energies, and a tie goes to the rule's next key. End poses are composed left to right from the
+// identity with math::compose(), exactly as a plain enumeration would, so "reaches" and
+// "nearest" refer to those float values.
 //
 // Nothing here allocates; the library size and the horizon are bounded by config::kMaxMotions
 // and config::kMaxHorizon.
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -40,8 +43,21 @@ struct BasicMotion {
   float dy_m = 0.0f;        ///< leftward displacement, metres
   float dtheta_rad = 0.0f;  ///< turn, radians, |dtheta_rad| <= pi, counter-clockwise positive
   float duration_s = 0.0f;  ///< time to execute, seconds (>= 0; not used by the answer rule)
-  float energy = 0.0f;      ///< measured energy E of docs/method.md §7 (finite, >= 0)
+  float energy = 0.0f;      ///< measured energy E of docs/method.md §7 (0..kMaxEnergy)
 };
+
+/// The largest energy of one motion (in its unit), so that micro-unit sums fit 64 bits.
+inline constexpr float kMaxEnergy = 1e9f;
+
+/// An energy in the answer rule's whole micro-units (docs/method.md §8).
+inline std::int64_t energy_units(float energy) {
+  return static_cast<std::int64_t>(std::llround(static_cast<double>(energy) * 1e6));
+}
+
+/// Micro-units back in the motions' unit.
+inline float energy_of_units(std::int64_t units) {
+  return static_cast<float>(static_cast<double>(units) * 1e-6);
+}
 
 /// A read-only view of the motion library: `count` motions at `motions`.
 struct MotionTable {
@@ -76,6 +92,7 @@ struct Plan {
   std::size_t count = 0;                                   ///< motions used, 0..horizon
   bool reached = false;                                    ///< end pose within both tolerances
   float energy = 0.0f;                                     ///< total energy of the sequence
+  std::int64_t energy_units = 0;                           ///< the same in micro-units
   math::Pose2 end_pose{};                                  ///< end pose in the robot frame
   float miss = 0.0f;            ///< distance_m + weight * |heading error| at the end pose
   std::uint32_t evaluated = 0;  ///< poses computed (exact: search nodes; random: draws)
@@ -101,7 +118,8 @@ inline GoalError goal_error(const math::Pose2& end_pose, const PlanRequest& requ
 }
 
 /// Checks a motion table and a request: kInvalidArgument for an empty table, a null table, a
-/// motion with non-finite fields, |dtheta_rad| > pi, negative energy or duration, a non-finite
+/// motion with non-finite fields, |dtheta_rad| > pi, negative duration, an energy outside
+/// 0..kMaxEnergy, a non-finite
 /// goal, or negative/non-finite tolerances or weight; kCapacityExceeded for more than
 /// config::kMaxMotions motions; kOutOfRange for a horizon of 0 or above config::kMaxHorizon.
 Status validate(const MotionTable& table, const PlanRequest& request);
