@@ -27,7 +27,7 @@ import shlex
 import subprocess
 import sys
 
-from results import git_revision, library_motions, write_atomically  # beside this script
+from results import git_revision, library_motions, write_between_markers  # beside this script
 
 BEGIN = "<!-- engines:begin -->"
 END = "<!-- engines:end -->"
@@ -109,15 +109,7 @@ within 15 %, the heading within 3 deg. The MuJoCo world: `docs/simulator.md` "Mu
     if args.dry_run:
         print(body)
         return 0
-    with open(args.doc, encoding="utf-8") as f:
-        doc = f.read()
-    if doc.count(BEGIN) == 0 and doc.count(END) == 0:
-        doc = doc.rstrip("\n") + "\n\n" + BEGIN + "\n" + END + "\n"
-    if doc.count(BEGIN) != 1 or doc.count(END) != 1 or doc.index(BEGIN) > doc.index(END):
-        raise SystemExit(f"compare-engines: {args.doc}: needs one '{BEGIN}' line before one "
-                         f"'{END}'")
-    doc = doc[:doc.index(BEGIN)] + body + doc[doc.index(END) + len(END):]
-    write_atomically(args.doc, doc)
+    write_between_markers(args.doc, BEGIN, END, body, "compare-engines", append_missing=True)
     print(f"compare-engines: wrote {args.doc}", file=sys.stderr)
     return 0
 

@@ -30,7 +30,7 @@ import shlex
 import subprocess
 import sys
 
-from results import git_revision, write_atomically  # scripts/results.py, beside this script
+from results import git_revision, write_between_markers  # scripts/results.py, beside this script
 
 MOTIONS = ["forward", "forward_long", "turn_left", "left"]
 
@@ -214,12 +214,7 @@ with no fall flipped.
     if args.dry_run:
         print(body)
         return 0
-    with open(args.doc, encoding="utf-8") as f:
-        doc = f.read()
-    if doc.count(BEGIN) != 1 or doc.count(END) != 1 or doc.index(BEGIN) > doc.index(END):
-        raise SystemExit(f"convergence: {args.doc}: needs one '{BEGIN}' line before one '{END}'")
-    doc = doc[:doc.index(BEGIN)] + body + doc[doc.index(END) + len(END):]
-    write_atomically(args.doc, doc)
+    write_between_markers(args.doc, BEGIN, END, body, "convergence")
     print(f"convergence: wrote {args.doc}", file=sys.stderr)
     return 0
 

@@ -148,6 +148,19 @@ def write_atomically(path, text):
     os.replace(tmp, path)
 
 
+def write_between_markers(path, begin, end, body, tool, append_missing=False):
+    """Replaces the text from the `begin` line to the `end` line of `path` with `body` (which
+    holds both markers), atomically; with `append_missing`, a file holding neither gets them at
+    its end. Exits with one line naming `tool` when the markers are not one pair in order."""
+    with open(path, encoding="utf-8") as f:
+        doc = f.read()
+    if append_missing and doc.count(begin) == 0 and doc.count(end) == 0:
+        doc = doc.rstrip("\n") + "\n\n" + begin + "\n" + end + "\n"
+    if doc.count(begin) != 1 or doc.count(end) != 1 or doc.index(begin) > doc.index(end):
+        raise SystemExit(f"{tool}: {path}: needs one '{begin}' line before one '{end}'")
+    write_atomically(path, doc[:doc.index(begin)] + body + doc[doc.index(end) + len(end):])
+
+
 def with_other_sections(doc, path):
     """`doc` followed by the sections of the present `path` that `doc` lacks (other scripts'
     tables, e.g. tests/bench-arm/run.py's "## ARM cost"), so a rerun keeps them."""
