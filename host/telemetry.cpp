@@ -1,21 +1,62 @@
 #include "stride/host/telemetry.h"
 
 #include <chrono>
+#include <optional>
 
 #include "stride/host/error.h"
 
 namespace stride::host {
 
-Telemetry::Telemetry(const std::string& url) : lcm_(url) {
-  quiet_.restore();
-  if (!lcm_.good()) {
+namespace {
+
+// The log file a "file://PATH?mode=w" URL writes (other URLs, other modes: none).
+std::optional<std::string> log_to_write(const std::string& url) {
+  const std::string scheme = "file://";
+  if (url.compare(0, scheme.size(), scheme) != 0) return std::nullopt;
+  const std::size_t query = url.find('?');
+  const std::string path = url.substr(scheme.size(), query - scheme.size());
+  if (path.empty() || query == std::string::npos) return std::nullopt;
+  const std::string options = "&" + url.substr(query + 1) + "&";
+  if (options.find("&mode=w&") == std::string::npos) return std::nullopt;
+  return path;
+}
+
+}  // namespace
+
+Telemetry::Telemetry(const std::string& url, EventStamp stamp) {
+  const std::optional<std::string> log_path =
+      stamp == EventStamp::kCaller ? log_to_write(url) : std::nullopt;
+  if (log_path) {
+    log_ = std::make_unique<lcm::LogFile>(*log_path, "w");
+    if (!log_->good()) throw Error("telemetry: cannot write the log '" + *log_path + "'");
+    return;
+  }
+  StderrSilenced quiet;  // while LCM starts: its complaint about a bad URL is ours to say
+  lcm_.emplace(url);
+  quiet.restore();
+  if (!lcm_->good()) {
     throw Error("telemetry: LCM cannot start with URL '" +
                 (url.empty() ? std::string("(LCM_DEFAULT_URL or default)") : url) + "'");
   }
 }
 
+Telemetry::~Telemetry() = default;
+
 bool Telemetry::publish_raw(const char* channel, const void* data, std::size_t size) {
-  if (lcm_.publish(channel, data, static_cast<unsigned int>(size)) != 0) {
+  int refused = 0;
+  if (log_) {
+    lcm::LogEvent event;
+    event.eventnum = events_logged_;
+    event.timestamp = event_utime_;
+    event.channel = channel;
+    event.datalen = static_cast<std::int32_t>(size);
+    event.data = const_cast<void*>(data);  // LogFile::writeEvent only reads it
+    refused = log_->writeEvent(&event);
+    if (refused == 0) ++events_logged_;
+  } else {
+    refused = lcm_->publish(channel, data, static_cast<unsigned int>(size));
+  }
+  if (refused != 0) {
     ++errors_;
     return false;
   }

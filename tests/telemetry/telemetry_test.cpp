@@ -1,5 +1,6 @@
 // LCM telemetry: every channel's type round-trips over memq:// (subscribe first, handleTimeout),
-// a file:// log is read back message by message with LCM's own event-log reader, encoding
+// a file:// log is read back message by message with LCM's own event-log reader (stamped by
+// LCM's clock or by the caller's), encoding
 // allocates nothing, and a bad URL is one clear error. Never a multicast address.
 #include "stride/host/telemetry.h"
 
@@ -66,7 +67,7 @@ struct Received {
 TEST(Telemetry, TheHeadingRoundTripsOverMemq) {
   Telemetry telemetry("memq://");
   Received received;
-  telemetry.lcm().subscribe(kChannelHeading, &Received::handle, &received);
+  telemetry.lcm()->subscribe(kChannelHeading, &Received::handle, &received);
   heading_t heading{};
   heading.utime = 120000;
   heading.yaw_rate_rad_s = -0.25f;
@@ -74,7 +75,7 @@ TEST(Telemetry, TheHeadingRoundTripsOverMemq) {
   heading.heading_rad = 1.5f;
   heading.valid = true;
   ASSERT_TRUE(telemetry.publish(kChannelHeading, heading));
-  for (int n = 0; n < 20 && received.by_channel.empty(); ++n) telemetry.lcm().handleTimeout(50);
+  for (int n = 0; n < 20 && received.by_channel.empty(); ++n) telemetry.lcm()->handleTimeout(50);
   ASSERT_EQ(received.by_channel.size(), 1u);
   heading_t h{};
   const auto& hb = received.by_channel[kChannelHeading].at(0);
@@ -92,7 +93,7 @@ TEST(Telemetry, EveryChannelRoundTripsOverMemq) {
   const char* channels[] = {kChannelVision,   kChannelDecision, kChannelPlan,
                             kChannelServoCmd, kChannelImu,      kChannelTruth};
   for (const char* channel : channels) {
-    telemetry.lcm().subscribe(channel, &Received::handle, &received);  // subscribe first
+    telemetry.lcm()->subscribe(channel, &Received::handle, &received);  // subscribe first
   }
   decision_t decision{};
   decision.action = decision_t::ACTION_TURN_LEFT;
@@ -113,7 +114,7 @@ TEST(Telemetry, EveryChannelRoundTripsOverMemq) {
   ASSERT_TRUE(telemetry.publish(kChannelServoCmd, make_servo(4)));
   ASSERT_TRUE(telemetry.publish(kChannelImu, imu));
   ASSERT_TRUE(telemetry.publish(kChannelTruth, truth));
-  for (int n = 0; n < 20 && received.by_channel.size() < 6; ++n) telemetry.lcm().handleTimeout(50);
+  for (int n = 0; n < 20 && received.by_channel.size() < 6; ++n) telemetry.lcm()->handleTimeout(50);
   ASSERT_EQ(received.by_channel.size(), 6u);
 
   vision_t vision{};
@@ -207,6 +208,59 @@ TEST(Telemetry, FileLogIsReadBackMessageByMessage) {
   EXPECT_EQ(n, sent.size());
   EXPECT_EQ(n, 30u);
   std::remove(path.c_str());
+}
+
+TEST(Telemetry, CallerStampedLogCarriesTheCallersTime) {
+  const std::string path =
+      ::testing::TempDir() + "stride_sim_time_" + std::to_string(::getpid()) + ".lcm";
+  std::remove(path.c_str());
+  {
+    Telemetry telemetry("file://" + path + "?mode=w", EventStamp::kCaller);
+    EXPECT_EQ(telemetry.lcm(), nullptr);
+    // 100 Hz for 30 simulated seconds, published in a fraction of that wall time.
+    for (int tick = 0; tick < 3000; ++tick) {
+      telemetry.set_event_utime(std::int64_t{10000} * tick);
+      imu_t imu{};
+      imu.utime = std::int64_t{10000} * tick;
+      ASSERT_TRUE(telemetry.publish(kChannelImu, imu));
+    }
+    EXPECT_EQ(telemetry.published(), 3000u);
+  }
+  lcm_eventlog_t* log = lcm_eventlog_create(path.c_str(), "r");
+  ASSERT_NE(log, nullptr);
+  std::int64_t n = 0;
+  while (lcm_eventlog_event_t* event = lcm_eventlog_read_next_event(log)) {
+    EXPECT_EQ(event->eventnum, n);
+    EXPECT_EQ(event->timestamp, 10000 * n);
+    imu_t imu{};
+    EXPECT_GT(imu.decode(event->data, 0, static_cast<int>(event->datalen)), 0);
+    EXPECT_EQ(imu.utime, event->timestamp);
+    lcm_eventlog_free_event(event);
+    ++n;
+  }
+  lcm_eventlog_destroy(log);
+  EXPECT_EQ(n, 3000);
+  std::remove(path.c_str());
+}
+
+TEST(Telemetry, CallerStampedLogThatCannotBeWrittenIsOneClearError) {
+  try {
+    Telemetry telemetry("file:///nonexistent-dir/run.lcm?mode=w", EventStamp::kCaller);
+    FAIL() << "expected Error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/run.lcm"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Telemetry, CallerStampedLiveUrlsStillReachSubscribers) {
+  Telemetry telemetry("memq://", EventStamp::kCaller);
+  ASSERT_NE(telemetry.lcm(), nullptr);
+  Received received;
+  telemetry.lcm()->subscribe(kChannelImu, &Received::handle, &received);
+  ASSERT_TRUE(telemetry.publish(kChannelImu, imu_t{}));
+  for (int n = 0; n < 20 && received.by_channel.empty(); ++n) telemetry.lcm()->handleTimeout(50);
+  EXPECT_EQ(received.by_channel.count(kChannelImu), 1u);
 }
 
 TEST(Telemetry, BadUrlIsOneClearError) {

@@ -8,6 +8,8 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "stride/hal/c3024/streaming_link.h"
@@ -25,15 +27,25 @@ inline constexpr const char* kChannelImu = "STRIDE_IMU";             // stride::
 inline constexpr const char* kChannelTruth = "STRIDE_TRUTH";         // stride::truth_t
 inline constexpr const char* kChannelHeading = "STRIDE_HEADING";     // stride::heading_t
 
+/// Who stamps a log's events: LCM with the wall clock when it writes them (the robot), or the
+/// caller through set_event_utime() (the simulator, so that a log replays in simulated time).
+enum class EventStamp { kWallClock, kCaller };
+
 class Telemetry {
  public:
   /// Largest encoded message (vision_t, the biggest type, needs well under 1 KiB).
   static constexpr std::size_t kBufferBytes = 4096;
 
   /// Opens LCM at `url` ("" = $LCM_DEFAULT_URL, else LCM's multicast default), e.g. "memq://",
-  /// "file:///tmp/run.lcm?mode=w", "udpm://239.255.76.67:7667?ttl=1". Throws Error naming
-  /// the URL when LCM cannot start.
-  explicit Telemetry(const std::string& url = "");
+  /// "file:///tmp/run.lcm?mode=w", "udpm://239.255.76.67:7667?ttl=1". With EventStamp::kCaller
+  /// a "file://PATH?mode=w" URL is written as an LCM log directly, each event stamped with the
+  /// caller's time; other URLs reach live subscribers, which stamp on receipt. Throws Error
+  /// naming the URL when LCM or the log cannot start.
+  explicit Telemetry(const std::string& url = "", EventStamp stamp = EventStamp::kWallClock);
+  ~Telemetry();
+
+  /// The time that stamps the log's next events (EventStamp::kCaller), in microseconds.
+  void set_event_utime(std::int64_t utime) { event_utime_ = utime; }
 
   /// Encodes `message` into the fixed buffer and publishes the bytes on `channel`. Returns false
   /// (and counts an error) if it does not fit or LCM refuses; telemetry never stops the robot.
@@ -51,8 +63,8 @@ class Telemetry {
   /// Publishes already-encoded bytes.
   bool publish_raw(const char* channel, const void* data, std::size_t size);
 
-  /// The LCM instance (to subscribe, or handleTimeout in tests).
-  lcm::LCM& lcm() { return lcm_; }
+  /// The LCM instance (to subscribe, or handleTimeout in tests); none when writing a log.
+  lcm::LCM* lcm() { return lcm_ ? &*lcm_ : nullptr; }
 
   std::uint64_t published() const { return published_; }
   std::uint64_t errors() const { return errors_; }
@@ -61,8 +73,10 @@ class Telemetry {
   static std::int64_t now_utime();
 
  private:
-  StderrSilenced quiet_;  // while LCM starts: its complaint about a bad URL is ours to say
-  lcm::LCM lcm_;
+  std::optional<lcm::LCM> lcm_;
+  std::unique_ptr<lcm::LogFile> log_;
+  std::int64_t event_utime_ = 0;
+  std::int64_t events_logged_ = 0;
   alignas(8) std::array<std::uint8_t, kBufferBytes> buffer_{};
   std::uint64_t published_ = 0;
   std::uint64_t errors_ = 0;
