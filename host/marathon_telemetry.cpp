@@ -125,6 +125,7 @@ void publish_look(Telemetry& telemetry, std::int64_t utime, std::int32_t frame,
   pm.end_x_m = step.plan.end_pose.x_m;
   pm.end_y_m = step.plan.end_pose.y_m;
   pm.end_theta_rad = step.plan.end_pose.theta_rad;
+  pm.plan_time_ms = static_cast<float>(tick.plan_us) * 1e-3f;
   telemetry.publish(kChannelPlan, pm);
 }
 

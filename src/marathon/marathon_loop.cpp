@@ -187,9 +187,11 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = hal::Tilt{};
   const decision::TiltCue tilt_cue{out.tilt.roll_rad, out.tilt.pitch_rad};
   out.heading = sight_.heading;
+  const std::uint64_t plan_start_us = clock_.now_us();
   out.plan_status =
       decision::control_step(config_.controller, config_.table, state_, out.seen.line, out.marker,
                              tilt_cue, finish_crossed, out.step, out.heading);
+  out.plan_us = clock_.now_us() - plan_start_us;
   ++cycles_;
   looked_during_ = player_.current() != nullptr ? player_.motions_completed() : kNotLooked;
   idle_since_s_ = -1.0f;

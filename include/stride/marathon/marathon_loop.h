@@ -56,6 +56,7 @@ struct LoopTick {
   std::uint64_t perception_us = 0;  // when looked or watched: perceive_line's time (loop's clock)
   float frame_time_s = 0.0f;        // when looked or watched: the loop time the frame was read
   decision::ControllerStep step{};  // when looked
+  std::uint64_t plan_us = 0;        // when looked: control_step's time, decision and plan
   /// When looked: the marker the decision was given, this frame's or, when it shows none, one
   /// watched for while the last motion played (distance carried to now; found: false if none).
   decision::MarkerCue marker{};
