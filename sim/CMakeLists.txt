@@ -2,7 +2,7 @@
 # the stride-sim command.
 
 # Track model (docs/formats.md track YAML, docs/method.md §11 law checks, geometry queries).
-add_library(stride_track STATIC track/track.cpp)
+add_library(stride_track STATIC track/track.cpp track/track_report.cpp)
 target_include_directories(stride_track PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(stride_track PUBLIC stride_host yaml-cpp PRIVATE stride_warnings)
 

@@ -4,6 +4,7 @@
 //           [--engine ode|mujoco]
 //   compare --name NAME [--repeat N] [--rest S] [--robot URDF] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
+//   track   --track NAME|FILE [--laps N] [--picture PNG]
 //   marathon [--track NAME|FILE] [--laps N] [--light-seed K] [--seed K] [--max-seconds N]
 //            [--out DIR] [--lcm-url URL] [--robot URDF] [--params FILE] [--video FILE]
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "marathon/marathon.h"
+#include "marathon/top_view.h"
 #include "mujoco/mujoco_world.h"
 #include "render/render.h"
 #include "stride/gait/energy.h"
@@ -29,6 +31,7 @@
 #include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
 #include "track/track.h"
+#include "track/track_report.h"
 #include "world/randomize.h"
 #include "world/sim_hal.h"
 #include "world/simulation.h"
@@ -522,6 +525,17 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
   return 0;
 }
 
+// `track`: what a track name or file resolves to (docs/tools.md), and its top view if asked.
+int cmd_track(const std::string& track_name, int laps, const std::string& picture, bool strict) {
+  if (!picture.empty() && !ends_with(picture, ".png")) {
+    throw Error("--picture: '" + picture + "' must be a .png file");
+  }
+  const Track track = Track::load(Track::with_laps(track_name, laps), strict);
+  if (!picture.empty()) write_png(picture, draw_track_view(track));
+  stride::host::print_json(track_report(track));
+  return 0;
+}
+
 // --randomize K: a world number, K >= 0 (CLI11 wraps a negative number into an unsigned one).
 CLI::Validator world_index() {
   return CLI::Validator(
@@ -688,6 +702,24 @@ void add_render(CLI::App& app, int& result) {
   });
 }
 
+void add_track(CLI::App& app, int& result) {
+  struct Args {
+    std::string track, picture;
+    int laps = 1;
+    bool strict = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* track = app.add_subcommand(
+      "track", "Print a track's geometry, length, law check and marker poses as JSON");
+  track->add_option("--track", args->track, "Built-in name or track YAML")->required();
+  track->add_option("--laps", args->laps, "Laps of a closed track")->capture_default_str();
+  track->add_option("--picture", args->picture, "Also write its top view (PNG)");
+  track->add_flag("--strict", args->strict, "Treat a breach of the marathon laws as an error");
+  track->callback([args, &result] {
+    result = cmd_track(args->track, args->laps, args->picture, args->strict);
+  });
+}
+
 // The tuning flags of `marathon`: each given one overrides the parameter file's value.
 struct MarathonTuningFlags {
   double look_ahead_s = 0.0, settle_s = 0.0, watch_period_s = 0.0, tilt_gain = 0.0;
@@ -801,6 +833,7 @@ int main(int argc, char** argv) {
   add_motion(app, result);
   add_compare(app, result);
   add_render(app, result);
+  add_track(app, result);
   add_marathon(app, result);
   if (const int code = stride::host::run_tool(app, argc, argv); code != 0) return code;
   return result;

@@ -141,6 +141,18 @@ void stand_at_start(Simulation& sim, const RobotFiles& robot, const Pose2& start
   sim.run(0.5);
 }
 
+// What the head camera sees at the start, for the video's camera pane before the first look (a
+// camera of its own, so the run's frames and their noise stay as they are).
+cv::Mat first_view(const Simulation& sim, const FloorRenderer& renderer,
+                   const vision::CameraIntrinsics& intrinsics) {
+  SimCamera camera(sim, renderer, intrinsics);
+  std::vector<std::uint8_t> bytes(
+      static_cast<std::size_t>(intrinsics.width_px * intrinsics.height_px * 3));
+  hal::FrameBuffer frame{bytes.data(), bytes.size()};
+  if (camera.grab(frame) != Status::kOk) throw Error("--video: the camera cannot render");
+  return camera.last_image().clone();
+}
+
 // The walk from the start to the stop: each control period the referee judges the ground
 // truth, the loop ticks, and the period's command, energy, tilt, truth and footprints are
 // recorded.
@@ -169,11 +181,13 @@ class Walk {
   // Walks until the loop stops and its last motion is played out, a fall, or the time limit.
   void run() {
     const auto wall_start = std::chrono::steady_clock::now();
+    wall_start_ = wall_start;
     t0_ = sim_.time_s();
     true_yaw0_ = gyro_.true_yaw_rad();
     bool ended = false;
     while (!ended && sim_.time_s() - t0_ < options_.max_seconds) {
       const double t = sim_.time_s() - t0_;
+      telemetry_.set_event_utime(utime(sim_));
       const double deviation = judge(t);
       if (sim_.fallen()) {
         ++result_.falls;
@@ -195,10 +209,11 @@ class Walk {
       }
       publish_command(tick);
       sim_.run(static_cast<double>(kControlPeriodS));
+      telemetry_.set_event_utime(utime(sim_));
       measure_energy();
       publish_tilt_and_truth(deviation);
       record_footprints();
-      if (video_.enabled()) video_.add(sim_.time_s() - t0_, result_, last_view_);
+      if (video_.enabled()) video_.add({t, referee_.s_m(), deviation}, result_, last_view_);
       show_progress(t, deviation);
     }
     if (options_.progress) std::fputc('\n', stderr);
@@ -217,7 +232,7 @@ class Walk {
     result_.max_deviation_m = std::max(result_.max_deviation_m, deviation);
     if (deviation > kLeaveTrackM) result_.left_track = true;
     if (t >= next_sample_) {
-      const PathSample sample{t, com.x(), com.y(), deviation};
+      const PathSample sample{t, com.x(), com.y(), deviation, referee_.s_m()};
       result_.path.push_back(sample);
       if (deviation > kLeaveTrackM) {
         result_.violation_points.push_back(sample);
@@ -342,10 +357,19 @@ class Walk {
     }
   }
 
+  // The progress line: simulated time, progress, deviation, mode, wall time and the wall time
+  // left, estimated from the larger of the distance's and the time limit's fractions done.
   void show_progress(double t, double deviation) {
     if (!options_.progress || t < next_progress_) return;
-    std::fprintf(stderr, "\rstride-sim marathon: t %6.1f s  along %6.2f / %.2f m  dev %.2f m  %-9s",
-                 t, referee_.s_m(), track_.finish_s_m(), deviation, result_.end_mode.c_str());
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    const double done = std::max(referee_.s_m() / track_.finish_s_m(), t / options_.max_seconds);
+    const double eta_s = done > 0.0 ? wall_s * (1.0 - std::min(done, 1.0)) / done : 0.0;
+    std::fprintf(stderr,
+                 "\rstride-sim marathon: t %6.1f s  along %6.2f / %.2f m  dev %.2f m  %-9s  "
+                 "wall %5.0f s  eta %5.0f s",
+                 t, referee_.s_m(), track_.finish_s_m(), deviation, result_.end_mode.c_str(),
+                 wall_s, eta_s);
     next_progress_ += 1.0;
   }
 
@@ -384,6 +408,7 @@ class Walk {
   const double weight_n_;
   double t0_ = 0.0, next_progress_ = 0.0, next_sample_ = 0.0, finish_time_ = -1.0;
   double stopped_at_ = -1.0;
+  std::chrono::steady_clock::time_point wall_start_;
   int frame_ = 0;
   // The gap being crossed, for measure_gap_turn().
   double true_yaw0_ = 0.0, gap_true_yaw0_ = 0.0, gap_heading0_ = 0.0;
@@ -460,9 +485,11 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   loop.reset(pose0);
 
   make_directory(options.out_dir);
-  VideoRecorder video(options.video, track, intrinsics);
-  host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
-                                                    : options.lcm_url);
+  VideoRecorder video(options.video, track, intrinsics,
+                      options.video.empty() ? cv::Mat() : first_view(sim, renderer, intrinsics));
+  host::Telemetry telemetry(
+      options.lcm_url.empty() ? default_url(options.out_dir) : options.lcm_url,
+      host::EventStamp::kCaller);
   Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, gyro, telemetry, video,
        result)
       .run();

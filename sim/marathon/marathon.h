@@ -71,6 +71,7 @@ struct MarathonOptions {
 struct PathSample {
   double t_s = 0.0, x_m = 0.0, y_m = 0.0;
   double deviation_m = 0.0;
+  double s_m = 0.0;  // the referee's progress along the track (laps included)
 };
 
 /// One gap crossed: what the robot turned from its first decision in the gap to the line found

@@ -3,8 +3,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "stride/host/cli.h"
@@ -31,6 +33,10 @@ Mapping fit(const Track& track, int size_px, cv::Size& canvas) {
   canvas =
       cv::Size(static_cast<int>(std::ceil(w * m.scale)), static_cast<int>(std::ceil(h * m.scale)));
   return m;
+}
+
+cv::Scalar floor_bgr(const Track& track) {
+  return cv::Scalar(track.floor_rgb()[2], track.floor_rgb()[1], track.floor_rgb()[0]);
 }
 
 void draw_track(const Track& track, const Mapping& m, cv::Mat& img) {
@@ -74,7 +80,31 @@ void draw_track(const Track& track, const Mapping& m, cv::Mat& img) {
   cv::circle(img, m.to_px(s.x_m, s.y_m), 6, cv::Scalar(0, 160, 0), 2, cv::LINE_AA);
 }
 
-void draw_run(const MarathonResult& r, const Mapping& m, cv::Mat& img) {
+const cv::Scalar kPathBgr(30, 30, 30);
+const cv::Scalar kRightFootBgr(200, 120, 60);
+const cv::Scalar kLeftFootBgr(60, 120, 200);
+const cv::Scalar kWarningBgr(0, 200, 255);
+const cv::Scalar kViolationBgr(0, 0, 230);
+const cv::Scalar kStartBgr(0, 160, 0);
+const cv::Scalar kTextBgr(0, 0, 0);
+
+// The path's colour in lap `lap` of `laps`: one colour for a single lap, else hues around the
+// wheel, so the laps of a long run stay apart.
+cv::Scalar lap_bgr(int lap, int laps) {
+  if (laps <= 1) return kPathBgr;
+  cv::Mat hsv(1, 1, CV_8UC3, cv::Scalar(static_cast<double>(150 * lap / laps), 230, 170));
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  const cv::Vec3b c = bgr.at<cv::Vec3b>(0, 0);
+  return cv::Scalar(c[0], c[1], c[2]);
+}
+
+int lap_of(const Track& track, const PathSample& p) {
+  const int lap = static_cast<int>(p.s_m / track.lap_length_m());
+  return std::clamp(lap, 0, track.laps() - 1);
+}
+
+void draw_run(const Track& track, const MarathonResult& r, const Mapping& m, cv::Mat& img) {
   for (const Footprint& f : r.footprints) {
     const cv::Point c = m.to_px(f.x_m, f.y_m);
     const cv::Size2f size(static_cast<float>(0.10 * m.scale), static_cast<float>(0.064 * m.scale));
@@ -82,50 +112,148 @@ void draw_run(const MarathonResult& r, const Mapping& m, cv::Mat& img) {
     cv::Point2f corners[4];
     foot.points(corners);
     for (int k = 0; k < 4; ++k) {
-      cv::line(img, corners[k], corners[(k + 1) % 4],
-               f.right ? cv::Scalar(200, 120, 60) : cv::Scalar(60, 120, 200), 1, cv::LINE_AA);
+      cv::line(img, corners[k], corners[(k + 1) % 4], f.right ? kRightFootBgr : kLeftFootBgr, 1,
+               cv::LINE_AA);
     }
   }
-  std::vector<cv::Point> path;
-  for (const PathSample& p : r.path) path.push_back(m.to_px(p.x_m, p.y_m));
-  if (path.size() > 1) cv::polylines(img, path, false, cv::Scalar(30, 30, 30), 2, cv::LINE_AA);
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    const PathSample& a = r.path[k - 1];
+    const PathSample& b = r.path[k];
+    cv::line(img, m.to_px(a.x_m, a.y_m), m.to_px(b.x_m, b.y_m),
+             lap_bgr(lap_of(track, b), track.laps()), 2, cv::LINE_AA);
+  }
   for (const PathSample& p : r.warning_points) {
-    cv::circle(img, m.to_px(p.x_m, p.y_m), 4, cv::Scalar(0, 200, 255), cv::FILLED);
+    cv::circle(img, m.to_px(p.x_m, p.y_m), 4, kWarningBgr, cv::FILLED);
   }
   for (const PathSample& p : r.violation_points) {
-    cv::circle(img, m.to_px(p.x_m, p.y_m), 4, cv::Scalar(0, 0, 230), cv::FILLED);
+    cv::circle(img, m.to_px(p.x_m, p.y_m), 4, kViolationBgr, cv::FILLED);
   }
-  // Time stamps every 10 s along the path.
-  double next = 10.0;
+  // Time stamps: every 10 s on one lap; on a longer run one per lap's worth of 10 s stamps,
+  // so a 15-lap hour carries as many labels as a single lap.
+  const double every_s = 10.0 * track.laps();
+  double next = every_s;
   for (const PathSample& p : r.path) {
     if (p.t_s + 1e-9 < next) continue;
     const cv::Point c = m.to_px(p.x_m, p.y_m);
-    cv::circle(img, c, 3, cv::Scalar(0, 0, 0), cv::FILLED);
+    cv::circle(img, c, 3, kTextBgr, cv::FILLED);
     cv::putText(img, std::to_string(static_cast<int>(next)) + " s", c + cv::Point(5, -5),
-                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-    next += 10.0;
+                cv::FONT_HERSHEY_SIMPLEX, 0.4, kTextBgr, 1, cv::LINE_AA);
+    next += every_s;
   }
 }
 
-void draw_caption(const Track& track, const MarathonResult& r, cv::Mat& img) {
-  char text[200];
-  std::snprintf(text, sizeof text, "%s  %s  t %.1f s  along %.2f m  max dev %.2f m  falls %d",
-                track.name().c_str(), r.finished ? "finished" : "not finished", r.time_s,
-                r.distance_m, r.max_deviation_m, r.falls);
-  cv::putText(img, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 1,
+// A bar of a round length near a sixth of the picture's width, bottom left.
+void draw_scale_bar(const Mapping& m, cv::Mat& img) {
+  const double target_m = img.cols / 6.0 / m.scale;
+  const double decade_m = std::pow(10.0, std::floor(std::log10(target_m)));
+  double bar_m = decade_m;  // the largest 1, 2 or 5 x 10^k within the target
+  for (const double step : {2.0, 5.0}) {
+    if (decade_m * step <= target_m) bar_m = decade_m * step;
+  }
+  const int length_px = static_cast<int>(std::lround(bar_m * m.scale));
+  const cv::Point left(12, img.rows - 14);
+  const cv::Point right = left + cv::Point(length_px, 0);
+  cv::line(img, left, right, kTextBgr, 2);
+  cv::line(img, left - cv::Point(0, 5), left + cv::Point(0, 5), kTextBgr, 2);
+  cv::line(img, right - cv::Point(0, 5), right + cv::Point(0, 5), kTextBgr, 2);
+  char text[32];
+  std::snprintf(text, sizeof text, bar_m >= 1.0 ? "%.0f m" : "%.1f m", bar_m);
+  cv::putText(img, text, left + cv::Point(0, -8), cv::FONT_HERSHEY_SIMPLEX, 0.45, kTextBgr, 1,
               cv::LINE_AA);
+}
+
+// What each mark means, top right.
+void draw_legend(const Track& track, cv::Mat& img) {
+  struct Entry {
+    const char* text;
+    cv::Scalar bgr;
+    bool dot;
+  };
+  const Entry entries[] = {{track.laps() > 1 ? "path (hue: lap)" : "path", kPathBgr, false},
+                           {"right foot", kRightFootBgr, false},
+                           {"left foot", kLeftFootBgr, false},
+                           {"over 0.30 m", kWarningBgr, true},
+                           {"over 0.50 m (off)", kViolationBgr, true},
+                           {"start", kStartBgr, true}};
+  const int width_px = 150, row_px = 16;
+  const cv::Point origin(img.cols - width_px - 8, 28);
+  cv::rectangle(img, origin - cv::Point(6, 12),
+                origin + cv::Point(width_px, row_px * static_cast<int>(std::size(entries)) - 4),
+                cv::Scalar(255, 255, 255), cv::FILLED);
+  for (std::size_t k = 0; k < std::size(entries); ++k) {
+    const cv::Point at = origin + cv::Point(0, static_cast<int>(k) * row_px);
+    if (entries[k].dot) {
+      cv::circle(img, at + cv::Point(8, -4), 4, entries[k].bgr, cv::FILLED);
+    } else {
+      cv::line(img, at + cv::Point(0, -4), at + cv::Point(16, -4), entries[k].bgr, 2);
+    }
+    cv::putText(img, entries[k].text, at + cv::Point(24, 0), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                kTextBgr, 1, cv::LINE_AA);
+  }
+}
+
+void draw_caption(const Track& track, const char* state, double t_s, double along_m,
+                  double deviation_m, int falls, cv::Mat& img) {
+  char text[200];
+  std::snprintf(text, sizeof text, "%s  %s  t %.1f s  along %.2f m  %s %.2f m  falls %d",
+                track.name().c_str(), state, t_s, along_m,
+                std::strcmp(state, "walking") == 0 ? "dev" : "max dev", deviation_m, falls);
+  cv::putText(img, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kTextBgr, 1, cv::LINE_AA);
+}
+
+// The track, the run and the legend, about `size_px` on the longer side.
+cv::Mat draw_scene(const Track& track, const MarathonResult& result, int size_px) {
+  cv::Size canvas;
+  const Mapping m = fit(track, size_px, canvas);
+  cv::Mat img(canvas, CV_8UC3, floor_bgr(track));
+  draw_track(track, m, img);
+  draw_run(track, result, m, img);
+  draw_scale_bar(m, img);
+  draw_legend(track, img);
+  return img;
+}
+
+// A run that did not finish: a magnified view of where it ended (lost, fallen, stopped or out
+// of time), bottom right, so the spot stays readable on a long course.
+void draw_inset(const Track& track, const MarathonResult& result, cv::Mat& img) {
+  if (result.finished || result.path.empty()) return;
+  constexpr double kSideM = 2.4;
+  const int side_px = std::min(img.cols, img.rows) * 2 / 5;
+  if (side_px < 60) return;
+  const PathSample& last = result.path.back();
+  Mapping m;
+  m.scale = side_px / kSideM;
+  m.x0 = last.x_m - kSideM / 2.0;
+  m.y1 = last.y_m + kSideM / 2.0;
+  cv::Mat inset(side_px, side_px, CV_8UC3, floor_bgr(track));
+  draw_track(track, m, inset);
+  draw_run(track, result, m, inset);
+  cv::drawMarker(inset, m.to_px(last.x_m, last.y_m), kViolationBgr, cv::MARKER_CROSS, 18, 2);
+  draw_scale_bar(m, inset);
+  const std::string label = result.falls > 0 ? "fell here" : "ended here: " + result.end_mode;
+  cv::putText(inset, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, kTextBgr, 1,
+              cv::LINE_AA);
+  cv::rectangle(inset, cv::Rect(0, 0, side_px, side_px), kTextBgr, 2);
+  inset.copyTo(img(cv::Rect(img.cols - side_px - 8, img.rows - side_px - 8, side_px, side_px)));
 }
 
 }  // namespace
 
 cv::Mat draw_top_view(const Track& track, const MarathonResult& result, int size_px) {
-  cv::Size canvas;
-  const Mapping m = fit(track, size_px, canvas);
-  cv::Mat img(canvas, CV_8UC3,
-              cv::Scalar(track.floor_rgb()[2], track.floor_rgb()[1], track.floor_rgb()[0]));
-  draw_track(track, m, img);
-  draw_run(result, m, img);
-  draw_caption(track, result, img);
+  cv::Mat img = draw_scene(track, result, size_px);
+  draw_caption(track, result.finished ? "finished" : "not finished", result.time_s,
+               result.distance_m, result.max_deviation_m, result.falls, img);
+  draw_inset(track, result, img);
+  return img;
+}
+
+cv::Mat draw_track_view(const Track& track, int size_px) {
+  cv::Mat img = draw_scene(track, MarathonResult{}, size_px);
+  char text[200];
+  std::snprintf(text, sizeof text, "%s  %.2f m  %zu markers  laws %s", track.name().c_str(),
+                track.length_m(), track.markers().size(),
+                track.check_laws().ok() ? "ok" : "breached");
+  cv::putText(img, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, kTextBgr, 1, cv::LINE_AA);
   return img;
 }
 
@@ -136,27 +264,32 @@ void write_png(const std::string& path, const cv::Mat& image) {
 }
 
 VideoRecorder::VideoRecorder(const std::string& path, const Track& track,
-                             const vision::CameraIntrinsics& camera)
-    : path_(path), track_(&track), half_(camera.width_px * 2, camera.height_px * 2) {
+                             const vision::CameraIntrinsics& camera, const cv::Mat& first_view)
+    : path_(path),
+      track_(&track),
+      half_(camera.width_px * 2, camera.height_px * 2),
+      last_view_(first_view) {
   if (path_.empty()) return;
+  if (last_view_.empty()) throw host::Error(path_ + ": the video needs a first camera view");
   writer_.open(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                cv::Size(half_.width * 2, half_.height));
   if (!writer_.isOpened()) throw host::Error(path_ + ": cannot open for video writing");
 }
 
-void VideoRecorder::add(double t_s, const MarathonResult& so_far, const cv::Mat& camera_rgb) {
-  if (!enabled() || t_s < next_frame_s_) return;
+void VideoRecorder::add(const VideoInstant& now, const MarathonResult& so_far,
+                        const cv::Mat& camera_rgb) {
+  if (!enabled() || now.t_s < next_frame_s_) return;
   next_frame_s_ += 0.1;
-  cv::Mat top = draw_top_view(*track_, so_far, std::max(half_.width, half_.height));
+  if (!camera_rgb.empty()) last_view_ = camera_rgb;
+  cv::Mat top = draw_scene(*track_, so_far, std::max(half_.width, half_.height));
+  draw_caption(*track_, "walking", now.t_s, now.along_m, now.deviation_m, so_far.falls, top);
   cv::Mat frame(half_.height, half_.width * 2, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::resize(top, top, half_);
   top.copyTo(frame(cv::Rect(0, 0, half_.width, half_.height)));
-  if (!camera_rgb.empty()) {
-    cv::Mat bgr;
-    cv::cvtColor(camera_rgb, bgr, cv::COLOR_RGB2BGR);
-    cv::resize(bgr, bgr, half_, 0, 0, cv::INTER_NEAREST);
-    bgr.copyTo(frame(cv::Rect(half_.width, 0, half_.width, half_.height)));
-  }
+  cv::Mat bgr;
+  cv::cvtColor(last_view_, bgr, cv::COLOR_RGB2BGR);
+  cv::resize(bgr, bgr, half_, 0, 0, cv::INTER_NEAREST);
+  bgr.copyTo(frame(cv::Rect(half_.width, 0, half_.width, half_.height)));
   writer_.write(frame);
 }
 

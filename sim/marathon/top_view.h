@@ -17,24 +17,37 @@ namespace stride::sim {
 /// Draws the top view of `result` on `track` (BGR, about `size_px` on its longer side).
 cv::Mat draw_top_view(const Track& track, const MarathonResult& result, int size_px = 900);
 
+/// Draws `track` alone (stride-sim track --picture): the scene, its name, length and law check.
+cv::Mat draw_track_view(const Track& track, int size_px = 900);
+
 /// Writes `image` as PNG to `path` atomically. Throws Error naming the path.
 void write_png(const std::string& path, const cv::Mat& image);
 
-/// An MJPEG AVI of the run: left the top view so far, right the last camera frame; 10 frames
-/// per simulated second. Disabled (and free) when `path` is empty.
+/// The instant a video frame shows.
+struct VideoInstant {
+  double t_s = 0.0;          // since the start
+  double along_m = 0.0;      // the referee's progress
+  double deviation_m = 0.0;  // from the line, now
+};
+
+/// An MJPEG AVI (OpenCV's own MJPEG encoder, 10 frames per simulated second) of the run: left
+/// the top view so far with this instant's time, distance and deviation, right the camera's
+/// latest frame (`first_view` until the first look). Disabled (and free) when `path` is empty.
 class VideoRecorder {
  public:
-  VideoRecorder(const std::string& path, const Track& track,
-                const vision::CameraIntrinsics& camera);
+  VideoRecorder(const std::string& path, const Track& track, const vision::CameraIntrinsics& camera,
+                const cv::Mat& first_view);
   bool enabled() const { return !path_.empty(); }
-  /// Adds frames up to simulated time `t_s` (RGB camera frame; may be empty).
-  void add(double t_s, const MarathonResult& so_far, const cv::Mat& camera_rgb);
+  /// Adds a frame when `now` reaches the next tenth of a second (RGB camera frame; empty: the
+  /// last one again).
+  void add(const VideoInstant& now, const MarathonResult& so_far, const cv::Mat& camera_rgb);
 
  private:
   std::string path_;
   const Track* track_;
   cv::VideoWriter writer_;
   cv::Size half_;
+  cv::Mat last_view_;
   double next_frame_s_ = 0.0;
 };
 

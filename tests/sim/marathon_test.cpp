@@ -3,10 +3,16 @@
 #include "marathon/marathon.h"
 
 #include <gtest/gtest.h>
+#include <lcm/eventlog.h>
+#include <unistd.h>
 
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 #include <string>
+#include <vector>
 
 #include "stride/host/error.h"
+#include "stride/truth_t.hpp"
 
 namespace stride::sim {
 namespace {
@@ -67,6 +73,51 @@ TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
   EXPECT_NE(summary.find("\"end_mode\":\"time_limit\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"gyro\":{\"part\":\"MPU-6050\""), std::string::npos) << summary;
   EXPECT_EQ(MarathonOptions{}.max_seconds, 3600.0) << "the laws' hour by default";
+}
+
+// The log is stamped in simulated time (the messages' own utime, 100 Hz truth), and the video's
+// frames show each instant: a camera pane from the first frame on, a caption that moves on.
+TEST(Marathon, TheLogIsInSimulatedTimeAndTheVideoShowsEachInstant) {
+  MarathonOptions o = options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  o.out_dir = ::testing::TempDir() + "stride_sim_time_" + std::to_string(::getpid());
+  o.lcm_url = "";
+  o.video = o.out_dir + "/run.avi";
+  o.max_seconds = 3.0;
+  (void)run_marathon(o);
+
+  lcm_eventlog_t* log = lcm_eventlog_create((o.out_dir + "/telemetry.lcm").c_str(), "r");
+  ASSERT_NE(log, nullptr);
+  int truths = 0;
+  std::int64_t first_us = -1, last_us = -1;
+  while (lcm_eventlog_event_t* event = lcm_eventlog_read_next_event(log)) {
+    if (std::string(event->channel, static_cast<std::size_t>(event->channellen)) ==
+        "STRIDE_TRUTH") {
+      truth_t truth{};
+      EXPECT_GT(truth.decode(event->data, 0, static_cast<int>(event->datalen)), 0);
+      EXPECT_EQ(event->timestamp, truth.utime);
+      if (first_us < 0) first_us = event->timestamp;
+      last_us = event->timestamp;
+      ++truths;
+    }
+    lcm_eventlog_free_event(event);
+  }
+  lcm_eventlog_destroy(log);
+  EXPECT_NEAR(static_cast<double>(last_us - first_us) * 1e-6, 3.0, 0.02);
+  EXPECT_NEAR(truths, 300, 2) << "100 Hz over 3 s";
+
+  cv::VideoCapture video(o.video);
+  ASSERT_TRUE(video.isOpened());
+  std::vector<cv::Mat> frames;
+  for (cv::Mat frame; video.read(frame);) frames.push_back(frame.clone());
+  ASSERT_GE(frames.size(), 29u);
+  const cv::Mat& first = frames.front();
+  const cv::Mat camera_pane = first(cv::Rect(first.cols / 2, 0, first.cols / 2, first.rows));
+  cv::Mat gray;
+  cv::cvtColor(camera_pane, gray, cv::COLOR_BGR2GRAY);
+  EXPECT_LT(cv::mean(gray)[0], 230.0) << "frame 0's camera pane is blank";
+  const cv::Rect caption(0, 0, first.cols / 2, 24);
+  EXPECT_GT(cv::norm(first(caption), frames.back()(caption), cv::NORM_L1), 0.0)
+      << "the caption does not change over the run";
 }
 
 TEST(Marathon, AnUnknownTrackIsABadInputNotACrash) {

@@ -60,6 +60,43 @@ TEST(StrideSimCli, RenderWritesAPng) {
 
 // The parameter file is read, and a tuning flag overrides it: without the planner (from the
 // file or from --no-planner) no cycle is planned; with the shipped file, cycles are.
+// `track` resolves the built-in lap: its length, its three markers (one per direction) lying on
+// the lap where its gaps begin, the law check, and a picture on request.
+TEST(StrideSimCli, TrackPrintsTheGeometryMarkersAndLaws) {
+  const std::string picture = testing::TempDir() + "/stride_sim_track.png";
+  std::remove(picture.c_str());
+  const Result r = run("track --track hurocup --laps 2 --picture " + picture);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["lap_length_m"].get<double>(), 28.13, 0.005) << r.out;
+  EXPECT_NEAR(j["length_m"].get<double>(), 2 * 28.13, 0.01) << r.out;
+  EXPECT_EQ(j["laps"].get<int>(), 2);
+  EXPECT_TRUE(j["laws"]["ok"].get<bool>()) << r.out;
+  ASSERT_EQ(j["markers"].size(), 6u) << r.out;
+  std::array<int, 3> seen{};  // forward, left, right on the first lap
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto& m = j["markers"][k];
+    const std::string dir = m["direction"].get<std::string>();
+    seen[dir == "forward" ? 0 : dir == "left" ? 1 : 2] += 1;
+    EXPECT_LT(m["s_m"].get<double>(), 28.13);
+  }
+  EXPECT_EQ(seen, (std::array<int, 3>{1, 1, 1}));
+  double gaps_m = 0.0;
+  for (const auto& seg : j["segments"]) {
+    if (seg["kind"] == "gap") gaps_m += seg["length_m"].get<double>();
+  }
+  EXPECT_GT(gaps_m, 0.0);
+  std::ifstream png(picture, std::ios::binary);
+  char magic[4] = {};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+
+  const Result bad = run("track --track no-such-track");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_EQ(lines(bad.err), 1) << bad.err;
+  EXPECT_TRUE(bad.out.empty());
+}
+
 TEST(StrideSimCli, MarathonTakesItsParamsFileAndTheFlagsOverIt) {
   const std::string dir = testing::TempDir();
   const std::string no_planner = dir + "/no_planner.yaml";
