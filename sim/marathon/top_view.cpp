@@ -142,9 +142,9 @@ void draw_run(const Track& track, const MarathonResult& r, const Mapping& m, cv:
   }
 }
 
-// A bar of a round length near a sixth of the picture's width, bottom left.
+// A bar of a round length up to a quarter of the picture's width, bottom left.
 void draw_scale_bar(const Mapping& m, cv::Mat& img) {
-  const double target_m = img.cols / 6.0 / m.scale;
+  const double target_m = img.cols / 4.0 / m.scale;
   const double decade_m = std::pow(10.0, std::floor(std::log10(target_m)));
   double bar_m = decade_m;  // the largest 1, 2 or 5 x 10^k within the target
   for (const double step : {2.0, 5.0}) {
@@ -162,7 +162,7 @@ void draw_scale_bar(const Mapping& m, cv::Mat& img) {
               cv::LINE_AA);
 }
 
-// What each mark means, top right.
+// What each mark means, bottom left above the scale bar.
 void draw_legend(const Track& track, cv::Mat& img) {
   struct Entry {
     const char* text;
@@ -176,7 +176,7 @@ void draw_legend(const Track& track, cv::Mat& img) {
                            {"over 0.50 m (off)", kViolationBgr, true},
                            {"start", kStartBgr, true}};
   const int width_px = 150, row_px = 16;
-  const cv::Point origin(img.cols - width_px - 8, 28);
+  const cv::Point origin(14, img.rows - 44 - row_px * static_cast<int>(std::size(entries)));
   cv::rectangle(img, origin - cv::Point(6, 12),
                 origin + cv::Point(width_px, row_px * static_cast<int>(std::size(entries)) - 4),
                 cv::Scalar(255, 255, 255), cv::FILLED);
@@ -230,8 +230,8 @@ void draw_inset(const Track& track, const MarathonResult& result, cv::Mat& img) 
   draw_run(track, result, m, inset);
   cv::drawMarker(inset, m.to_px(last.x_m, last.y_m), kViolationBgr, cv::MARKER_CROSS, 18, 2);
   draw_scale_bar(m, inset);
-  const std::string label = result.falls > 0 ? "fell here" : "ended here: " + result.end_mode;
-  cv::putText(inset, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.45, kTextBgr, 1,
+  const std::string label = result.falls > 0 ? "fell here" : "end: " + result.end_mode;
+  cv::putText(inset, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.4, kTextBgr, 1,
               cv::LINE_AA);
   cv::rectangle(inset, cv::Rect(0, 0, side_px, side_px), kTextBgr, 2);
   inset.copyTo(img(cv::Rect(img.cols - side_px - 8, img.rows - side_px - 8, side_px, side_px)));
