@@ -5,7 +5,7 @@
 # The ARM cross trees build it too, for stride-robot (cmake/StrideRobotCross.cmake): there it
 # has no OpenCV (frames are PPM) and LCM only with STRIDE_WITH_LCM.
 set(host_sources
-  cli.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
+  cli.cpp data_dir.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
   robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp servo_file.cpp)
 set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
 set(host_opencv_sources image_io.cpp)
@@ -38,6 +38,8 @@ if(host_with_opencv)
 endif()
 # The tools' --version (cli.cpp).
 target_compile_definitions(stride_host PRIVATE STRIDE_VERSION="${PROJECT_VERSION}")
+# The data a build tree's tools default to (data_dir.cpp; an install finds its own).
+target_compile_definitions(stride_host PRIVATE STRIDE_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # Installed as stride::host in host trees (cmake/StrideInstall.cmake exports it); the cross trees
 # install the core only.

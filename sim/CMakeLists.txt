@@ -16,9 +16,6 @@ target_link_libraries(stride_render PUBLIC stride_track stride_core_interface st
 add_library(stride_simulation STATIC robot/urdf_loader.cpp world/simulation.cpp world/sim_hal.cpp
                                      world/servo.cpp world/world.cpp world/gyro_model.cpp)
 target_include_directories(stride_simulation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# Where a robot's servo side file finds servo models named without a path.
-target_compile_definitions(stride_simulation PRIVATE
-                           STRIDE_SERVO_DIR="${PROJECT_SOURCE_DIR}/data/servos")
 target_link_libraries(stride_simulation PUBLIC stride_host stride_render PkgConfig::ODE
                                         PRIVATE stride_warnings)
 
@@ -32,7 +29,6 @@ add_subdirectory(mujoco)
 add_executable(stride-sim main.cpp)
 target_link_libraries(stride-sim PRIVATE stride_simulation stride_mujoco stride_render stride_host
                                          stride_sim_marathon stride_warnings)
-target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # The simulated marathon (sim/marathon) and the C3024 board emulator (sim/c3024).
 add_subdirectory(marathon)

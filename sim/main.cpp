@@ -27,6 +27,7 @@
 #include "stride/gait/energy.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/host/cli.h"
+#include "stride/host/data_dir.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
@@ -42,8 +43,8 @@ using stride::host::Error;
 using namespace stride::sim;
 
 using stride::math::kPiDouble;
-const char* const kDefaultRobot = STRIDE_DATA_DIR "/robots/hit2.urdf";
-const char* const kDefaultLibrary = STRIDE_DATA_DIR "/motions/hit2.yaml";
+const std::string kDefaultRobot = stride::host::data_path("robots/hit2.urdf");
+const std::string kDefaultLibrary = stride::host::data_path("motions/hit2.yaml");
 
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -775,9 +776,9 @@ void add_marathon(CLI::App& app, int& result) {
   MarathonOptions& run = args->run;
   run.robot = kDefaultRobot;
   run.motions = kDefaultLibrary;
-  run.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
-  run.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
-  run.params = STRIDE_DATA_DIR "/marathon.yaml";
+  run.colors = stride::host::data_path("colors/marathon.yaml");
+  run.camera = stride::host::data_path("cameras/pro5000.yaml");
+  run.params = stride::host::data_path("marathon.yaml");
   auto* marathon = app.add_subcommand("marathon", "Walk a track following its line");
   marathon->add_option("--track", run.track, "Built-in name or track YAML (default circle)");
   marathon->add_option("--laps", args->laps,

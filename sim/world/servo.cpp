@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "stride/host/data_dir.h"
 #include "stride/host/error.h"
 #include "stride/math/se2.h"
 
@@ -38,7 +39,7 @@ double lerp(double a, double b, double t) { return a + t * (b - a); }
 void load_robot_servos(const RobotModel& model, ServoConfig& servo) {
   const std::string side = host::robot_servos_path(model.source);
   if (!std::filesystem::exists(side)) return;
-  const host::RobotServos robot = host::load_robot_servos(side, STRIDE_SERVO_DIR);
+  const host::RobotServos robot = host::load_robot_servos(side, host::data_path("servos"));
   servo.joints.assign(model.joints.size(), robot.default_servo);
   for (const auto& [name, spec] : robot.joint_servos) {
     const int j = model.find_joint(name);

@@ -10,6 +10,7 @@
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/host/cli.h"
+#include "stride/host/data_dir.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
@@ -22,9 +23,9 @@ using namespace stride::gait;
 using math::kPi;
 
 struct Options {
-  std::string robot = "data/robots/hit2.urdf";
+  std::string robot = stride::host::data_path("robots/hit2.urdf");
   bool fixture = false;
-  std::string out = "data/motions/hit2.yaml";
+  std::string out;  // required: generate never writes over a library unasked
   GaitParams gait;
   LibraryParams library;
   float turn_deg = 20.0f;
@@ -202,7 +203,7 @@ int main(int argc, char** argv) {
   CLI::App* gen = app.add_subcommand("generate", "build the motion library from the URDF");
   gen->add_option("--robot", o.robot, "URDF of the robot")->check(CLI::ExistingFile);
   gen->add_flag("--fixture", o.fixture, "use the built-in HIT-2 numbers instead of a URDF");
-  gen->add_option("--out", o.out, "motion library to write");
+  gen->add_option("--out", o.out, "motion library to write")->required();
   gen->add_option("--step-length", o.library.step_length_m, "forward/curve step length, m")
       ->check(stride::host::FiniteRange(0.001f, 0.12f));
   gen->add_option("--forward-steps", o.library.forward_steps, "steps of forward and curve motions")
@@ -259,7 +260,7 @@ int main(int argc, char** argv) {
   gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->callback([&]() { generate(o); });
-  std::string library_path = "data/motions/hit2.yaml";
+  std::string library_path = stride::host::data_path("motions/hit2.yaml");
   CLI::App* chk = app.add_subcommand("check", "check a motion library against the robot");
   chk->add_option("--library", library_path, "motion library to check");
   chk->add_option("--robot", o.robot, "URDF of the robot")->check(CLI::ExistingFile);

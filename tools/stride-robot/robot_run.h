@@ -15,17 +15,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stride/host/data_dir.h"
+
 namespace stride::robot {
 
 /// Everything stride-robot takes (flags in main.cpp; docs/robot.md).
 struct RobotOptions {
-  std::string c3024_path = "data/hal/c3024.yaml";
+  std::string c3024_path = host::data_path("hal/c3024.yaml");
   std::string device;  // "" = the config's
   std::string link;    // "" = the config's
-  std::string motions_path = "data/motions/hit2.yaml";
-  std::string urdf_path = "data/robots/hit2.urdf";
-  std::string colors_path = "data/colors/marathon.yaml";
-  std::string camera_model_path = "data/cameras/pro5000.yaml";
+  std::string motions_path = host::data_path("motions/hit2.yaml");
+  std::string urdf_path = host::data_path("robots/hit2.urdf");
+  std::string colors_path = host::data_path("colors/marathon.yaml");
+  std::string camera_model_path = host::data_path("cameras/pro5000.yaml");
   std::string camera_device;  // V4L2, e.g. /dev/video0
   std::string gyro_device;    // IIO device directory of the yaw-rate gyro ("" = none)
   std::string images;         // directory or glob of frames (instead of the webcam)
@@ -39,7 +41,8 @@ struct RobotOptions {
   double duration_s = 0.0;  // 0: until SIGINT/SIGTERM, the decision stops, or the frames end
   int status_every = 10;    // READ_STATUS every N ticks (streaming link; 0 never)
   double stand_s = 1.0;     // time to move to the start pose before walking
-  std::string params_path = "data/marathon.yaml";  // the marathon's parameters, as stride-sim's
+  std::string params_path =
+      host::data_path("marathon.yaml");  // the marathon's parameters, as stride-sim's
   bool markers = true;
   // Overrides of the parameter file from the tuning flags (unset: the file's value).
   std::optional<bool> use_planner;     // plan.use_planner
