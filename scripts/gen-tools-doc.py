@@ -39,6 +39,7 @@ COMMANDS = [
     ("stride-sim", "compare"),
     ("stride-sim", "stand"),
     ("stride-sim", "render"),
+    ("stride-sim", "track"),
     ("stride-vision",),
     ("stride-vision", "classify"),
     ("stride-vision", "segment"),
