@@ -101,7 +101,7 @@ float MarathonLoop::remaining_forward_m() const {
   return playing->displacement.dx_m * (left > 0.0f ? left : 0.0f);
 }
 
-void MarathonLoop::read_frame(float time_s, bool for_look) {
+bool MarathonLoop::read_frame(float time_s, bool for_look) {
   sight_ = Sight{};
   sight_.for_look = for_look;
   sight_.frame_time_s = time_s;
@@ -112,7 +112,16 @@ void MarathonLoop::read_frame(float time_s, bool for_look) {
   in_flight_ = true;
   hal::FrameBuffer frame = frame_;
   vision::PixelFormat format = vision::PixelFormat::kRgb24;
-  if (camera_.grab(frame) != Status::kOk || !to_vision_format(frame.format, format)) return;
+  if (camera_.grab(frame) != Status::kOk || !to_vision_format(frame.format, format)) {
+    ++grab_failures_;
+    if (!for_look || ++refusals_in_a_row_ <= kMaxGrabRetries) {
+      in_flight_ = false;
+      return false;
+    }
+    refusals_in_a_row_ = 0;
+    return true;  // a look on "no line"
+  }
+  refusals_in_a_row_ = 0;
   sight_.frame_ok = true;
   const vision::ImageView view{frame.data, frame.width, frame.height,
                                static_cast<int>(row_bytes(frame.format, frame.width)), format};
@@ -120,6 +129,7 @@ void MarathonLoop::read_frame(float time_s, bool for_look) {
   sight_.status = decision::perceive_line(config_.perception, view, work_, sight_.seen);
   sight_.perception_us = clock_.now_us() - start_us;
   if (sight_.status != Status::kOk) sight_.seen = decision::Perception{};
+  return true;
 }
 
 bool MarathonLoop::time_to_watch(float time_s) {
@@ -214,9 +224,9 @@ void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
   const bool look_due = time_to_look(time_s);
   if (!in_flight_) {
     if (look_due) {
-      read_frame(time_s, true);
+      out.grab_failed = !read_frame(time_s, true);
     } else if (time_to_watch(time_s)) {
-      read_frame(time_s, false);
+      out.grab_failed = !read_frame(time_s, false);
     }
   }
   if (in_flight_ && time_s >= sight_.arrives_s - kTimeSlackS) arrive(finish_crossed, out);

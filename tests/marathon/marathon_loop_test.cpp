@@ -34,13 +34,14 @@ bool in_up_arrow(float u, float v) {
 }
 
 // A grey floor with a red band down the image's middle: seen from a camera with no roll or
-// yaw, a line straight ahead of the robot. `fail` makes grab() refuse; grab number
+// yaw, a line straight ahead of the robot. `fail` makes grab() refuse, `fail_first` the first
+// grabs only; grab number
 // `marker_on_grab` also shows a forward arrow marker (a dark square) left of the line.
 class FakeCamera : public Camera {
  public:
   Status grab(FrameBuffer& frame) override {
     ++grabs;
-    if (fail) return Status::kIoError;
+    if (fail || grabs <= fail_first) return Status::kIoError;
     const std::size_t bytes = static_cast<std::size_t>(kWidth * kHeight * 3);
     if (frame.capacity_bytes < bytes) return Status::kCapacityExceeded;
     for (int v = 0; v < kHeight; ++v) {
@@ -62,6 +63,7 @@ class FakeCamera : public Camera {
     return Status::kOk;
   }
   bool fail = false;
+  int fail_first = 0;  // grabs refused before the camera works
   int grabs = 0;
   int marker_on_grab = 0;
 };
@@ -377,11 +379,39 @@ TEST_F(MarathonLoopTest, ACameraThatFailsIsNoLineNotACrash) {
   MarathonLoop loop = make_loop();
   loop.reset(JointArray<float>{});
   LoopTick tick;
-  loop.tick(0.0f, false, tick);
+  std::uint32_t ticks = 0;
+  for (; ticks < 100 && !tick.looked; ++ticks) {
+    loop.tick(0.01f * static_cast<float>(ticks), false, tick);
+    if (!tick.looked) {
+      EXPECT_TRUE(tick.grab_failed) << ticks;
+    }
+  }
   ASSERT_TRUE(tick.looked);
+  EXPECT_EQ(ticks, MarathonLoop::kMaxGrabRetries + 1) << "retried, then decided";
   EXPECT_FALSE(tick.frame_ok);
   EXPECT_FALSE(tick.seen.line.found);
   EXPECT_EQ(tick.perception_us, 0u);
+  EXPECT_EQ(loop.grab_failures(), MarathonLoop::kMaxGrabRetries + 1);
+}
+
+// A frame refused once (a dropped frame) is read again the next tick: the decision sees the
+// line instead of searching for it.
+TEST_F(MarathonLoopTest, ARefusedFrameIsReadAgainNextTick) {
+  camera_.fail_first = 1;
+  config_.loop.settle_s = 0.0f;
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  LoopTick tick;
+  loop.tick(0.0f, false, tick);
+  EXPECT_FALSE(tick.looked);
+  EXPECT_TRUE(tick.grab_failed);
+  loop.tick(0.01f, false, tick);
+  ASSERT_TRUE(tick.looked);
+  EXPECT_FALSE(tick.grab_failed);
+  EXPECT_TRUE(tick.frame_ok);
+  EXPECT_TRUE(tick.seen.line.found);
+  EXPECT_EQ(camera_.grabs, 2);
+  EXPECT_EQ(loop.grab_failures(), 1u);
 }
 
 // A marker seen only while the robot walked (a long motion can walk past one the look before

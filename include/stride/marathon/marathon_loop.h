@@ -50,8 +50,11 @@ struct MarathonLoopConfig {
 /// its result arrives in (the same tick when 0).
 struct LoopTick {
   bool looked = false;  // a look's perception arrived and a decision was made this tick
-  /// When looked: whether the camera gave a frame (false: the decision ran on "no line").
+  /// When looked: whether the camera gave a frame (false: the decision ran on "no line", after
+  /// kMaxGrabRetries refusals in a row).
   bool frame_ok = false;
+  /// The camera refused a frame this tick: a look reads again the next tick, a watch is skipped.
+  bool grab_failed = false;
   decision::Perception seen{};      // when looked or watched
   std::uint64_t perception_us = 0;  // when looked or watched: perceive_line's time (loop's clock)
   float frame_time_s = 0.0f;        // when looked or watched: the loop time the frame was read
@@ -110,6 +113,12 @@ class MarathonLoop {
   bool stopped() const { return stopped_; }
   /// Cycles (looks) so far.
   std::uint32_t cycles() const { return cycles_; }
+  /// Frames the camera refused so far.
+  std::uint32_t grab_failures() const { return grab_failures_; }
+
+  /// Refusals in a row after which a look decides on "no line": a camera that fails once (a
+  /// V4L2 timeout, a dropped frame) costs a tick, not a search; a dead one still stops the robot.
+  static constexpr std::uint32_t kMaxGrabRetries = 10;
 
  private:
   // A frame's perception, from the frame's reading to its result's arrival.
@@ -129,7 +138,8 @@ class MarathonLoop {
   bool time_to_look(float time_s);
   bool time_to_watch(float time_s);
   // Reads a frame and perceives it into sight_, whose result arrives perception_delay_s later.
-  void read_frame(float time_s, bool for_look);
+  // False when the camera refused it and the read is to be tried again.
+  bool read_frame(float time_s, bool for_look);
   // The sight's result: a look's decision, or a watch's marker kept for the next decision.
   void arrive(bool finish_crossed, LoopTick& out);
   void decide(bool finish_crossed, LoopTick& out);
@@ -167,6 +177,8 @@ class MarathonLoop {
   bool in_flight_ = false;  // sight_ awaits its arrival
   bool stopped_ = false;
   std::uint32_t cycles_ = 0;
+  std::uint32_t grab_failures_ = 0;
+  std::uint32_t refusals_in_a_row_ = 0;
 };
 
 }  // namespace stride::marathon
