@@ -1,6 +1,5 @@
 stride_add_core_part(planner SOURCES
   local_planner.cpp
-  exact_bounds.cpp
   exact_planner.cpp
   random_planner.cpp
 )

@@ -1,49 +1,34 @@
-// The exact planner of docs/method.md §8 (local_planner.h): depth-first branch and bound over
-// sequences.
+// The exact planner of docs/method.md §8 (local_planner.h): iterative deepening branch and bound
+// over sequences, in the integer arithmetic of fixed_pose.h.
 //
-// Phase 1 looks for the best reaching sequence. At a node (a prefix p with end pose P and energy
-// E_p that does not itself reach), any reaching extension p + q, q = (m_1 .. m_k), 1 <= k <= rem,
-// satisfies, with r_i = |(dx_i, dy_i)| (a motion moves the position by exactly r_i, whatever the
-// heading) and t_i = |dtheta_i|:
-//   (a) sum r_i >= d_need = dist(P, goal) - pos_tol   (triangle inequality: the end position is
-//       within pos_tol of the goal, and the path from P to it has length at most sum r_i);
-//   (b) sum t_i >= a_need = |wrap(goal.theta - P.theta)| - angle_tol   (the circle distance obeys
-//       the triangle inequality and the net turn is at most sum t_i);
-//   (c) k >= k_min = max(1, ceil(d_need / r_max), ceil(a_need / t_max)), so k_min <= rem is needed;
-//   (d) (a) and (b) at once: (sum r_i, sum t_i) is a sum of at most rem points (r_j, t_j), so it
-//       lies in rem * conv({(r_j, t_j)} and (0, 0)); (d_need, a_need) must be dominated by a
-//       point of that polygon (checked on its upper-right boundary, see shortfall()).
-// Its energy is then E_p + sum e_i with, for every (u, v) >= 0 such that u r_j + v t_j <= e_j for
-// every motion j (a point of the dual of the LP "min sum e_i x_i s.t. sum r_i x_i >= d_need,
-// sum t_i x_i >= a_need, x >= 0"):
-//   sum e_i >= u sum r_i + v sum t_i >= u d_need + v a_need          (weak LP duality)
-//   sum e_i >= k_min * e_min.
-// So LB = max(k_min e_min, max over a set of dual points of u d_need + v a_need) never exceeds the
-// energy of any reaching extension: the bound is admissible, and pruning a node whose E_p + LB
-// cannot beat the incumbent never loses the answer. The incumbent is beaten only by a smaller
-// energy, or an equal energy with fewer motions, or an equal energy and count with lower indices:
-// pruned() tests exactly that, so the order in which children are visited does not change the
-// answer. They are visited by increasing bound, the most promising first, which finds a good
-// incumbent early.
-// A node that reaches is not extended: extensions cost at least as much (energies are >= 0 and
-// the micro-unit sums are exact) and have more motions.
+// Pass L (L = 1 .. horizon) visits the sequences of exactly L motions, depth first, children in
+// increasing energy; shorter sequences were candidates in earlier passes. Every sequence of a
+// pass is compared with the incumbent by the full answer rule, so neither the order of the
+// passes nor that of the children changes the answer, only how soon the bounds bite. A prefix
+// that reaches is not extended: its extensions cost at least as much (energies are >= 0 and
+// micro-unit sums are exact) and have more motions.
 //
-// The maths above is in real numbers; the planner's poses are floats and its bounds too. To stay
-// exact for the objective, d_need and a_need are reduced by a slack far above the rounding of
-// <= 8 compositions, the energy bound is shrunk by a relative 1e-4 and by the rounding of each
-// motion's energy to micro-units, and ties in the bound are not pruned unless the tie rule
-// already decides them.
+// The bounds, for a prefix of d motions with end pose P, energy E and goal error (dist, angle),
+// and rem = L - d motions still to add:
+//  - A motion moves the position by at most r_j = isqrt(dx_j^2 + dy_j^2) + 2 micro-metres
+//    (its length, plus the rounding of each rotated coordinate and of cos and sin), whatever
+//    the heading, and turns by exactly t_j binary-angle units. So after rem motions the
+//    distance to the goal is at least dist - rem r_max and the heading error at least
+//    angle - rem t_max (triangle inequalities, in the plane and on the circle).
+//  - Reaching needs dist <= pos_tol + rem r_max and angle <= angle_tol + rem t_max; the first
+//    is tested on squares (d2 <= (pos_tol + rem r_max)^2), so no square root is taken.
+//  - Once a sequence reaches, every sequence of pass L costs at least E + rem e_min; a prefix
+//    whose bound exceeds the incumbent's energy, or equals it when the incumbent is shorter or
+//    has lower indices, is pruned, and pass L is not started when L e_min already loses.
+//  - While none reaches, a prefix that cannot reach is pruned when its miss bound,
+//    max(0, floor(dist - rem r_max)) + heading term of max(0, angle - rem t_max), exceeds the
+//    incumbent's miss; again tested on squares.
+// All of it is integer arithmetic, so the bounds are exact: nothing is shrunk for rounding.
 //
-// Phase 2 (only when nothing reaches) looks for the nearest end pose. For an extension of at most
-// rem motions with (D, A) = (sum r_i, sum t_i): dist_end >= dist(P, goal) - D and angle_end >=
-// angle(P, goal) - A (same triangle inequalities), so miss_end >= max(0, dist - D) +
-// w max(0, angle - A) >= the minimum of that over (D, A) in the polygon of (d): an admissible
-// bound on the miss. Nodes whose bound exceeds the incumbent's miss are pruned. The incumbent
-// starts as a greedy walk and children are visited nearest first; every node is compared by the
-// full rule, so neither changes the answer, only how soon the bound bites.
-#include <cmath>
+// The node budget (request.max_nodes, and request.expired on the host) stops the search with
+// the incumbent: by the same rule the best of every sequence visited, status kBudget.
+#include <cstdint>
 
-#include "exact_bounds.h"
 #include "plan_rule.h"
 #include "stride/planner/local_planner.h"
 
@@ -52,215 +37,161 @@ namespace {
 
 using detail::better_nearest;
 using detail::better_reaching;
-using detail::Bounds;
-using detail::larger;
 using detail::lex_less;
-using detail::make_bounds;
-using detail::motion_pose;
 using detail::record;
-using detail::shortfall;
-using math::Pose2;
-
-constexpr float kEnergyShrink = 1.0f - 1e-4f;  // relative slack on energy bounds
-// Absolute slack on energy bounds: half a micro-unit of rounding per motion of the horizon.
-constexpr float kUnitsSlack = 0.5e-6f * static_cast<float>(config::kMaxHorizon);
-constexpr float kSlackRad = 1e-4f;  // absolute slack on angle bounds
-
-// Inserts child `i` at the end of order[0..count) and moves it forward past every child of a
-// larger key (an insertion sort step: equal keys keep their visiting order).
-template <typename Key>
-void insert_ordered(std::array<std::uint8_t, config::kMaxMotions>& order, std::size_t count,
-                    std::size_t i, Key key) {
-  std::size_t k = count;
-  while (k > 0 && key(order[k - 1]) > key(i)) {
-    order[k] = order[k - 1];
-    --k;
-  }
-  order[k] = static_cast<std::uint8_t>(i);
-}
 
 class ExactSearch {
  public:
   ExactSearch(const MotionTable& table, const PlanRequest& request)
-      : motions_(table.motions), n_(table.count), request_(request) {
-    make_bounds(table, request, bounds_);
-    for (std::size_t i = 0; i < n_; ++i) units_[i] = energy_units(motions_[i].energy);
+      : n_(table.count), request_(request), rule_(make_goal_rule(request)) {
+    std::uint64_t r_max = 0;
+    std::uint64_t t_max = 0;
+    e_min_ = energy_units(table.motions[0].energy);
+    for (std::size_t i = 0; i < n_; ++i) {
+      const BasicMotion& m = table.motions[i];
+      step_[i] = fixed_step(m);
+      units_[i] = energy_units(m.energy);
+      const std::int64_t dx = step_[i].x_um;
+      const std::int64_t dy = step_[i].y_um;
+      const std::uint64_t r = isqrt(static_cast<std::uint64_t>(dx * dx + dy * dy)) + 2u;
+      const std::uint64_t t = bam_between(0u, step_[i].theta_bam);
+      if (r > r_max) r_max = r;
+      if (t > t_max) t_max = t;
+      if (units_[i] < e_min_) e_min_ = units_[i];
+      // Children in increasing energy, equal energies by index (an insertion sort).
+      std::size_t k = i;
+      while (k > 0 && units_[order_[k - 1]] > units_[i]) {
+        order_[k] = order_[k - 1];
+        --k;
+      }
+      order_[k] = static_cast<std::uint8_t>(i);
+    }
+    for (std::size_t rem = 0; rem <= config::kMaxHorizon; ++rem) {
+      cover_um_[rem] = rem * r_max;
+      turn_bam_[rem] = rem * t_max;
+      const std::uint64_t reach_um = rule_.pos_tol_um + cover_um_[rem];
+      reach2_um2_[rem] = reach_um * reach_um;
+    }
   }
 
   void run(Plan& out) {
-    const Pose2 origin{};
-    const GoalError root = goal_error(origin, request_);
-    evaluated_ = 1;
-    record(best_, seq_.data(), 0, 0, origin, root);
+    const FixedPose origin;
+    const GoalError root = goal_error(origin, rule_);
+    nodes_ = 1;
+    record(best_, seq_.data(), 0, 0, origin, root, miss_um(root, rule_));
+    have_reach_ = root.reached;
     if (!root.reached) {
-      have_best_ = false;
-      reach(0, origin, 0, root);
-      if (!have_best_) {
-        record(best_, seq_.data(), 0, 0, origin, root);  // the empty sequence is a candidate
-        greedy_incumbent(origin, root);
-        nearest(0, origin, 0, root);
+      for (limit_ = 1; limit_ <= request_.horizon && !stopped_; ++limit_) {
+        // Every sequence of this pass costs limit_ e_min or more and is longer than the
+        // incumbent: at that energy it already loses.
+        if (have_reach_ && static_cast<std::int64_t>(limit_) * e_min_ >= best_.energy_units) {
+          break;
+        }
+        expand(0, origin, 0);
       }
     }
     out = best_;
-    out.evaluated = evaluated_;
+    out.evaluated = nodes_;
+    out.status = !stopped_                            ? PlanStatus::kExact
+                 : best_.count == 0 && !best_.reached ? PlanStatus::kNone
+                                                      : PlanStatus::kBudget;
   }
 
  private:
-  // Phase 1 below a non-reaching node at `depth` with end pose `pose` and energy `energy`
-  // (micro-units).
-  void reach(std::size_t depth, const Pose2& pose, std::int64_t energy, const GoalError& error) {
-    float at_least = 0.0f;
-    if (!reach_bound(depth, energy, error, at_least) || pruned(depth, at_least)) return;
-    const float c = std::cos(pose.theta_rad);
-    const float s = std::sin(pose.theta_rad);
-    std::array<Pose2, config::kMaxMotions> child;
-    std::array<GoalError, config::kMaxMotions> child_error;
-    std::array<float, config::kMaxMotions> child_bound;
-    std::array<std::uint8_t, config::kMaxMotions> order;
-    std::size_t open = 0;
-    for (std::size_t i = 0; i < n_; ++i) {
-      child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
+  // The children of the prefix seq_[0..depth) ending at `pose` with `energy` (micro-units).
+  void expand(std::size_t depth, const FixedPose& pose, std::int64_t energy) {
+    const CosSin cs = cos_sin(pose.theta_bam);
+    const std::size_t rem_after = limit_ - depth - 1;  // motions still to add below a child
+    for (std::size_t k = 0; k < n_; ++k) {
+      const std::size_t i = order_[k];
       const std::int64_t child_energy = energy + units_[i];
       seq_[depth] = static_cast<std::uint8_t>(i);
-      ++evaluated_;
-      child_error[i] = goal_error(child[i], request_);
-      if (child_error[i].reached) {
-        if (!have_best_ || better_reaching(child_energy, depth + 1, seq_.data(), best_)) {
-          record(best_, seq_.data(), depth + 1, child_energy, child[i], child_error[i]);
-          have_best_ = true;
-        }
+      // Children come in increasing energy: once one cannot beat the incumbent, none can.
+      if (have_reach_ && energy_loses(depth + 1, child_energy, rem_after)) break;
+      if (out_of_budget()) return;
+      ++nodes_;
+      const FixedPose child = compose(pose, cs, step_[i]);
+      const GoalError e = goal_error(child, rule_);
+      if (rem_after == 0) {
+        consider(child, child_energy, e);
         continue;
       }
-      if (!reach_bound(depth + 1, child_energy, child_error[i], child_bound[i])) continue;
-      // The most promising first.
-      insert_ordered(order, open++, i, [&](std::size_t j) { return child_bound[j]; });
-    }
-    for (std::size_t k = 0; k < open; ++k) {
-      const std::size_t i = order[k];
-      seq_[depth] = static_cast<std::uint8_t>(i);
-      if (pruned(depth + 1, child_bound[i])) continue;
-      reach(depth + 1, child[i], energy + units_[i], child_error[i]);
+      if (e.reached || !worth_extending(e, rem_after)) continue;
+      expand(depth + 1, child, child_energy);
+      if (stopped_) return;
     }
   }
 
-  // False when no extension of the node can reach (a)-(d); else `at_least` = a lower bound on
-  // the energy of any reaching extension, shrunk for rounding.
-  bool reach_bound(std::size_t depth, std::int64_t energy, const GoalError& error,
-                   float& at_least) {
-    const std::size_t rem = request_.horizon - depth;
-    if (rem == 0) return false;
-    const float d_need = error.distance_m - request_.pos_tol_m - bounds_.slack_m;
-    const float a_need = error.angle_rad - request_.angle_tol_rad - kSlackRad;
-    const float frem = static_cast<float>(rem);
-    float k_min = 1.0f;
-    if (d_need > 0.0f) {
-      if (d_need > frem * bounds_.r_max) return false;  // (a), (c): too far for rem motions
-      k_min = larger(k_min, std::ceil(d_need / bounds_.r_max - 1e-3f));
-    }
-    if (a_need > 0.0f) {
-      if (a_need > frem * bounds_.t_max) return false;  // (b), (c): too much turn
-      k_min = larger(k_min, std::ceil(a_need / bounds_.t_max - 1e-3f));
-    }
-    const float dn = larger(d_need, 0.0f);
-    const float an = larger(a_need, 0.0f);
-    // (d): (d_need, a_need) must lie under rem times the frontier. The threshold only absorbs
-    // the rounding of shortfall() itself.
-    if ((dn > 0.0f || an > 0.0f) &&
-        shortfall(bounds_, dn, an, frem, 1.0f) > 1e-5f * (1.0f + dn + an)) {
-      return false;
-    }
-    float lb = k_min * bounds_.e_min;
-    for (std::size_t k = 0; k < bounds_.dual_points; ++k) {
-      lb = larger(lb, bounds_.u[k] * dn + bounds_.v[k] * an);
-    }
-    at_least = (energy_of_units(energy) + lb) * kEnergyShrink - kUnitsSlack;
-    return true;
+  // True when no sequence of this pass through the prefix seq_[0..depth) with `energy` and
+  // `rem` motions to add can beat the reaching incumbent.
+  bool energy_loses(std::size_t depth, std::int64_t energy, std::size_t rem) const {
+    const std::int64_t at_least = energy + static_cast<std::int64_t>(rem) * e_min_;
+    if (at_least != best_.energy_units) return at_least > best_.energy_units;
+    return best_.count < limit_ || lex_less(best_.motion.data(), seq_.data(), depth);
   }
 
-  // True when no extension of seq_[0..depth) whose energy is at least `at_least` can beat the
-  // incumbent: a smaller energy is impossible, and at equal energy it needs fewer motions or,
-  // with as many, lower indices (extensions have depth + 1 motions or more).
-  bool pruned(std::size_t depth, float at_least) const {
-    if (!have_best_) return false;
-    if (at_least > best_.energy) return true;
-    if (at_least < best_.energy) return false;
-    if (depth + 1 > best_.count) return true;
-    return depth + 1 == best_.count && lex_less(best_.motion.data(), seq_.data(), depth);
+  // False when no extension by `rem` motions can reach, nor (while none reaches) be nearer.
+  bool worth_extending(const GoalError& e, std::size_t rem) const {
+    const bool can_reach =
+        e.distance2_um2 <= reach2_um2_[rem] && e.angle_bam <= rule_.angle_tol_bam + turn_bam_[rem];
+    if (can_reach || have_reach_) return can_reach;
+    const std::uint64_t turn = turn_bam_[rem];
+    const auto angle = static_cast<std::uint32_t>(e.angle_bam > turn ? e.angle_bam - turn : 0u);
+    const std::int64_t need = best_.miss_um - angle_miss_um(angle, rule_) + 1;
+    if (need <= 0) return false;
+    const std::uint64_t far_um = static_cast<std::uint64_t>(need) + cover_um_[rem];
+    return e.distance2_um2 < far_um * far_um;
   }
 
-  // Phase 2 starts from a good incumbent, so its bound prunes from the first node: the walk
-  // that always takes the motion ending nearest the goal. It is only a candidate; the search
-  // below compares every node by the full rule, so the answer does not depend on it.
-  void greedy_incumbent(Pose2 pose, GoalError error) {
-    std::int64_t energy = 0;
-    for (std::size_t depth = 0; depth < request_.horizon; ++depth) {
-      const float c = std::cos(pose.theta_rad);
-      const float s = std::sin(pose.theta_rad);
-      std::size_t pick = 0;
-      Pose2 pick_pose;
-      GoalError pick_error;
-      for (std::size_t i = 0; i < n_; ++i) {
-        const Pose2 child = math::compose(pose, c, s, motion_pose(motions_[i]));
-        const GoalError e = goal_error(child, request_);
-        ++evaluated_;
-        if (i == 0 || e.miss < pick_error.miss) {
-          pick = i;
-          pick_pose = child;
-          pick_error = e;
-        }
+  // A sequence of the pass's full length: a candidate by the answer rule.
+  void consider(const FixedPose& pose, std::int64_t energy, const GoalError& e) {
+    if (e.reached) {
+      if (!have_reach_ || better_reaching(energy, limit_, seq_.data(), best_)) {
+        record(best_, seq_.data(), limit_, energy, pose, e, miss_um(e, rule_));
+        have_reach_ = true;
       }
-      if (!(pick_error.miss < error.miss)) break;  // no motion helps any more
-      seq_[depth] = static_cast<std::uint8_t>(pick);
-      energy += units_[pick];
-      pose = pick_pose;
-      error = pick_error;
-      if (better_nearest(error.miss, energy, depth + 1, seq_.data(), best_)) {
-        record(best_, seq_.data(), depth + 1, energy, pose, error);
-      }
+      return;
+    }
+    if (have_reach_) return;
+    // The square root only for a pose that may be as near as the incumbent.
+    const std::int64_t heading_um = angle_miss_um(e.angle_bam, rule_);
+    const std::int64_t room_um = best_.miss_um - heading_um;
+    if (room_um < 0) return;
+    const auto above = static_cast<std::uint64_t>(room_um) + 1u;
+    if (e.distance2_um2 >= above * above) return;
+    const std::int64_t miss = static_cast<std::int64_t>(isqrt(e.distance2_um2)) + heading_um;
+    if (better_nearest(miss, energy, limit_, seq_.data(), best_)) {
+      record(best_, seq_.data(), limit_, energy, pose, e, miss);
     }
   }
 
-  // Phase 2: the node at `depth` is a candidate; then its extensions, unless none can be nearer.
-  // Children are visited nearest first, so good incumbents come early.
-  void nearest(std::size_t depth, const Pose2& pose, std::int64_t energy, const GoalError& error) {
-    if (depth > 0 && better_nearest(error.miss, energy, depth, seq_.data(), best_)) {
-      record(best_, seq_.data(), depth, energy, pose, error);
+  bool out_of_budget() {
+    if (nodes_ >= request_.max_nodes ||
+        ((nodes_ & (kExpiryPollNodes - 1)) == 0 && request_.expired != nullptr &&
+         request_.expired(request_.expired_context))) {
+      stopped_ = true;
     }
-    const std::size_t rem = request_.horizon - depth;
-    if (rem == 0 || nearest_bound(error, rem) > best_.miss) return;
-    const float c = std::cos(pose.theta_rad);
-    const float s = std::sin(pose.theta_rad);
-    std::array<Pose2, config::kMaxMotions> child;
-    std::array<GoalError, config::kMaxMotions> child_error;
-    std::array<std::uint8_t, config::kMaxMotions> order;
-    for (std::size_t i = 0; i < n_; ++i) {
-      child[i] = math::compose(pose, c, s, motion_pose(motions_[i]));
-      child_error[i] = goal_error(child[i], request_);
-      ++evaluated_;
-      insert_ordered(order, i, i, [&](std::size_t j) { return child_error[j].miss; });
-    }
-    for (std::size_t k = 0; k < n_; ++k) {
-      const std::size_t i = order[k];
-      seq_[depth] = static_cast<std::uint8_t>(i);
-      nearest(depth + 1, child[i], energy + units_[i], child_error[i]);
-    }
+    return stopped_;
   }
 
-  // Lower bound on the miss of any sequence of at most `rem` more motions.
-  float nearest_bound(const GoalError& error, std::size_t rem) const {
-    return shortfall(bounds_, error.distance_m - bounds_.slack_m, error.angle_rad - kSlackRad,
-                     static_cast<float>(rem), request_.angle_weight_m_per_rad);
-  }
-
-  const BasicMotion* motions_;
   std::size_t n_;
-  std::array<std::int64_t, config::kMaxMotions> units_{};  // the motions' energies, micro-units
   const PlanRequest& request_;
-  Bounds bounds_;
+  GoalRule rule_;
+  std::array<FixedPose, config::kMaxMotions> step_{};
+  std::array<std::int64_t, config::kMaxMotions> units_{};  // the motions' energies, micro-units
+  std::array<std::uint8_t, config::kMaxMotions> order_{};  // motion indices by energy
+  std::int64_t e_min_ = 0;
+  // Per number of motions still to add: the most they move (micro-metres) and turn (binary
+  // angle), and the squared distance from which they cannot reach.
+  std::array<std::uint64_t, config::kMaxHorizon + 1> cover_um_{};
+  std::array<std::uint64_t, config::kMaxHorizon + 1> turn_bam_{};
+  std::array<std::uint64_t, config::kMaxHorizon + 1> reach2_um2_{};
+  std::size_t limit_ = 0;  // the pass's sequence length
   std::array<std::uint8_t, config::kMaxHorizon> seq_{};
   Plan best_;
-  bool have_best_ = false;
-  std::uint32_t evaluated_ = 0;
+  bool have_reach_ = false;
+  bool stopped_ = false;
+  std::uint32_t nodes_ = 0;
 };
 
 }  // namespace

@@ -21,19 +21,22 @@ Status validate(const MotionTable& table, const PlanRequest& request) {
   for (std::size_t i = 0; i < table.count; ++i) {
     const BasicMotion& m = table.motions[i];
     if (!finite(m.dx_m) || !finite(m.dy_m) || !finite(m.dtheta_rad) || !finite(m.duration_s) ||
-        !finite(m.energy) || std::fabs(m.dtheta_rad) > math::kPi || m.energy < 0.0f ||
-        m.energy > kMaxEnergy || m.duration_s < 0.0f) {
+        !finite(m.energy) || std::fabs(m.dtheta_rad) > math::kPi || std::fabs(m.dx_m) > kMaxStepM ||
+        std::fabs(m.dy_m) > kMaxStepM || m.energy < 0.0f || m.energy > kMaxEnergy ||
+        m.duration_s < 0.0f) {
       return report_error(Status::kInvalidArgument, "planner: malformed motion");
     }
   }
   if (request.horizon == 0 || request.horizon > config::kMaxHorizon) {
     return report_error(Status::kOutOfRange, "planner: horizon outside 1..kMaxHorizon");
   }
-  const bool request_ok = finite(request.goal.x_m) && finite(request.goal.y_m) &&
-                          finite(request.goal.theta_rad) && finite(request.pos_tol_m) &&
-                          finite(request.angle_tol_rad) && finite(request.angle_weight_m_per_rad) &&
-                          request.pos_tol_m >= 0.0f && request.angle_tol_rad >= 0.0f &&
-                          request.angle_weight_m_per_rad >= 0.0f;
+  const bool request_ok =
+      finite(request.goal.x_m) && finite(request.goal.y_m) && finite(request.goal.theta_rad) &&
+      finite(request.pos_tol_m) && finite(request.angle_tol_rad) &&
+      finite(request.angle_weight_m_per_rad) && request.pos_tol_m >= 0.0f &&
+      request.angle_tol_rad >= 0.0f && std::fabs(request.goal.x_m) <= kMaxGoalM &&
+      std::fabs(request.goal.y_m) <= kMaxGoalM && request.angle_weight_m_per_rad >= 0.0f &&
+      request.angle_weight_m_per_rad <= kMaxAngleWeightMPerRad && request.max_nodes >= 1;
   if (!request_ok) return report_error(Status::kInvalidArgument, "planner: malformed request");
   return Status::kOk;
 }

@@ -1,5 +1,5 @@
-// What both local planners share (local_planner.h): a motion as a relative pose, the answer
-// rule's comparisons, and the recording of a sequence as a plan. Internal to src/planner.
+// What both local planners share (local_planner.h): the answer rule's comparisons and the
+// recording of a sequence as a plan. Internal to src/planner.
 #pragma once
 
 #include <cmath>
@@ -10,17 +10,7 @@
 
 namespace stride::planner::detail {
 
-inline math::Pose2 motion_pose(const BasicMotion& m) {
-  return math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad};
-}
-
 inline bool finite(float v) { return std::isfinite(v); }
-
-// The larger and smaller of two floats by one comparison: std::fmax and std::fmin also handle
-// NaN, which costs a library call of soft-float compares on an FPU-less ARM; the planner's
-// values are finite (validate()).
-inline float larger(float a, float b) { return a > b ? a : b; }
-inline float smaller(float a, float b) { return a < b ? a : b; }
 
 // True when a is lexicographically before b (same length n).
 inline bool lex_less(const std::uint8_t* a, const std::uint8_t* b, std::size_t n) {
@@ -39,21 +29,23 @@ inline bool better_reaching(std::int64_t energy, std::size_t count, const std::u
 }
 
 // The fallback rule: miss, then energy, count, indices.
-inline bool better_nearest(float miss, std::int64_t energy, std::size_t count,
+inline bool better_nearest(std::int64_t miss, std::int64_t energy, std::size_t count,
                            const std::uint8_t* seq, const Plan& best) {
-  if (miss != best.miss) return miss < best.miss;
+  if (miss != best.miss_um) return miss < best.miss_um;
   return better_reaching(energy, count, seq, best);
 }
 
 inline void record(Plan& plan, const std::uint8_t* seq, std::size_t count, std::int64_t energy,
-                   const math::Pose2& pose, const GoalError& error) {
+                   const FixedPose& pose, const GoalError& error, std::int64_t miss) {
   for (std::size_t i = 0; i < count; ++i) plan.motion[i] = seq[i];
   for (std::size_t i = count; i < plan.motion.size(); ++i) plan.motion[i] = 0;
   plan.count = count;
   plan.energy_units = energy;
   plan.energy = energy_of_units(energy);
-  plan.end_pose = pose;
-  plan.miss = error.miss;
+  plan.end_fixed = pose;
+  plan.end_pose = to_float(pose);
+  plan.miss_um = miss;
+  plan.miss = static_cast<float>(static_cast<double>(miss) * 1e-6);
   plan.reached = error.reached;
 }
 

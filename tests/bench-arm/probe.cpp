@@ -8,6 +8,7 @@
 //
 // runs every call whose name starts with one of the PREFIXes (all without any).
 #include <cinttypes>
+#include <cstddef>
 #include <cstdio>
 #include <cstring>
 
@@ -258,10 +259,14 @@ constexpr Goal kGoals[] = {
     {"1.2,0.3,0.6", 1.2f, 0.3f, 0.6f},     {"0.39,0,0", 0.39f, 0.0f, 0.0f},
 };
 
+// The goal of kGoals that no sequence of the marathon's tolerances reaches.
+constexpr std::ptrdiff_t kUnreachableGoal = 5;
+
 void plan_result(Status s, const planner::Plan& plan, char* result, std::size_t size) {
-  int at = std::snprintf(result, size, "status %d reached %d energy %.5f nodes %" PRIu32 " seq",
-                         static_cast<int>(s), plan.reached ? 1 : 0,
-                         static_cast<double>(plan.energy), plan.evaluated);
+  int at =
+      std::snprintf(result, size, "status %d plan %d reached %d energy %.5f nodes %" PRIu32 " seq",
+                    static_cast<int>(s), static_cast<int>(plan.status), plan.reached ? 1 : 0,
+                    static_cast<double>(plan.energy), plan.evaluated);
   for (std::size_t k = 0; k < plan.count && at > 0 && static_cast<std::size_t>(at) < size; ++k) {
     at += std::snprintf(result + at, size - static_cast<std::size_t>(at), " %d", plan.motion[k]);
   }
@@ -272,8 +277,10 @@ void planner_calls() {
   const decision::PlanParams marathon_plan{};
   for (std::size_t horizon : {std::size_t{3}, std::size_t{6}}) {
     for (const Goal& goal : kGoals) {
-      // Horizon 6 on the two goals only: the rest repeat what horizon 3 shows.
-      if (horizon == 6 && &goal - kGoals >= 2) break;
+      // Horizon 6 on the two goals, and on the one that nothing reaches (0.2,0,0.5),
+      // which runs into the node budget: the rest repeat what horizon 3 shows.
+      const std::ptrdiff_t goal_index = &goal - kGoals;
+      if (horizon == 6 && goal_index >= 2 && goal_index != kUnreachableGoal) continue;
       char name[96];
       std::snprintf(name, sizeof name, "plan_exact/h%zu/%s", horizon, goal.name);
       planner::PlanRequest request;
@@ -289,7 +296,7 @@ void planner_calls() {
       });
       // The same under PlanRequest's default tolerances (3 cm, 10 deg): a harder search.
       std::snprintf(name, sizeof name, "plan_exact/h%zu_tol3cm/%s", horizon, goal.name);
-      if (&goal - kGoals >= 2) continue;
+      if (goal_index >= 2) continue;
       const planner::PlanRequest defaults{request.goal, horizon};
       region(name, 1, [&](char* result, std::size_t n) {
         planner::Plan plan;

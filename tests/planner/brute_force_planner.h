@@ -1,9 +1,10 @@
 // Oracles and baselines for the exact planner.
 //
 // brute_force_plan(): enumerate every sequence of 0..horizon motions (an odometer over the motion
-// indices), compose its end pose left to right from the identity, sum its energy in micro-units
-// (energy_units()), and keep the best by docs/method.md §8 written out as one comparison of keys.
-// No pruning.
+// indices), compose its end pose left to right from the identity in the planner's arithmetic
+// (end_pose()), sum its energy in micro-units (energy_units()), judge it by the planner's own
+// goal_error() and miss_um(), and keep the best by docs/method.md §8 written out as one
+// comparison of keys. No pruning.
 //
 // exhaustive_dfs_plan(): the same answer by a depth-first walk that reuses each prefix's pose
 // (still no pruning): the fair speed baseline for the branch and bound.
@@ -22,16 +23,22 @@ namespace stride::planner::test {
 struct Candidate {
   std::array<std::uint8_t, config::kMaxHorizon> motions{};
   std::size_t count = 0;
-  math::Pose2 end_pose{};
+  FixedPose end_pose{};
   std::int64_t energy = 0;  // micro-units
   GoalError error{};
+  std::int64_t miss_um = 0;
 };
+
+inline void judge(Candidate& c, const GoalRule& rule) {
+  c.error = goal_error(c.end_pose, rule);
+  c.miss_um = miss_um(c.error, rule);
+}
 
 /// Best by docs/method.md §8: reaching beats not; among reaching, (energy, count, indices);
 /// among the rest, (miss, energy, count, indices).
 inline bool oracle_better(const Candidate& a, const Candidate& b) {
   if (a.error.reached != b.error.reached) return a.error.reached;
-  if (!a.error.reached && a.error.miss != b.error.miss) return a.error.miss < b.error.miss;
+  if (!a.error.reached && a.miss_um != b.miss_um) return a.miss_um < b.miss_um;
   if (a.energy != b.energy) return a.energy < b.energy;
   if (a.count != b.count) return a.count < b.count;
   return std::lexicographical_compare(a.motions.begin(), a.motions.begin() + a.count,
@@ -41,8 +48,9 @@ inline bool oracle_better(const Candidate& a, const Candidate& b) {
 /// The brute-force answer; `enumerated` (optional) receives the number of sequences examined.
 inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& request,
                                   std::size_t* enumerated = nullptr) {
+  const GoalRule rule = make_goal_rule(request);
   Candidate best;
-  best.error = goal_error(best.end_pose, request);
+  judge(best, rule);
   std::size_t seen = 1;
   for (std::size_t length = 1; length <= request.horizon; ++length) {
     std::array<std::uint8_t, config::kMaxHorizon> digits{};
@@ -51,12 +59,10 @@ inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& r
       Candidate c;
       c.motions = digits;
       c.count = length;
-      for (std::size_t i = 0; i < length; ++i) {
-        const BasicMotion& m = table.motions[digits[i]];
-        c.end_pose = math::compose(c.end_pose, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
-        c.energy += energy_units(m.energy);
-      }
-      c.error = goal_error(c.end_pose, request);
+      c.end_pose = end_pose(table, digits.data(), length);
+      for (std::size_t i = 0; i < length; ++i)
+        c.energy += energy_units(table.motions[digits[i]].energy);
+      judge(c, rule);
       ++seen;
       if (oracle_better(c, best)) best = c;
       // Next index tuple: add one at the last digit, carrying to the left.
@@ -75,22 +81,21 @@ inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& r
 }
 
 namespace detail {
-inline void dfs(const MotionTable& table, const PlanRequest& request, Candidate& node,
-                Candidate& best, std::size_t& seen) {
+inline void dfs(const MotionTable& table, const PlanRequest& request, const GoalRule& rule,
+                Candidate& node, Candidate& best, std::size_t& seen) {
   if (node.count == request.horizon) return;
-  const float c = std::cos(node.end_pose.theta_rad);
-  const float s = std::sin(node.end_pose.theta_rad);
+  const CosSin cs = cos_sin(node.end_pose.theta_bam);
   const Candidate parent = node;
   for (std::size_t k = 0; k < table.count; ++k) {
     const BasicMotion& m = table.motions[k];
-    node.end_pose = math::compose(parent.end_pose, c, s, math::Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
+    node.end_pose = compose(parent.end_pose, cs, fixed_step(m));
     node.energy = parent.energy + energy_units(m.energy);
     node.motions[parent.count] = static_cast<std::uint8_t>(k);
     node.count = parent.count + 1;
-    node.error = goal_error(node.end_pose, request);
+    judge(node, rule);
     ++seen;
     if (oracle_better(node, best)) best = node;
-    dfs(table, request, node, best, seen);
+    dfs(table, request, rule, node, best, seen);
   }
   node = parent;
 }
@@ -99,11 +104,12 @@ inline void dfs(const MotionTable& table, const PlanRequest& request, Candidate&
 /// The same answer as brute_force_plan(), by an unpruned depth-first walk.
 inline Candidate exhaustive_dfs_plan(const MotionTable& table, const PlanRequest& request,
                                      std::size_t* enumerated = nullptr) {
+  const GoalRule rule = make_goal_rule(request);
   Candidate node;
-  node.error = goal_error(node.end_pose, request);
+  judge(node, rule);
   Candidate best = node;
   std::size_t seen = 1;
-  detail::dfs(table, request, node, best, seen);
+  detail::dfs(table, request, rule, node, best, seen);
   if (enumerated != nullptr) *enumerated = seen;
   return best;
 }

@@ -1,11 +1,13 @@
 // The local planners of docs/method.md §8: the exact planner against brute-force enumeration (same
-// energy, same sequence, same tie-breaking), the fallback when nothing reaches, the random
-// planner's promises (never better than exact, optimal on easy goals with a generous budget,
-// repeatable), and the error paths.
+// energy, same sequence, same tie-breaking), the fallback when nothing reaches, the node budget's
+// best-so-far answers, the random planner's promises (never better than exact, optimal on easy
+// goals with a generous budget, repeatable), the integer arithmetic against float, and the
+// error paths.
 #include "stride/planner/local_planner.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <random>
@@ -68,24 +70,28 @@ std::vector<std::uint8_t> sequence_of(const Candidate& c) {
 // The plan's reported pose, energy and flags follow from its own motion list.
 ::testing::AssertionResult self_consistent(const MotionTable& table, const PlanRequest& request,
                                            const Plan& plan) {
-  Pose2 pose;
   std::int64_t energy = 0;
   for (std::size_t i = 0; i < plan.count; ++i) {
     if (plan.motion[i] >= table.count) return ::testing::AssertionFailure() << "bad index";
-    const BasicMotion& m = table.motions[plan.motion[i]];
-    pose = math::compose(pose, Pose2{m.dx_m, m.dy_m, m.dtheta_rad});
-    energy += energy_units(m.energy);
+    energy += energy_units(table.motions[plan.motion[i]].energy);
   }
-  const GoalError e = goal_error(pose, request);
+  const FixedPose pose = end_pose(table, plan.motion.data(), plan.count);
+  const GoalRule rule = make_goal_rule(request);
+  const GoalError e = goal_error(pose, rule);
   if (plan.count > request.horizon) return ::testing::AssertionFailure() << "too long";
   if (energy != plan.energy_units || plan.energy != energy_of_units(energy)) {
     return ::testing::AssertionFailure() << "energy " << plan.energy;
   }
-  if (pose.x_m != plan.end_pose.x_m || pose.y_m != plan.end_pose.y_m ||
-      pose.theta_rad != plan.end_pose.theta_rad) {
+  if (pose.x_um != plan.end_fixed.x_um || pose.y_um != plan.end_fixed.y_um ||
+      pose.theta_bam != plan.end_fixed.theta_bam) {
     return ::testing::AssertionFailure() << "end pose differs";
   }
-  if (e.reached != plan.reached || e.miss != plan.miss) {
+  const Pose2 shown = to_float(pose);
+  if (shown.x_m != plan.end_pose.x_m || shown.y_m != plan.end_pose.y_m ||
+      shown.theta_rad != plan.end_pose.theta_rad) {
+    return ::testing::AssertionFailure() << "end pose in metres differs";
+  }
+  if (e.reached != plan.reached || miss_um(e, rule) != plan.miss_um) {
     return ::testing::AssertionFailure() << "reached/miss differ";
   }
   return ::testing::AssertionSuccess();
@@ -93,13 +99,14 @@ std::vector<std::uint8_t> sequence_of(const Candidate& c) {
 
 ::testing::AssertionResult same_answer(const Plan& plan, const Candidate& oracle) {
   if (plan.reached != oracle.error.reached || plan.energy_units != oracle.energy ||
-      sequence_of(plan) != sequence_of(oracle) || plan.miss != oracle.error.miss) {
+      sequence_of(plan) != sequence_of(oracle) || plan.miss_um != oracle.miss_um ||
+      plan.status != PlanStatus::kExact) {
     auto failure = ::testing::AssertionFailure();
     failure << "planner: reached " << plan.reached << " energy " << plan.energy << " miss "
-            << plan.miss << " seq";
+            << plan.miss_um << " status " << static_cast<int>(plan.status) << " seq";
     for (auto k : sequence_of(plan)) failure << " " << int{k};
     failure << "; oracle: reached " << oracle.error.reached << " energy " << oracle.energy
-            << " miss " << oracle.error.miss << " seq";
+            << " miss " << oracle.miss_um << " seq";
     for (auto k : sequence_of(oracle)) failure << " " << int{k};
     return failure;
   }
@@ -441,6 +448,136 @@ TEST_F(LocalPlannerTest, RandomFallsBackToTheNearestItFound) {
   EXPECT_TRUE(self_consistent(table_of(kPaperMotions), request, plan));
 }
 
+TEST_F(LocalPlannerTest, ATinyNodeBudgetGivesTheBestSoFarFlaggedAsSuch) {
+  // Two forward steps reach 0.12 m; 10 nodes are the root, the first pass (the six single
+  // motions) and three sequences of the second, before [0, 0] is seen.
+  const PlanRequest exact_request = request_for(0.12f, 0.0f, 0.0f, 3);
+  Plan exact;
+  ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), exact_request, exact)));
+  EXPECT_EQ(exact.status, PlanStatus::kExact);
+  PlanRequest request = exact_request;
+  request.max_nodes = 10;
+  Plan plan;
+  ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), request, plan)));
+  EXPECT_EQ(plan.status, PlanStatus::kBudget);
+  EXPECT_EQ(plan.evaluated, 10u);
+  EXPECT_FALSE(plan.reached);
+  EXPECT_EQ(sequence_of(plan), (std::vector<std::uint8_t>{0}));  // the nearest single motion
+  EXPECT_TRUE(self_consistent(table_of(kPaperMotions), request, plan));
+  // A budget of the root alone: nothing beats standing still, so no plan.
+  request.max_nodes = 1;
+  ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), request, plan)));
+  EXPECT_EQ(plan.status, PlanStatus::kNone);
+  EXPECT_EQ(plan.count, 0u);
+  // A budget that suffices changes nothing.
+  request.max_nodes = exact.evaluated;
+  ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), request, plan)));
+  EXPECT_EQ(plan.status, PlanStatus::kExact);
+  EXPECT_EQ(sequence_of(plan), sequence_of(exact));
+}
+
+TEST_F(LocalPlannerTest, BudgetAnswersAreNeverBetterThanTheExactOne) {
+  std::mt19937 rng(4242);
+  int cut = 0;
+  for (int trial = 0; trial < kRandomCases; ++trial) {
+    const auto motions = random_library(rng, 6 + static_cast<std::size_t>(trial % 3), trial % 2);
+    const MotionTable table = table_of(motions);
+    PlanRequest request = random_request(rng, table, 2 + static_cast<std::size_t>(trial % 3));
+    Plan exact;
+    ASSERT_TRUE(ok(plan_exact(table, request, exact)));
+    request.max_nodes = 1 + static_cast<std::uint32_t>(trial) % exact.evaluated;
+    Plan plan;
+    ASSERT_TRUE(ok(plan_exact(table, request, plan)));
+    ASSERT_TRUE(self_consistent(table, request, plan)) << "trial " << trial;
+    EXPECT_LE(plan.evaluated, request.max_nodes);
+    if (plan.status == PlanStatus::kExact) {
+      EXPECT_TRUE(same_answer(plan, brute_force_plan(table, request))) << "trial " << trial;
+      continue;
+    }
+    ++cut;
+    EXPECT_EQ(plan.status == PlanStatus::kNone, plan.count == 0 && !plan.reached);
+    if (plan.reached) {
+      ASSERT_TRUE(exact.reached) << "trial " << trial;
+      EXPECT_GE(plan.energy_units, exact.energy_units) << "trial " << trial;
+    } else if (!exact.reached) {
+      EXPECT_GE(plan.miss_um, exact.miss_um) << "trial " << trial;
+    }
+  }
+  EXPECT_GT(cut, kRandomCases / 2);
+}
+
+bool always_expired(const void* context) {
+  ++*static_cast<int*>(const_cast<void*>(context));
+  return true;
+}
+
+TEST_F(LocalPlannerTest, AnExpiredTimeBudgetStopsTheSearch) {
+  // The longest horizon over the paper's motions toward an unreachable goal: far more than
+  // kExpiryPollNodes nodes, so the clock is asked, and its "expired" stops the search there.
+  PlanRequest request = request_for(2.0f, 1.0f, 90.0f, config::kMaxHorizon);
+  int asked = 0;
+  request.expired = always_expired;
+  request.expired_context = &asked;
+  Plan plan;
+  ASSERT_TRUE(ok(plan_exact(table_of(kPaperMotions), request, plan)));
+  EXPECT_EQ(asked, 1);
+  EXPECT_EQ(plan.evaluated, kExpiryPollNodes);
+  EXPECT_EQ(plan.status, PlanStatus::kBudget);
+  EXPECT_TRUE(self_consistent(table_of(kPaperMotions), request, plan));
+}
+
+TEST(FixedPoseTest, CosSinFollowTheCircle) {
+  // Every 2^20th binary angle and the octant edges: within 5e-9 of double cos and sin, and
+  // c^2 + s^2 within 1e-8 of 1 (what the planner's per-motion rounding allowance assumes).
+  double worst = 0.0;
+  double worst_norm = 0.0;
+  for (std::uint64_t a = 0; a < (std::uint64_t{1} << 32); a += (std::uint64_t{1} << 20) + 7) {
+    for (std::uint64_t edge : {a, a & ~std::uint64_t{0x1FFFFFFF}}) {
+      const auto bam = static_cast<std::uint32_t>(edge);
+      const CosSin cs = cos_sin(bam);
+      const double angle = static_cast<double>(bam) / kBamPerTurn * 2.0 * math::kPiDouble;
+      const double c = cs.cos_q30 / 1073741824.0;
+      const double s = cs.sin_q30 / 1073741824.0;
+      worst = std::max({worst, std::fabs(c - std::cos(angle)), std::fabs(s - std::sin(angle))});
+      worst_norm = std::max(worst_norm, std::fabs(c * c + s * s - 1.0));
+    }
+  }
+  EXPECT_LT(worst, 5e-9);
+  EXPECT_LT(worst_norm, 1e-8);
+  EXPECT_EQ(cos_sin(0).cos_q30, 1 << 30);
+  EXPECT_EQ(cos_sin(0).sin_q30, 0);
+  EXPECT_EQ(cos_sin(0x80000000u).cos_q30, -(1 << 30));
+}
+
+TEST(FixedPoseTest, ComposingFollowsDoubleWithinHalfAMicrometrePerMotion) {
+  // Random walks of eight motions: the integer end pose within 8 x 0.5 um (each motion rounds
+  // its coordinates once) and 1e-6 rad of double composition of the same rounded steps.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> step(-0.9f, 0.9f);
+  std::uniform_real_distribution<float> turn(-math::kPi, math::kPi);
+  for (int trial = 0; trial < 200; ++trial) {
+    FixedPose fixed;
+    double x = 0.0, y = 0.0, theta = 0.0;
+    for (int k = 0; k < 8; ++k) {
+      const FixedPose d = to_fixed(Pose2{step(rng), step(rng), turn(rng)});
+      fixed = compose(fixed, d);
+      const double dx = d.x_um * 1e-6, dy = d.y_um * 1e-6;
+      x += std::cos(theta) * dx - std::sin(theta) * dy;
+      y += std::sin(theta) * dx + std::cos(theta) * dy;
+      theta += static_cast<std::int32_t>(d.theta_bam) / kBamPerTurn * 2.0 * math::kPiDouble;
+    }
+    EXPECT_NEAR(fixed.x_um * 1e-6, x, 4.1e-6) << "trial " << trial;
+    EXPECT_NEAR(fixed.y_um * 1e-6, y, 4.1e-6) << "trial " << trial;
+    EXPECT_NEAR(std::remainder(bam_to_rad(fixed.theta_bam) - theta, 2.0 * math::kPiDouble), 0.0,
+                1e-6);
+  }
+  EXPECT_EQ(isqrt(0), 0u);
+  EXPECT_EQ(isqrt(15), 3u);
+  EXPECT_EQ(isqrt(16), 4u);
+  EXPECT_EQ(isqrt(std::uint64_t{4294967295} * 4294967295u), 4294967295u);
+  EXPECT_EQ(isqrt(std::uint64_t{4294967295} * 4294967295u - 1u), 4294967294u);
+}
+
 TEST_F(LocalPlannerTest, BadInputIsRefusedAndLeavesThePlanUntouched) {
   Plan plan;
   plan.count = 7;
@@ -481,7 +618,18 @@ TEST_F(LocalPlannerTest, BadInputIsRefusedAndLeavesThePlanUntouched) {
   r.pos_tol_m = 0.03f;
   r.angle_weight_m_per_rad = -1.0f;
   EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
+  r.angle_weight_m_per_rad = kMaxAngleWeightMPerRad * 1.5f;
+  EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
   r.angle_weight_m_per_rad = 0.2f;
+  r.goal.y_m = -kMaxGoalM * 1.01f;  // beyond the integer micro-metres
+  EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
+  r.goal.y_m = 0.0f;
+  r.max_nodes = 0;
+  EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
+  r.max_nodes = kDefaultMaxNodes;
+  bad[2].dtheta_rad = 0.0f;
+  bad[2].dx_m = kMaxStepM * 1.1f;
+  EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));
   RandomPlannerParams no_samples;
   no_samples.samples = 0;
   expect_core_error(Status::kInvalidArgument);

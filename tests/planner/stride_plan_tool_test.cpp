@@ -66,7 +66,8 @@ TEST(StridePlanTool, PrintsExactlyTheContractFields) {
   std::vector<std::string> keys;
   for (auto it = j.begin(); it != j.end(); ++it) keys.push_back(it.key());
   EXPECT_EQ(keys, (std::vector<std::string>{"end_pose", "energy", "evaluated", "plan_us", "reached",
-                                            "sequence"}));
+                                            "sequence", "status"}));
+  EXPECT_EQ(j["status"], "exact");
   EXPECT_EQ(j["reached"], true);
   EXPECT_EQ(names(j["sequence"]), (std::vector<std::string>{"forward", "forward"}));
   EXPECT_DOUBLE_EQ(j["energy"].get<double>(), 24.0);
@@ -139,6 +140,24 @@ TEST(StridePlanTool, RandomRepeatsWithItsSeedAndRespectsItsBudget) {
   EXPECT_LE(small["evaluated"].get<int>(), 5);
 }
 
+TEST(StridePlanTool, ANodeBudgetGivesTheBestPlanSoFarFlaggedAsSuch) {
+  const std::string args = "--library " + kSix + " --goal 0.12,0,0 --horizon 3 --method exact";
+  EXPECT_EQ(plan(args)["status"], "exact");
+  // The root, the six single motions and three pairs: forward alone is the nearest so far.
+  auto j = plan(args + " --max-nodes 10");
+  EXPECT_EQ(j["status"], "budget");
+  EXPECT_EQ(j["reached"], false);
+  EXPECT_EQ(j["evaluated"], 10);
+  EXPECT_EQ(names(j["sequence"]), (std::vector<std::string>{"forward"}));
+  j = plan(args + " --max-nodes 1");
+  EXPECT_EQ(j["status"], "none");
+  EXPECT_EQ(j["sequence"].size(), 0u);
+  // A generous time budget changes nothing.
+  j = plan(args + " --time-budget-ms 60000");
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_EQ(names(j["sequence"]), (std::vector<std::string>{"forward", "forward"}));
+}
+
 // Bad input: non-zero exit, nothing on stdout, exactly one stderr line containing `mention`.
 void expect_refused(const std::string& args, const std::string& mention) {
   const Run r = run_tool(args);
@@ -170,6 +189,15 @@ TEST(StridePlanTool, RefusesBadFlags) {
                  "--angle-weight");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --angle-tol -5", "--angle-tol");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method random --samples 0", "--samples");
+  expect_refused(lib + " --goal 1001,0,0 --horizon 3 --method exact", "--goal");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --angle-weight 101",
+                 "--angle-weight");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --max-nodes 0", "--max-nodes");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --max-nodes -5", "--max-nodes");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --time-budget-ms nan",
+                 "--time-budget-ms");
+  expect_refused(lib + " --goal 0.1,0,0 --horizon 3 --method exact --time-budget-ms -1",
+                 "--time-budget-ms");
   expect_refused(lib + " --goal 0.1,0,0 --horizon 3", "--method");
   expect_refused("--goal 0.1,0,0 --horizon 3 --method exact", "--library");
 }

@@ -2,11 +2,14 @@
 //
 //   stride-plan --library LIB.yaml --goal X,Y,THETA_DEG --horizon N --method exact|random
 //               [--seed K] [--samples M] [--pos-tol METRES] [--angle-tol DEG]
-//               [--angle-weight M_PER_RAD] [--max-rejections R]
+//               [--angle-weight M_PER_RAD] [--max-rejections R] [--max-nodes N]
+//               [--time-budget-ms T]
 //
-// Prints {"reached", "sequence", "energy", "end_pose": [x, y, theta_deg], "plan_us",
-// "evaluated"}: the answer of stride::planner::plan_exact or plan_random, the time of that call
-// in microseconds, and the poses it computed (exact: search nodes; random: motion draws).
+// Prints {"status", "reached", "sequence", "energy", "end_pose": [x, y, theta_deg], "plan_us",
+// "evaluated"}: the answer of stride::planner::plan_exact or plan_random, how it was found
+// ("exact": the proven answer; "budget": the budget ran out, the best sequence so far; "none":
+// it ran out with no sequence better than standing still), the time of that call in
+// microseconds, and the poses it computed (exact: search nodes; random: motion draws).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -58,6 +61,11 @@ stride::math::Pose2 parse_goal(const std::string& text) {
       throw Error("--goal: '" + text + "' is out of the range of a float");
     }
   }
+  const double max_m = stride::planner::kMaxGoalM;
+  if (std::fabs(v[0]) > max_m || std::fabs(v[1]) > max_m) {
+    throw Error("--goal: X and Y must lie within +-" + std::to_string(static_cast<int>(max_m)) +
+                " m, got '" + text + "'");
+  }
   return stride::math::Pose2{
       static_cast<float>(v[0]), static_cast<float>(v[1]),
       stride::math::wrap_angle(static_cast<float>(v[2] * stride::math::kPiDouble / 180.0))};
@@ -74,7 +82,24 @@ struct Options {
   double angle_tol_deg = 10.0;
   double angle_weight = stride::planner::kDefaultAngleWeightMPerRad;
   long long max_rejections = 0;
+  long long max_nodes = stride::planner::kDefaultMaxNodes;
+  double time_budget_ms = 0.0;
 };
+
+const char* status_name(stride::planner::PlanStatus status) {
+  switch (status) {
+    case stride::planner::PlanStatus::kExact: return "exact";
+    case stride::planner::PlanStatus::kBudget: return "budget";
+    case stride::planner::PlanStatus::kNone: break;
+  }
+  return "none";
+}
+
+// The time budget: true once the steady clock passes the deadline.
+bool past_deadline(const void* context) {
+  const auto* deadline = static_cast<const std::chrono::steady_clock::time_point*>(context);
+  return std::chrono::steady_clock::now() >= *deadline;
+}
 
 // The flags' checks, before the library is read (cheap, and the message names the flag).
 void check_flags(const Options& o) {
@@ -92,14 +117,21 @@ void check_flags(const Options& o) {
   if (!std::isfinite(static_cast<float>(o.angle_tol_deg)) || o.angle_tol_deg < 0.0) {
     throw Error("--angle-tol: must be a number >= 0 (degrees)");
   }
-  if (!std::isfinite(static_cast<float>(o.angle_weight)) || o.angle_weight < 0.0) {
-    throw Error("--angle-weight: must be a number >= 0 (metres per radian)");
+  if (!std::isfinite(static_cast<float>(o.angle_weight)) || o.angle_weight < 0.0 ||
+      o.angle_weight > stride::planner::kMaxAngleWeightMPerRad) {
+    throw Error("--angle-weight: must be a number in 0..100 (metres per radian)");
   }
   if (o.samples < 1 || o.samples > 100000000) {
     throw Error("--samples: must be 1..100000000, got " + std::to_string(o.samples));
   }
   if (o.max_rejections < 0 || o.max_rejections > 1000000) {
     throw Error("--max-rejections: must be 0..1000000 (0: 4 x motions)");
+  }
+  if (o.max_nodes < 1 || o.max_nodes > 4000000000LL) {
+    throw Error("--max-nodes: must be 1..4000000000, got " + std::to_string(o.max_nodes));
+  }
+  if (!std::isfinite(o.time_budget_ms) || o.time_budget_ms < 0.0 || o.time_budget_ms > 3.6e6) {
+    throw Error("--time-budget-ms: must be a number in 0..3600000 (0: none)");
   }
 }
 
@@ -118,6 +150,10 @@ std::vector<stride::planner::BasicMotion> planner_table(const stride::gait::Moti
     }
     if (!std::isfinite(m.energy) || m.energy < 0.0f) {
       throw Error(at + ".energy: must be a finite number >= 0");
+    }
+    if (std::fabs(m.displacement.dx_m) > stride::planner::kMaxStepM ||
+        std::fabs(m.displacement.dy_m) > stride::planner::kMaxStepM) {
+      throw Error(at + ".displacement: dx and dy must lie within +-10 m for the planner");
     }
     if (std::fabs(m.displacement.dtheta_rad) > stride::math::kPi) {
       throw Error(at + ".displacement.dtheta_deg: must lie in [-180, 180]");
@@ -141,10 +177,17 @@ void run(const Options& o) {
   request.pos_tol_m = static_cast<float>(o.pos_tol_m);
   request.angle_tol_rad = static_cast<float>(o.angle_tol_deg * stride::math::kPiDouble / 180.0);
   request.angle_weight_m_per_rad = static_cast<float>(o.angle_weight);
+  request.max_nodes = static_cast<std::uint32_t>(o.max_nodes);
   const stride::planner::MotionTable table{motions.data(), motions.size()};
 
   stride::planner::Plan plan;
   const auto start = std::chrono::steady_clock::now();
+  const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                    std::chrono::duration<double, std::milli>(o.time_budget_ms));
+  if (o.time_budget_ms > 0.0) {
+    request.expired = past_deadline;
+    request.expired_context = &deadline;
+  }
   stride::Status status;
   if (o.method == "exact") {
     status = stride::planner::plan_exact(table, request, plan);
@@ -167,6 +210,7 @@ void run(const Options& o) {
   }
   const double plan_us = std::chrono::duration<double, std::micro>(stop - start).count();
   nlohmann::json out;
+  out["status"] = status_name(plan.status);
   out["reached"] = plan.reached;
   out["sequence"] = sequence;
   out["energy"] = tidy(plan.energy);
@@ -200,6 +244,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-rejections", o.max_rejections,
                  "random planner: draws without progress before a trial ends (0: 4 x motions)")
+      ->capture_default_str();
+  app.add_option("--max-nodes", o.max_nodes,
+                 "exact planner: node budget; past it, the best plan so far (status budget)")
+      ->capture_default_str();
+  app.add_option("--time-budget-ms", o.time_budget_ms,
+                 "exact planner: time budget in milliseconds, as the node budget (0: none)")
       ->capture_default_str();
   app.callback([&o] { run(o); });
   return stride::host::run_tool(app, argc, argv);
