@@ -42,6 +42,7 @@
 # plan.pos_tol_m                        m       0.08         [0, 1]           a plan's end within this of the goal's position reaches it
 # plan.angle_tol_rad                    rad     0.104719758  [0, pi]          ... and within this of its heading (6 deg)
 # plan.angle_weight_m_per_rad           m/rad   0.2          [0, 10]          heading error's weight in the miss of a plan that does not reach
+# plan.max_nodes                        count   100000       [1, 4e9]         the exact planner's node budget: past it, the best plan so far
 # loop.look_ahead_s                     s       0            [0, 2]           look and decide this long before a motion ends (0: after it and settle_s)
 # loop.settle_s                         s       0.3          [0, 2]           when idle, stand this long before looking
 # loop.watch_period_s                   s       0.25         [0, 5]           while walking, look for gap markers this often (0: never)
@@ -81,6 +82,7 @@ plan:
   pos_tol_m: 0.08
   angle_tol_rad: 0.104719758          # 6 deg
   angle_weight_m_per_rad: 0.2
+  max_nodes: 100000
 loop:
   look_ahead_s: 0
   settle_s: 0.3

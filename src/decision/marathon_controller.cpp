@@ -22,6 +22,7 @@ planner::PlanRequest plan_request(const PlanParams& params, const math::Pose2& g
   request.pos_tol_m = params.pos_tol_m;
   request.angle_tol_rad = params.angle_tol_rad;
   request.angle_weight_m_per_rad = params.angle_weight_m_per_rad;
+  request.max_nodes = params.max_nodes;
   return request;
 }
 

@@ -36,6 +36,8 @@ struct PlanParams {
   float angle_tol_rad = 0.104719758f;                                  // 6 deg, >= 0 [0, pi]
   float angle_weight_m_per_rad = planner::kDefaultAngleWeightMPerRad;  // the miss's heading
                                                                        // weight, m/rad [0, 10]
+  // The exact planner's node budget: past it, the best plan so far [1, 4e9].
+  std::uint32_t max_nodes = planner::kDefaultMaxNodes;
 };
 
 /// Key, field and range of each PlanParams field (see param_ranges.h).
@@ -46,6 +48,7 @@ if_params_t<P, PlanParams> visit_params(P& p, F&& f) {
   f("pos_tol_m", p.pos_tol_m, 0.0f, 1.0f);
   f("angle_tol_rad", p.angle_tol_rad, 0.0f, math::kPi);
   f("angle_weight_m_per_rad", p.angle_weight_m_per_rad, 0.0f, 10.0f);
+  f("max_nodes", p.max_nodes, std::uint32_t{1}, std::uint32_t{4000000000u});
 }
 
 /// kOutOfRange naming the first field outside its range.
