@@ -81,8 +81,8 @@ struct MotionTable {
 inline constexpr float kDefaultAngleWeightMPerRad = 0.2f;
 
 /// The exact planner's default node budget: poses it may compute before it gives up with the
-/// best sequence so far. Horizon 3 over 15 motions needs at most 3,871 nodes; horizon 6 stays
-/// within about 20 M ARM instructions (docs/bench-arm.md).
+/// best sequence so far. Horizon 3 over config::kMaxMotions motions never needs as many; a
+/// horizon 6 search that does stops within the ARM budget of docs/bench-arm.md.
 inline constexpr std::uint32_t kDefaultMaxNodes = 100000;
 
 /// How often (in nodes) the exact planner asks PlanRequest::expired.
