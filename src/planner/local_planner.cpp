@@ -1,6 +1,6 @@
 // The local planners of docs/method.md §8. See local_planner.h for the problem and the answer rule.
-// The checks both planners share are here; the exact planner is in exact_planner.cpp (its bounds
-// in exact_bounds.cpp), the paper's random planner in random_planner.cpp.
+// The checks both planners share are here; the exact planner is in exact_planner.cpp, the paper's
+// random planner in random_planner.cpp, their arithmetic in fixed_pose.h.
 #include "stride/planner/local_planner.h"
 
 #include <cmath>
