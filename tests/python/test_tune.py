@@ -1,0 +1,112 @@
+"""stride-tune with the fake binaries: a study of 3 trials on a tiny space, resuming after an
+interruption, the shipped library protected, a bad space refused."""
+
+import csv
+import os
+import signal
+import subprocess
+
+import optuna
+
+from conftest import REPO, last_json, run_in_process, run_tool, tool, wait_for
+from stride_tools import tune
+
+SPACE = """\
+parameters:
+  step-length: {low: 0.05, high: 0.09}
+  step-time: {low: 0.3, high: 0.5}
+fixed:
+  forward-steps: 6
+"""
+
+
+def space_file(tmp_path, text=SPACE):
+    path = tmp_path / "space.yaml"
+    path.write_text(text)
+    return str(path)
+
+
+def study_args(fakes, tmp_path, trials, workers):
+    return ["--space", space_file(tmp_path), "--trials", str(trials), "--worlds", "1-2",
+            "--seed", "3", "--workers", str(workers), "--bin", fakes.dir,
+            "--out", str(tmp_path / "tune"), "--robot", os.path.join(REPO, "data", "robots",
+                                                                    "hit2.urdf")]
+
+
+def test_three_trials(fakes, tmp_path):
+    run = run_tool("stride-tune", *study_args(fakes, tmp_path, 3, 2))
+    assert run.returncode == 0, run.stderr
+    report = last_json(run.stdout)
+    assert report["complete"] == 3 and report["failed"] == 0
+    out = tmp_path / "tune"
+    with open(out / "trials.csv") as f:
+        table = list(csv.DictReader(f))
+    assert len(table) == 3 and {"speed_m_s", "energy", "params_step-length",
+                                "user_attrs_falls", "feasible"} <= set(table[0])
+    for name in ("history.png", "pareto.png"):
+        assert os.path.getsize(out / name) > 1000
+    generated = [c for c in fakes.logged() if c["argv"][0] == "generate"]
+    motions = [c for c in fakes.logged() if c["argv"][0] == "motion"]
+    assert len(motions) == 2 * (len(generated) - (report["best"] is not None)) - \
+        2 * report["refused"]
+    assert all("--forward-steps" in c["argv"] for c in generated)
+    if report["best"]:  # the fastest feasible trial's library, generated again
+        best = report["best"]
+        assert os.path.exists(report["library"]) and report["library"].endswith("best.yaml")
+        assert best["falls"] == 0 and best["max_torque_ratio"] <= 0.9
+        assert round(best["speed_m_s"], 4) == max(p["speed_m_s"] for p in report["pareto_front"])
+
+
+def test_resume_after_interruption(slow_fakes, tmp_path):
+    args = study_args(slow_fakes, tmp_path, 3, 1)
+    proc = subprocess.Popen([tool("stride-tune"), *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        wait_for(lambda: sum(c["argv"][0] == "generate" for c in slow_fakes.logged()) >= 2,
+                 120, "the second trial to start")
+        proc.send_signal(signal.SIGINT)
+        _, stderr = proc.communicate(timeout=60)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, stderr
+    storage = "sqlite:///" + str(tmp_path / "tune" / "study.db")
+    study = optuna.load_study(study_name="gait", storage=storage)
+    states = [t.state for t in study.trials]
+    assert states.count(optuna.trial.TrialState.RUNNING) == 1
+    cut = next(t for t in study.trials if t.state == optuna.trial.TrialState.RUNNING)
+
+    run = run_tool("stride-tune", *args)
+    assert run.returncode == 0, run.stderr
+    study = optuna.load_study(study_name="gait", storage=storage)
+    interrupted = study.trials[cut.number]
+    assert interrupted.state == optuna.trial.TrialState.FAIL
+    assert interrupted.user_attrs["interrupted"]
+    again = [t for t in study.trials if t.user_attrs.get("requeued_from") == cut.number]
+    assert len(again) == 1 and again[0].params == cut.params
+    assert again[0].state == optuna.trial.TrialState.COMPLETE
+    assert last_json(run.stdout)["complete"] == 3
+
+    changed = run_tool("stride-tune", *args, "--worlds", "1")
+    assert changed.returncode == 1 and "other settings (worlds)" in changed.stderr
+
+
+def test_shipped_library_needs_write_library(fakes, tmp_path, capsys):
+    shipped = os.path.join(REPO, "data", "motions", "hit2.yaml")
+    status, _, err = run_in_process(capsys, tune, *study_args(fakes, tmp_path, 1, 1),
+                                    "--library-out", shipped)
+    assert status == 1 and "--write-library" in err
+    assert not fakes.logged()
+
+
+def test_bad_space_is_one_line(fakes, tmp_path, capsys):
+    for text, message in (
+            ("parameters:\n  step-length: {low: 0.05, high: 0.2}\n",
+             "parameters.step-length: [0.05, 0.2] must be an interval inside stride-gait's "
+             "[0.001, 0.12]"),
+            ("parameters:\n  wings: {low: 1, high: 2}\n",
+             "parameters.wings: not a numeric flag of stride-gait generate"),
+            ("parameters: [1\n", "not valid YAML")):
+        path = space_file(tmp_path, text)
+        status, _, err = run_in_process(capsys, tune, "--space", path, "--bin", fakes.dir,
+                                        "--out", str(tmp_path / "t"))
+        assert status == 1 and err.count("\n") == 1 and message in err and path in err, err
