@@ -18,6 +18,8 @@ packages=(
   liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
   libmujoco-dev libqhull-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  python3-optuna python3-dask python3-distributed python3-pandas python3-matplotlib
+  python3-tqdm python3-pytest python3-sklearn
   crossbuild-essential-armel crossbuild-essential-armhf qemu-user
 )
 

@@ -56,6 +56,10 @@ COMMANDS = [
     ("stride-log", "summary"),
     ("stride-log", "csv"),
     ("stride-log", "plot"),
+    ("stride-sweep",),
+    ("stride-sweep", "marathon"),
+    ("stride-sweep", "motion"),
+    ("stride-tune",),
 ]
 
 BEGIN = "<!-- BEGIN HELP {} -->"

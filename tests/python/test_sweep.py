@@ -5,6 +5,7 @@ import csv
 import json
 import os
 import signal
+import socket
 import subprocess
 
 from conftest import last_json, run_in_process, run_tool, tool, wait_for
@@ -130,3 +131,33 @@ def test_real_stride_sim_motion_sweep(tmp_path):
         assert r["status"] == "ok" and r["name"] == "step_forward"
         assert r["world"]["index"] == r["randomize"] and r["completed"] == 1
         assert r["dx"] > 0.02 and not r["fell"]
+
+
+def test_sweep_on_a_running_scheduler(fakes, tmp_path):
+    """`dask scheduler` and `dask worker` as a lab starts them, on loopback; the workers know
+    nothing of stride_tools."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    address = f"tcp://127.0.0.1:{port}"
+    env = dict(os.environ, PYTHONPATH="")
+    scheduler = subprocess.Popen(["dask", "scheduler", "--host", "127.0.0.1", "--port",
+                                  str(port), "--no-dashboard"], env=env, cwd=str(tmp_path),
+                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    worker = subprocess.Popen(["dask", "worker", address, "--nworkers", "2", "--nthreads", "1",
+                               "--no-dashboard"], env=env, cwd=str(tmp_path),
+                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        out = str(tmp_path / "sweep")
+        run = run_tool("stride-sweep", "marathon", "--seeds", "1-4", "--scheduler", address,
+                       "--bin", fakes.dir, "--out", out)
+        assert run.returncode == 0, run.stderr
+        assert sorted(r["seed"] for r in rows(out)) == [1, 2, 3, 4]
+        assert all(r["status"] == "ok" for r in rows(out))
+    finally:
+        for proc in (worker, scheduler):
+            proc.terminate()
+            try:
+                proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                proc.kill()

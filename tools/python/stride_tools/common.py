@@ -1,6 +1,7 @@
 """What stride-sweep and stride-tune share: finding the binaries and the data, lists on the
 command line, bad input, files written whole."""
 
+import argparse
 import importlib
 import json
 import os
@@ -9,6 +10,20 @@ import sys
 from . import __version__
 
 PACKAGE_DIR = os.path.dirname(os.path.realpath(__file__))
+
+
+class ArgumentParser(argparse.ArgumentParser):
+    """argparse with the tools' rule for a command line it cannot parse: one line on stderr,
+    exit 2 (docs/tools.md)."""
+
+    def error(self, message):
+        print(f"{self.prog}: {message} (see --help)", file=sys.stderr)
+        sys.exit(2)
+
+
+def add_version(parser, tool):
+    parser.add_argument("--version", action="version", version=f"{tool} {__version__}",
+                        help="print the version and exit")
 
 
 class BadInput(Exception):

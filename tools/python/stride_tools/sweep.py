@@ -8,7 +8,6 @@ summary), OUT/results.csv the same flattened; OUT/summary.md and OUT/*.png when 
 A rerun with the same --out skips the runs that finished (docs/sweeps.md).
 """
 
-import argparse
 import hashlib
 import itertools
 import json
@@ -24,10 +23,12 @@ RESULT_FIELDS = ["run", "status", "attempts", "error", "task_wall_s", "worker", 
 
 
 def parse_args(argv):
-    parser = argparse.ArgumentParser(
+    parser = common.ArgumentParser(
         prog=TOOL, description="Run a grid of stride-sim runs on Dask; write one results table",
         epilog="Arguments after -- go to every stride-sim run. docs/sweeps.md")
-    sub = parser.add_subparsers(dest="mode", metavar="MODE", required=True)
+    common.add_version(parser, TOOL)
+    sub = parser.add_subparsers(dest="mode", metavar="MODE", required=True,
+                                parser_class=common.ArgumentParser)
     marathon = sub.add_parser("marathon", help="stride-sim marathon runs",
                               description="A grid of stride-sim marathon runs: tracks x seeds x "
                                           "light seeds x worlds x parameter files x libraries",

@@ -7,7 +7,6 @@ speed (maximised) and the motion's energy (minimised); constraints: no fall, pea
 Optuna's storage (SQLite by default), so a rerun of the same command resumes it (docs/sweeps.md).
 """
 
-import argparse
 import math
 import os
 import re
@@ -27,11 +26,12 @@ METRICS = ("speed_m_s", "energy")  # the study's objective values, in order
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(
+    p = common.ArgumentParser(
         prog=TOOL, description="Tune the gait generator's parameters with Optuna on Dask: "
                                "fastest walk, least energy, no fall",
         epilog="A rerun with the same --storage and --study-name resumes the study. "
                "docs/sweeps.md")
+    common.add_version(p, TOOL)
     p.add_argument("--space", default=DEFAULT_SPACE, metavar="FILE",
                    help="search space YAML (default: stride_tools/gait_space.yaml)")
     p.add_argument("--trials", type=int, default=50, metavar="N",
