@@ -74,7 +74,7 @@ def data_dir():
     """The checkout's data/, or an install's share/stride/data."""
     for candidate in (os.path.join(PACKAGE_DIR, "..", "..", "..", "data"),
                       os.path.join(PACKAGE_DIR, "..", "..", "data")):
-        if os.path.isdir(candidate):
+        if os.path.isdir(os.path.join(candidate, "robots")):
             return os.path.realpath(candidate)
     return os.path.realpath("data")
 

@@ -15,7 +15,7 @@ import dask
 from distributed import Client, LocalCluster, as_completed
 from tqdm import tqdm
 
-from . import jobs
+from . import common, jobs
 
 cloudpickle.register_pickle_by_value(jobs)
 
@@ -29,7 +29,16 @@ def open_client(workers=None, scheduler=None):
     """A Dask client: of the scheduler at SCHEDULER, or of a LocalCluster of WORKERS processes
     (one thread each) on the loopback interface."""
     if scheduler:
-        with Client(scheduler, timeout="20s") as client:
+        try:
+            client = Client(scheduler, timeout="20s")
+        except OSError as e:
+            raise common.BadInput(f"--scheduler: {scheduler}: {e}") from None
+        with client:
+            try:
+                client.wait_for_workers(1, timeout=60)
+            except TimeoutError:
+                raise common.BadInput(f"--scheduler: {scheduler}: no worker joined in 60 s "
+                                      f"(dask worker {scheduler})") from None
             yield client
         return
     logging.getLogger("distributed").setLevel(logging.ERROR)
