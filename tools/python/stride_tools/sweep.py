@@ -29,11 +29,15 @@ def parse_args(argv):
     common.add_version(parser, TOOL)
     sub = parser.add_subparsers(dest="mode", metavar="MODE", required=True,
                                 parser_class=common.ArgumentParser)
-    marathon = sub.add_parser("marathon", help="stride-sim marathon runs",
-                              description="A grid of stride-sim marathon runs: tracks x seeds x "
-                                          "light seeds x worlds x parameter files x libraries",
-                              epilog="Arguments after -- go to every stride-sim marathon. "
-                                     "docs/sweeps.md")
+
+    def add_mode(mode, grid):
+        return sub.add_parser(mode, help=f"stride-sim {mode} runs",
+                              description=f"A grid of stride-sim {mode} runs: {grid}",
+                              epilog=f"Arguments after -- go to every stride-sim {mode}. "
+                                     f"docs/sweeps.md")
+
+    marathon = add_mode("marathon", "tracks x seeds x light seeds x worlds x parameter files x "
+                                    "libraries")
     marathon.add_argument("--tracks", default="circle", metavar="T[,T...]",
                           help="built-in tracks or track YAMLs (default circle)")
     marathon.add_argument("--seeds", default="1", metavar="LIST",
@@ -44,11 +48,7 @@ def parse_args(argv):
                           help="marathon parameter files (default stride-sim's)")
     marathon.add_argument("--max-seconds", type=float, metavar="S",
                           help="simulated time limit of each run (default stride-sim's)")
-    motion = sub.add_parser("motion", help="stride-sim motion runs",
-                            description="A grid of stride-sim motion runs: motions x worlds x "
-                                        "libraries",
-                            epilog="Arguments after -- go to every stride-sim motion. "
-                                   "docs/sweeps.md")
+    motion = add_mode("motion", "motions x worlds x libraries")
     motion.add_argument("--names", default="forward", metavar="M[,M...]",
                         help="motion names (default forward)")
     motion.add_argument("--repeat", type=int, default=1, metavar="N",
