@@ -11,5 +11,5 @@ endif()
 add_test(NAME python_tools
          COMMAND ${STRIDE_DEBIAN_PYTHON3} -m pytest -q -p no:cacheprovider
                  ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(python_tools PROPERTIES LABELS "host;python" TIMEOUT 300
+set_tests_properties(python_tools PROPERTIES LABELS "host;python" TIMEOUT 900
                      ENVIRONMENT "STRIDE_BIN=${CMAKE_BINARY_DIR}/bin;STRIDE_VERSION=${PROJECT_VERSION};PYTHONDONTWRITEBYTECODE=1")

@@ -3,14 +3,14 @@
 # for a log scale, type: int for an integer flag); both must lie in the flag's own range
 # (stride-gait generate --help). `fixed` flags go to every trial as they are.
 parameters:
-  step-length: {low: 0.06, high: 0.10}      # forward step, m (0.075 shipped)
-  step-time: {low: 0.30, high: 0.48}        # one step, s (0.40)
-  double-support: {low: 0.05, high: 0.30}   # share of a step on both feet (0.12)
-  step-height: {low: 0.01, high: 0.035}     # swing-foot lift, m (0.020)
-  swing-lift: {low: 0.0, high: 0.3}         # share of single support lifting without travel (0.10)
-  pelvis-height: {low: 0.225, high: 0.255}  # pelvis above the floor, m (0.245)
-  zmp-outward: {low: 0.0, high: 0.015}      # ZMP reference outward under the stance foot, m (0.005)
-# The joints may use 0.95 of the servo's no-load speed (the shipped library keeps to 0.75);
-# the simulated servo's speed-dependent torque (max_torque_ratio) is a constraint of the study.
+  step-length: {low: 0.06, high: 0.09}      # forward step, m
+  step-time: {low: 0.34, high: 0.48}        # one step, s
+  double-support: {low: 0.05, high: 0.25}   # share of a step on both feet
+  step-height: {low: 0.012, high: 0.03}     # swing-foot lift, m
+  swing-lift: {low: 0.0, high: 0.2}         # share of single support lifting without travel
+  pelvis-height: {low: 0.225, high: 0.25}   # pelvis above the floor, m
+  zmp-outward: {low: 0.0, high: 0.012}      # ZMP reference outward under the stance foot, m
+# The joints may use 0.95 of the servo's no-load speed, more than the generator's default: the
+# simulated servo's speed-dependent torque (max_torque_ratio) is a constraint of the study.
 fixed:
   speed-margin: 0.95
