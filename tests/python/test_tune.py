@@ -34,7 +34,8 @@ def study_args(fakes, tmp_path, trials, workers):
 
 
 def test_three_trials(fakes, tmp_path):
-    run = run_tool("stride-tune", *study_args(fakes, tmp_path, 3, 2))
+    run = run_tool("stride-tune", *study_args(fakes, tmp_path, 3, 2), "--marathon", "circle",
+                   "--marathon-seconds", "5")
     assert run.returncode == 0, run.stderr
     report = last_json(run.stdout)
     assert report["complete"] == 3 and report["failed"] == 0
@@ -50,6 +51,11 @@ def test_three_trials(fakes, tmp_path):
     assert len(motions) == 2 * (len(generated) - (report["best"] is not None)) - \
         2 * report["refused"]
     assert all("--forward-steps" in c["argv"] for c in generated)
+    marathons = [c["argv"] for c in fakes.logged() if c["argv"][0] == "marathon"]
+    assert len(marathons) == len(motions) // 2
+    assert all(a[a.index("--max-seconds") + 1] == "5.0" for a in marathons)
+    measured = [r for r in table if not r["user_attrs_refused"]]
+    assert all(r["user_attrs_marathon_distance_m"] == "10.0" for r in measured)
     if report["best"]:  # the fastest feasible trial's library, generated again
         best = report["best"]
         assert os.path.exists(report["library"]) and report["library"].endswith("best.yaml")
