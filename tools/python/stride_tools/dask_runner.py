@@ -20,7 +20,8 @@ from . import common, jobs
 cloudpickle.register_pickle_by_value(jobs)
 
 # A worker that dies takes its task with it: the client retries the task once itself, so the
-# scheduler does not resubmit it to other workers on its own.
+# LocalCluster's scheduler does not resubmit it on its own (a running scheduler keeps its own
+# distributed.scheduler.allowed-failures).
 dask.config.set({"distributed.scheduler.allowed-failures": 0})
 
 
