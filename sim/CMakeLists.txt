@@ -37,3 +37,5 @@ target_compile_definitions(stride-sim PRIVATE STRIDE_DATA_DIR="${PROJECT_SOURCE_
 # The simulated marathon (sim/marathon) and the C3024 board emulator (sim/c3024).
 add_subdirectory(marathon)
 add_subdirectory(c3024)
+# Fault injection into the simulated marathon loop (stride-sim marathon --faults).
+add_subdirectory(faults)

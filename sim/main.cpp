@@ -776,6 +776,9 @@ void add_marathon(CLI::App& app, int& result) {
                    "Simulated time from a frame to its perception's result, ms (default 60: "
                    "the HIT-2's ARM9 board)")
       ->check(stride::host::FiniteRange(0.0, 2000.0));
+  marathon->add_option("--faults", run.faults,
+                       "Inject seeded faults, e.g. frame_drop=0.05,servo_corrupt=0.01 "
+                       "(docs/simulator.md \"Faults\"; default none)");
   args->tuning.add(*marathon, run);
   args->world.add(*marathon);
   marathon->callback([args, &result] {

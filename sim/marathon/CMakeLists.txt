@@ -5,3 +5,4 @@ target_include_directories(stride_sim_marathon PUBLIC ${PROJECT_SOURCE_DIR}/sim)
 target_link_libraries(stride_sim_marathon PUBLIC stride_simulation stride_render stride_host stride_hal_linux
                                       PRIVATE stride_warnings)
 target_link_libraries(stride_sim_marathon PUBLIC stride_randomize)
+target_link_libraries(stride_sim_marathon PUBLIC stride_faults)

@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "faults/fault_injector.h"
 #include "marathon/top_view.h"
 #include "render/render.h"
 #include "robot/urdf_loader.h"
@@ -401,6 +402,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   if (!(options.perception_ms >= 0.0 && options.perception_ms <= 2000.0)) {
     throw Error("--perception-ms: must be in [0, 2000]");
   }
+  const FaultSpec fault_spec = parse_fault_spec(options.faults);
   MarathonResult result;
   const Track track = Track::load(options.track, options.strict, &result.track_warnings);
   RobotFiles robot = load_robot(options.robot);
@@ -463,9 +465,13 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   VideoRecorder video(options.video, track, intrinsics);
   host::Telemetry telemetry(options.lcm_url.empty() ? default_url(options.out_dir)
                                                     : options.lcm_url);
+  const std::unique_ptr<FaultInjector> faults =
+      attach_faults(fault_spec, options.seed, sim, robot.camera_frame, servos, tilt_sensor,
+                    head_camera, telemetry);
   Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, gyro, telemetry, video,
        result)
       .run();
+  if (faults) result.faults = faults->summary();
   host::write_file_atomically(options.out_dir + "/summary.json", summary_json(result) + "\n");
   write_png(options.out_dir + "/trajectory.png", draw_top_view(track, result));
   return result;
@@ -502,6 +508,7 @@ std::string summary_json(const MarathonResult& r) {
   }
   j["gyro"] = {
       {"part", "MPU-6050"}, {"heading_error_deg", r.heading_error_deg}, {"gap_turns", gaps}};
+  if (!r.faults.is_null()) j["faults"] = r.faults;
   return j.dump();
 }
 

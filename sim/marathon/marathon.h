@@ -65,6 +65,8 @@ struct MarathonOptions {
   // The camera calibration's error; unset: world K's draw, or in the nominal world drawn from
   // the seed. Tests set a zero error for the exact calibration.
   std::optional<CalibrationError> calibration_error;
+  // Faults injected into the loop (faults/fault_spec.h; "": none, the devices untouched).
+  std::string faults;
 };
 
 /// A point of the run for the outputs (ground truth).
@@ -115,6 +117,8 @@ struct MarathonResult {
   std::vector<PathSample> warning_points, violation_points;
   double perception_ms = 0.0;
   nlohmann::ordered_json world;  // world_json() of the run's world and calibration error
+  // With --faults: what was injected (FaultInjector::summary()); else null.
+  nlohmann::ordered_json faults;
 };
 
 /// Runs the marathon and writes OUT/summary.json, OUT/trajectory.png (each atomically) and,

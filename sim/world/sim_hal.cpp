@@ -19,13 +19,24 @@ Status SimServoBus::set_targets(const JointArray<float>& target_rad, std::uint16
   for (const float t : target_rad) {
     if (!std::isfinite(t)) return Status::kInvalidArgument;
   }
+  if (faults_ != nullptr) {
+    // A one-way stream: a command lost on the link is not known to the sender.
+    JointArray<float> arrived = target_rad;
+    std::uint16_t arrived_ms = move_time_ms;
+    if (faults_->servo_command(arrived, arrived_ms)) apply(arrived, arrived_ms);
+    return Status::kOk;
+  }
+  apply(target_rad, move_time_ms);
+  return Status::kOk;
+}
+
+void SimServoBus::apply(const JointArray<float>& target_rad, std::uint16_t move_time_ms) {
   std::vector<double> q(sim_->joint_count());
   for (std::size_t j = 0; j < q.size(); ++j) q[j] = sim_->joint_setpoint(j);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
     if (map_[i] >= 0) q[static_cast<std::size_t>(map_[i])] = static_cast<double>(target_rad[i]);
   }
   sim_->command(q, move_time_ms / 1000.0);
-  return Status::kOk;
 }
 
 Status SimServoBus::read_status(JointArray<hal::ServoStatus>& status) {
@@ -53,6 +64,7 @@ Status SimTiltSensor::read(hal::Tilt& tilt) {
   const TiltReading r = sim_->tilt();
   tilt.roll_rad = static_cast<float>(r.roll_rad);
   tilt.pitch_rad = static_cast<float>(r.pitch_rad);
+  if (faults_ != nullptr) faults_->tilt_reading(tilt);
   return Status::kOk;
 }
 
@@ -83,12 +95,16 @@ Status SimCamera::grab(hal::FrameBuffer& frame) {
   const std::size_t bytes = hal::row_bytes(hal::PixelFormat::kRgb24, w) * h;
   if (frame.data == nullptr || frame.capacity_bytes < bytes) return Status::kCapacityExceeded;
   if (frame_ < 0) return Status::kNotSupported;
-  renderer_->render(intrinsics_, camera_pose(*sim_, frame_), image_, count_++);
+  vision::CameraPose pose = camera_pose(*sim_, frame_);
+  double exposure_s = sim_->time_s();
+  if (faults_ != nullptr && !faults_->camera_exposure(pose, exposure_s)) return Status::kTimeout;
+  renderer_->render(intrinsics_, pose, image_, count_++);
   std::memcpy(frame.data, image_.data, bytes);
   frame.width = static_cast<std::uint16_t>(w);
   frame.height = static_cast<std::uint16_t>(h);
   frame.format = hal::PixelFormat::kRgb24;
-  frame.timestamp_us = static_cast<std::uint64_t>(std::llround(sim_->time_s() * 1e6));
+  frame.timestamp_us = static_cast<std::uint64_t>(std::llround(exposure_s * 1e6));
+  if (faults_ != nullptr) faults_->camera_frame(frame);
   return Status::kOk;
 }
 

@@ -17,26 +17,51 @@ namespace stride::sim {
 /// Model joint index of each stride::Joint (by kJointNames); -1 where the URDF lacks it.
 std::array<int, kNumJoints> map_joints(const RobotModel& model);
 
+/// Faults between the simulated devices and the loop (stride-sim marathon --faults, sim/faults):
+/// a device given a hook passes what it receives or measures through it.
+class DeviceFaults {
+ public:
+  virtual ~DeviceFaults() = default;
+  /// A servo command on its way to the servos, once per control period. False: it does not
+  /// reach them (they hold the previous targets); true: the arguments hold what arrived.
+  virtual bool servo_command(JointArray<float>& target_rad, std::uint16_t& move_time_ms) = 0;
+  /// Before a frame is rendered at `pose`, exposed at `time_s`: false loses the frame; the
+  /// hook may move both to an earlier exposure.
+  virtual bool camera_exposure(vision::CameraPose& pose, double& time_s) = 0;
+  /// A rendered frame before the loop reads it (its bytes may be changed).
+  virtual void camera_frame(hal::FrameBuffer& frame) = 0;
+  /// A tilt reading before the loop gets it.
+  virtual void tilt_reading(hal::Tilt& tilt) = 0;
+};
+
 class SimServoBus : public hal::ServoBus {
  public:
   explicit SimServoBus(Simulation& sim);
   Status set_targets(const JointArray<float>& target_rad, std::uint16_t move_time_ms) override;
   Status read_status(JointArray<hal::ServoStatus>& status) override;
   Status set_torque(bool on) override;
+  /// Commands pass through `faults` (null: none) before they reach the servos.
+  void set_faults(DeviceFaults* faults) { faults_ = faults; }
 
  private:
+  void apply(const JointArray<float>& target_rad, std::uint16_t move_time_ms);
+
   Simulation* sim_;
   std::array<int, kNumJoints> map_;
   bool torque_on_ = true;
+  DeviceFaults* faults_ = nullptr;
 };
 
 class SimTiltSensor : public hal::TiltSensor {
  public:
   explicit SimTiltSensor(const Simulation& sim) : sim_(&sim) {}
   Status read(hal::Tilt& tilt) override;
+  /// Readings pass through `faults` (null: none).
+  void set_faults(DeviceFaults* faults) { faults_ = faults; }
 
  private:
   const Simulation* sim_;
+  DeviceFaults* faults_ = nullptr;
 };
 
 class SimClock : public hal::Clock {
@@ -59,6 +84,8 @@ class SimCamera : public hal::Camera {
             const vision::CameraIntrinsics& intrinsics);
   Status grab(hal::FrameBuffer& frame) override;
   const cv::Mat& last_image() const { return image_; }
+  /// Frames pass through `faults` (null: none).
+  void set_faults(DeviceFaults* faults) { faults_ = faults; }
 
  private:
   const Simulation* sim_;
@@ -67,6 +94,7 @@ class SimCamera : public hal::Camera {
   int frame_ = -1;
   std::uint64_t count_ = 0;
   cv::Mat image_;
+  DeviceFaults* faults_ = nullptr;
 };
 
 }  // namespace stride::sim

@@ -373,6 +373,10 @@ void Simulation::control() {
 void Simulation::step() {
   Ode& o = *ode_;
   control();
+  if (trunk_push_n_ != Eigen::Vector3d::Zero()) {
+    dBodyAddForce(o.bodies[static_cast<std::size_t>(trunk_body_)], trunk_push_n_.x(),
+                  trunk_push_n_.y(), trunk_push_n_.z());
+  }
   o.contact_feedback.clear();
   o.contact_body.clear();
   dSpaceCollide(o.space, &o, &Ode::near_callback);

@@ -74,6 +74,10 @@ class Simulation : public World {
   /// Switches every servo's torque on or off (off: only the gear train's rotor and friction
   /// act on the joints).
   void set_torque(bool on);
+  /// A constant force on the trunk's centre of mass (world frame, N), applied every step until
+  /// set again (zero: none, the default): a push injected as a fault (stride-sim marathon
+  /// --faults push=...), the one outside force on the robot.
+  void push_trunk(const Eigen::Vector3d& force_n) { trunk_push_n_ = force_n; }
 
   const RobotModel& model() const { return model_; }
   const WorldConfig& config() const override { return config_; }
@@ -142,6 +146,7 @@ class Simulation : public World {
   unsigned long ode_rand_ = 0;  // this world's state of ODE's constraint-reordering generator
   TiltReading tilt_state_, tilt_reading_;
   double next_tilt_s_ = 0.0;
+  Eigen::Vector3d trunk_push_n_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace stride::sim
