@@ -183,7 +183,7 @@ void FaultInjector::publish() {
   m.tilt_noisy_reads = count32(c.tilt_noisy_reads);
   m.pushes = count32(c.pushes);
   for (int i = 0; i < 3; ++i) m.push_force_n[i] = static_cast<float>(push_now_n_[i]);
-  telemetry_->publish(kChannelFaults, m);
+  telemetry_->publish(host::kChannelFaults, m);
 }
 
 nlohmann::ordered_json FaultInjector::summary() const {

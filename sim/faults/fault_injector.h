@@ -2,7 +2,7 @@
 // faults/fault_spec.h): the HAL's simulated devices pass what they receive or measure through
 // the injector, which drops, delays or corrupts camera frames, sends servo commands over a
 // faulty C3024 link (faults/servo_line.h), makes the tilt sensor noisy or stuck, and pushes the
-// trunk. Every fault is counted, in summary.json and on STRIDE_FAULTS (stride.fault_t).
+// trunk. Every fault is counted, in summary.json and on host::kChannelFaults (stride.fault_t).
 #pragma once
 
 #include <cstdint>
@@ -22,9 +22,6 @@
 
 namespace stride::sim {
 
-/// The telemetry channel of the injector's counters (stride.fault_t).
-inline constexpr const char* kChannelFaults = "STRIDE_FAULTS";
-
 /// What the injector did, cumulative.
 struct FaultCounters {
   std::uint64_t frames = 0, frames_dropped = 0, frames_late = 0, frames_corrupted = 0,
@@ -42,7 +39,7 @@ class FaultInjector : public DeviceFaults {
 
   /// Hooks the injector into the devices (each stays hooked while the injector lives).
   void attach(SimServoBus& servos, SimTiltSensor& tilt, SimCamera& camera);
-  /// Publishes the counters on kChannelFaults every control period (null: not).
+  /// Publishes the counters on host::kChannelFaults every control period (null: not).
   void publish_to(host::Telemetry* telemetry) { telemetry_ = telemetry; }
 
   bool servo_command(JointArray<float>& target_rad, std::uint16_t& move_time_ms) override;

@@ -11,6 +11,7 @@
 #include "faults/fault_injector.h"
 #include "faults/fault_spec.h"
 #include "faults/servo_line.h"
+#include "stride/fault_t.hpp"
 #include "stride/hal/c3024/messages.h"
 #include "stride/host/error.h"
 #include "world/sim_hal.h"
@@ -357,6 +358,7 @@ TEST(FaultInjector, TheSummaryCountsEveryFault) {
                           "tilt_reads", "tilt_stuck_reads", "tilt_noisy_reads", "pushes"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
+  EXPECT_EQ(fault_t{}.getEncodedSize(), 92) << "docs/telemetry.md's size";
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ inline constexpr const char* kChannelServoCmd = "STRIDE_SERVO_CMD";  // stride::
 inline constexpr const char* kChannelImu = "STRIDE_IMU";             // stride::imu_t
 inline constexpr const char* kChannelTruth = "STRIDE_TRUTH";         // stride::truth_t
 inline constexpr const char* kChannelHeading = "STRIDE_HEADING";     // stride::heading_t
+inline constexpr const char* kChannelFaults = "STRIDE_FAULTS";       // stride::fault_t
 
 class Telemetry {
  public:
