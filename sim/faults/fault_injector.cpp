@@ -1,5 +1,6 @@
 #include "faults/fault_injector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -11,7 +12,7 @@ namespace {
 // Streams of the injector's draws (fault_stream); the servo line has its own.
 constexpr std::uint32_t kFrameDropStream = 1, kFrameLateStream = 2, kFrameCorruptStream = 3,
                         kGarbageStream = 4, kTiltStream = 5;
-// Walk times are sums of the control period: this close to a mark has reached it.
+// Walk times are whole physics steps: this close to a mark has reached it.
 constexpr double kTimeSlackS = 1e-6;
 
 std::int32_t count32(std::uint64_t n) {

@@ -50,8 +50,6 @@ class FaultInjector : public DeviceFaults {
   FaultCounters counters() const;
   /// The counters as summary.json's "faults" object.
   nlohmann::ordered_json summary() const;
-  /// The servo link (null without servo faults).
-  ServoLine* servo_line() { return servo_line_.get(); }
 
  private:
   double walk_time_s() const { return sim_.time_s() - t0_s_; }
