@@ -5,12 +5,13 @@
 #include <sstream>
 
 #include "stride/host/error.h"
+#include "stride/math/se2.h"
 
 namespace stride::sim {
 namespace {
 
 using host::Error;
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+constexpr double kRadPerDeg = math::kPiDouble / 180.0;
 constexpr double kMaxWalkS = 36000.0;  // --max-seconds' bound
 
 // One number of an item: its name in errors, its optional unit and its closed range.

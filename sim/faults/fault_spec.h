@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "stride/math/se2.h"
+
 namespace stride::sim {
 
 /// The tilt sensor repeating one reading for a while (walk time, s).
@@ -31,7 +33,7 @@ struct Push {
   double start_s = 0.0;
   double force_n = 0.0;
   double duration_s = 0.1;
-  double direction_rad = 1.5707963267948966;  // towards the robot's left
+  double direction_rad = 0.5 * math::kPiDouble;  // towards the robot's left
 };
 
 /// What --faults asks for; all zero: nothing injected.

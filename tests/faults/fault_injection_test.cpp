@@ -14,12 +14,13 @@
 #include "stride/fault_t.hpp"
 #include "stride/hal/c3024/messages.h"
 #include "stride/host/error.h"
+#include "stride/math/se2.h"
 #include "world/sim_hal.h"
 
 namespace stride::sim {
 namespace {
 
-constexpr double kRadPerDeg = 3.14159265358979323846 / 180.0;
+constexpr double kRadPerDeg = math::kPiDouble / 180.0;
 
 // The error of a bad SPEC, or "" when it parses.
 std::string error_of(const std::string& spec) {
