@@ -33,3 +33,5 @@ target_link_libraries(stride-sim PRIVATE stride_simulation stride_mujoco stride_
 # The simulated marathon (sim/marathon) and the C3024 board emulator (sim/c3024).
 add_subdirectory(marathon)
 add_subdirectory(c3024)
+# Fault injection into the simulated marathon loop (stride-sim marathon --faults).
+add_subdirectory(faults)

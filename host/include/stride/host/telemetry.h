@@ -26,6 +26,7 @@ inline constexpr const char* kChannelServoCmd = "STRIDE_SERVO_CMD";  // stride::
 inline constexpr const char* kChannelImu = "STRIDE_IMU";             // stride::imu_t
 inline constexpr const char* kChannelTruth = "STRIDE_TRUTH";         // stride::truth_t
 inline constexpr const char* kChannelHeading = "STRIDE_HEADING";     // stride::heading_t
+inline constexpr const char* kChannelFaults = "STRIDE_FAULTS";       // stride::fault_t
 
 /// Who stamps a log's events: LCM with the wall clock when it writes them (the robot), or the
 /// caller through set_event_utime() (the simulator, so that a log replays in simulated time).
