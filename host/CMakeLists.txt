@@ -8,7 +8,7 @@ set(host_sources
   cli.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
   robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp servo_file.cpp)
 set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
-set(host_opencv_sources image_io.cpp)
+set(host_opencv_sources image_io.cpp auto_calibrate.cpp)
 
 if(CMAKE_CROSSCOMPILING)
   set(host_with_lcm ${STRIDE_WITH_LCM})

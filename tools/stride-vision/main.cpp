@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/host/auto_calibrate.h"
 #include "stride/host/camera_config.h"
 #include "stride/host/cli.h"
 #include "stride/host/color_config.h"
@@ -372,41 +373,6 @@ Roi parse_roi(const std::string& text, const cv::Mat& image) {
   return r;
 }
 
-// Smallest [lo, hi] holding `frac` of a linear histogram, trimming both tails equally.
-std::pair<int, int> linear_range(const std::vector<double>& hist, double frac) {
-  double total = 0;
-  for (double v : hist) total += v;
-  const double cut = total * (1.0 - frac) / 2.0;
-  int lo = 0, hi = 255;
-  double acc = 0;
-  while (lo < 255 && acc + hist[static_cast<std::size_t>(lo)] <= cut)
-    acc += hist[static_cast<std::size_t>(lo++)];
-  acc = 0;
-  while (hi > 0 && acc + hist[static_cast<std::size_t>(hi)] <= cut)
-    acc += hist[static_cast<std::size_t>(hi--)];
-  if (lo > hi) std::swap(lo, hi);
-  return {lo, hi};
-}
-
-// Shortest arc of the hue circle holding `frac` of the pixels: [start, start + len - 1] mod 256.
-std::pair<int, int> hue_arc(const std::vector<double>& hist, double frac) {
-  double total = 0;
-  for (double v : hist) total += v;
-  const double need = frac * total;
-  int best_start = 0, best_len = 256;
-  for (int s = 0; s < 256; ++s) {
-    double acc = 0;
-    for (int len = 1; len <= best_len && len <= 256; ++len) {
-      acc += hist[static_cast<std::size_t>((s + len - 1) % 256)];
-      if (acc >= need) {
-        if (len < best_len) best_len = len, best_start = s;
-        break;
-      }
-    }
-  }
-  return {best_start, (best_start + best_len - 1) % 256};
-}
-
 int clamp255(int v) { return std::min(255, std::max(0, v)); }
 
 void draw_histogram(cv::Mat& canvas, int top, const std::vector<double>& hist, const char* label,
@@ -462,16 +428,19 @@ void run_calibrate(const std::string& image, const std::string& roi_text, const 
       ++hh[v.h], ++hs[v.s], ++hi[v.i];
     }
   }
-  const auto s_seed = linear_range(hs, 0.80), s_grow = linear_range(hs, 0.98);
-  const auto i_seed = linear_range(hi, 0.80), i_grow = linear_range(hi, 0.98);
-  const int s_median = linear_range(hs, 0.0).first;
+  const auto s_seed = stride::host::histogram_range(hs, 0.80),
+             s_grow = stride::host::histogram_range(hs, 0.98);
+  const auto i_seed = stride::host::histogram_range(hi, 0.80),
+             i_grow = stride::host::histogram_range(hi, 0.98);
+  const int s_median = stride::host::histogram_range(hs, 0.0).first;
   sv::ColorSpec spec;
   constexpr int kMargin = 8;  // widen the grow box beyond the ROI's own 98 %
-  spec.kind = s_median >= 50 ? sv::ColorKind::kChromatic : sv::ColorKind::kAchromatic;
+  spec.kind = s_median >= stride::host::kChromaticMedianS ? sv::ColorKind::kChromatic
+                                                          : sv::ColorKind::kAchromatic;
   std::pair<int, int> h_seed{0, 255}, h_grow{0, 255};
   if (spec.kind == sv::ColorKind::kChromatic) {
-    h_seed = hue_arc(hh, 0.80);
-    h_grow = hue_arc(hh, 0.98);
+    h_seed = stride::host::hue_arc(hh, 0.80);
+    h_grow = stride::host::hue_arc(hh, 0.98);
     const int len = (h_grow.second - h_grow.first + 256) % 256 + 1;
     if (len + 2 * kMargin < 256) {
       h_grow = {(h_grow.first - kMargin + 256) % 256, (h_grow.second + kMargin) % 256};
@@ -502,6 +471,29 @@ void run_calibrate(const std::string& image, const std::string& roi_text, const 
     stride::host::write_png(plot, canvas);
   }
   std::cout << stride::host::color_entry_yaml(name, spec);
+}
+
+// Colours calibrated on the spot: the whole configuration from frames of the robot standing on
+// the line (auto_calibrate.h); `base` gives what the frames cannot (marker colours unseen).
+void run_calibrate_auto(const std::vector<std::string>& images, const std::string& base_path,
+                        const std::string& out) {
+  const auto base = stride::host::load_color_config(base_path);
+  std::vector<stride::host::CalibrationFrame> frames;
+  for (const std::string& path : images) {
+    frames.push_back({load_frame(path, "").rgb, path});
+  }
+  const stride::host::AutoCalibration result = stride::host::auto_calibrate(frames, base);
+  std::string comment = "Colours calibrated on the spot by `stride-vision calibrate --auto` from";
+  for (const std::string& path : images) comment += "\n  " + path;
+  const std::string yaml = stride::host::color_config_yaml(result.colors, comment);
+  ordered_json j = result.report;
+  if (out.empty()) {
+    j["yaml"] = yaml;
+  } else {
+    stride::host::write_file_atomically(out, yaml);
+    j["out"] = out;
+  }
+  print(j);
 }
 
 // ---- marker ---------------------------------------------------------------------------------
@@ -572,12 +564,38 @@ int main(int argc, char** argv) {
   line->add_option("--camera", camera, "camera model YAML (data/cameras/*.yaml)");
   line->callback([&] { run_line(colors, image, color, camera); });
 
-  auto* calibrate = app.add_subcommand("calibrate", "make a colour entry from an ROI");
-  calibrate->add_option("--image", image, "PNG, JPEG or PPM")->required();
-  calibrate->add_option("--roi", roi, "X,Y,W,H in pixels")->required();
-  calibrate->add_option("--name", name, "colour name")->required();
-  calibrate->add_option("--plot", plot, "draw the H, S, I histograms (PNG)");
-  calibrate->callback([&] { run_calibrate(image, roi, name, plot); });
+  auto* calibrate = app.add_subcommand(
+      "calibrate", "make a colour entry from an ROI, or (--auto) a whole configuration");
+  std::vector<std::string> images;
+  std::string out, base = STRIDE_DATA_DIR "/colors/marathon.yaml";
+  bool automatic = false;
+  calibrate->add_option("--image", images, "PNG, JPEG or PPM (--auto: one or more)")->required();
+  auto* roi_option = calibrate->add_option("--roi", roi, "X,Y,W,H in pixels");
+  auto* name_option = calibrate->add_option("--name", name, "colour name");
+  auto* plot_option = calibrate->add_option("--plot", plot, "draw the H, S, I histograms (PNG)");
+  auto* auto_flag = calibrate->add_flag(
+      "--auto", automatic,
+      "find the line, floor and marker in frames of the robot standing on the line at the start");
+  auto* out_option =
+      calibrate->add_option("--out", out, "--auto: write the colour configuration YAML here");
+  auto* base_option = calibrate->add_option(
+      "--colors", base,
+      "--auto: connectivity, min_blob, lambda table and unseen marker colours from this "
+      "(default data/colors/marathon.yaml)");
+  auto_flag->excludes(roi_option)->excludes(name_option)->excludes(plot_option);
+  calibrate->callback([&] {
+    if (automatic) {
+      run_calibrate_auto(images, base, out);
+      return;
+    }
+    if (out_option->count() > 0 || base_option->count() > 0) {
+      throw CLI::ValidationError("--out and --colors", "need --auto");
+    }
+    if (roi_option->count() == 0) throw CLI::RequiredError("--roi");
+    if (name_option->count() == 0) throw CLI::RequiredError("--name");
+    if (images.size() != 1) throw CLI::ValidationError("--image", "one image without --auto");
+    run_calibrate(images[0], roi, name, plot);
+  });
 
   auto* marker = app.add_subcommand("marker", "find a marathon arrow marker");
   marker->add_option("--colors", colors, "colour configuration YAML")->required();
