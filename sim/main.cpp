@@ -776,6 +776,9 @@ void add_marathon(CLI::App& app, int& result) {
                    "Simulated time from a frame to its perception's result, ms (default 60: "
                    "the HIT-2's ARM9 board)")
       ->check(stride::host::FiniteRange(0.0, 2000.0));
+  marathon->add_flag("--auto-colors", run.auto_colors,
+                     "Calibrate the colours from the standing robot's first frames before the "
+                     "start (--colors then gives the lambda table and unseen marker colours)");
   args->tuning.add(*marathon, run);
   args->world.add(*marathon);
   marathon->callback([args, &result] {

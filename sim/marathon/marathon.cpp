@@ -11,6 +11,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "marathon/auto_colors.h"
 #include "marathon/top_view.h"
 #include "render/render.h"
 #include "robot/urdf_loader.h"
@@ -441,8 +442,12 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   SimTiltSensor tilt_sensor(sim);
   SimGyro gyro(sim, GyroConfig{}, options.seed);
   SimCamera head_camera(sim, renderer, intrinsics);
+  const std::string colors = options.auto_colors
+                                 ? calibrate_colors_on_the_spot(head_camera, options.colors,
+                                                                options.out_dir, result.auto_colors)
+                                 : options.colors;
   const auto vision_setup = host::make_marathon_vision(
-      options.colors, intrinsics, calibrate_camera(sim, robot.camera_frame, drawn.calibration),
+      colors, intrinsics, calibrate_camera(sim, robot.camera_frame, drawn.calibration),
       !track.markers().empty(), params.perception, options.camera);
   marathon::MarathonLoopConfig loop_config = host::make_marathon_loop_config(
       lib, controller, *vision_setup, params.loop, kControlPeriodS, options.motions);
@@ -502,6 +507,7 @@ std::string summary_json(const MarathonResult& r) {
   }
   j["gyro"] = {
       {"part", "MPU-6050"}, {"heading_error_deg", r.heading_error_deg}, {"gap_turns", gaps}};
+  if (!r.auto_colors.is_null()) j["auto_colors"] = r.auto_colors;
   return j.dump();
 }
 

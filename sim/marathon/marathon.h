@@ -65,6 +65,9 @@ struct MarathonOptions {
   // The camera calibration's error; unset: world K's draw, or in the nominal world drawn from
   // the seed. Tests set a zero error for the exact calibration.
   std::optional<CalibrationError> calibration_error;
+  // Colours calibrated on the spot from the standing robot's first frames instead of `colors`
+  // (which then gives only the lambda table and the marker colours unseen; auto_colors.h).
+  bool auto_colors = false;
 };
 
 /// A point of the run for the outputs (ground truth).
@@ -115,6 +118,9 @@ struct MarathonResult {
   std::vector<PathSample> warning_points, violation_points;
   double perception_ms = 0.0;
   nlohmann::ordered_json world;  // world_json() of the run's world and calibration error
+
+  // --auto-colors: what the calibration chose (null without it).
+  nlohmann::ordered_json auto_colors;
 };
 
 /// Runs the marathon and writes OUT/summary.json, OUT/trajectory.png (each atomically) and,
