@@ -44,3 +44,6 @@ if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   add_dependencies(sim_engines stride-sim)
   target_compile_definitions(sim_engines PRIVATE STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
 endif()
+# Colours calibrated on the spot: rendered courses of other colours, and a short walk on one.
+stride_add_test(auto_colors_test SOURCES auto_colors_test.cpp LIBS stride_sim_marathon HOST_ONLY
+                TIMEOUT 300)

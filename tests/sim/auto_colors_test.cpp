@@ -1,0 +1,124 @@
+// Colours calibrated on the spot on courses of other colours (data/tracks/circle-*.yaml): on the
+// head camera's rendered frames at the start, under several lights, the calibrated line and
+// floor classes hold the true line and floor pixels; and `--auto-colors` walks such a course.
+#include <gtest/gtest.h>
+
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "marathon/marathon.h"
+#include "render/render.h"
+#include "stride/host/auto_calibrate.h"
+#include "stride/host/color_config.h"
+#include "stride/vision/camera_model.h"
+#include "stride/vision/color_table.h"
+#include "track/track.h"
+
+namespace stride::sim {
+namespace {
+
+const std::string kTracks = STRIDE_SOURCE_DIR "/data/tracks/";
+const std::string kShipped = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
+const char* const kSchemes[] = {"circle-white-green.yaml", "circle-yellow-grey.yaml",
+                                "circle-blue-beige.yaml"};
+
+// Shares of the true line pixels the line class holds, of the true floor pixels it holds, and
+// of the true floor pixels the floor class holds.
+struct Shares {
+  double line_on_line = 0.0, line_on_floor = 0.0, floor_on_floor = 0.0;
+};
+
+Shares classify_against_truth(const Track& track, const host::ColorConfigFile& colors,
+                              const cv::Mat& rgb, const vision::CameraIntrinsics& in,
+                              const vision::CameraPose& pose) {
+  vision::ColorTable table;
+  EXPECT_EQ(vision::build_color_table(colors.config, table), Status::kOk);
+  const double half_m = track.line_width_m() / 2.0;
+  long line_px = 0, floor_px = 0, line_hit = 0, floor_as_line = 0, floor_hit = 0;
+  for (int v = 0; v < rgb.rows; ++v) {
+    for (int u = 0; u < rgb.cols; ++u) {
+      Eigen::Vector2f g;
+      if (!vision::pixel_to_ground(in, pose, static_cast<float>(u) + 0.5f,
+                                   static_cast<float>(v) + 0.5f, g)) {
+        continue;
+      }
+      const double d = track.distance_to_paint_m(g.x(), g.y());
+      const std::uint8_t* p = rgb.ptr<std::uint8_t>(v) + 3 * u;
+      const std::uint32_t m = vision::classify_rgb(table, p[0], p[1], p[2]);
+      if (d < half_m - 0.005) {  // inside the tape, clear of its blended edge
+        ++line_px;
+        line_hit += (m & vision::grow_bit(0)) != 0 ? 1 : 0;
+      } else if (d > half_m + 0.02) {
+        ++floor_px;
+        floor_as_line += (m & vision::grow_bit(0)) != 0 ? 1 : 0;
+        floor_hit += (m & vision::grow_bit(1)) != 0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_GT(line_px, 1000);
+  return {static_cast<double>(line_hit) / static_cast<double>(line_px),
+          static_cast<double>(floor_as_line) / static_cast<double>(floor_px),
+          static_cast<double>(floor_hit) / static_cast<double>(floor_px)};
+}
+
+TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
+  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  // The standing robot's head camera at the start, about as the marathon has it.
+  const vision::CameraPose pose = vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f);
+  for (const char* scheme : kSchemes) {
+    const Track track = Track::from_file(kTracks + scheme);
+    for (const std::uint64_t light : {0u, 1u, 2u}) {
+      SCOPED_TRACE(std::string(scheme) + " light " + std::to_string(light));
+      RenderOptions options;
+      options.light_seed = light;
+      const FloorRenderer renderer(track, options);
+      std::vector<host::CalibrationFrame> frames;
+      for (std::uint64_t k = 0; k < 3; ++k) {
+        cv::Mat rgb;
+        renderer.render(in, pose, rgb, k);
+        frames.push_back({rgb, "frame " + std::to_string(k)});
+      }
+      const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+      // A later frame of the same light: the classes hold beyond the frames they came from.
+      cv::Mat later;
+      renderer.render(in, pose, later, 10);
+      const Shares s = classify_against_truth(track, result.colors, later, in, pose);
+      EXPECT_GE(s.line_on_line, 0.9);
+      EXPECT_LE(s.line_on_floor, 0.005);
+      // Floor under a shadow band darker than the grow box's reach (two bands make 0.3 of the
+      // light) is left out of the floor class, which the line's perception does not use.
+      EXPECT_GE(s.floor_on_floor, 0.85);
+      // The shipped red-line colours do not see these lines: the calibration is what does.
+      const Shares red = classify_against_truth(track, shipped, later, in, pose);
+      EXPECT_LT(red.line_on_line, 0.5);
+    }
+  }
+}
+
+TEST(AutoColors, MarathonWalksABlueOnBeigeCourseOnItsOwnColours) {
+  MarathonOptions o;
+  o.track = kTracks + "circle-blue-beige.yaml";
+  o.robot = STRIDE_SOURCE_DIR "/data/robots/hit2.urdf";
+  o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
+  o.colors = kShipped;
+  o.camera = STRIDE_SOURCE_DIR "/data/cameras/pro5000.yaml";
+  o.params = STRIDE_SOURCE_DIR "/data/marathon.yaml";
+  o.out_dir = ::testing::TempDir() + "auto_colors_test";
+  o.lcm_url = "memq://";
+  o.light_seed = 1;
+  o.max_seconds = 12.0;
+  o.auto_colors = true;
+  const MarathonResult r = run_marathon(o);
+  EXPECT_EQ(r.falls, 0);
+  EXPECT_EQ(r.lost_cycles, 0);
+  EXPECT_GT(r.distance_m, 0.8);
+  EXPECT_LT(r.max_deviation_m, 0.25);
+  ASSERT_TRUE(r.auto_colors.is_object());
+  EXPECT_EQ(r.auto_colors["colors"]["line"]["kind"], "chromatic");
+  EXPECT_EQ(host::load_color_config(o.out_dir + "/auto_colors.yaml").names[0], "line");
+}
+
+}  // namespace
+}  // namespace stride::sim

@@ -1,0 +1,163 @@
+// Colours calibrated on the spot (host/auto_calibrate.h) on the real FIRA marathon frames: the
+// line they find is the one the hand-tuned data/colors/marathon.yaml finds, the marker still
+// reads, and frames without a line or too large for the core are refused.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "stride/host/auto_calibrate.h"
+#include "stride/host/color_config.h"
+#include "stride/host/error.h"
+#include "stride/host/image_io.h"
+#include "stride/vision/line_extractor.h"
+#include "stride/vision/marker_detector.h"
+#include "stride/vision/seed_fill.h"
+
+namespace {
+
+namespace sv = stride::vision;
+using stride::host::CalibrationFrame;
+using stride::host::ColorConfigFile;
+
+const std::string kImages = STRIDE_TEST_DATA_DIR "/images/";
+const std::string kShipped = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
+
+CalibrationFrame frame(const std::string& name) {
+  return {stride::host::load_image_rgb(kImages + name), name};
+}
+
+std::vector<CalibrationFrame> real_frames() {
+  return {frame("fira-marathon_image0.png"), frame("fira-marathon_image560.png"),
+          frame("fira-marathon_image740.png"), frame("fira-marathon_image900.png")};
+}
+
+sv::ImageView view_of(const cv::Mat& rgb) {
+  return {rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]), sv::PixelFormat::kRgb24};
+}
+
+// What a configuration makes of a frame's line: its class mask and the line extracted from the
+// largest accepted blob of it.
+struct LineSeen {
+  std::vector<std::uint8_t> mask;
+  std::uint32_t blob_px = 0;
+  sv::LineResult line;
+};
+
+LineSeen see_line(const ColorConfigFile& colors, const cv::Mat& rgb) {
+  const std::size_t index = colors.index_of("line", "test");
+  sv::ColorTable table;
+  EXPECT_EQ(sv::build_color_table(colors.config, table), stride::Status::kOk);
+  LineSeen seen;
+  seen.mask.resize(rgb.total());
+  std::vector<std::uint32_t> row(static_cast<std::size_t>(rgb.cols));
+  for (int y = 0; y < rgb.rows; ++y) {
+    sv::classify_row(table, view_of(rgb), y, row.data());
+    for (int x = 0; x < rgb.cols; ++x) {
+      seen.mask[static_cast<std::size_t>(y * rgb.cols + x)] =
+          (row[static_cast<std::size_t>(x)] & sv::grow_bit(index)) != 0 ? 1 : 0;
+    }
+  }
+  auto work = std::make_unique<sv::SeedFillWork>();
+  auto blobs = std::make_unique<sv::BlobList>();
+  EXPECT_EQ(sv::seed_fill(table, colors.config, view_of(rgb), *work, *blobs), stride::Status::kOk);
+  const sv::Blob* best = nullptr;
+  for (std::size_t k = 0; k < blobs->count; ++k) {
+    const sv::Blob& b = blobs->blobs[k];
+    if (b.color == index && b.accepted && (best == nullptr || b.n_high > best->n_high)) best = &b;
+  }
+  if (best == nullptr) return seen;
+  seen.blob_px = best->n_high;
+  const sv::MaskView mask{seen.mask.data(), rgb.cols, rgb.rows, rgb.cols};
+  EXPECT_EQ(sv::extract_line(mask, *best, sv::LineParams{}, sv::LineCamera{}, seen.line),
+            stride::Status::kOk);
+  return seen;
+}
+
+double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
+  long both = 0, either = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    both += a[k] != 0 && b[k] != 0 ? 1 : 0;
+    either += a[k] != 0 || b[k] != 0 ? 1 : 0;
+  }
+  return either > 0 ? static_cast<double>(both) / static_cast<double>(either) : 1.0;
+}
+
+TEST(AutoCalibrate, FindsTheLineTheShippedColoursFindOnTheRealFrames) {
+  const ColorConfigFile shipped = stride::host::load_color_config(kShipped);
+  const auto frames = real_frames();
+  const stride::host::AutoCalibration result = stride::host::auto_calibrate(frames, shipped);
+  EXPECT_EQ(result.colors.names,
+            (std::vector<std::string>{"line", "floor", "marker_dark", "marker_light"}));
+  // The red line's hue wraps through 0, as the shipped one does.
+  const sv::ColorSpec& line = result.colors.config.colors[0];
+  EXPECT_EQ(line.kind, sv::ColorKind::kChromatic);
+  EXPECT_GT(line.grow.h_min, line.grow.h_max);
+  ASSERT_EQ(result.report["frames"].size(), 4u);
+  for (const CalibrationFrame& f : frames) {
+    SCOPED_TRACE(f.name);
+    const LineSeen mine = see_line(result.colors, f.rgb);
+    const LineSeen theirs = see_line(shipped, f.rgb);
+    EXPECT_EQ(mine.line.found, theirs.line.found);
+    if (!theirs.line.found) {
+      // image740 is a gap: neither sees a line.
+      EXPECT_EQ(f.name, "fira-marathon_image740.png");
+      continue;
+    }
+    EXPECT_GE(iou(mine.mask, theirs.mask), 0.8);
+    ASSERT_TRUE(mine.line.found);
+    for (const auto& [a, b] : {std::pair{mine.line.near_fit, theirs.line.near_fit},
+                               std::pair{mine.line.far_fit, theirs.line.far_fit}}) {
+      // The same centre line within a few pixels at the fits' middle row, the same slope.
+      const float v = 0.5f * (b.v_min_px + b.v_max_px);
+      EXPECT_NEAR(a.u0_px + a.du_dv * v, b.u0_px + b.du_dv * v, 4.0f);
+      EXPECT_NEAR(a.du_dv, b.du_dv, 0.05f);
+    }
+  }
+  // image560's marker is seen at the line's end and reads as the shipped colours read it.
+  EXPECT_TRUE(result.report["frames"][1]["marker"]);
+  EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "frames");
+  sv::MarkerParams params;
+  params.dark_color = 2;
+  params.light_color = 3;
+  sv::ColorTable table;
+  ASSERT_EQ(sv::build_color_table(result.colors.config, table), stride::Status::kOk);
+  auto work = std::make_unique<sv::MarkerWork>();
+  sv::MarkerResult marker;
+  ASSERT_EQ(
+      sv::detect_marker(table, result.colors.config, view_of(frames[1].rgb), params, *work, marker),
+      stride::Status::kOk);
+  EXPECT_TRUE(marker.found);
+  EXPECT_EQ(marker.direction, sv::MarkerDirection::kRight);
+}
+
+TEST(AutoCalibrate, WithoutAMarkerInViewTakesTheBaseMarkerColours) {
+  const ColorConfigFile shipped = stride::host::load_color_config(kShipped);
+  const auto result = stride::host::auto_calibrate({frame("fira-marathon_image0.png")}, shipped);
+  ASSERT_EQ(result.colors.names.size(), 4u);
+  EXPECT_EQ(result.report["colors"]["marker_light"]["source"], "base");
+  EXPECT_EQ(result.colors.config.colors[3].seed.i_min, shipped.config.colors[3].seed.i_min);
+  // The written configuration loads back as the same colours.
+  const ColorConfigFile back = stride::host::parse_color_config(
+      stride::host::color_config_yaml(result.colors, "test\nframes"), "written");
+  EXPECT_EQ(back.names, result.colors.names);
+  EXPECT_EQ(back.config.colors[0].grow.h_min, result.colors.config.colors[0].grow.h_min);
+  EXPECT_EQ(back.config.lambda_rows, shipped.config.lambda_rows);
+}
+
+TEST(AutoCalibrate, RefusesFramesWithoutALineOrTooLarge) {
+  const ColorConfigFile shipped = stride::host::load_color_config(kShipped);
+  try {
+    (void)stride::host::auto_calibrate({frame("fira-marathon_image740.png")}, shipped);
+    FAIL() << "a gap frame calibrated";
+  } catch (const stride::host::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no line"), std::string::npos) << e.what();
+  }
+  const CalibrationFrame big{cv::Mat(600, 800, CV_8UC3, cv::Scalar(120, 120, 120)), "big.png"};
+  EXPECT_THROW((void)stride::host::auto_calibrate({big}, shipped), stride::host::Error);
+  EXPECT_THROW((void)stride::host::auto_calibrate({}, shipped), stride::host::Error);
+}
+
+}  // namespace
