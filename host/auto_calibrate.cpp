@@ -398,8 +398,8 @@ std::pair<int, int> widen_arc(const Histogram& hist, std::pair<int, int> arc, do
   return arc;
 }
 
-// The box holding `fraction` of `px` on each axis (hue only when `hue`), nested about `inner`'s
-// hue arc when given.
+// The box holding `fraction` of the histograms' pixels on each axis (hue only when `hue`), its
+// hue arc widened from `inner`'s when given, so that the two nest.
 vision::HsiBox fraction_box(const Histograms& hist, double fraction, bool hue,
                             const vision::HsiBox* inner) {
   vision::HsiBox box;
@@ -550,7 +550,7 @@ Samples joined(std::initializer_list<const Samples*> parts) {
   return out;
 }
 
-// Every n-th sample, so that no part outweighs the rest by its pixel count alone.
+// At most `most` samples, evenly spaced: each frame's floor weighs alike, whatever its size.
 Samples thinned(const Samples& px, std::size_t most) {
   if (px.size() <= most) return px;
   Samples out;
@@ -646,7 +646,6 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
     }
     parts.push_back(find_parts(f));
     const FrameParts& p = parts.back();
-    // Each frame weighs alike, whatever its size.
     line.insert(line.end(), p.line_px.begin(), p.line_px.end());
     const Samples floor_part = thinned(p.floor_px, 40000), rest_part = thinned(p.rest_px, 40000);
     floor.insert(floor.end(), floor_part.begin(), floor_part.end());
