@@ -812,6 +812,9 @@ void add_marathon(CLI::App& app, int& result) {
   marathon->add_option("--faults", run.faults,
                        "Inject seeded faults, e.g. frame_drop=0.05,servo_corrupt=0.01 "
                        "(docs/simulator.md \"Faults\"; default none)");
+  marathon->add_flag("--auto-colors", run.auto_colors,
+                     "Calibrate the colours from the standing robot's first frames before the "
+                     "start (--colors then gives the lambda table and unseen marker colours)");
   args->tuning.add(*marathon, run);
   args->world.add(*marathon);
   marathon->callback([args, &result] {

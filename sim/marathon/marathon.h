@@ -67,6 +67,9 @@ struct MarathonOptions {
   std::optional<CalibrationError> calibration_error;
   // Faults injected into the loop (faults/fault_spec.h; "": none, the devices untouched).
   std::string faults;
+  // Colours calibrated on the spot from the standing robot's first frames instead of `colors`
+  // (which then gives only the lambda table and the marker colours unseen; auto_colors.h).
+  bool auto_colors = false;
 };
 
 /// A point of the run for the outputs (ground truth).
@@ -120,6 +123,9 @@ struct MarathonResult {
   nlohmann::ordered_json world;  // world_json() of the run's world and calibration error
   // With --faults: what was injected (FaultInjector::summary()); else null.
   nlohmann::ordered_json faults;
+
+  // --auto-colors: what the calibration chose (null without it).
+  nlohmann::ordered_json auto_colors;
 };
 
 /// Runs the marathon and writes OUT/summary.json, OUT/trajectory.png (each atomically) and,
