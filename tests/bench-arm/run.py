@@ -105,7 +105,8 @@ def budget_of(budgets, call):
 
 
 def write_section(path, lines):
-    """Replaces (or appends) the SECTION of the Markdown file `path`, up to the next '## '."""
+    """Replaces (or appends) the SECTION of the Markdown file `path`, up to the next '## ' or
+    the next '<!-- ' marker line (another script's block, e.g. compare-engines.py's)."""
     try:
         text = open(path).read()
     except OSError as e:
@@ -115,7 +116,8 @@ def write_section(path, lines):
     if start < 0:
         text = text.rstrip("\n") + "\n\n" + body
     else:
-        end = text.find("\n## ", start + 1)
+        ends = [e for e in (text.find("\n## ", start + 1), text.find("\n<!-- ", start + 1)) if e >= 0]
+        end = min(ends) if ends else -1
         text = text[:start + 1] + body + (text[end:] if end >= 0 else "")
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
