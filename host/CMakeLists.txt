@@ -6,7 +6,8 @@
 # has no OpenCV (frames are PPM) and LCM only with STRIDE_WITH_LCM.
 set(host_sources
   cli.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
-  robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp servo_file.cpp)
+  robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp servo_file.cpp
+  joint_map.cpp)
 set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
 set(host_opencv_sources image_io.cpp)
 

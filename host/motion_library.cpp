@@ -44,20 +44,27 @@ void read_name(gait::Name& name, const YAML::Node& node, const std::string& sour
   }
 }
 
-// Column order of the keyframes' q_rad: column c holds joint order[c].
-std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
-                                                     const std::string& source) {
-  std::array<std::size_t, kNumJoints> order{};
-  for (std::size_t j = 0; j < kNumJoints; ++j) order[j] = j;
+// Column order of the keyframes' q_rad: column c holds joint order.joint[c]; `count` columns.
+// Without a list, every joint in stride/joints.h's order.
+struct JointOrder {
+  std::array<std::size_t, kNumJoints> joint{};
+  std::size_t count = kNumJoints;
+  JointSet joints = kAllJoints;
+};
+
+JointOrder read_joint_order(const YAML::Node& node, const std::string& source) {
+  JointOrder order;
+  for (std::size_t j = 0; j < kNumJoints; ++j) order.joint[j] = j;
   if (!node || node.IsNull()) return order;
   if (!node.IsSequence()) yaml_fail(source, "joints", "expected a list of joint names");
-  if (node.size() != kNumJoints) {
-    yaml_fail(
-        source, "joints",
-        "expected " + std::to_string(kNumJoints) + " names, got " + std::to_string(node.size()));
+  if (node.size() < kNumLegJoints || node.size() > kNumJoints) {
+    yaml_fail(source, "joints",
+              "expected " + std::to_string(kNumLegJoints) + " to " + std::to_string(kNumJoints) +
+                  " names, got " + std::to_string(node.size()));
   }
-  std::array<bool, kNumJoints> seen{};
-  for (std::size_t c = 0; c < kNumJoints; ++c) {
+  order.count = node.size();
+  order.joints = 0;
+  for (std::size_t c = 0; c < order.count; ++c) {
     const std::string field = "joints[" + std::to_string(c) + "]";
     const std::string name = read_string(node[c], source, field);
     std::size_t joint = kNumJoints;
@@ -65,9 +72,16 @@ std::array<std::size_t, kNumJoints> read_joint_order(const YAML::Node& node,
       if (name == kJointNames[j]) joint = j;
     }
     if (joint == kNumJoints) yaml_fail(source, field, "unknown joint '" + name + "'");
-    if (seen[joint]) yaml_fail(source, field, "joint '" + name + "' listed twice");
-    seen[joint] = true;
-    order[c] = joint;
+    if (has_joint(order.joints, joint)) {
+      yaml_fail(source, field, "joint '" + name + "' listed twice");
+    }
+    order.joints |= JointSet{1} << joint;
+    order.joint[c] = joint;
+  }
+  for (std::size_t j = 0; j < kNumLegJoints; ++j) {
+    if (!has_joint(order.joints, j)) {
+      yaml_fail(source, "joints", std::string("leg joint '") + kJointNames[j] + "' missing");
+    }
   }
   return order;
 }
@@ -84,7 +98,7 @@ gait::Displacement read_displacement(const YAML::Node& node, const std::string& 
 }
 
 void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string& source,
-                 const std::string& at, const std::array<std::size_t, kNumJoints>& order) {
+                 const std::string& at, const JointOrder& order) {
   if (!node.IsMap()) yaml_fail(source, at, "expected a map");
   read_name(motion.name, node["name"], source, at + ".name");
   const double duration_s = read_number(node["duration_s"], source, at + ".duration_s");
@@ -132,13 +146,13 @@ void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string
     }
     const YAML::Node q = frame["q_rad"];
     if (!q || q.IsNull()) yaml_fail(source, f_at + ".q_rad", "missing");
-    if (!q.IsSequence() || q.size() != kNumJoints) {
+    if (!q.IsSequence() || q.size() != order.count) {
       yaml_fail(source, f_at + ".q_rad",
-                "expected " + std::to_string(kNumJoints) + " numbers, got " +
+                "expected " + std::to_string(order.count) + " numbers, got " +
                     (q.IsSequence() ? std::to_string(q.size()) : std::string("a non-list")));
     }
-    for (std::size_t c = 0; c < kNumJoints; ++c) {
-      keyframe.angle_rad[order[c]] =
+    for (std::size_t c = 0; c < order.count; ++c) {
+      keyframe.angle_rad[order.joint[c]] =
           read_float(q[c], source, f_at + ".q_rad[" + std::to_string(c) + "]");
     }
     if (!ok(gait::add_keyframe(motion, keyframe))) yaml_fail(source, f_at, "rejected");
@@ -178,7 +192,8 @@ std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yam
     if (!root.IsMap()) throw Error(source + ": not a motion library (expected a YAML map)");
     auto library = std::make_unique<gait::MotionLibrary>();
     read_name(library->robot, root["robot"], source, "robot");
-    const auto order = read_joint_order(root["joints"], source);
+    const JointOrder order = read_joint_order(root["joints"], source);
+    library->joints = order.joints;
     const YAML::Node motions = root["motions"];
     if (!motions || motions.IsNull()) yaml_fail(source, "motions", "missing");
     if (!motions.IsSequence()) yaml_fail(source, "motions", "expected a list");
@@ -214,7 +229,9 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
   out << YAML::BeginMap;
   out << YAML::Key << "robot" << YAML::Value << library.robot.data();
   out << YAML::Key << "joints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const char* name : kJointNames) out << name;
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    if (has_joint(library.joints, j)) out << kJointNames[j];
+  }
   out << YAML::EndSeq << YAML::Comment("column order of every keyframe's q_rad");
   out << YAML::Key << "motions" << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < library.count; ++i) {
@@ -246,7 +263,9 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
       out << YAML::Flow << YAML::BeginMap;
       out << YAML::Key << "t" << YAML::Value << number(frame.time_s);
       out << YAML::Key << "q_rad" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (float angle : frame.angle_rad) out << number(angle);
+      for (std::size_t j = 0; j < kNumJoints; ++j) {
+        if (has_joint(library.joints, j)) out << number(frame.angle_rad[j]);
+      }
       out << YAML::EndSeq << YAML::EndMap;
     }
     out << YAML::EndSeq;

@@ -23,14 +23,30 @@ const Vector3d kLegAxes[6] = {Vector3d::UnitZ(), Vector3d::UnitX(), Vector3d::Un
   throw Error(urdf.source + ": joint '" + joint + "': " + what);
 }
 
-// Every joint of stride/joints.h: its limits into `model`; returns the joints' origins.
+// Zero-pose pose of every link in the root (pelvis) frame; parents come before children.
+std::vector<Eigen::Isometry3d> link_poses(const UrdfRobot& urdf) {
+  std::vector<Eigen::Isometry3d> pose(urdf.links.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t l = 0; l < urdf.links.size(); ++l) {
+    for (const int j : urdf.links[l].child_joints) {
+      const UrdfJoint& joint = urdf.joints[static_cast<std::size_t>(j)];
+      pose[static_cast<std::size_t>(joint.child_link)] = pose[l] * joint.origin;
+    }
+  }
+  return pose;
+}
+
+// Every joint of stride/joints.h the robot has: its limits into `model`, the others out of
+// `model.joints` (a leg joint must be there); returns the joints' frames in the pelvis frame.
 std::array<Eigen::Isometry3d, kNumJoints> read_joints(const UrdfRobot& urdf,
                                                       gait::RobotModel& model) {
-  std::array<Eigen::Isometry3d, kNumJoints> origin{};
+  const std::vector<Eigen::Isometry3d> link_pose = link_poses(urdf);
+  std::array<Eigen::Isometry3d, kNumJoints> frame{};
+  model.joints = 0;
   for (std::size_t j = 0; j < kNumJoints; ++j) {
     const std::string name = kJointNames[j];
     const int index = urdf.find_joint(name);
-    if (index < 0) fail(urdf, name, "missing");
+    if (index < 0 && j < kNumLegJoints) fail(urdf, name, "missing");
+    if (index < 0) continue;  // absent: limits 0, never driven
     const UrdfJoint& joint = urdf.joints[static_cast<std::size_t>(index)];
     if (joint.type != UrdfJoint::Type::kRevolute) fail(urdf, name, "not revolute");
     if (!joint.has_limits) fail(urdf, name, "no <limit>");
@@ -38,20 +54,17 @@ std::array<Eigen::Isometry3d, kNumJoints> read_joints(const UrdfRobot& urdf,
     if (!(joint.velocity_rad_s > 0.0) || !(joint.effort_nm > 0.0)) {
       fail(urdf, name, "velocity and effort limits must be > 0");
     }
+    model.joints |= JointSet{1} << j;
     model.lower_rad[j] = static_cast<float>(joint.lower_rad);
     model.upper_rad[j] = static_cast<float>(joint.upper_rad);
     model.max_velocity_rad_s[j] = static_cast<float>(joint.velocity_rad_s);
     model.max_effort_nm[j] = static_cast<float>(joint.effort_nm);
-    origin[j] = joint.origin;
-    if (j < kNumLegJoints) {
-      if (!(joint.axis - kLegAxes[j % 6]).isZero(1e-9)) {
-        fail(urdf, name, "axis differs from the HIT-2's");
-      }
-      if (!origin[j].linear().isIdentity(1e-9))
-        fail(urdf, name, "origin must not rotate the frame");
+    frame[j] = link_pose[static_cast<std::size_t>(joint.child_link)];
+    if (j < kNumLegJoints && !(frame[j].linear() * joint.axis - kLegAxes[j % 6]).isZero(1e-9)) {
+      fail(urdf, name, "axis differs from the HIT-2's");
     }
   }
-  return origin;
+  return frame;
 }
 
 bool same_leg(const gait::LegGeometry& a, const gait::LegGeometry& b) {
@@ -61,36 +74,46 @@ bool same_leg(const gait::LegGeometry& a, const gait::LegGeometry& b) {
          std::fabs(a.shank_length_m - b.shank_length_m) <= 1e-6f;
 }
 
-// One leg's geometry from its six joint origins (right: side 0, left: side 1).
+// One leg's geometry from its six joints' zero-pose frames (right: side 0, left: side 1).
 gait::LegGeometry leg_of(const UrdfRobot& urdf,
-                         const std::array<Eigen::Isometry3d, kNumJoints>& origin,
-                         std::size_t side) {
+                         const std::array<Eigen::Isometry3d, kNumJoints>& frame, std::size_t side) {
   const std::size_t first = side * 6;
-  const Vector3d hip_at = origin[first].translation();
-  const Vector3d zero_1 = origin[first + 1].translation(), zero_2 = origin[first + 2].translation();
-  const Vector3d knee = origin[first + 3].translation(), ankle = origin[first + 4].translation();
-  const Vector3d zero_5 = origin[first + 5].translation();
-  if (!zero_1.isZero(1e-9) || !zero_2.isZero(1e-9) || !zero_5.isZero(1e-9)) {
+  // The hip point is where the roll and pitch axes meet; the (vertical) yaw axis passes
+  // through it at any height.
+  const Vector3d hip_at = frame[first + 1].translation();
+  const Vector3d knee = frame[first + 3].translation(), ankle = frame[first + 4].translation();
+  const auto below = [](const Vector3d& lower, const Vector3d& upper) {
+    return std::fabs(lower.x() - upper.x()) <= 1e-9 && std::fabs(lower.y() - upper.y()) <= 1e-9 &&
+           lower.z() <= upper.z();
+  };
+  if (!below(hip_at, frame[first].translation()) ||
+      !(frame[first + 2].translation() - hip_at).isZero(1e-9) ||
+      !(frame[first + 5].translation() - ankle).isZero(1e-9)) {
     fail(urdf, kJointNames[first],
-         "hip yaw/roll/pitch (and ankle pitch/roll) axes must meet in one point");
+         "hip roll/pitch (and ankle pitch/roll) axes must meet in one point, the hip yaw axis "
+         "pass through the hip's");
   }
-  if (std::fabs(knee.x()) > 1e-9 || std::fabs(knee.y()) > 1e-9 || !(knee.z() < 0.0) ||
-      std::fabs(ankle.x()) > 1e-9 || std::fabs(ankle.y()) > 1e-9 || !(ankle.z() < 0.0)) {
+  if (!below(knee, hip_at) || !below(ankle, knee) || !(knee.z() < hip_at.z()) ||
+      !(ankle.z() < knee.z())) {
     fail(urdf, kJointNames[first + 3], "knee and ankle must lie straight below the hip");
   }
   const float sign = side == 0 ? -1.0f : 1.0f;
   return gait::LegGeometry{static_cast<float>(hip_at.x()),
                            sign * static_cast<float>(hip_at.y()),
                            static_cast<float>(hip_at.z()),
-                           static_cast<float>(-knee.z()),
-                           static_cast<float>(-ankle.z()),
+                           static_cast<float>(hip_at.z() - knee.z()),
+                           static_cast<float>(knee.z() - ankle.z()),
                            0.0f,
                            0.0f,
                            0.0f};
 }
 
-// The sole: bottom face of the foot link's collision box (a box written as one, not a mesh's).
-void read_sole(const UrdfRobot& urdf, gait::LegGeometry& leg) {
+// The sole: bottom face of the foot link's collision box (a box written as one, not a mesh's),
+// the foot level in the zero pose (`foot_frame` its frame in the pelvis frame).
+void read_sole(const UrdfRobot& urdf, const Eigen::Isometry3d& foot_frame, gait::LegGeometry& leg) {
+  if (!foot_frame.linear().isIdentity(1e-9)) {
+    fail(urdf, "r_ankle_roll", "the foot must be level, its frame the pelvis's, in the zero pose");
+  }
   const UrdfJoint& ankle_roll =
       urdf.joints[static_cast<std::size_t>(urdf.find_joint("r_ankle_roll"))];
   const UrdfLink& foot = urdf.links[static_cast<std::size_t>(ankle_roll.child_link)];
@@ -108,18 +131,14 @@ void read_sole(const UrdfRobot& urdf, gait::LegGeometry& leg) {
 
 // Mass and zero-pose centre of mass, in the root (pelvis) frame.
 void read_mass(const UrdfRobot& urdf, gait::RobotModel& model) {
-  std::vector<Eigen::Isometry3d> pose(urdf.links.size(), Eigen::Isometry3d::Identity());
+  const std::vector<Eigen::Isometry3d> pose = link_poses(urdf);
   double mass = 0.0;
   Vector3d moment = Vector3d::Zero();
-  for (std::size_t l = 0; l < urdf.links.size(); ++l) {  // parents come before children
+  for (std::size_t l = 0; l < urdf.links.size(); ++l) {
     const UrdfLink& link = urdf.links[l];
     if (link.has_inertial) {
       mass += link.inertial.mass_kg;
       moment += link.inertial.mass_kg * (pose[l] * link.inertial.pose.translation());
-    }
-    for (const int j : link.child_joints) {
-      const UrdfJoint& joint = urdf.joints[static_cast<std::size_t>(j)];
-      pose[static_cast<std::size_t>(joint.child_link)] = pose[l] * joint.origin;
     }
   }
   if (!(mass > 0.0)) throw Error(urdf.source + ": the links carry no mass");
@@ -131,13 +150,13 @@ void read_mass(const UrdfRobot& urdf, gait::RobotModel& model) {
 
 gait::RobotModel robot_model_of(const UrdfRobot& urdf) {
   gait::RobotModel model;
-  const std::array<Eigen::Isometry3d, kNumJoints> origin = read_joints(urdf, model);
+  const std::array<Eigen::Isometry3d, kNumJoints> frame = read_joints(urdf, model);
   // Leg geometry from the right and left chains, which must mirror each other.
-  model.leg = leg_of(urdf, origin, 0);
-  if (!same_leg(leg_of(urdf, origin, 1), model.leg)) {
+  model.leg = leg_of(urdf, frame, 0);
+  if (!same_leg(leg_of(urdf, frame, 1), model.leg)) {
     fail(urdf, kJointNames[6], "the legs are not mirror images");
   }
-  read_sole(urdf, model.leg);
+  read_sole(urdf, frame[index(Joint::kRightAnkleRoll)], model.leg);
   read_mass(urdf, model);
   return model;
 }

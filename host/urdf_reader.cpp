@@ -16,6 +16,7 @@
 
 #include "stride/host/error.h"
 #include "stride/host/file_io.h"
+#include "stride/host/joint_map.h"
 
 namespace stride::host {
 namespace {
@@ -410,7 +411,10 @@ UrdfRobot read_urdf(const std::string& path) {
   if (text.find("<robot") == std::string::npos) {
     throw Error(path + ": not a URDF (no <robot> element)");
   }
-  return parse_urdf(text, path, dirname_of(path));
+  UrdfRobot robot = parse_urdf(text, path, dirname_of(path));
+  const std::string robot_file = robot_file_path(path);
+  if (std::filesystem::exists(robot_file)) apply_joint_map(load_joint_map(robot_file), robot);
+  return robot;
 }
 
 }  // namespace stride::host

@@ -25,6 +25,7 @@
 #include "stride/gait/energy.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/host/cli.h"
+#include "stride/host/joint_map.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
@@ -179,6 +180,7 @@ class MotionTrial {
       if (rest_s_ <= 0.0 && tally_.done + 1 < repeat_) (void)player_.enqueue(motion_);
       player_.tick(targets_);
       for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+        if (map_[i] < 0) continue;  // a joint the robot lacks
         target_[static_cast<std::size_t>(map_[i])] = static_cast<double>(targets_[i]);
       }
       sim_.command(target_, period);
@@ -203,6 +205,7 @@ class MotionTrial {
   void step_physics() {
     sim_.step();
     for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
+      if (map_[i] < 0) continue;
       const auto j = static_cast<std::size_t>(map_[i]);
       torque_[i] = static_cast<float>(sim_.joint_torque(j));
       velocity_[i] = static_cast<float>(sim_.joint_velocity(j));
@@ -350,19 +353,14 @@ nlohmann::json play_motion(const MotionRequest& request) {
   const stride::gait::Motion& motion = find_library_motion(*library, name, library_path);
   RobotModel model = load_urdf(robot);
   const auto map = map_joints(model);
-  for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-    if (map[i] < 0) {
-      throw Error(robot + ": has no joint '" + std::string(stride::kJointNames[i]) +
-                  "' that the motion library drives");
-    }
-  }
+  const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
+  stride::host::check_library_robot(*library, library_path, gait_model, model.name, robot);
   WorldConfig world = robot_world(model, request.solver_world);
   const RandomWorld drawn = draw_world(request.randomize, model, world);
   apply_world(drawn, model, world);
   const double t0 = wall_now();
   const std::unique_ptr<World> world_ptr = make_world(request.engine, model, world);
   World& sim = *world_ptr;
-  const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
   stride::gait::PlayerParams params;
   params.control_period_s = static_cast<float>(sim.config().servo.command_period_s);
   stride::gait::KeyframePlayer player(gait_model, params);
@@ -370,6 +368,7 @@ nlohmann::json play_motion(const MotionRequest& request) {
   stride::JointArray<float> targets{};
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
     targets[i] = motion.keyframes[0].angle_rad[i];
+    if (map[i] < 0) continue;
     q0[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
   }
   sim.place(q0);

@@ -60,4 +60,24 @@ using JointArray = std::array<T, kNumJoints>;
 inline constexpr std::size_t kNumLegJoints = config::kNumLegJoints;
 constexpr bool is_leg_joint(Joint joint) { return index(joint) < kNumLegJoints; }
 
+/// A set of joints, bit `index(joint)` per joint: the joints a robot has, or those a motion
+/// library drives. The capacity is kNumJoints; how many a robot uses is known at run time.
+using JointSet = std::uint32_t;
+static_assert(kNumJoints <= 32, "a JointSet holds 32 joints");
+
+/// Every joint: the HIT-2's set.
+inline constexpr JointSet kAllJoints = (JointSet{1} << kNumJoints) - 1u;
+
+/// The 12 leg joints, which every robot the gait walks has.
+inline constexpr JointSet kLegJoints = (JointSet{1} << kNumLegJoints) - 1u;
+
+constexpr bool has_joint(JointSet set, std::size_t joint) { return ((set >> joint) & 1u) != 0u; }
+
+/// How many joints `set` holds.
+constexpr std::size_t joint_count(JointSet set) {
+  std::size_t n = 0;
+  for (; set != 0u; set &= set - 1u) ++n;
+  return n;
+}
+
 }  // namespace stride

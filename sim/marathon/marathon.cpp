@@ -19,6 +19,7 @@
 #include "stride/heading_t.hpp"
 #include "stride/host/camera_config.h"
 #include "stride/host/cli.h"
+#include "stride/host/joint_map.h"
 #include "stride/host/marathon_params.h"
 #include "stride/host/marathon_setup.h"
 #include "stride/host/marathon_telemetry.h"
@@ -103,9 +104,6 @@ struct RobotFiles {
 RobotFiles load_robot(const std::string& path) {
   RobotFiles robot{load_urdf(path), host::load_robot_model_urdf(path)};
   robot.joint_map = map_joints(robot.model);
-  for (std::size_t i = 0; i < kNumJoints; ++i) {
-    if (robot.joint_map[i] < 0) throw Error(path + ": has no joint '" + kJointNames[i] + "'");
-  }
   robot.camera_frame = robot.model.find_frame("camera_link");
   if (robot.camera_frame < 0) throw Error(path + ": has no camera_link");
   return robot;
@@ -135,6 +133,7 @@ void stand_at_start(Simulation& sim, const RobotFiles& robot, const Pose2& start
                     const JointArray<float>& pose) {
   std::vector<double> q0(robot.model.joints.size(), 0.0);
   for (std::size_t i = 0; i < kNumJoints; ++i) {
+    if (robot.joint_map[i] < 0) continue;  // a joint the robot lacks
     q0[static_cast<std::size_t>(robot.joint_map[i])] = static_cast<double>(pose[i]);
   }
   sim.place(q0, start.x_m, start.y_m, start.heading_rad);
@@ -284,6 +283,7 @@ class Walk {
     cmd.utime = utime(sim_);
     for (std::size_t i = 0; i < kNumJoints; ++i) {
       cmd.target_rad[i] = tick.targets_rad[i];
+      if (robot_.joint_map[i] < 0) continue;
       cmd.measured_rad[i] =
           static_cast<float>(sim_.joint_angle(static_cast<std::size_t>(robot_.joint_map[i])));
       cmd.responding[i] = true;
@@ -297,6 +297,7 @@ class Walk {
   void measure_energy() {
     JointArray<float> torque{}, velocity{};
     for (std::size_t i = 0; i < kNumJoints; ++i) {
+      if (robot_.joint_map[i] < 0) continue;
       const auto j = static_cast<std::size_t>(robot_.joint_map[i]);
       torque[i] = static_cast<float>(sim_.joint_torque(j));
       velocity[i] = static_cast<float>(sim_.joint_velocity(j));
@@ -405,6 +406,8 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const Track track = Track::load(options.track, options.strict, &result.track_warnings);
   RobotFiles robot = load_robot(options.robot);
   const host::MarathonLibrary lib = host::load_marathon_library(options.motions);
+  host::check_library_robot(*lib.motions, options.motions, robot.gait, robot.model.name,
+                            options.robot);
   const marathon::MarathonParams params = marathon_params(options);
   const decision::ControllerConfig controller =
       host::make_marathon_controller(lib, params, options.motions);

@@ -154,6 +154,7 @@ Status build_motion_library(const RobotModel& model, const GaitParams& gait,
                             std::array<MotionReport, kNumBasicMotions>& reports,
                             std::size_t& failed) {
   library.count = 0;
+  library.joints = model.joints;
   Status status = set_name(library.robot, "hit2");
   if (!ok(status)) return status;
   for (std::size_t i = 0; i < kNumBasicMotions; ++i) {

@@ -263,6 +263,7 @@ void raise_peak_speed(const RobotModel& model, const JointArray<float>& from,
                       const JointArray<float>& to, float factor, float period_s,
                       float& peak_fraction) {
   for (std::size_t j = 0; j < kNumJoints; ++j) {
+    if (!has_joint(model.joints, j)) continue;  // never driven
     const float speed = factor * std::fabs(to[j] - from[j]) / period_s;
     const float fraction = speed / model.max_velocity_rad_s[j];
     if (fraction > peak_fraction) peak_fraction = fraction;
@@ -327,6 +328,9 @@ Status standing_pose(const RobotModel& model, const GaitParams& params,
   q[index(Joint::kRightShoulderRoll)] = -params.arm_roll_rad;
   q[index(Joint::kLeftShoulderRoll)] = params.arm_roll_rad;
   q[index(Joint::kNeckPitch)] = params.neck_pitch_rad;
+  for (std::size_t j = 0; j < kNumJoints; ++j) {
+    if (!has_joint(model.joints, j)) q[j] = 0.0f;  // a joint the robot lacks holds 0
+  }
   const float half = 0.5f * params.foot_separation_m;
   for (Side side : {Side::kRight, Side::kLeft}) {
     FootPose foot;

@@ -10,8 +10,10 @@
 #include "stride/gait/basic_motions.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/host/cli.h"
+#include "stride/host/joint_map.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
+#include "stride/host/urdf_reader.h"
 #include "stride/math/se2.h"
 
 namespace {
@@ -28,13 +30,18 @@ struct Options {
   GaitParams gait;
   LibraryParams library;
   float turn_deg = 20.0f;
+  bool foot_separation_given = false;  // else the feet stand below the hips
 };
+
+// The core's last reported error, to name what failed.
+const char* g_core_error = "";
 
 double rounded(float value) { return std::round(static_cast<double>(value) * 1e6) / 1e6; }
 
 void generate(Options o) {
   const RobotModel model = o.fixture ? hit2_fixture() : host::load_robot_model_urdf(o.robot);
   o.library.turn_rad = o.turn_deg * kPi / 180.0f;
+  if (!o.foot_separation_given) o.gait.foot_separation_m = 2.0f * model.leg.hip_y_m;
   const float height_m = com_height_m(model, o.gait);
   PreviewGains gains;
   const auto preview_steps =
@@ -47,14 +54,21 @@ void generate(Options o) {
   auto scratch = std::make_unique<LibraryScratch>();
   std::array<MotionReport, kNumBasicMotions> reports{};
   std::size_t failed = 0;
+  set_error_hook([](Status, const char* where) { g_core_error = where; });
   const Status status =
       build_motion_library(model, o.gait, o.library, gains, *scratch, *library, reports, failed);
   if (!ok(status)) {
     const std::string name = failed < kNumBasicMotions ? kBasicMotionNames[failed] : "?";
     throw host::Error(
-        "motion '" + name + "': " + to_string(status) +
-        " (reach, a joint limit, the servo speed or the ZMP margin); use smaller steps or "
-        "longer --step-time");
+        "motion '" + name + "': " + to_string(status) + " (" + g_core_error +
+        "; reach, a joint limit, the servo speed, the feet's distance or the ZMP margin); use "
+        "smaller steps or longer --step-time");
+  }
+  // The library is for the URDF's robot, by its <robot name>.
+  const std::string robot_name = o.fixture ? "hit2" : host::read_urdf(o.robot).name;
+  if (!ok(set_name(library->robot, robot_name.c_str()))) {
+    throw host::Error(o.robot + ": robot name '" + robot_name + "' is empty or longer than " +
+                      std::to_string(kMaxNameLength) + " characters");
   }
   std::unique_ptr<host::MassModel> mass;
   if (!o.fixture) mass = std::make_unique<host::MassModel>(o.robot);
@@ -132,6 +146,10 @@ float keyframe_sole_clearance_m(const RobotModel& model, const Motion& motion, s
 void check(const std::string& library_path, const std::string& robot_path, bool fixture) {
   const RobotModel model = fixture ? hit2_fixture() : host::load_robot_model_urdf(robot_path);
   const auto library = host::load_motion_library(library_path);
+  if (!fixture) {
+    host::check_library_robot(*library, library_path, model, host::read_urdf(robot_path).name,
+                              robot_path);
+  }
   nlohmann::json motions = nlohmann::json::array();
   for (std::size_t i = 0; i < library->count; ++i) {
     const Motion& motion = library->motions[i];
@@ -233,8 +251,10 @@ int main(int argc, char** argv) {
       ->check(stride::host::FiniteRange(0.05f, 2.0f));
   gen->add_option("--settle-time", o.gait.settle_time_s, "last double support, s")
       ->check(stride::host::FiniteRange(0.05f, 2.0f));
-  gen->add_option("--foot-separation", o.gait.foot_separation_m, "feet centre to centre, m")
-      ->check(stride::host::FiniteRange(0.06f, 0.12f));
+  CLI::Option* foot_separation =
+      gen->add_option("--foot-separation", o.gait.foot_separation_m,
+                      "feet centre to centre, m (default: the hips' spacing)")
+          ->check(stride::host::FiniteRange(0.06f, 0.12f));
   gen->add_option("--speed-margin", o.gait.speed_margin, "fraction of the servo speed allowed")
       ->check(stride::host::FiniteRange(0.1f, 1.0f));
   gen->add_option("--zmp-outward", o.gait.zmp_outward_m,
@@ -258,7 +278,10 @@ int main(int argc, char** argv) {
       ->check(stride::host::FiniteRange(0.001f, 0.08f));
   gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
-  gen->callback([&]() { generate(o); });
+  gen->callback([&]() {
+    o.foot_separation_given = foot_separation->count() > 0;
+    generate(o);
+  });
   std::string library_path = "data/motions/hit2.yaml";
   CLI::App* chk = app.add_subcommand("check", "check a motion library against the robot");
   chk->add_option("--library", library_path, "motion library to check");

@@ -1,68 +1,37 @@
 #include "multibody.h"
 
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
-
 #include <Eigen/Geometry>
 #include <cmath>
-#include <fstream>
-#include <functional>
-#include <sstream>
 
 #include "stride/host/error.h"
+#include "stride/host/urdf_reader.h"
 
 namespace stride::host {
 
-namespace {
-
-Eigen::Matrix4d to_matrix(const urdf::Pose& pose) {
-  double x, y, z, w;
-  pose.rotation.getQuaternion(x, y, z, w);
-  Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
-  t.block<3, 3>(0, 0) = Eigen::Quaterniond(w, x, y, z).toRotationMatrix();
-  t.block<3, 1>(0, 3) = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  return t;
-}
-
-}  // namespace
-
 MassModel::MassModel(const std::string& urdf_path) {
-  std::ifstream in(urdf_path, std::ios::binary);
-  if (!in) throw Error(urdf_path + ": cannot open URDF");
-  std::ostringstream text;
-  text << in.rdbuf();
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) throw Error(urdf_path + ": not a valid URDF (urdfdom could not parse it)");
-  std::function<void(const urdf::LinkConstSharedPtr&, int, const urdf::JointConstSharedPtr&)> add =
-      [&](const urdf::LinkConstSharedPtr& link, int parent,
-          const urdf::JointConstSharedPtr& joint) {
-        Link entry;
-        entry.parent = parent;
-        entry.origin = Eigen::Matrix4d::Identity();
-        entry.axis = Eigen::Vector3d::UnitZ();
-        entry.centre = Eigen::Vector3d::Zero();
-        if (joint) {
-          entry.origin = to_matrix(joint->parent_to_joint_origin_transform);
-          entry.axis = Eigen::Vector3d(joint->axis.x, joint->axis.y, joint->axis.z);
-          for (std::size_t j = 0; j < kNumJoints; ++j) {
-            if (joint->name == kJointNames[j]) entry.joint = static_cast<int>(j);
-          }
+  const UrdfRobot urdf = read_urdf(urdf_path);  // in the gait's joint names (its robot file)
+  links_.resize(urdf.links.size());
+  for (std::size_t l = 0; l < urdf.links.size(); ++l) {
+    const UrdfLink& link = urdf.links[l];
+    Link& entry = links_[l];
+    if (link.has_inertial) {
+      entry.centre = link.inertial.pose.translation();
+      entry.mass = link.inertial.mass_kg;
+    }
+    for (const int j : link.child_joints) {
+      const UrdfJoint& joint = urdf.joints[static_cast<std::size_t>(j)];
+      Link& child = links_[static_cast<std::size_t>(joint.child_link)];
+      child.parent = static_cast<int>(l);
+      child.origin = joint.origin.matrix();
+      child.axis = joint.axis;
+      for (std::size_t g = 0; g < kNumJoints; ++g) {
+        if (joint.type != UrdfJoint::Type::kFixed && joint.name == kJointNames[g]) {
+          child.joint = static_cast<int>(g);
         }
-        if (link->inertial) {
-          entry.mass = link->inertial->mass;
-          const auto& p = link->inertial->origin.position;
-          entry.centre = Eigen::Vector3d(p.x, p.y, p.z);
-        }
-        links_.push_back(entry);
-        const int self = static_cast<int>(links_.size()) - 1;
-        for (const auto& child_joint : link->child_joints) {
-          const urdf::LinkConstSharedPtr child = model->getLink(child_joint->child_link_name);
-          if (child) add(child, self, child_joint);
-        }
-      };
-  add(model->getRoot(), -1, nullptr);
-  for (std::size_t j = 0; j < kNumJoints; ++j) {
+      }
+    }
+  }
+  for (std::size_t j = 0; j < kNumLegJoints; ++j) {
     bool found = false;
     for (const Link& link : links_) found = found || link.joint == static_cast<int>(j);
     if (!found) throw Error(urdf_path + ": joint '" + kJointNames[j] + "': missing");

@@ -16,8 +16,8 @@ namespace stride::host {
 /// The links' masses and where their centres sit, as a function of the 24 joint angles.
 class MassModel {
  public:
-  /// Reads `urdf_path`; throws Error when it cannot be read or a joint of joints.h is
-  /// missing.
+  /// Reads `urdf_path` (host::read_urdf, so in the gait's joint names); throws Error when it
+  /// cannot be read or a leg joint of joints.h is missing.
   explicit MassModel(const std::string& urdf_path);
 
   /// Centres of mass of the massive links in the pelvis frame, for joint angles `q`.
@@ -28,11 +28,11 @@ class MassModel {
 
  private:
   struct Link {
-    int parent = -1;         // index into links_, -1 for the root
-    int joint = -1;          // stride::Joint index of the joint to the parent, -1 fixed
-    Eigen::Matrix4d origin;  // joint origin in the parent link frame
-    Eigen::Vector3d axis;    // joint axis
-    Eigen::Vector3d centre;  // centre of mass in the link frame
+    int parent = -1;  // index into links_, -1 for the root
+    int joint = -1;   // stride::Joint index of the joint to the parent, -1 fixed
+    Eigen::Matrix4d origin = Eigen::Matrix4d::Identity();  // joint origin in the parent's frame
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();       // joint axis
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();      // centre of mass in the link frame
     double mass = 0.0;
   };
   std::vector<Link> links_;  // parents before children

@@ -53,6 +53,7 @@ struct Motion {
 /// The motions a robot can play, at most config::kMaxMotions, names unique.
 struct MotionLibrary {
   Name robot = {};
+  JointSet joints = kAllJoints;  // the joints its keyframes drive; the others hold 0
   std::array<Motion, config::kMaxMotions> motions = {};
   std::size_t count = 0;
 };

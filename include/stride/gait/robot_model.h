@@ -24,6 +24,7 @@ struct LegGeometry {
 /// The robot model of the gait: constant after loading.
 struct RobotModel {
   LegGeometry leg = {};
+  JointSet joints = kAllJoints;      // the joints it has; an absent one has limits 0 and holds 0
   JointArray<float> lower_rad = {};  // joint limits
   JointArray<float> upper_rad = {};
   JointArray<float> max_velocity_rad_s = {};  // servo speed limit

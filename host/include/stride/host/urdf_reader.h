@@ -69,6 +69,8 @@ struct UrdfRobot {
 /// Reads and validates a URDF file. Throws Error with one line naming the file and the link at
 /// fault: unreadable file, no <robot> element, malformed URDF, a mesh unreadable on a link
 /// without inertia, a non-physical inertia of a link that is not a frame (see check_inertia).
+/// A robot file beside it (stride/host/joint_map.h) renames its joints to the gait's and turns
+/// them to the gait's signs and zeros; without one the joints keep the URDF's names.
 UrdfRobot read_urdf(const std::string& path);
 
 /// As read_urdf, from URDF text (`source` names it in errors; meshes resolve relative to
