@@ -137,6 +137,12 @@ const stride::gait::Motion& find_library_motion(const stride::gait::MotionLibrar
   throw Error("--name: no motion '" + name + "' in " + library_path + " (has " + names + ")");
 }
 
+// A foot's body: the child of its ankle-roll joint, -1 when the robot has none.
+int foot_body(const RobotModel& model, const char* ankle_roll) {
+  const int j = model.find_joint(ankle_roll);
+  return j < 0 ? -1 : model.joints[static_cast<std::size_t>(j)].child;
+}
+
 // What `stride-sim motion` measured: sums over the repetitions completed.
 struct MotionTally {
   double dx = 0, dy = 0, dtheta = 0, e = 0, p_av = 0, d_av = 0, p_l = 0, time = 0;
@@ -161,8 +167,8 @@ class MotionTrial {
         rest_s_(rest_s),
         trace_(trace),
         target_(model.joints.size()),
-        l_foot_(model.find_body("l_foot")),
-        r_foot_(model.find_body("r_foot")) {
+        l_foot_(foot_body(model, "l_ankle_roll")),
+        r_foot_(foot_body(model, "r_ankle_roll")) {
     for (std::size_t j = 0; j < target_.size(); ++j) target_[j] = sim.joint_setpoint(j);
     trace_text_ << "t_s,roll_deg,pitch_deg,com_x_m,com_y_m,com_z_m,l_foot_n,r_foot_n\n";
   }

@@ -4,8 +4,8 @@ motions:
   - name: forward
     duration_s: 3.3
     displacement: {dx: 0.375, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.36362934, dy: 0.001282785, dtheta_deg: 0.8761986}
+    energy: 8.13275
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -176,8 +176,8 @@ motions:
   - name: backward
     duration_s: 2.3999999
     displacement: {dx: -0.12, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: -0.107930124, dy: 0.004163542, dtheta_deg: -0.095823176}
+    energy: 6.2933173
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0058654943, -0.5137716, 1.0271944, -0.5134228, -0.005865494, 0, 0.0058654943, -0.5137716, 1.0271944, -0.5134228, -0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -303,8 +303,8 @@ motions:
   - name: left
     duration_s: 1.5
     displacement: {dx: 0, dy: 0.04, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.008665997, dy: 0.035939347, dtheta_deg: -0.52229446}
+    energy: 5.2719874
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0048237303, -0.5136069, 1.0272139, -0.51360697, -0.0048237303, 0, 0.0048237303, -0.5136069, 1.0272139, -0.51360697, -0.0048237303, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -385,8 +385,8 @@ motions:
   - name: right
     duration_s: 1.5
     displacement: {dx: 0, dy: -0.04, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.008604978, dy: -0.03588241, dtheta_deg: 0.5107932}
+    energy: 5.2726226
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.0048237303, -0.5136069, 1.0272139, -0.51360697, 0.0048237303, 0, -0.0048237303, -0.5136069, 1.0272139, -0.51360697, 0.0048237303, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -467,8 +467,8 @@ motions:
   - name: turn_left
     duration_s: 1.9599999
     displacement: {dx: -9.313226e-10, dy: 0, dtheta_deg: 20.000002}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.00873437, dy: -6.0746777e-05, dtheta_deg: 17.419928}
+    energy: 4.9875016
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.00500247, -0.51371974, 1.0272111, -0.51349133, -0.0050024707, 0, 0.00500247, -0.51371974, 1.0272111, -0.51349133, -0.0050024707, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -572,8 +572,8 @@ motions:
   - name: turn_right
     duration_s: 1.9599999
     displacement: {dx: -9.313226e-10, dy: 0, dtheta_deg: -20.000002}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.008797373, dy: 9.101881e-05, dtheta_deg: -17.435905}
+    energy: 4.983648
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.00500247, -0.51371974, 1.0272111, -0.51349133, 0.0050024707, 0, -0.00500247, -0.51371974, 1.0272111, -0.51349133, 0.0050024707, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -677,8 +677,8 @@ motions:
   - name: curve_left
     duration_s: 3.3
     displacement: {dx: 0.3714748, dy: 0.05712867, dtheta_deg: 21.485918}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.36030418, dy: 0.04539165, dtheta_deg: 19.146605}
+    energy: 8.067001
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.005861723, -0.513272, 1.0271944, -0.5139224, -0.005861723, 0, 0.005861723, -0.513272, 1.0271944, -0.5139224, -0.005861723, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -849,8 +849,8 @@ motions:
   - name: curve_right
     duration_s: 3.3
     displacement: {dx: 0.3714748, dy: -0.05712867, dtheta_deg: -21.485918}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.36020952, dy: -0.046868846, dtheta_deg: -19.389416}
+    energy: 8.06136
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.005861723, -0.513272, 1.0271944, -0.5139224, 0.005861723, 0, -0.005861723, -0.513272, 1.0271944, -0.5139224, 0.005861723, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -1021,8 +1021,8 @@ motions:
   - name: step_forward
     duration_s: 1.5
     displacement: {dx: 0.04, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.04080534, dy: -0.001658402, dtheta_deg: 0.38446188}
+    energy: 4.9467483
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.005069984, -0.51335865, 1.0272098, -0.5138511, -0.005069984, 0, 0.005069984, -0.51335865, 1.0272098, -0.5138511, -0.005069984, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -1103,8 +1103,8 @@ motions:
   - name: forward_long
     duration_s: 6
     displacement: {dx: 0.8249999, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.80169874, dy: 0.0014751072, dtheta_deg: 0.71852744}
+    energy: 9.014981
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -1410,8 +1410,8 @@ motions:
   - name: curve_left_long
     duration_s: 6
     displacement: {dx: 0.7484815, dy: 0.29559892, dtheta_deg: 47.269012}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.74236685, dy: 0.24604492, dtheta_deg: 41.611702}
+    energy: 8.905197
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.005861723, -0.513272, 1.0271944, -0.5139224, -0.005861723, 0, 0.005861723, -0.513272, 1.0271944, -0.5139224, -0.005861723, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -1717,8 +1717,8 @@ motions:
   - name: curve_right_long
     duration_s: 6
     displacement: {dx: 0.7484815, dy: -0.29559892, dtheta_deg: -47.269012}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.7426494, dy: -0.24659069, dtheta_deg: -41.65376}
+    energy: 8.868943
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.005861723, -0.513272, 1.0271944, -0.5139224, 0.005861723, 0, -0.005861723, -0.513272, 1.0271944, -0.5139224, 0.005861723, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -2024,8 +2024,8 @@ motions:
   - name: forward_short
     duration_s: 1.9599999
     displacement: {dx: 0.15, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.14673127, dy: -0.0005302403, dtheta_deg: -0.24008782}
+    energy: 6.7391725
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, 0.0058654943, -0.5132702, 1.0271941, -0.51392394, -0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -2129,8 +2129,8 @@ motions:
   - name: veer_left_long
     duration_s: 6
     displacement: {dx: 0.8223516, dy: 0.061796777, dtheta_deg: 9.453804}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.7934095, dy: 0.042848364, dtheta_deg: 7.5699253}
+    energy: 9.080318
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0058654943, -0.5132705, 1.0271941, -0.51392365, -0.005865494, 0, 0.0058654943, -0.5132705, 1.0271941, -0.51392365, -0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
@@ -2436,8 +2436,8 @@ motions:
   - name: veer_right_long
     duration_s: 6
     displacement: {dx: 0.8223516, dy: -0.061796777, dtheta_deg: -9.453804}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.79352975, dy: -0.04250201, dtheta_deg: -7.5931435}
+    energy: 9.093989
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, 0, -0.5136277, 1.0272554, -0.5136277, 0, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.0058654943, -0.5132705, 1.0271941, -0.51392365, 0.005865494, 0, -0.0058654943, -0.5132705, 1.0271941, -0.51392365, 0.005865494, 0, -0.12, 0, 0, 0.12, 0, 0, 1]}

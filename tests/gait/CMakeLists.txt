@@ -10,6 +10,13 @@ stride_add_test(basic_motions_test SOURCES basic_motions_test.cpp LIBS stride_ga
 stride_add_test(robot_model_urdf_test SOURCES robot_model_urdf_test.cpp LIBS stride_host HOST_ONLY)
 stride_add_test(motion_library_data_test SOURCES motion_library_data_test.cpp LIBS stride_host
                 HOST_ONLY)
+# kid20's library from its URDF and joint map, its feet checked by the URDF's own kinematics.
+stride_add_test(kid20_library_test SOURCES kid20_library_test.cpp LIBS stride_host HOST_ONLY
+                TIMEOUT 120)
+if(TARGET kid20_library_test)
+  target_compile_definitions(kid20_library_test PRIVATE STRIDE_GAIT_BIN="$<TARGET_FILE:stride-gait>")
+  add_dependencies(kid20_library_test stride-gait)
+endif()
 stride_add_test(stride_gait_tool_test SOURCES stride_gait_tool_test.cpp LIBS stride_host HOST_ONLY)
 if(TARGET stride_gait_tool_test)
   target_compile_definitions(stride_gait_tool_test PRIVATE STRIDE_GAIT_BIN="$<TARGET_FILE:stride-gait>")

@@ -197,7 +197,13 @@ TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {
   EXPECT_EQ(error_of(std::string(kHeader) + many),
             "lib.yaml: motions: 17 motions, more than the capacity 16");
   EXPECT_EQ(error_of("robot: hit2\njoints: [r_hip_yaw]\nmotions: []\n"),
-            "lib.yaml: joints: expected 24 names, got 1");
+            "lib.yaml: joints: expected 12 to 24 names, got 1");
+  // A robot without arms lists its 12 leg joints; each must be there.
+  EXPECT_EQ(
+      error_of("robot: r\njoints: [r_hip_yaw, r_hip_roll, r_hip_pitch, r_knee, r_ankle_pitch, "
+               "r_ankle_roll, l_hip_yaw, l_hip_roll, l_hip_pitch, l_knee, l_ankle_pitch, "
+               "neck_pitch]\nmotions: []\n"),
+      "lib.yaml: joints: leg joint 'l_ankle_roll' missing");
   EXPECT_EQ(error_of(std::string(kHeader) + motion("this_name_is_far_too_long_for_the_core")),
             "lib.yaml: motions[0].name: longer than 31 characters: "
             "'this_name_is_far_too_long_for_the_core'");

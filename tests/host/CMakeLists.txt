@@ -5,3 +5,5 @@ stride_add_test(marathon_params_file_test SOURCES marathon_params_file_test.cpp 
 stride_add_test(file_write_test SOURCES file_write_test.cpp LIBS stride_host HOST_ONLY)
 # Servo files (data/servos) and robot servo side files.
 stride_add_test(servo_file_test SOURCES servo_file_test.cpp LIBS stride_host HOST_ONLY)
+# Robot files (ROBOT.robot.yaml): the joint map, its errors, offsets and signs applied.
+stride_add_test(joint_map_test SOURCES joint_map_test.cpp LIBS stride_host HOST_ONLY)

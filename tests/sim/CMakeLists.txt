@@ -31,6 +31,12 @@ if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   add_dependencies(foreign_robots_test stride-sim)
   target_compile_definitions(foreign_robots_test PRIVATE STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
 endif()
+# kid20, a 20-DoF robot through its joint map: stands, walks forward, refuses the HIT-2's library.
+if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
+  stride_add_test(kid20_walk_test SOURCES kid20_walk_test.cpp HOST_ONLY TIMEOUT 120)
+  add_dependencies(kid20_walk_test stride-sim)
+  target_compile_definitions(kid20_walk_test PRIVATE STRIDE_SIM_BIN="$<TARGET_FILE:stride-sim>")
+endif()
 # The converged world: a short walk at the default solver settings and at a finer one.
 if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   stride_add_test(sim_convergence SOURCES convergence_test.cpp LIBS stride_simulation HOST_ONLY
