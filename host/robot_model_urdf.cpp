@@ -45,7 +45,7 @@ std::array<Eigen::Isometry3d, kNumJoints> read_joints(const UrdfRobot& urdf,
   for (std::size_t j = 0; j < kNumJoints; ++j) {
     const std::string name = kJointNames[j];
     const int index = urdf.find_joint(name);
-    if (index < 0 && j < kNumLegJoints) fail(urdf, name, "missing");
+    if (index < 0 && has_joint(kLegJoints, j)) fail(urdf, name, "missing");
     if (index < 0) continue;  // absent: limits 0, never driven
     const UrdfJoint& joint = urdf.joints[static_cast<std::size_t>(index)];
     if (joint.type != UrdfJoint::Type::kRevolute) fail(urdf, name, "not revolute");
