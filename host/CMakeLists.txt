@@ -5,8 +5,9 @@
 # The ARM cross trees build it too, for stride-robot (cmake/StrideRobotCross.cmake): there it
 # has no OpenCV (frames are PPM) and LCM only with STRIDE_WITH_LCM.
 set(host_sources
-  cli.cpp data_dir.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp motion_library.cpp
-  robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp servo_file.cpp)
+  cli.cpp data_dir.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp
+  motion_library.cpp robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp
+  servo_file.cpp joint_map.cpp)
 set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
 set(host_opencv_sources image_io.cpp auto_calibrate.cpp)
 

@@ -7,3 +7,5 @@ stride_add_test(file_write_test SOURCES file_write_test.cpp LIBS stride_host HOS
 stride_add_test(servo_file_test SOURCES servo_file_test.cpp LIBS stride_host HOST_ONLY)
 # Where the tools find their default data (build tree, install, $STRIDE_DATA_DIR).
 stride_add_test(data_dir_test SOURCES data_dir_test.cpp LIBS stride_host HOST_ONLY)
+# Robot files (ROBOT.robot.yaml): the joint map, its errors, offsets and signs applied.
+stride_add_test(joint_map_test SOURCES joint_map_test.cpp LIBS stride_host HOST_ONLY)
