@@ -49,29 +49,50 @@ bool write_all(int fd, const std::string& contents) {
 
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& contents) {
-  // The temporary file is made by mkstemp beside the target (a rename never crosses file
-  // systems): a fresh, unpredictable name opened with O_EXCL, so a file or symlink planted
-  // under a guessable name is never written through.
+PendingFile::PendingFile(const std::string& path) : path_(path) {
+  // Beside the target, so the rename never crosses file systems.
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  std::string temporary = dir + "/." + base + ".XXXXXX";
-  const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-  // mkstemp makes the file 0600; the result gets the mode a plain create would give it.
+  const std::size_t dot = base.find_last_of('.');
+  const std::string extension = dot == std::string::npos || dot == 0 ? "" : base.substr(dot);
+  temporary_ = dir + "/." + base + ".XXXXXX" + extension;
+  fd_ = ::mkstemps(temporary_.data(), static_cast<int>(extension.size()));
+  if (fd_ < 0) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+  // mkstemps makes the file 0600; the result gets the mode a plain create would give it.
   const mode_t mask = ::umask(0);
   ::umask(mask);
-  const bool written = ::fchmod(fd, 0666 & ~mask) == 0 && write_all(fd, contents);
-  const bool closed = ::close(fd) == 0;
-  if (!written || !closed) {
-    ::unlink(temporary.c_str());
-    throw Error(path + ": write failed");
+  if (::fchmod(fd_, 0666 & ~mask) != 0) {
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+    throw Error(path + ": cannot set the mode of its temporary file");
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    ::unlink(temporary.c_str());
-    throw Error(path + ": cannot replace file");
+}
+
+PendingFile::~PendingFile() {
+  close();
+  if (!committed_) ::unlink(temporary_.c_str());
+}
+
+bool PendingFile::close() {
+  if (fd_ < 0) return true;
+  const bool closed = ::close(fd_) == 0;
+  fd_ = -1;
+  return closed;
+}
+
+void PendingFile::commit() {
+  if (!close()) throw Error(path_ + ": write failed");
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+    throw Error(path_ + ": cannot replace file");
   }
+  committed_ = true;
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  PendingFile file(path);
+  if (!write_all(file.fd(), contents)) throw Error(path + ": write failed");
+  file.commit();
 }
 
 }  // namespace stride::host

@@ -506,6 +506,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   Walk(options, track, robot, sim, loop, loop_config, *work, head_camera, gyro, telemetry, video,
        result)
       .run();
+  video.finish();
   if (faults) result.faults = faults->summary();
   host::write_file_atomically(options.out_dir + "/summary.json", summary_json(result) + "\n");
   write_png(options.out_dir + "/trajectory.png", draw_top_view(track, result));
@@ -515,17 +516,18 @@ MarathonResult run_marathon(const MarathonOptions& options) {
 std::string summary_json(const MarathonResult& r) {
   nlohmann::ordered_json j;
   j["finished"] = r.finished;
-  j["time_s"] = r.time_s;
-  j["distance_m"] = r.distance_m;
-  j["max_deviation_m"] = r.max_deviation_m;
+  using host::round_to;  // each number to what it means: ms, mm, 0.01 deg
+  j["time_s"] = round_to(r.time_s, 3);
+  j["distance_m"] = round_to(r.distance_m, 3);
+  j["max_deviation_m"] = round_to(r.max_deviation_m, 3);
   j["left_track"] = r.left_track;
   j["falls"] = r.falls;
   j["steps"] = r.steps;
-  j["energy"] = r.energy;
-  j["wall_s"] = r.wall_s;
-  j["realtime_factor"] = r.realtime_factor;
-  j["p_av_w"] = r.p_av_w;
-  j["work_j"] = r.work_j;
+  j["energy"] = round_to(r.energy, 4);
+  j["wall_s"] = round_to(r.wall_s, 2);
+  j["realtime_factor"] = round_to(r.realtime_factor, 2);
+  j["p_av_w"] = round_to(r.p_av_w, 3);
+  j["work_j"] = round_to(r.work_j, 2);
   j["warnings"] = r.warnings;
   j["lost_cycles"] = r.lost_cycles;
   j["planned_cycles"] = r.planned_cycles;
@@ -536,13 +538,14 @@ std::string summary_json(const MarathonResult& r) {
   j["world"] = r.world;
   nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
   for (const GapTurn& g : r.gap_turns) {
-    gaps.push_back({{"t_s", g.t_s},
+    gaps.push_back({{"t_s", round_to(g.t_s, 2)},
                     {"marker", g.marker},
-                    {"turned_deg", g.turned_deg},
-                    {"heading_error_deg", g.heading_error_deg}});
+                    {"turned_deg", round_to(g.turned_deg, 2)},
+                    {"heading_error_deg", round_to(g.heading_error_deg, 2)}});
   }
-  j["gyro"] = {
-      {"part", "MPU-6050"}, {"heading_error_deg", r.heading_error_deg}, {"gap_turns", gaps}};
+  j["gyro"] = {{"part", "MPU-6050"},
+               {"heading_error_deg", round_to(r.heading_error_deg, 2)},
+               {"gap_turns", gaps}};
   if (!r.faults.is_null()) j["faults"] = r.faults;
   if (!r.auto_colors.is_null()) j["auto_colors"] = r.auto_colors;
   return j.dump();

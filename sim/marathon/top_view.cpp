@@ -271,7 +271,10 @@ VideoRecorder::VideoRecorder(const std::string& path, const Track& track,
       last_view_(first_view) {
   if (path_.empty()) return;
   if (last_view_.empty()) throw host::Error(path_ + ": the video needs a first camera view");
-  writer_.open(path_, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
+  file_ = std::make_unique<host::PendingFile>(path_);
+  (void)file_->close();  // the writer opens the temporary by name
+  writer_.open(file_->temporary_path(), cv::CAP_OPENCV_MJPEG,
+               cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 10.0,
                cv::Size(half_.width * 2, half_.height));
   if (!writer_.isOpened()) throw host::Error(path_ + ": cannot open for video writing");
 }
@@ -291,6 +294,12 @@ void VideoRecorder::add(const VideoInstant& now, const MarathonResult& so_far,
   cv::resize(bgr, bgr, half_, 0, 0, cv::INTER_NEAREST);
   bgr.copyTo(frame(cv::Rect(half_.width, 0, half_.width, half_.height)));
   writer_.write(frame);
+}
+
+void VideoRecorder::finish() {
+  if (!enabled()) return;
+  writer_.release();
+  file_->commit();
 }
 
 }  // namespace stride::sim

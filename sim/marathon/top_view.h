@@ -6,7 +6,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <memory>
 #include <string>
+
+#include "stride/host/cli.h"
 
 #include "marathon/marathon.h"
 #include "stride/vision/camera_model.h"
@@ -33,6 +36,8 @@ struct VideoInstant {
 /// An MJPEG AVI (OpenCV's own MJPEG encoder, 10 frames per simulated second) of the run: left
 /// the top view so far with this instant's time, distance and deviation, right the camera's
 /// latest frame (`first_view` until the first look). Disabled (and free) when `path` is empty.
+/// Written to a temporary beside `path` and renamed over it by finish(), so a run that fails
+/// (even on a later input, such as a bad --lcm-url) leaves an earlier video as it was.
 class VideoRecorder {
  public:
   VideoRecorder(const std::string& path, const Track& track, const vision::CameraIntrinsics& camera,
@@ -41,10 +46,13 @@ class VideoRecorder {
   /// Adds a frame when `now` reaches the next tenth of a second (RGB camera frame; empty: the
   /// last one again).
   void add(const VideoInstant& now, const MarathonResult& so_far, const cv::Mat& camera_rgb);
+  /// Closes the video and puts it at its path. Throws Error naming the path on failure.
+  void finish();
 
  private:
   std::string path_;
   const Track* track_;
+  std::unique_ptr<host::PendingFile> file_;
   cv::VideoWriter writer_;
   cv::Size half_;
   cv::Mat last_view_;

@@ -1,5 +1,5 @@
-// host::write_file_atomically: the whole file or the old one, through a temporary that no
-// planted file or symlink can redirect.
+// host::write_file_atomically and host::PendingFile: the whole file or the old one, through a
+// temporary that no planted file or symlink can redirect.
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -73,6 +73,38 @@ TEST(WriteFileAtomically, AMissingFolderIsAnErrorNamingThePath) {
   } catch (const stride::host::Error& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot open for writing", 0), 0u) << e.what();
   }
+}
+
+int entries(const std::string& dir) {
+  DIR* d = ::opendir(dir.c_str());
+  int n = 0;
+  while (dirent* e = ::readdir(d))
+    n += std::string(e->d_name) != "." && std::string(e->d_name) != "..";
+  ::closedir(d);
+  return n;
+}
+
+// A writer that opens by name (a video) writes the temporary, which keeps the extension; only
+// commit() puts it in place, and a pending file given up leaves the old file and no temporary.
+TEST(PendingFile, ReplacesOnlyWhenCommitted) {
+  const std::string dir = fresh_dir("pending");
+  const std::string path = dir + "/run.avi";
+  { std::ofstream(path) << "the earlier run\n"; }
+  {
+    stride::host::PendingFile file(path);
+    EXPECT_EQ(file.temporary_path().substr(file.temporary_path().size() - 4), ".avi");
+    EXPECT_TRUE(file.close());
+    { std::ofstream(file.temporary_path()) << "half a run"; }
+  }  // an error on the way: never committed
+  EXPECT_EQ(slurp(path), "the earlier run\n");
+  EXPECT_EQ(entries(dir), 1);
+  {
+    stride::host::PendingFile file(path);
+    ASSERT_EQ(::write(file.fd(), "new run\n", 8), 8);
+    file.commit();
+  }
+  EXPECT_EQ(slurp(path), "new run\n");
+  EXPECT_EQ(entries(dir), 1);
 }
 
 }  // namespace

@@ -56,11 +56,44 @@ class NonNegativeInteger : public CLI::Validator {
   }
 };
 
+/// `value` rounded to `decimals` places, for JSON numbers that say no more than they mean (no
+/// 253.01000000000002); never -0.
+inline double round_to(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(value * scale) / scale + 0.0;
+}
+
 /// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
 void print_json(const nlohmann::json& object);
 
 /// Writes `contents` to `path` through a temporary file and a rename, so a failed write never
 /// leaves a half file over a good one. Throws Error naming the path on failure.
 void write_file_atomically(const std::string& path, const std::string& contents);
+
+/// A file that replaces `path` only when complete: a temporary made by mkstemps beside it (a
+/// fresh, unpredictable name opened with O_EXCL, keeping `path`'s extension), renamed over
+/// `path` by commit(), removed if never committed, so an error on the way, however late, leaves
+/// `path` as it was. For writers that open files by name (a video) or write in pieces.
+class PendingFile {
+ public:
+  /// Throws Error naming `path` when the temporary cannot be made.
+  explicit PendingFile(const std::string& path);
+  ~PendingFile();
+  PendingFile(const PendingFile&) = delete;
+  PendingFile& operator=(const PendingFile&) = delete;
+
+  const std::string& temporary_path() const { return temporary_; }
+  /// The temporary's descriptor (-1 after close()).
+  int fd() const { return fd_; }
+  /// Closes the descriptor; false on an error (the data may not have reached the file).
+  bool close();
+  /// Closes and renames the temporary over `path`. Throws Error naming `path` on failure.
+  void commit();
+
+ private:
+  std::string path_, temporary_;
+  int fd_ = -1;
+  bool committed_ = false;
+};
 
 }  // namespace stride::host
