@@ -2,14 +2,15 @@
 
 #include <cmath>
 
+#include "stride/host/cli.h"
 #include "stride/math/se2.h"
 
 namespace stride::sim {
 namespace {
 
-double mm(double metres) { return std::round(metres * 1000.0) / 1000.0 + 0.0; }  // no -0
+double mm(double metres) { return host::round_to(metres, 3); }
 
-double centideg(double rad) { return std::round(rad * 18000.0 / math::kPiDouble) / 100.0; }
+double centideg(double rad) { return host::round_to(rad * 180.0 / math::kPiDouble, 2); }
 
 nlohmann::ordered_json pose_json(const Pose2& pose) {
   return {

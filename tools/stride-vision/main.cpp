@@ -15,8 +15,8 @@
 #include "stride/host/auto_calibrate.h"
 #include "stride/host/camera_config.h"
 #include "stride/host/cli.h"
-#include "stride/host/data_dir.h"
 #include "stride/host/color_config.h"
+#include "stride/host/data_dir.h"
 #include "stride/host/image_io.h"
 #include "stride/math/se2.h"
 #include "stride/vision/color_space.h"
@@ -32,13 +32,9 @@ using nlohmann::ordered_json;
 using stride::host::Error;
 namespace sv = stride::vision;
 
-void print(const ordered_json& j) { std::cout << j.dump() << std::endl; }
+using stride::host::round_to;
 
-// v rounded to `decimals` places (for short, stable JSON numbers).
-double round_to(double v, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  return std::round(v * scale) / scale;
-}
+void print(const ordered_json& j) { std::cout << j.dump() << std::endl; }
 
 std::size_t at(int y, int width, int x) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
