@@ -18,19 +18,13 @@
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/host/urdf_reader.h"
+#include "test_files.h"
 #include "tool_run.h"
 
 namespace stride::host {
 namespace {
 
 const std::string kRobots = std::string(STRIDE_SOURCE_DIR) + "/data/robots";
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The sole centre of the foot below URDF joint `ankle_roll`, in the root link's frame, with the
 // gait's angles `q` turned into the URDF's by `map`: the URDF's kinematics, not the gait's.
@@ -78,7 +72,8 @@ TEST(Kid20Library, GeneratedFromTheUrdfAndItsJointMap) {
 
   const gait::RobotModel model = load_robot_model_urdf(kRobots + "/kid20.urdf");
   // The URDF as written (parse_urdf applies no robot file) and its map, applied here by hand.
-  const UrdfRobot raw = parse_urdf(read(kRobots + "/kid20.urdf"), "kid20.urdf", kRobots);
+  const UrdfRobot raw =
+      parse_urdf(stride::test::read_text_file(kRobots + "/kid20.urdf"), "kid20.urdf", kRobots);
   const JointMap map = load_joint_map(kRobots + "/kid20.robot.yaml");
   ASSERT_LT(raw.find_joint("r_knee"), 0);
   for (std::size_t i = 0; i < library->count; ++i) {

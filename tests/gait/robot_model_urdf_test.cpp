@@ -9,18 +9,12 @@
 #include <string>
 
 #include "stride/host/error.h"
+#include "test_files.h"
 
 namespace stride::host {
 namespace {
 
 const std::string kUrdf = std::string(STRIDE_SOURCE_DIR) + "/data/robots/hit2.urdf";
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string error_of(const std::string& xml) {
   try {
@@ -60,7 +54,7 @@ TEST(RobotModelUrdf, Hit2MatchesTheSpec) {
 TEST(RobotModelUrdf, BadFilesGiveOneLine) {
   EXPECT_THROW(load_robot_model_urdf("/nonexistent/x.urdf"), Error);
   EXPECT_EQ(error_of("not xml at all"), "r.urdf: not a valid URDF (urdfdom could not parse it)");
-  const std::string good = read(kUrdf);
+  const std::string good = stride::test::read_text_file(kUrdf);
   ASSERT_EQ(error_of(good), "(no error)");
   std::string renamed = good;
   const std::string knee = "<joint name=\"l_knee\"";

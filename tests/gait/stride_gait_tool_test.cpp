@@ -14,6 +14,7 @@
 
 #include "stride/gait/basic_motions.h"
 #include "stride/host/motion_library.h"
+#include "test_files.h"
 
 namespace {
 
@@ -22,13 +23,6 @@ struct ToolRun {
   std::string out;
   std::string err;
 };
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 ToolRun run(const std::string& args) {
   const stride::test::ToolRun r =
@@ -81,7 +75,8 @@ TEST(StrideGaitTool, GeneratesTheLibraryAndReportsIt) {
       << overlapping.err;
   EXPECT_NE(overlapping.err.find(": the soles are -0."), std::string::npos) << overlapping.err;
   EXPECT_FALSE(library->motions[0].has_energy);
-  EXPECT_NE(slurp(out).find("energy: null  # not yet measured"), std::string::npos);
+  EXPECT_NE(stride::test::read_text_file(out).find("energy: null  # not yet measured"),
+            std::string::npos);
   std::remove(out.c_str());
 }
 
@@ -111,7 +106,7 @@ TEST(StrideGaitTool, BadInputIsOneLineAndLeavesTheOldFile) {
     EXPECT_NE(r.err.find("--step-length"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
-  EXPECT_EQ(slurp(out), "previous contents\n");
+  EXPECT_EQ(stride::test::read_text_file(out), "previous contents\n");
   std::remove(out.c_str());
   std::remove(bad.c_str());
 }

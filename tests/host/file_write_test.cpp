@@ -12,15 +12,9 @@
 #include <string>
 
 #include "stride/host/cli.h"
+#include "test_files.h"
 
 namespace {
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // A fresh empty folder of this test's own.
 std::string fresh_dir(const std::string& name) {
@@ -35,7 +29,7 @@ TEST(WriteFileAtomically, ReplacesTheFileWholeAndLeavesNoTemporary) {
   const std::string path = dir + "/out.json";
   stride::host::write_file_atomically(path, "first\n");
   stride::host::write_file_atomically(path, "second\n");
-  EXPECT_EQ(slurp(path), "second\n");
+  EXPECT_EQ(stride::test::read_text_file(path), "second\n");
   DIR* d = ::opendir(dir.c_str());
   int files = 0;
   while (dirent* e = ::readdir(d)) {
@@ -61,8 +55,8 @@ TEST(WriteFileAtomically, NeverWritesThroughAPlantedSymlink) {
   const std::string path = dir + "/out.json";
   ASSERT_EQ(::symlink(victim.c_str(), (path + ".tmp").c_str()), 0);
   stride::host::write_file_atomically(path, "ours\n");
-  EXPECT_EQ(slurp(path), "ours\n");
-  EXPECT_EQ(slurp(victim), "someone else's file\n");
+  EXPECT_EQ(stride::test::read_text_file(path), "ours\n");
+  EXPECT_EQ(stride::test::read_text_file(victim), "someone else's file\n");
 }
 
 TEST(WriteFileAtomically, AMissingFolderIsAnErrorNamingThePath) {
@@ -96,14 +90,14 @@ TEST(PendingFile, ReplacesOnlyWhenCommitted) {
     EXPECT_TRUE(file.close());
     { std::ofstream(file.temporary_path()) << "half a run"; }
   }  // an error on the way: never committed
-  EXPECT_EQ(slurp(path), "the earlier run\n");
+  EXPECT_EQ(stride::test::read_text_file(path), "the earlier run\n");
   EXPECT_EQ(entries(dir), 1);
   {
     stride::host::PendingFile file(path);
     ASSERT_EQ(::write(file.fd(), "new run\n", 8), 8);
     file.commit();
   }
-  EXPECT_EQ(slurp(path), "new run\n");
+  EXPECT_EQ(stride::test::read_text_file(path), "new run\n");
   EXPECT_EQ(entries(dir), 1);
 }
 

@@ -14,18 +14,12 @@
 #include "stride/host/error.h"
 #include "stride/host/motion_library.h"
 #include "stride/host/robot_model_urdf.h"
+#include "test_files.h"
 
 namespace stride::host {
 namespace {
 
 const std::string kRobots = std::string(STRIDE_SOURCE_DIR) + "/data/robots";
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
@@ -138,8 +132,8 @@ TEST_F(RobotDir, OffsetsStraightenKneesThatStandBentAtTheUrdfsZero) {
   const gait::RobotModel straight = load_robot_model_urdf(kRobots + "/kid20.urdf");
   // The knees' frames pitched by 0.3 rad, the ankles' back: the URDF's zero is a bent leg with
   // a level foot, which offsets turn into the gait's straight zero.
-  std::string urdf = read(kRobots + "/kid20.urdf");
-  std::string map = read(kRobots + "/kid20.robot.yaml");
+  std::string urdf = stride::test::read_text_file(kRobots + "/kid20.urdf");
+  std::string map = stride::test::read_text_file(kRobots + "/kid20.robot.yaml");
   for (const char* side : {"r", "l"}) {
     const std::string s(side);
     urdf = edit_joint(urdf, "j_tibia_" + s, "xyz=\"0 0 -0.093\"",
@@ -171,15 +165,16 @@ TEST_F(RobotDir, OffsetsStraightenKneesThatStandBentAtTheUrdfsZero) {
   EXPECT_NEAR(bent.upper_rad[index(Joint::kLeftKnee)], 2.6f, 1e-6f);
 
   // Without the offsets the bent knee is read as it stands, and refused.
-  const std::string unmapped = robot(urdf, read(kRobots + "/kid20.robot.yaml"));
+  const std::string unmapped =
+      robot(urdf, stride::test::read_text_file(kRobots + "/kid20.robot.yaml"));
   EXPECT_NE(load_error(unmapped).find("knee and ankle must lie straight below the hip"),
             std::string::npos)
       << load_error(unmapped);
 }
 
 TEST_F(RobotDir, MapErrorsNameTheRobotFile) {
-  const std::string urdf = read(kRobots + "/kid20.urdf");
-  const std::string map = read(kRobots + "/kid20.robot.yaml");
+  const std::string urdf = stride::test::read_text_file(kRobots + "/kid20.urdf");
+  const std::string map = stride::test::read_text_file(kRobots + "/kid20.robot.yaml");
   const std::string file = (dir_ / "r.robot.yaml").string();
   const std::string urdf_file = (dir_ / "r.urdf").string();
   EXPECT_EQ(load_error(robot(urdf, replaced(map, "{urdf: j_tibia_r}", "{urdf: j_tibia_x}"))),

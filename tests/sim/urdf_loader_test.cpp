@@ -15,6 +15,7 @@
 #include "stride/host/robot_model_urdf.h"
 #include "stride/host/urdf_reader.h"
 #include "stride/joints.h"
+#include "test_files.h"
 
 namespace {
 
@@ -27,13 +28,6 @@ const std::string kKid20 = STRIDE_TEST_DATA_DIR "/sim/kid20.urdf";
 const std::string kWolfgang = STRIDE_TEST_DATA_DIR "/robots/wolfgang.urdf";
 const std::string kSigmaban = STRIDE_TEST_DATA_DIR "/robots/sigmaban.urdf";
 const std::string kImplausible = STRIDE_TEST_DATA_DIR "/sim/implausible_inertia.urdf";
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Independent oracle for the mass: the sum of every <mass value=...> in the file's text.
 double text_mass(const std::string& xml) {
@@ -72,7 +66,7 @@ Eigen::Vector3d urdf_com(const std::string& xml) {
 
 TEST(UrdfLoader, Hit2MassAndComEqualTheUrdfs) {
   const RobotModel model = load_urdf(kHit2);
-  const std::string xml = read(kHit2);
+  const std::string xml = stride::test::read_text_file(kHit2);
   EXPECT_NEAR(model.total_mass_kg(), text_mass(xml), 1e-9);
   EXPECT_NEAR(model.total_mass_kg(), 3.53, 1e-6);  // docs/method.md §10
   EXPECT_LT((model.com() - urdf_com(xml)).norm(), 1e-9);
@@ -129,7 +123,7 @@ TEST(UrdfLoader, Hit2AgreesWithTheGaitsModel) {
 TEST(UrdfLoader, Kid20Loads) {
   const RobotModel model = load_urdf(kKid20);
   EXPECT_EQ(model.joints.size(), 20u);
-  EXPECT_NEAR(model.total_mass_kg(), text_mass(read(kKid20)), 1e-9);
+  EXPECT_NEAR(model.total_mass_kg(), text_mass(stride::test::read_text_file(kKid20)), 1e-9);
   EXPECT_LE(model.joints[0].effort_nm, stride::sim::Hsr5990tg::kStallTorqueNm);
 }
 
@@ -355,7 +349,7 @@ RobotModel load_bitbots_robot(const std::string& path, double mass_kg, const std
   RobotModel model = load_urdf(path);
   EXPECT_EQ(model.joints.size(), 20u);
   EXPECT_EQ(model.bodies.size(), 21u);
-  EXPECT_NEAR(model.total_mass_kg(), text_mass(read(path)), 1e-9);
+  EXPECT_NEAR(model.total_mass_kg(), text_mass(stride::test::read_text_file(path)), 1e-9);
   EXPECT_NEAR(model.total_mass_kg(), mass_kg, 0.01);
   EXPECT_EQ(model.bodies[0].name, trunk);
   EXPECT_EQ(model.find_body("base_link"), 0);
