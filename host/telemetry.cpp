@@ -46,13 +46,12 @@ bool Telemetry::publish_raw(const char* channel, const void* data, std::size_t s
   int refused = 0;
   if (log_) {
     lcm::LogEvent event;
-    event.eventnum = events_logged_;
+    event.eventnum = static_cast<std::int64_t>(published_);  // every event so far is logged
     event.timestamp = event_utime_;
     event.channel = channel;
     event.datalen = static_cast<std::int32_t>(size);
     event.data = const_cast<void*>(data);  // LogFile::writeEvent only reads it
     refused = log_->writeEvent(&event);
-    if (refused == 0) ++events_logged_;
   } else {
     refused = lcm_->publish(channel, data, static_cast<unsigned int>(size));
   }

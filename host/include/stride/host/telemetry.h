@@ -77,7 +77,6 @@ class Telemetry {
   std::optional<lcm::LCM> lcm_;
   std::unique_ptr<lcm::LogFile> log_;
   std::int64_t event_utime_ = 0;
-  std::int64_t events_logged_ = 0;
   alignas(8) std::array<std::uint8_t, kBufferBytes> buffer_{};
   std::uint64_t published_ = 0;
   std::uint64_t errors_ = 0;
