@@ -116,11 +116,13 @@ void draw_run(const Track& track, const MarathonResult& r, const Mapping& m, cv:
                cv::LINE_AA);
     }
   }
+  std::vector<cv::Scalar> lap_colours;  // once per picture: the path has up to 10 samples a second
+  for (int lap = 0; lap < track.laps(); ++lap) lap_colours.push_back(lap_bgr(lap, track.laps()));
   for (std::size_t k = 1; k < r.path.size(); ++k) {
     const PathSample& a = r.path[k - 1];
     const PathSample& b = r.path[k];
     cv::line(img, m.to_px(a.x_m, a.y_m), m.to_px(b.x_m, b.y_m),
-             lap_bgr(lap_of(track, b), track.laps()), 2, cv::LINE_AA);
+             lap_colours[static_cast<std::size_t>(lap_of(track, b))], 2, cv::LINE_AA);
   }
   for (const PathSample& p : r.warning_points) {
     cv::circle(img, m.to_px(p.x_m, p.y_m), 4, kWarningBgr, cv::FILLED);
