@@ -242,7 +242,7 @@ void MujocoWorld::place(const std::vector<double>& q_in, double x, double y, dou
 }
 
 void MujocoWorld::command(const std::vector<double>& target, double move_time_s) {
-  latch_.command(model_, target, move_time_s);
+  latch_.command(model_, target, move_time_s, time_s() + config_.servo.command_latency_s);
 }
 
 double MujocoWorld::joint_angle(std::size_t j) const { return d_->qpos[qpos_adr_[j]]; }

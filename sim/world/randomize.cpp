@@ -61,7 +61,7 @@ RandomWorld draw_world(std::uint64_t index, const RobotModel& model, const World
   world.friction = draw.uniform(RandomWorld::kMinFriction, RandomWorld::kMaxFriction);
   world.servo_strength_scale = draw.around_one(RandomWorld::kMaxStrengthChange);
   world.backlash_rad = draw.uniform(0.0, RandomWorld::kMaxBacklashRad);
-  world.latch_scale = draw.uniform(RandomWorld::kMinLatchScale, RandomWorld::kMaxLatchScale);
+  world.command_latency_s = draw.uniform(0.0, RandomWorld::kMaxCommandLatencyS);
   world.calibration = draw_calibration(draw);
   for (double& scale : world.body_mass_scale) scale = draw.around_one(RandomWorld::kMaxMassChange);
   return world;
@@ -69,7 +69,7 @@ RandomWorld draw_world(std::uint64_t index, const RobotModel& model, const World
 
 void apply_world(const RandomWorld& world, RobotModel& model, WorldConfig& config) {
   config.friction = world.friction;
-  config.servo.command_period_s *= world.latch_scale;
+  config.servo.command_latency_s = world.command_latency_s;
   config.servo.strength_scale = world.servo_strength_scale;
   if (world.index != 0) config.servo.backlash_override_rad = world.backlash_rad;
   // A body made uniformly denser or lighter: its centre stays, its inertia scales with its mass.
@@ -96,6 +96,7 @@ nlohmann::ordered_json world_json(const RandomWorld& world, const RobotModel& mo
   j["backlash_deg"] = world.index != 0 ? nlohmann::ordered_json(world.backlash_rad * kDegPerRad)
                                        : nlohmann::ordered_json(nullptr);
   j["command_period_s"] = config.servo.command_period_s;
+  j["command_latency_s"] = config.servo.command_latency_s;
   j["camera_calibration_error"] = {{"pitch_deg", c.pitch_rad * kDegPerRad},
                                    {"roll_deg", c.roll_rad * kDegPerRad},
                                    {"x_m", c.offset_m.x()},

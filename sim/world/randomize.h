@@ -39,16 +39,17 @@ struct RandomWorld {
   static constexpr double kMaxStrengthChange = 0.15;  // servo stall torque x (1 +- this)
   static constexpr double kMaxMassChange = 0.10;      // each body's mass and inertia x (1 +- this)
   static constexpr double kMaxBacklashRad = 0.5 * math::kPiDouble / 180.0;
-  // The C3024's command latch period x [min, max]: 16-30 ms for the nominal 20 ms, from the
-  // streaming link's best 60 Hz to a link half as slow again.
-  static constexpr double kMinLatchScale = 0.8, kMaxLatchScale = 1.5;
+  // From the controller's send to the board's receipt, s: a 24-servo frame's few ms on the
+  // 115200-baud wire plus up to a frame period of the host's scheduling. The board's 20 ms
+  // command tick is its servos' pulse frame, crystal-timed: not drawn.
+  static constexpr double kMaxCommandLatencyS = 0.020;
 
   std::uint64_t index = 0;              // K
   double friction = 0.0;                // floor-robot Coulomb friction
   double servo_strength_scale = 1.0;    // every servo's stall torque x this
   std::vector<double> body_mass_scale;  // per RobotModel body (empty: all 1)
   double backlash_rad = 0.0;            // every servo's gear backlash (world 0: the files')
-  double latch_scale = 1.0;             // ServoConfig::command_period_s x this
+  double command_latency_s = 0.0;       // ServoConfig::command_latency_s
   CalibrationError calibration;
 };
 
@@ -57,7 +58,7 @@ struct RandomWorld {
 RandomWorld draw_world(std::uint64_t index, const RobotModel& model, const WorldConfig& nominal);
 
 /// Applies the physics of `world` to the model (body masses and inertias) and to the world's
-/// configuration (friction, latch period, servo strength and, in a drawn world, every servo's
+/// configuration (friction, command latency, servo strength and, in a drawn world, every servo's
 /// backlash). The calibration error is the camera's user's to apply.
 void apply_world(const RandomWorld& world, RobotModel& model, WorldConfig& config);
 

@@ -229,30 +229,33 @@ std::vector<ServoDrive> make_servo_drives(const RobotModel& model, const ServoCo
 }
 
 void CommandLatch::reset(const std::vector<double>& q_rad) {
-  setpoint_ = ramp_from_ = ramp_to_ = pending_ = q_rad;
-  ramp_start_s_ = ramp_time_s_ = pending_move_s_ = 0.0;
-  has_pending_ = false;
+  setpoint_ = ramp_from_ = ramp_to_ = q_rad;
+  ramp_start_s_ = ramp_time_s_ = 0.0;
+  in_flight_.clear();
   next_command_s_ = 0.0;
 }
 
 void CommandLatch::command(const RobotModel& model, const std::vector<double>& target,
-                           double move_time_s) {
-  pending_ = setpoint_;
-  for (std::size_t j = 0; j < pending_.size() && j < target.size(); ++j) {
+                           double move_time_s, double arrive_s) {
+  // Entries the set does not name keep the setpoints the board holds when the set is sent.
+  Sent sent{setpoint_, std::max(0.0, move_time_s), arrive_s};
+  for (std::size_t j = 0; j < sent.target_rad.size() && j < target.size(); ++j) {
     const JointSpec& spec = model.joints[j];
-    pending_[j] = spec.limited ? std::clamp(target[j], spec.lower_rad, spec.upper_rad) : target[j];
+    sent.target_rad[j] =
+        spec.limited ? std::clamp(target[j], spec.lower_rad, spec.upper_rad) : target[j];
   }
-  pending_move_s_ = std::max(0.0, move_time_s);
-  has_pending_ = true;
+  in_flight_.push_back(std::move(sent));
 }
 
 void CommandLatch::update(double t, double command_period_s) {
-  if (has_pending_ && t + 1e-12 >= next_command_s_) {
+  const auto arrived = [t](const Sent& sent) { return sent.arrive_s <= t + 1e-12; };
+  if (!in_flight_.empty() && arrived(in_flight_.front()) && t + 1e-12 >= next_command_s_) {
+    while (in_flight_.size() > 1 && arrived(in_flight_[1])) in_flight_.pop_front();
     ramp_from_ = setpoint_;
-    ramp_to_ = pending_;
+    ramp_to_ = std::move(in_flight_.front().target_rad);
     ramp_start_s_ = t;
-    ramp_time_s_ = pending_move_s_;
-    has_pending_ = false;
+    ramp_time_s_ = in_flight_.front().move_time_s;
+    in_flight_.pop_front();
     next_command_s_ = t + command_period_s;
   }
   const double k =

@@ -5,6 +5,7 @@
 // Pure arithmetic (no ODE here): simulation.cpp turns a ServoDrive's rows into ODE joint rows.
 #pragma once
 
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct ServoConfig {
   /// link at 115200 baud closes a set-targets-and-read loop at 50-60 Hz (measured against
   /// stride-servo-emu, docs/c3024-protocol.md). The stock 9600-baud link is far slower.
   double command_period_s = 0.020;
+  /// From the controller's send to the board's receipt of a target set: the frame's time on the
+  /// wire plus the host's scheduling (0 in the nominal world; a randomised world draws it).
+  double command_latency_s = 0.0;
 };
 
 /// The servos of `model`'s joints and its battery from the side file next to its URDF
@@ -140,22 +144,31 @@ class ServoDrive {
 /// Throws host::Error naming the model when `servo` names a different number of joints.
 std::vector<ServoDrive> make_servo_drives(const RobotModel& model, const ServoConfig& servo);
 
-/// The C3024's command link: a target set is latched at the board's next command tick (at most
-/// one every command period), then the setpoints ramp to it linearly over its move time.
+/// The C3024's command link: a target set reaches the board `arrive_s` after it is sent, is
+/// latched at the board's next command tick (at most one every command period; of the sets that
+/// arrived since the last tick, the newest), then the setpoints ramp to it linearly over its
+/// move time.
 class CommandLatch {
  public:
-  /// Setpoints `q_rad`, nothing pending, the next tick at once.
+  /// Setpoints `q_rad`, nothing in flight, the next tick at once.
   void reset(const std::vector<double>& q_rad);
-  /// New targets (missing entries: the present setpoints), clamped to the joints' limits.
-  void command(const RobotModel& model, const std::vector<double>& target_rad, double move_time_s);
-  /// The setpoints at time `t_s`, latching a pending target set when the board's tick is due.
+  /// New targets (missing entries: the present setpoints), clamped to the joints' limits, that
+  /// reach the board at `arrive_s`.
+  void command(const RobotModel& model, const std::vector<double>& target_rad, double move_time_s,
+               double arrive_s);
+  /// The setpoints at time `t_s`, latching the newest arrived target set when the board's tick
+  /// is due.
   void update(double t_s, double command_period_s);
   const std::vector<double>& setpoints() const { return setpoint_; }
 
  private:
-  std::vector<double> setpoint_, ramp_from_, ramp_to_, pending_;
-  double ramp_start_s_ = 0.0, ramp_time_s_ = 0.0, pending_move_s_ = 0.0;
-  bool has_pending_ = false;
+  struct Sent {
+    std::vector<double> target_rad;
+    double move_time_s = 0.0, arrive_s = 0.0;
+  };
+  std::vector<double> setpoint_, ramp_from_, ramp_to_;
+  double ramp_start_s_ = 0.0, ramp_time_s_ = 0.0;
+  std::deque<Sent> in_flight_;  // in the order sent, which is the order they arrive
   double next_command_s_ = 0.0;
 };
 

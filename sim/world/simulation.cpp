@@ -289,7 +289,7 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
 }
 
 void Simulation::command(const std::vector<double>& target, double move_time_s) {
-  latch_.command(model_, target, move_time_s);
+  latch_.command(model_, target, move_time_s, time_s() + config_.servo.command_latency_s);
 }
 
 void Simulation::set_torque(bool on) { torque_on_ = on; }

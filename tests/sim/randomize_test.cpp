@@ -19,7 +19,7 @@ std::vector<double> drawn_values(const RandomWorld& w) {
   std::vector<double> v = {w.friction,
                            w.servo_strength_scale,
                            w.backlash_rad,
-                           w.latch_scale,
+                           w.command_latency_s,
                            w.calibration.pitch_rad,
                            w.calibration.roll_rad,
                            w.calibration.offset_m.x(),
@@ -65,8 +65,8 @@ TEST_F(RandomizeTest, EveryDrawIsInItsRangeAndTheRangesAreUsed) {
     EXPECT_NEAR(w.servo_strength_scale, 1.0, RandomWorld::kMaxStrengthChange);
     EXPECT_GE(w.backlash_rad, 0.0);
     EXPECT_LE(w.backlash_rad, RandomWorld::kMaxBacklashRad);
-    EXPECT_GE(w.latch_scale, RandomWorld::kMinLatchScale);
-    EXPECT_LE(w.latch_scale, RandomWorld::kMaxLatchScale);
+    EXPECT_GE(w.command_latency_s, 0.0);
+    EXPECT_LE(w.command_latency_s, RandomWorld::kMaxCommandLatencyS);
     EXPECT_LE(std::abs(w.calibration.pitch_rad), CalibrationError::kMaxAngleRad);
     EXPECT_LE(std::abs(w.calibration.roll_rad), CalibrationError::kMaxAngleRad);
     EXPECT_LE(w.calibration.offset_m.cwiseAbs().maxCoeff(), CalibrationError::kMaxOffsetM);
@@ -90,11 +90,12 @@ TEST_F(RandomizeTest, WorldZeroIsTheNominalWorld) {
   RobotModel model;
   WorldConfig config;
   const RandomWorld w = apply(0, model, config);
-  std::vector<double> nominal = {nominal_.friction, 1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  std::vector<double> nominal = {nominal_.friction, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   nominal.resize(nominal.size() + model_.bodies.size(), 1.0);
   EXPECT_EQ(drawn_values(w), nominal);
   EXPECT_EQ(config.friction, nominal_.friction);
   EXPECT_EQ(config.servo.command_period_s, nominal_.servo.command_period_s);
+  EXPECT_EQ(config.servo.command_latency_s, 0.0);
   EXPECT_EQ(config.servo.strength_scale, 1.0);
   EXPECT_LT(config.servo.backlash_override_rad, 0.0);  // the servo files' own play
   EXPECT_EQ(model.total_mass_kg(), model_.total_mass_kg());
@@ -105,7 +106,8 @@ TEST_F(RandomizeTest, ApplyingAWorldScalesTheModelAndTheWorld) {
   WorldConfig config;
   const RandomWorld w = apply(5, model, config);
   EXPECT_EQ(config.friction, w.friction);
-  EXPECT_DOUBLE_EQ(config.servo.command_period_s, nominal_.servo.command_period_s * w.latch_scale);
+  EXPECT_EQ(config.servo.command_period_s, nominal_.servo.command_period_s);
+  EXPECT_EQ(config.servo.command_latency_s, w.command_latency_s);
   EXPECT_EQ(config.servo.strength_scale, w.servo_strength_scale);
   EXPECT_EQ(config.servo.backlash_override_rad, w.backlash_rad);
   for (std::size_t b = 0; b < model.bodies.size(); ++b) {

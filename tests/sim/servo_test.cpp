@@ -208,4 +208,58 @@ TEST(Battery, AnHourOfStandingSagsTheSimulatedPack) {
   EXPECT_LT(sim.servo(0).motor().stall_nm, 2.0 * 7.6 / 8.4);
 }
 
+// One unlimited joint for the command latch.
+RobotModel latch_model() {
+  RobotModel model;
+  JointSpec joint;
+  joint.limited = false;
+  model.joints.push_back(joint);
+  return model;
+}
+
+TEST(CommandLatchTest, ATargetSetWaitsForItsArrivalAndTheBoardsTick) {
+  const RobotModel model = latch_model();
+  CommandLatch latch;
+  latch.reset({0.0});
+  latch.command(model, {1.0}, 0.0, 0.005);  // sent at 0, arrives 5 ms later
+  latch.update(0.004, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 0.0);
+  latch.update(0.005, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 1.0);
+  // The next set arrives at once but waits for the tick 20 ms after the last latch.
+  latch.command(model, {2.0}, 0.0, 0.010);
+  latch.update(0.024, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 1.0);
+  latch.update(0.025, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 2.0);
+}
+
+TEST(CommandLatchTest, TheTickTakesTheNewestArrivedSetAndKeepsTheOnesInFlight) {
+  const RobotModel model = latch_model();
+  CommandLatch latch;
+  latch.reset({0.0});
+  latch.update(0.0, 0.02);  // a tick with nothing arrived
+  latch.command(model, {1.0}, 0.0, 0.001);
+  latch.command(model, {2.0}, 0.0, 0.002);
+  latch.command(model, {3.0}, 0.0, 0.050);  // still on its way at the next tick
+  latch.update(0.003, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 2.0);
+  latch.update(0.040, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 2.0);
+  latch.update(0.050, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 3.0);
+}
+
+TEST(CommandLatchTest, ALatchedSetRampsOverItsMoveTime) {
+  const RobotModel model = latch_model();
+  CommandLatch latch;
+  latch.reset({0.0});
+  latch.command(model, {1.0}, 0.02, 0.0);
+  latch.update(0.0, 0.02);
+  latch.update(0.01, 0.02);
+  EXPECT_NEAR(latch.setpoints()[0], 0.5, 1e-12);
+  latch.update(0.03, 0.02);
+  EXPECT_EQ(latch.setpoints()[0], 1.0);
+}
+
 }  // namespace
