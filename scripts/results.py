@@ -34,8 +34,9 @@ LAP_MAX_S = 900
 
 LIGHT_SEEDS = range(10)
 LAP_SEEDS = [(1, 0), (2, 1), (3, 2)]
-# A motion meets its target when it does not fall, every component of its nominal displacement
-# that matters is met within this fraction, and its torque stays under this share of what the
+# A motion meets its target in a world when it does not fall, every component that matters of
+# the displacement the planner plans with (the library's, measured in the nominal world: world
+# 0 of this run) is met within this fraction, and its torque stays under this share of what the
 # servo has at its speed.
 DISPLACEMENT_TOLERANCE = 0.10
 TORQUE_RATIO_LIMIT = 0.9
@@ -72,40 +73,41 @@ def library_motions(library):
         return re.findall(r"^  - name: (\S+)\s*$", f.read(), flags=re.MULTILINE)
 
 
-def displacement_error(summary):
-    """Largest relative miss over the nominal components that matter (0 if none do)."""
-    errors = [abs(summary[k] - summary["nominal"][k]) / abs(summary["nominal"][k])
-              for k in MIN_COMPONENT if abs(summary["nominal"][k]) >= MIN_COMPONENT[k]]
+def displacement_error(summary, reference):
+    """Largest relative miss of `reference`'s components that matter (0 if none do)."""
+    errors = [abs(summary[k] - reference[k]) / abs(reference[k])
+              for k in MIN_COMPONENT if abs(reference[k]) >= MIN_COMPONENT[k]]
     return max(errors, default=0.0)
 
 
-def meets_target(summary):
-    return (not summary["fell"] and displacement_error(summary) <= DISPLACEMENT_TOLERANCE and
+def meets_target(summary, measured):
+    return (not summary["fell"] and
+            displacement_error(summary, measured) <= DISPLACEMENT_TOLERANCE and
             summary["max_torque_ratio"] < TORQUE_RATIO_LIMIT)
 
 
 def motion_table(names, results, worlds):
-    lines = ["| motion | nominal dx, dy, dtheta | world 0: dx, dy, dtheta | world 0: error, "
-             "torque | worlds 1-{0}: falls | worlds 1-{0}: worst error, torque | "
-             "target met |".format(worlds),
+    lines = ["| motion | planned dx, dy, dtheta | world 0: dx, dy, dtheta | world 0: error "
+             "against the plan, torque | worlds 1-{0}: falls | worlds 1-{0}: worst error "
+             "against world 0, torque | target met |".format(worlds),
              "|---|---|---|---|---|---|---|"]
     met_all = 0
     for name in names:
         nominal, randomised = results[(name, 0)], [results[(name, k)] for k in
                                                    range(1, worlds + 1)]
         everything = [nominal] + randomised
-        met = sum(meets_target(s) for s in everything)
+        met = sum(meets_target(s, nominal) for s in everything)
         met_all += met == len(everything)
         n = nominal["nominal"]
         falls = sum(s["fell"] for s in randomised)
-        worst_error = max((displacement_error(s) for s in randomised if not s["fell"]),
+        worst_error = max((displacement_error(s, nominal) for s in randomised if not s["fell"]),
                           default=float("nan"))
         worst_torque = max(s["max_torque_ratio"] for s in randomised)
         fell0 = " (fell)" if nominal["fell"] else ""
         lines.append(
             f"| {name} | {n['dx']:.3f}, {n['dy']:.3f}, {n['dtheta_deg']:.1f} | "
             f"{nominal['dx']:.3f}, {nominal['dy']:.3f}, {nominal['dtheta_deg']:.1f}{fell0} | "
-            f"{100 * displacement_error(nominal):.0f} %, {nominal['max_torque_ratio']:.2f} | "
+            f"{100 * displacement_error(nominal, n):.0f} %, {nominal['max_torque_ratio']:.2f} | "
             f"{falls} | {100 * worst_error:.0f} %, {worst_torque:.2f} | "
             f"{met} of {len(everything)} |")
     lines.append("")
@@ -268,10 +270,12 @@ Each cell comes from
 
     {args.sim} motion --name NAME --repeat {args.repeat} --library {args.library} --randomize K
 
-(`dx`, `dy` in m and `dtheta` in degrees per repeat, `docs/formats.md`). The error is the
-largest relative miss of a nominal component that matters (|dx|, |dy| >= 0.01 m,
-|dtheta| >= 2 deg); torque is the peak share of the torque the servo has at its present speed.
-A motion meets the target in a world when it does not fall, misses by at most
+(`dx`, `dy` in m and `dtheta` in degrees per repeat, `docs/formats.md`). An error is the
+largest relative miss of a component that matters (|dx|, |dy| >= 0.01 m, |dtheta| >= 2 deg):
+in world 0 against the walking pattern's plan (how well the generator predicts the robot), in
+worlds 1-{args.worlds} against world 0's measurement, which the library records and the planner
+plans with. Torque is the peak share of the torque the servo has at its present speed. A motion
+meets the target in a world when it does not fall, misses world 0's measurement by at most
 {DISPLACEMENT_TOLERANCE:.0%} and stays under {TORQUE_RATIO_LIMIT} of the torque.
 
 {motion_table(names, motions, args.worlds)}
