@@ -36,7 +36,11 @@ std::size_t samples_for(float time_s, float period_s) {
   return static_cast<std::size_t>(std::lround(time_s / period_s));
 }
 
-// The phases of a walk of `count` steps, in control-period samples.
+// Samples of the long pattern a chained walk is planned over: its own and its lead steps'.
+constexpr std::size_t kMaxLongSamples = kMaxPatternSamples + 4 * kMaxPreviewSteps;
+
+// The phases of a walk of `count` steps, in control-period samples, and the part of it that is
+// the pattern's own: after `lead_in` steps, before `lead_out` steps.
 struct PatternTiming {
   std::size_t start_n = 0;   // first double support
   std::size_t step_n = 0;    // one step
@@ -44,9 +48,15 @@ struct PatternTiming {
   std::size_t ss_n = 0;      // its single support
   std::size_t settle_n = 0;  // last double support, stretched to end on a keyframe
   std::size_t total = 0;     // samples, both ends included
+  std::size_t first = 0;     // the pattern's own samples: first..last
+  std::size_t last = 0;
+
+  // The handover after step i: the middle of its double support, on a control sample.
+  std::size_t handover_after(std::size_t i) const { return start_n + i * step_n + ss_n + ds_n / 2; }
 };
 
-Status pattern_timing(const GaitParams& params, std::size_t count, PatternTiming& timing) {
+Status pattern_timing(const GaitParams& params, std::size_t count, std::size_t lead_in,
+                      std::size_t lead_out, PatternTiming& timing) {
   const float dt = params.control_period_s;
   PatternTiming t;
   t.start_n = samples_for(params.start_time_s, dt);
@@ -54,17 +64,23 @@ Status pattern_timing(const GaitParams& params, std::size_t count, PatternTiming
   t.ds_n = samples_for(params.step_time_s * params.double_support_ratio, dt);
   t.ss_n = t.step_n - t.ds_n;
   const std::size_t ratio = samples_for(params.keyframe_period_s, dt);
+  t.first = lead_in > 0 ? t.handover_after(lead_in - 1) : 0;
   t.settle_n = samples_for(params.settle_time_s, dt);
   t.total = t.start_n + count * t.step_n + t.settle_n + 1;
-  while ((t.total - 1) % ratio != 0) {
+  while ((t.total - 1 - t.first) % ratio != 0) {
     ++t.settle_n;
     ++t.total;
   }
-  if (t.total > kMaxPatternSamples) {
+  t.last = lead_out > 0 ? t.handover_after(count - lead_out - 1) : t.total - 1;
+  if (t.last - t.first + 1 > kMaxPatternSamples || t.total > kMaxLongSamples) {
     return report_error(Status::kCapacityExceeded, "gait::plan_walk: pattern too long");
   }
   if (t.ss_n < 2 || t.ds_n < 1) {
     return report_error(Status::kInvalidArgument, "gait::plan_walk: support phase too short");
+  }
+  if ((t.last - t.first) % ratio != 0) {
+    return report_error(Status::kInvalidArgument,
+                        "gait::plan_walk: the steps do not span whole keyframes");
   }
   timing = t;
   return Status::kOk;
@@ -78,7 +94,7 @@ struct WalkFeet {
   FootstepList planned = {};
   std::size_t clipped = 0;
   std::array<Footstep, 2> final_feet = {};
-  float mid_x = 0.0f, mid_y = 0.0f, mid_yaw = 0.0f;  // the final feet's midpoint
+  float mid_x = 0.0f, mid_y = 0.0f;  // the final feet's midpoint
 
   // The swing foot's footprint before step i.
   Footstep previous_of(std::size_t i) const {
@@ -106,7 +122,6 @@ Status plan_feet(const RobotModel& model, const GaitParams& params, Side first_s
     feet.final_feet[side_index(feet.planned.steps[i].side)] = feet.planned.steps[i];
   feet.mid_x = 0.5f * (feet.final_feet[0].x_m + feet.final_feet[1].x_m);
   feet.mid_y = 0.5f * (feet.final_feet[0].y_m + feet.final_feet[1].y_m);
-  feet.mid_yaw = 0.5f * (feet.final_feet[0].yaw_rad + feet.final_feet[1].yaw_rad);
   return Status::kOk;
 }
 
@@ -172,49 +187,72 @@ PatternSample walk_sample(const GaitParams& params, const PatternTiming& t, cons
   return s;
 }
 
-using PatternSeries = std::array<float, kMaxPatternSamples>;
+using PatternSeries = std::array<float, kMaxLongSamples>;
+
+// One axis of the COM at a sample, as the preview control moves it.
+struct AxisState {
+  float position_m = 0.0f, velocity_m_s = 0.0f, acceleration_m_s2 = 0.0f;
+};
 
 // The COM along one axis that tracks `ref` by preview control, with a pre-roll of one preview
 // horizon at the initial ZMP, so the controller does not start with a jerk kick from rest (its
-// anticipation begins within the pre-roll).
-Status track_com(const PreviewGains& gains, const PatternSeries& ref, std::size_t total,
-                 PatternSeries& com) {
+// anticipation begins within the pre-roll). `series` holds the reference in and the COM out;
+// `at_first` / `at_last` get the state at the pattern's own ends.
+Status track_com(const PreviewGains& gains, const PatternTiming& t, PatternSeries& series,
+                 AxisState& at_first, AxisState& at_last) {
   const std::size_t pre = gains.preview_steps;
-  std::array<float, kMaxPatternSamples + kMaxPreviewSteps> long_ref{}, long_com{};
-  for (std::size_t k = 0; k < pre + total; ++k) long_ref[k] = k < pre ? ref[0] : ref[k - pre];
-  const Status tracked =
-      preview_track(gains, long_ref.data(), pre + total, long_com.data(), nullptr, nullptr);
+  const std::size_t total = t.total;
+  std::array<float, kMaxLongSamples + kMaxPreviewSteps> long_ref{}, long_com{}, velocity{},
+      acceleration{};
+  for (std::size_t k = 0; k < pre + total; ++k) {
+    long_ref[k] = k < pre ? series[0] : series[k - pre];
+  }
+  const Status tracked = preview_track(gains, long_ref.data(), pre + total, long_com.data(),
+                                       velocity.data(), acceleration.data());
   if (!ok(tracked)) return tracked;
-  for (std::size_t k = 0; k < total; ++k) com[k] = long_com[k + pre];
+  for (std::size_t k = 0; k < total; ++k) series[k] = long_com[k + pre];
+  at_first = {long_com[t.first + pre], velocity[t.first + pre], acceleration[t.first + pre]};
+  at_last = {long_com[t.last + pre], velocity[t.last + pre], acceleration[t.last + pre]};
   return Status::kOk;
 }
 
-// The COM and pelvis of every sample: what the pre-roll moved before t = 0 is blended out over
-// the start time (tiny after the hold), so the motion starts exactly centred; the preview's
-// small residual at the end is blended out over the settle time, so the motion ends exactly at
-// rest over the feet's midpoint (the ZMP check sees the blended COM).
-void place_com(const RobotModel& model, const PatternTiming& t, const WalkFeet& feet,
-               PatternSeries& com_x, PatternSeries& com_y, WalkingPattern& out) {
-  const float sx = -com_x[0], sy = -com_y[0];
-  for (std::size_t k = 0; k < t.start_n; ++k) {
-    const float w = 1.0f - smooth01(static_cast<float>(k) / static_cast<float>(t.start_n));
-    com_x[k] += w * sx;
-    com_y[k] += w * sy;
-  }
-  const float rx = feet.mid_x - com_x[t.total - 1], ry = feet.mid_y - com_y[t.total - 1];
-  const std::size_t blend_from = t.total - 1 - t.settle_n;
-  for (std::size_t k = 0; k < t.total; ++k) {
-    const float w =
-        k <= blend_from
-            ? 0.0f
-            : smooth01(static_cast<float>(k - blend_from) / static_cast<float>(t.settle_n));
-    PatternSample& s = out.samples[k];
-    s.com_x_m = com_x[k] + w * rx;
-    s.com_y_m = com_y[k] + w * ry;
-    s.pelvis_yaw_rad = 0.5f * (s.feet[0].yaw_rad + s.feet[1].yaw_rad);
-    const float c = std::cos(s.pelvis_yaw_rad), sn = std::sin(s.pelvis_yaw_rad);
-    s.pelvis_x_m = s.com_x_m - (c * model.com_x_m - sn * model.com_y_m);
-    s.pelvis_y_m = s.com_y_m - (sn * model.com_x_m + c * model.com_y_m);
+// The feet's midpoint and heading at a sample: the frame of a handover there.
+struct FeetFrame {
+  float x_m = 0.0f, y_m = 0.0f, yaw_rad = 0.0f;
+};
+
+FeetFrame feet_frame(const PatternSample& s) {
+  return FeetFrame{0.5f * (s.feet[0].x_m + s.feet[1].x_m), 0.5f * (s.feet[0].y_m + s.feet[1].y_m),
+                   0.5f * (s.feet[0].yaw_rad + s.feet[1].yaw_rad)};
+}
+
+// 1 at 0 falling to 0 at 1 with zero first and second derivatives at both ends (quintic), so
+// a correction it weighs starts with its own position, velocity and acceleration.
+float fade5(float x) {
+  if (x <= 0.0f) return 1.0f;
+  if (x >= 1.0f) return 0.0f;
+  return 1.0f - x * x * x * (10.0f + x * (-15.0f + 6.0f * x));
+}
+
+// Moves the COM at sample `at` into the handover state in `frame`, faded out over `span`
+// samples in `direction` (+1 after it, -1 before it): the offset of position, velocity and
+// acceleration, continued as a parabola in time, weighed by fade5.
+void blend_into_handover(const WalkingHandover& h, const FeetFrame& frame, const AxisState& x,
+                         const AxisState& y, std::size_t at, std::size_t span, int direction,
+                         float period_s, PatternSeries& com_x, PatternSeries& com_y) {
+  const float c = std::cos(frame.yaw_rad), sn = std::sin(frame.yaw_rad);
+  const float dpx = frame.x_m + c * h.com_x_m - sn * h.com_y_m - x.position_m;
+  const float dpy = frame.y_m + sn * h.com_x_m + c * h.com_y_m - y.position_m;
+  const float dvx = c * h.com_vx_m_s - sn * h.com_vy_m_s - x.velocity_m_s;
+  const float dvy = sn * h.com_vx_m_s + c * h.com_vy_m_s - y.velocity_m_s;
+  const float dax = c * h.com_ax_m_s2 - sn * h.com_ay_m_s2 - x.acceleration_m_s2;
+  const float day = sn * h.com_ax_m_s2 + c * h.com_ay_m_s2 - y.acceleration_m_s2;
+  for (std::size_t j = 0; j <= span; ++j) {
+    const float w = fade5(static_cast<float>(j) / static_cast<float>(span));
+    const float tau = static_cast<float>(direction) * static_cast<float>(j) * period_s;
+    const std::size_t k = direction > 0 ? at + j : at - j;
+    com_x[k] += w * (dpx + tau * (dvx + 0.5f * tau * dax));
+    com_y[k] += w * (dpy + tau * (dvy + 0.5f * tau * day));
   }
 }
 
@@ -270,6 +308,173 @@ void raise_peak_speed(const RobotModel& model, const JointArray<float>& from,
   }
 }
 
+// What a pattern is planned from: its own steps, and steady steps around its walking ends.
+struct PatternRequest {
+  Side first_swing = Side::kLeft;
+  const StepCommand* steps = nullptr;
+  std::size_t count = 0;
+  PatternEnds ends = {};
+  float lead_step_m = 0.0f;                   // the steady stride of the lead steps
+  const WalkingHandover* handover = nullptr;  // null: the walking ends stay as planned
+};
+
+// Steady steps before a walking begin and after a walking end: an even number (the parity)
+// lasting a preview horizon and a step, so the preview sees only steady walking beyond the
+// pattern's own end and has settled into it before its start.
+std::size_t lead_steps(const GaitParams& params, const PreviewGains& gains) {
+  const std::size_t step_n = samples_for(params.step_time_s, params.control_period_s);
+  std::size_t n = 2;
+  while (n * step_n < gains.preview_steps + step_n) n += 2;
+  return n;
+}
+
+// Whether the own last step lands as the handover needs: straight ahead of the other foot by
+// the stride, at the foot separation, parallel.
+bool ends_in_handover(const GaitParams& params, const WalkFeet& feet, std::size_t last,
+                      float stride_m) {
+  const Footstep& before = feet.planned.steps[last - 1];
+  const Footstep& landed = feet.planned.steps[last];
+  const Footstep steady =
+      place_footstep(before, StepCommand{stride_m, params.foot_separation_m, 0.0f});
+  constexpr float kToleranceM = 1e-5f;
+  return landed.side == Side::kRight && std::fabs(landed.x_m - steady.x_m) < kToleranceM &&
+         std::fabs(landed.y_m - steady.y_m) < kToleranceM &&
+         std::fabs(landed.yaw_rad - before.yaw_rad) < kToleranceM;
+}
+
+// Plans the request's pattern into `pattern` (null: only `reached` is wanted): the walk with
+// its lead steps, the COM by preview control over all of it, the ends fixed (a standing begin
+// blended to start exactly centred, a standing end to end at rest over the feet's midpoint,
+// walking ends into the handover), and the own samples kept, in the frame of their first.
+// `reached` gets the COM at a walking begin before it is blended, in the frame of the feet.
+Status plan_pattern(const RobotModel& model, const GaitParams& params, const PreviewGains& gains,
+                    const PatternRequest& request, WalkingPattern* pattern,
+                    WalkingHandover& reached) {
+  const std::size_t count = request.count;
+  if (!params_valid(params) || (count > 0 && request.steps == nullptr)) {
+    return report_error(Status::kInvalidArgument, "gait::plan_walk: params or steps");
+  }
+  const float height_m = com_height_m(model, params);
+  if (std::fabs(gains.period_s - params.control_period_s) > 1e-6f ||
+      std::fabs(gains.com_height_m - height_m) > 1e-4f) {
+    return report_error(Status::kInvalidArgument,
+                        "gait::plan_walk: gains of another period or height");
+  }
+  const PatternEnds ends = request.ends;
+  const bool walking = ends.begins_walking || ends.ends_walking;
+  const std::size_t lead = walking ? lead_steps(params, gains) : 0;
+  const std::size_t lead_in = ends.begins_walking ? lead : 0;
+  const std::size_t lead_out = ends.ends_walking ? lead : 0;
+  const std::size_t long_count = lead_in + count + lead_out;
+  if (long_count > kMaxFootsteps) {
+    return report_error(Status::kCapacityExceeded, "gait::plan_walk: too many steps");
+  }
+  std::array<StepCommand, kMaxFootsteps> long_steps{};
+  const StepCommand steady{request.lead_step_m, params.foot_separation_m, 0.0f};
+  for (std::size_t i = 0; i < long_count; ++i) {
+    const bool own = i >= lead_in && i < lead_in + count;
+    long_steps[i] = own ? request.steps[i - lead_in] : steady;
+  }
+  PatternTiming timing;
+  Status status = pattern_timing(params, long_count, lead_in, lead_out, timing);
+  if (!ok(status)) return status;
+  WalkFeet feet;
+  status = plan_feet(model, params, lead_in > 0 ? Side::kLeft : request.first_swing,
+                     long_steps.data(), long_count, feet);
+  if (!ok(status)) return status;
+  if (ends.ends_walking &&
+      !ends_in_handover(params, feet, lead_in + count - 1, request.lead_step_m)) {
+    return report_error(Status::kInvalidArgument,
+                        "gait::plan_chained_walk: the last step is not the steady one");
+  }
+
+  PatternSeries com_x{}, com_y{};  // the ZMP reference in, the COM out
+  for (std::size_t k = 0; k < timing.total; ++k) {
+    const PatternSample s = walk_sample(params, timing, feet, long_count, k);
+    com_x[k] = s.zmp_ref_x_m;
+    com_y[k] = s.zmp_ref_y_m;
+  }
+  AxisState x_first, x_last, y_first, y_last;
+  status = track_com(gains, timing, com_x, x_first, x_last);
+  if (ok(status)) status = track_com(gains, timing, com_y, y_first, y_last);
+  if (!ok(status)) return status;
+  const FeetFrame origin = feet_frame(walk_sample(params, timing, feet, long_count, timing.first));
+  reached = WalkingHandover{0.0f,
+                            x_first.position_m - origin.x_m,
+                            y_first.position_m - origin.y_m,
+                            x_first.velocity_m_s,
+                            y_first.velocity_m_s,
+                            x_first.acceleration_m_s2,
+                            y_first.acceleration_m_s2};
+  if (pattern == nullptr) return Status::kOk;
+
+  const float dt = params.control_period_s;
+  if (!ends.begins_walking) {
+    // What the pre-roll moved before t = 0 is blended out over the start time (tiny after the
+    // hold), so the pattern starts exactly centred.
+    const float sx = -com_x[0], sy = -com_y[0];
+    for (std::size_t k = 0; k < timing.start_n; ++k) {
+      const float w = 1.0f - smooth01(static_cast<float>(k) / static_cast<float>(timing.start_n));
+      com_x[k] += w * sx;
+      com_y[k] += w * sy;
+    }
+  } else if (request.handover != nullptr) {
+    blend_into_handover(*request.handover, origin, x_first, y_first, timing.first, timing.step_n, 1,
+                        dt, com_x, com_y);
+  }
+  if (!ends.ends_walking) {
+    // The preview's small residual at the end is blended out over the settle time, so the
+    // pattern ends exactly at rest over the feet's midpoint.
+    const float rx = feet.mid_x - com_x[timing.total - 1];
+    const float ry = feet.mid_y - com_y[timing.total - 1];
+    const std::size_t blend_from = timing.total - 1 - timing.settle_n;
+    for (std::size_t k = blend_from + 1; k < timing.total; ++k) {
+      const float w =
+          smooth01(static_cast<float>(k - blend_from) / static_cast<float>(timing.settle_n));
+      com_x[k] += w * rx;
+      com_y[k] += w * ry;
+    }
+  } else if (request.handover != nullptr) {
+    const FeetFrame end = feet_frame(walk_sample(params, timing, feet, long_count, timing.last));
+    blend_into_handover(*request.handover, end, x_last, y_last, timing.last, timing.step_n, -1, dt,
+                        com_x, com_y);
+  }
+
+  WalkingPattern& out = *pattern;  // written only from here on (inputs are validated)
+  for (std::size_t k = timing.first; k <= timing.last; ++k) {
+    PatternSample s = walk_sample(params, timing, feet, long_count, k);
+    for (Footstep& f : s.feet) {
+      f.x_m -= origin.x_m;
+      f.y_m -= origin.y_m;
+    }
+    s.zmp_ref_x_m -= origin.x_m;
+    s.zmp_ref_y_m -= origin.y_m;
+    s.com_x_m = com_x[k] - origin.x_m;
+    s.com_y_m = com_y[k] - origin.y_m;
+    s.pelvis_yaw_rad = 0.5f * (s.feet[0].yaw_rad + s.feet[1].yaw_rad);
+    const float c = std::cos(s.pelvis_yaw_rad), sn = std::sin(s.pelvis_yaw_rad);
+    s.pelvis_x_m = s.com_x_m - (c * model.com_x_m - sn * model.com_y_m);
+    s.pelvis_y_m = s.com_y_m - (sn * model.com_x_m + c * model.com_y_m);
+    out.samples[k - timing.first] = s;
+  }
+  out.count = timing.last - timing.first + 1;
+  out.period_s = dt;
+  out.com_height_m = height_m;
+  FootstepList own;
+  for (std::size_t i = 0; i < count; ++i) {
+    own.steps[i] = feet.planned.steps[lead_in + i];
+    own.steps[i].x_m -= origin.x_m;
+    own.steps[i].y_m -= origin.y_m;
+  }
+  own.count = count;
+  out.footsteps = own;
+  out.clipped_steps = feet.clipped;
+  // Both ends' frames share the heading 0: the lead steps go straight ahead.
+  const FeetFrame end = feet_frame(out.samples[out.count - 1]);
+  out.displacement = Displacement{end.x_m, end.y_m, end.yaw_rad};
+  return Status::kOk;
+}
+
 }  // namespace
 
 StartFeet standing_feet(const GaitParams& params, Side first_swing) {
@@ -286,40 +491,61 @@ float com_height_m(const RobotModel& model, const GaitParams& params) {
 Status plan_walk(const RobotModel& model, const GaitParams& params, const PreviewGains& gains,
                  Side first_swing, const StepCommand* steps, std::size_t count,
                  WalkingPattern& pattern) {
-  if (!params_valid(params) || (count > 0 && steps == nullptr)) {
-    return report_error(Status::kInvalidArgument, "gait::plan_walk: params or steps");
-  }
-  const float height_m = com_height_m(model, params);
-  if (std::fabs(gains.period_s - params.control_period_s) > 1e-6f ||
-      std::fabs(gains.com_height_m - height_m) > 1e-4f) {
-    return report_error(Status::kInvalidArgument,
-                        "gait::plan_walk: gains of another period or height");
-  }
-  PatternTiming timing;
-  Status status = pattern_timing(params, count, timing);
-  if (!ok(status)) return status;
-  WalkFeet feet;
-  status = plan_feet(model, params, first_swing, steps, count, feet);
-  if (!ok(status)) return status;
+  PatternRequest request;
+  request.first_swing = first_swing;
+  request.steps = steps;
+  request.count = count;
+  WalkingHandover reached;
+  return plan_pattern(model, params, gains, request, &pattern, reached);
+}
 
-  WalkingPattern& out = pattern;  // written only from here on (inputs are validated)
-  PatternSeries ref_x{}, ref_y{}, com_x{}, com_y{};
-  for (std::size_t k = 0; k < timing.total; ++k) {
-    out.samples[k] = walk_sample(params, timing, feet, count, k);
-    ref_x[k] = out.samples[k].zmp_ref_x_m;
-    ref_y[k] = out.samples[k].zmp_ref_y_m;
+StartFeet walking_feet(const GaitParams& params, float step_length_m) {
+  const float half_x = 0.5f * step_length_m, half_y = 0.5f * params.foot_separation_m;
+  return StartFeet{Footstep{Side::kRight, half_x, -half_y, 0.0f},
+                   Footstep{Side::kLeft, -half_x, half_y, 0.0f}};
+}
+
+Status walking_handover(const RobotModel& model, const GaitParams& params,
+                        const PreviewGains& gains, float step_length_m, WalkingHandover& handover) {
+  if (!(step_length_m > 0.0f)) {
+    return report_error(Status::kInvalidArgument, "gait::walking_handover: stride");
   }
-  status = track_com(gains, ref_x, timing.total, com_x);
-  if (ok(status)) status = track_com(gains, ref_y, timing.total, com_y);
+  const StepCommand steady{step_length_m, params.foot_separation_m, 0.0f};
+  const std::array<StepCommand, 2> steps = {steady, steady};
+  PatternRequest request;
+  request.steps = steps.data();
+  request.count = steps.size();
+  request.ends = PatternEnds{true, true};
+  request.lead_step_m = step_length_m;
+  WalkingHandover reached;
+  const Status status = plan_pattern(model, params, gains, request, nullptr, reached);
   if (!ok(status)) return status;
-  place_com(model, timing, feet, com_x, com_y, out);
-  out.count = timing.total;
-  out.period_s = params.control_period_s;
-  out.com_height_m = height_m;
-  out.footsteps = feet.planned;
-  out.clipped_steps = feet.clipped;
-  out.displacement = Displacement{feet.mid_x, feet.mid_y, feet.mid_yaw};
+  reached.step_length_m = step_length_m;
+  handover = reached;
   return Status::kOk;
+}
+
+Status plan_chained_walk(const RobotModel& model, const GaitParams& params,
+                         const PreviewGains& gains, const WalkingHandover& handover,
+                         PatternEnds ends, const StepCommand* steps, std::size_t count,
+                         WalkingPattern& pattern) {
+  const bool walking = ends.begins_walking || ends.ends_walking;
+  if (walking && !(handover.step_length_m > 0.0f)) {
+    return report_error(Status::kInvalidArgument, "gait::plan_chained_walk: handover stride");
+  }
+  if (ends.ends_walking && (count < 2 || count % 2 != 0)) {
+    return report_error(Status::kInvalidArgument,
+                        "gait::plan_chained_walk: a walk that ends walking takes an even number "
+                        "of steps (the left foot first, the right foot last)");
+  }
+  PatternRequest request;
+  request.steps = steps;
+  request.count = count;
+  request.ends = ends;
+  request.lead_step_m = handover.step_length_m;
+  request.handover = &handover;
+  WalkingHandover reached;
+  return plan_pattern(model, params, gains, request, &pattern, reached);
 }
 
 Status standing_pose(const RobotModel& model, const GaitParams& params,

@@ -7,6 +7,7 @@ stride_add_test(keyframe_player_test SOURCES keyframe_player_test.cpp LIBS strid
 stride_add_test(energy_test SOURCES energy_test.cpp LIBS stride_gait)
 stride_add_test(walking_pattern_test SOURCES walking_pattern_test.cpp LIBS stride_gait)
 stride_add_test(basic_motions_test SOURCES basic_motions_test.cpp LIBS stride_gait)
+stride_add_test(chained_walk_test SOURCES chained_walk_test.cpp LIBS stride_gait)
 stride_add_test(robot_model_urdf_test SOURCES robot_model_urdf_test.cpp LIBS stride_host HOST_ONLY)
 stride_add_test(motion_library_data_test SOURCES motion_library_data_test.cpp LIBS stride_host
                 HOST_ONLY)

@@ -36,6 +36,22 @@ ToolRun run(const std::string& args) {
 
 const std::string kRobot = std::string(STRIDE_SOURCE_DIR) + "/data/robots/hit2.urdf";
 
+TEST(StrideGaitTool, GeneratesTheChainedLibraryAndItsHandover) {
+  const std::string out = ::testing::TempDir() + "/stride_gait_tool_chain.yaml";
+  const ToolRun r = run("generate --chained --robot " + kRobot + " --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  ASSERT_EQ(json.at("motions").size(), stride::gait::kNumChainedMotions);
+  EXPECT_GT(json.at("handover").at("com_velocity_m_s").at(0).get<double>(), 0.1);
+  // No standing in a walk: forward walks a stride per step time.
+  EXPECT_NEAR(json.at("forward_speed_m_s").get<double>(), 0.075 / 0.40, 1e-3);
+  for (const auto& motion : json.at("motions")) {
+    EXPECT_GT(motion.at("zmp_margin_m").get<double>(), 0.015) << motion.at("name");
+  }
+  const ToolRun checked = run("check --library " + out + " --robot " + kRobot);
+  EXPECT_EQ(checked.exit_code, 0) << checked.err;
+}
+
 TEST(StrideGaitTool, GeneratesTheLibraryAndReportsIt) {
   const std::string out = ::testing::TempDir() + "/stride_gait_tool_lib.yaml";
   const ToolRun r = run("generate --robot " + kRobot + " --out " + out);

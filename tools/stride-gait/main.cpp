@@ -32,6 +32,7 @@ struct Options {
   LibraryParams library;
   float turn_deg = 20.0f;
   bool foot_separation_given = false;  // else the feet stand below the hips
+  bool chained = false;                // the chained library (walks hand over walking)
 };
 
 // The core's last reported error, to name what failed.
@@ -53,13 +54,30 @@ void generate(Options o) {
   }
   auto library = std::make_unique<MotionLibrary>();
   auto scratch = std::make_unique<LibraryScratch>();
-  std::array<MotionReport, kNumBasicMotions> reports{};
+  std::vector<BasicMotion> order;  // the library's motions
+  std::vector<MotionReport> reports;
   std::size_t failed = 0;
   set_error_hook([](Status, const char* where) { g_core_error = where; });
-  const Status status =
-      build_motion_library(model, o.gait, o.library, gains, *scratch, *library, reports, failed);
+  Status status = Status::kOk;
+  WalkingHandover handover;
+  if (o.chained) {
+    std::array<MotionReport, kNumChainedMotions> built{};
+    status = walking_handover(model, o.gait, gains, o.library.step_length_m, handover);
+    if (ok(status)) {
+      status =
+          build_chained_library(model, o.gait, o.library, gains, *scratch, *library, built, failed);
+    }
+    order.assign(kChainedMotions.begin(), kChainedMotions.end());
+    reports.assign(built.begin(), built.end());
+  } else {
+    std::array<MotionReport, kNumBasicMotions> built{};
+    status =
+        build_motion_library(model, o.gait, o.library, gains, *scratch, *library, built, failed);
+    for (std::size_t i = 0; i < kNumBasicMotions; ++i) order.push_back(static_cast<BasicMotion>(i));
+    reports.assign(built.begin(), built.end());
+  }
   if (!ok(status)) {
-    const std::string name = failed < kNumBasicMotions ? kBasicMotionNames[failed] : "?";
+    const std::string name = failed < order.size() ? basic_motion_name(order[failed]) : "?";
     throw host::Error(
         "motion '" + name + "': " + to_string(status) + " (" + g_core_error +
         "; reach, a joint limit, the servo speed, the feet's distance or the ZMP margin); use "
@@ -79,14 +97,10 @@ void generate(Options o) {
     const Motion& motion = library->motions[i];
     nlohmann::json multibody = nullptr;
     if (mass) {  // re-plan the (deterministic) pattern for the multi-body second opinion
-      Side first = Side::kLeft;
-      std::array<StepCommand, kMaxFootsteps> steps{};
-      std::size_t count = 0;
-      const auto basic = static_cast<BasicMotion>(i);
+      const BasicMotion basic = order[i];
       const GaitParams gait = basic_motion_gait(basic, o.library, o.gait);
-      if (ok(basic_motion_steps(basic, o.library, gait, sole_size(model.leg), first, steps,
-                                count)) &&
-          ok(plan_walk(model, gait, gains, first, steps.data(), count, scratch->pattern))) {
+      if (ok(plan_basic_motion(model, o.gait, o.library, gains, basic,
+                               o.chained ? &handover : nullptr, scratch->pattern))) {
         multibody = rounded(static_cast<float>(
             host::multibody_zmp_margin(*mass, model, scratch->pattern, gait, motion)));
       }
@@ -107,12 +121,20 @@ void generate(Options o) {
                        {"energy", nullptr}});
   }
   host::save_motion_library(o.out, *library);
-  host::print_json({{"robot", o.fixture ? std::string("fixture") : o.robot},
-                    {"out", o.out},
-                    {"com_height_m", rounded(height_m)},
-                    {"mass_kg", rounded(model.mass_kg)},
-                    {"forward_speed_m_s", std::round(forward_speed * 1e4) / 1e4},
-                    {"motions", motions}});
+  nlohmann::json out = {{"robot", o.fixture ? std::string("fixture") : o.robot},
+                        {"out", o.out},
+                        {"com_height_m", rounded(height_m)},
+                        {"mass_kg", rounded(model.mass_kg)},
+                        {"forward_speed_m_s", std::round(forward_speed * 1e4) / 1e4},
+                        {"motions", motions}};
+  if (o.chained) {
+    out["handover"] = {
+        {"step_length_m", rounded(handover.step_length_m)},
+        {"com_m", {rounded(handover.com_x_m), rounded(handover.com_y_m)}},
+        {"com_velocity_m_s", {rounded(handover.com_vx_m_s), rounded(handover.com_vy_m_s)}},
+        {"com_acceleration_m_s2", {rounded(handover.com_ax_m_s2), rounded(handover.com_ay_m_s2)}}};
+  }
+  host::print_json(out);
 }
 
 // The least clearance between the soles over a motion's keyframes, with the keyframe where it
@@ -279,6 +301,8 @@ int main(int argc, char** argv) {
       ->check(stride::host::FiniteRange(0.001f, 0.08f));
   gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
+  gen->add_flag("--chained", o.chained,
+                "the chained library: walks begin and end walking, with walk_start and walk_stop");
   gen->callback([&]() {
     o.foot_separation_given = foot_separation->count() > 0;
     generate(o);

@@ -2,7 +2,9 @@
 // library built from them with the walking-pattern generator: forward, backward, left, right,
 // turn_left, turn_right, curve_left, curve_right (arcs for the marathon), step_forward, the
 // long walks forward_long, curve_left_long and curve_right_long, forward_short, and the long
-// walks on a wide arc veer_left_long and veer_right_long.
+// walks on a wide arc veer_left_long and veer_right_long. The chained library plans the walking
+// ones to begin and end in the walking handover (walking_pattern.h), so they follow each other
+// at walking speed, with walk_start and walk_stop to and from standing.
 #pragma once
 
 #include <array>
@@ -54,9 +56,11 @@ enum class BasicMotion : std::uint8_t {
   kForwardShort,  // two strides: between step_forward and forward, to close in on a point
   kVeerLeftLong,  // forward_long on a wide arc: heading corrections while walking
   kVeerRightLong,
+  kWalkStart,  // the chained library's only: standing -> the walking handover
+  kWalkStop,   // and back
 };
 
-/// How many basic motions there are.
+/// How many basic motions the standing library has (kForward..kVeerRightLong).
 inline constexpr std::size_t kNumBasicMotions = 15;
 
 /// Their names in the motion library.
@@ -65,14 +69,42 @@ inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
     "turn_right",      "curve_left",       "curve_right",   "step_forward",   "forward_long",
     "curve_left_long", "curve_right_long", "forward_short", "veer_left_long", "veer_right_long"};
 
+/// The chained library's motions, in library order: the walks that begin and end in the
+/// handover, its start and stop, and the corrections that begin and end standing (the library
+/// holds config::kMaxMotions; step_forward's approach is forward_short's and walk_stop's).
+inline constexpr std::size_t kNumChainedMotions = 16;
+inline constexpr std::array<BasicMotion, kNumChainedMotions> kChainedMotions = {
+    BasicMotion::kForward,        BasicMotion::kForwardLong,  BasicMotion::kForwardShort,
+    BasicMotion::kCurveLeft,      BasicMotion::kCurveRight,   BasicMotion::kCurveLeftLong,
+    BasicMotion::kCurveRightLong, BasicMotion::kVeerLeftLong, BasicMotion::kVeerRightLong,
+    BasicMotion::kWalkStart,      BasicMotion::kWalkStop,     BasicMotion::kBackward,
+    BasicMotion::kLeft,           BasicMotion::kRight,        BasicMotion::kTurnLeft,
+    BasicMotion::kTurnRight};
+
+/// The name of `motion` in a library (kBasicMotionNames, walk_start, walk_stop).
+const char* basic_motion_name(BasicMotion motion);
+
+/// How `motion` begins and ends in the chained library.
+PatternEnds chained_motion_ends(BasicMotion motion);
+
 /// The footstep commands of `motion`: which foot swings first and the steps (eq. 4/5). A motion
 /// that turns steps out as far as its turned soles (`sole`) need to keep the gait's
 /// foot-distance limits over every swing, to 0.1 mm, and closes the stance at its end.
-/// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps];
-/// kOutOfRange when no opening within reach keeps the limits.
+/// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps], or for
+/// walk_start / walk_stop; kOutOfRange when no opening within reach keeps the limits.
 Status basic_motion_steps(BasicMotion motion, const LibraryParams& library, const GaitParams& gait,
                           const SoleSize& sole, Side& first_swing,
                           std::array<StepCommand, kMaxFootsteps>& steps, std::size_t& count);
+
+/// The footstep commands of `motion` in the chained library, the first swinging the left foot.
+/// A walk begins and ends in the handover: its step count is the standing library's rounded
+/// down to even (the right foot lands last), its turns end two steps early and its last step is
+/// the steady one, so the feet are parallel at the handover. walk_start takes two steady steps
+/// from standing, walk_stop closes the left foot beside the right one; the corrections are
+/// basic_motion_steps'. Errors as basic_motion_steps'.
+Status chained_motion_steps(BasicMotion motion, const LibraryParams& library,
+                            const GaitParams& gait, const SoleSize& sole, Side& first_swing,
+                            std::array<StepCommand, kMaxFootsteps>& steps, std::size_t& count);
 
 /// The gait parameters `motion` is planned with: `gait`, with the short motions' overrides
 /// of `library` applied to them.
@@ -85,6 +117,14 @@ struct LibraryScratch {
   Motion motion;
 };
 
+/// Plans `motion`'s pattern with basic_motion_gait's parameters: as the standing library does
+/// when `handover` is null, else as the chained library does. The errors of the steps and of
+/// plan_walk / plan_chained_walk.
+Status plan_basic_motion(const RobotModel& model, const GaitParams& gait,
+                         const LibraryParams& library, const PreviewGains& gains,
+                         BasicMotion motion, const WalkingHandover* handover,
+                         WalkingPattern& pattern);
+
 /// Builds every basic motion into `library` (which is cleared first), with its report.
 /// Fails with the first motion's error (`failed` names its index); `library` may then hold the
 /// motions before it. A motion whose ZMP margin is not positive fails with kOutOfRange.
@@ -93,5 +133,13 @@ Status build_motion_library(const RobotModel& model, const GaitParams& gait,
                             LibraryScratch& scratch, MotionLibrary& library,
                             std::array<MotionReport, kNumBasicMotions>& reports,
                             std::size_t& failed);
+
+/// Builds the chained library (kChainedMotions) into `library` as build_motion_library does,
+/// the walks handing over in walking_handover's state for the library's step length.
+Status build_chained_library(const RobotModel& model, const GaitParams& gait,
+                             const LibraryParams& params, const PreviewGains& gains,
+                             LibraryScratch& scratch, MotionLibrary& library,
+                             std::array<MotionReport, kNumChainedMotions>& reports,
+                             std::size_t& failed);
 
 }  // namespace stride::gait

@@ -1,7 +1,8 @@
 // The off-line walking pattern (docs/method.md §5): footsteps -> ZMP reference -> COM by ZMP
 // preview control (cart-table model) -> swing-foot trajectories -> leg IK -> joint keyframes of
-// a basic motion. Every motion starts and ends standing still on both feet, COM centred between
-// them, so any sequence of motions composes; the displacement is that of the feet's midpoint.
+// a basic motion. A motion starts and ends standing still on both feet, COM centred between
+// them, or walking, in one shared handover state (plan_chained_walk), so any sequence of
+// motions whose ends meet composes; the displacement is that of the feet's midpoint.
 #pragma once
 
 #include <array>
@@ -91,6 +92,49 @@ Status plan_walk(const RobotModel& model, const GaitParams& params, const Previe
 /// The feet standing before a walk whose first step swings `first_swing`: either side of the
 /// origin, foot_separation_m apart, heading 0.
 StartFeet standing_feet(const GaitParams& params, Side first_swing);
+
+/// The state in which chained walking patterns hand over: the middle of a double support of a
+/// steady forward walk, the right foot step_length_m ahead of the left one, which swings next.
+/// COM position, velocity and acceleration in the frame of the feet's midpoint (x along their
+/// heading). Every pattern that begins or ends walking is in exactly this state there, so the
+/// keyframes of one motion's end and the next one's start are the same.
+struct WalkingHandover {
+  float step_length_m = 0.0f;  // the steady stride, foot to foot along x
+  float com_x_m = 0.0f, com_y_m = 0.0f;
+  float com_vx_m_s = 0.0f, com_vy_m_s = 0.0f;
+  float com_ax_m_s2 = 0.0f, com_ay_m_s2 = 0.0f;
+};
+
+/// How a pattern begins and ends: standing (COM centred over the feet at rest) or walking (in
+/// the handover state).
+struct PatternEnds {
+  bool begins_walking = false;
+  bool ends_walking = false;
+};
+
+/// The feet at the handover, in its frame: the right foot ahead bears the next step, the left
+/// foot behind swings it.
+StartFeet walking_feet(const GaitParams& params, float step_length_m);
+
+/// The handover of a steady forward walk of `step_length_m` strides: the state the preview
+/// control reaches after steady steps from standing, with steady steps ahead. kInvalidArgument
+/// on bad params, gains or a stride that is not positive; the errors of plan_walk.
+Status walking_handover(const RobotModel& model, const GaitParams& params,
+                        const PreviewGains& gains, float step_length_m, WalkingHandover& handover);
+
+/// Plans `count` steps as plan_walk does, the first swinging the left foot, from and to the
+/// ends `ends` asks: a pattern that begins walking starts at the handover (feet as
+/// walking_feet places them), one that ends walking ends in it (the right foot last, placed
+/// handover.step_length_m straight ahead of the left at the foot separation). The preview
+/// control runs over steady steps before and after the walking ends and the pattern keeps its
+/// own part; the COM is then blended over one step at each walking end into the handover
+/// state (position, velocity and acceleration). kInvalidArgument when a walking end breaks the
+/// swing parity (the left foot first, the right foot last) or its last step is not the steady
+/// one, and the errors of plan_walk.
+Status plan_chained_walk(const RobotModel& model, const GaitParams& params,
+                         const PreviewGains& gains, const WalkingHandover& handover,
+                         PatternEnds ends, const StepCommand* steps, std::size_t count,
+                         WalkingPattern& pattern);
 
 /// The COM height the gains must be computed for: pelvis height plus the model's COM offset.
 float com_height_m(const RobotModel& model, const GaitParams& params);
