@@ -2,6 +2,7 @@
 //   stand   [--seconds N] [--robot URDF] [--engine ode|mujoco]
 //   motion  --name NAME [--repeat N] [--rest S] [--robot URDF] [--update] [--library LIB]
 //           [--engine ode|mujoco]
+//   motion  --sequence A,B,... [--rest S] [...]: the motions one after the other
 //   compare --name NAME [--repeat N] [--rest S] [--robot URDF] [--library LIB]
 //   render  --track NAME|FILE --pose X,Y,HEADING_DEG --out IMG.png [--light-seed K]
 //   track   --track NAME|FILE [--laps N] [--picture PNG]
@@ -131,14 +132,16 @@ int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world
 
 const stride::gait::Motion& find_library_motion(const stride::gait::MotionLibrary& library,
                                                 const std::string& name,
-                                                const std::string& library_path) {
+                                                const std::string& library_path,
+                                                const char* flag = "--name") {
   const stride::gait::Motion* motion = stride::gait::find_motion(library, name.c_str());
   if (motion != nullptr) return *motion;
   std::string names;
   for (std::size_t i = 0; i < library.count; ++i) {
     names += (i ? ", " : "") + std::string(library.motions[i].name.data());
   }
-  throw Error("--name: no motion '" + name + "' in " + library_path + " (has " + names + ")");
+  throw Error(std::string(flag) + ": no motion '" + name + "' in " + library_path + " (has " +
+              names + ")");
 }
 
 // A foot's body: the child of its ankle-roll joint, -1 when the robot has none.
@@ -150,23 +153,26 @@ int foot_body(const RobotModel& model, const char* ankle_roll) {
 // What `stride-sim motion` measured: sums over the repetitions completed.
 struct MotionTally {
   double dx = 0, dy = 0, dtheta = 0, e = 0, p_av = 0, d_av = 0, p_l = 0, time = 0;
+  double path_m = 0;            // the repetitions' displacements' lengths, summed
   double max_tilt_rad = 0;      // the trunk's largest angle from upright while playing
   double max_foot_force_n = 0;  // the largest vertical floor force on either foot
   int done = 0;
   bool fell = false;
 };
 
-// A motion played `repeat` times on the simulated robot by the core's keyframe player
-// (docs/method.md §6), each repetition's displacement and energy (§7) measured, as on the robot.
+// Motions played `repeat` times in turn (one motion repeated, or a sequence once) on the
+// simulated robot by the core's keyframe player (docs/method.md §6), each repetition's
+// displacement and energy (§7) measured, as on the robot.
 class MotionTrial {
  public:
   MotionTrial(World& sim, const RobotModel& model, const std::array<int, stride::kNumJoints>& map,
-              stride::gait::KeyframePlayer& player, const stride::gait::Motion& motion, int repeat,
-              double rest_s, bool trace)
+              stride::gait::KeyframePlayer& player,
+              std::vector<const stride::gait::Motion*> motions, int repeat, double rest_s,
+              bool trace)
       : sim_(sim),
         map_(map),
         player_(player),
-        motion_(motion),
+        motions_(std::move(motions)),
         repeat_(repeat),
         rest_s_(rest_s),
         trace_(trace),
@@ -180,14 +186,16 @@ class MotionTrial {
   MotionTally run() {
     const double period = sim_.config().servo.command_period_s;
     const auto steps_per_tick = static_cast<int>(std::llround(period / sim_.config().step_s));
-    const double duration = static_cast<double>(motion_.duration_s);
+    double duration = 0.0;  // the longest motion's
+    for (const auto* m : motions_)
+      duration = std::max(duration, static_cast<double>(m->duration_s));
     start_ = planar_pose(sim_);
     t_start_ = sim_.time_s();
     // With a rest, each repetition is measured from its start to the rest's end (as the
     // marathon loop stands settle_s before its next look): the robot may still turn or slide
     // meanwhile.
     while (tally_.done < repeat_ && !tally_.fell) {
-      if (rest_s_ <= 0.0 && tally_.done + 1 < repeat_) (void)player_.enqueue(motion_);
+      if (rest_s_ <= 0.0 && tally_.done + 1 < repeat_) (void)player_.enqueue(next_motion());
       player_.tick(targets_);
       for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
         if (map_[i] < 0) continue;  // a joint the robot lacks
@@ -241,13 +249,14 @@ class MotionTrial {
 
   // A repetition has ended (and its rest, if any): its displacement and energy are added.
   void end_repetition() {
-    if (resting_ && tally_.done + 1 < repeat_) (void)player_.play_now(motion_);
+    if (resting_ && tally_.done + 1 < repeat_) (void)player_.play_now(next_motion());
     resting_ = false;
     const Eigen::Vector3d end = planar_pose(sim_);
     const double c = std::cos(start_.z()), s = std::sin(start_.z());
     const double ex = end.x() - start_.x(), ey = end.y() - start_.y();
     tally_.dx += c * ex + s * ey;
     tally_.dy += -s * ex + c * ey;
+    tally_.path_m += std::hypot(ex, ey);
     tally_.dtheta += std::remainder(end.z() - start_.z(), 2.0 * kPiDouble);
     stride::gait::EnergyMeasures m;
     if (meter_.result(static_cast<float>(sim_.config().step_s), m) == stride::Status::kOk) {
@@ -263,10 +272,15 @@ class MotionTrial {
     ++tally_.done;
   }
 
+  // The motion after the current repetition's.
+  const stride::gait::Motion& next_motion() const {
+    return *motions_[static_cast<std::size_t>(tally_.done + 1) % motions_.size()];
+  }
+
   World& sim_;
   const std::array<int, stride::kNumJoints>& map_;
   stride::gait::KeyframePlayer& player_;
-  const stride::gait::Motion& motion_;
+  const std::vector<const stride::gait::Motion*> motions_;
   const int repeat_;
   const double rest_s_;
   const bool trace_;
@@ -337,9 +351,30 @@ nlohmann::json motion_json(const std::string& name, int repeat, const stride::ga
        {"engine", engine}});
 }
 
+// A sequence's whole walk: the motions completed, where it ended in the frame of its start,
+// the path (each motion's displacement's length, summed), the simulated time since `start_s`
+// (rests and joins included) and the speed along the path.
+nlohmann::json sequence_json(const std::vector<std::string>& names, const World& sim,
+                             const Eigen::Vector3d& start, double start_s, const MotionTally& t) {
+  const double time_s = sim.time_s() - start_s;
+  const Eigen::Vector3d end = planar_pose(sim);
+  const double c = std::cos(start.z()), s = std::sin(start.z());
+  const double ex = end.x() - start.x(), ey = end.y() - start.y();
+  return {{"motions", names},
+          {"completed", t.done},
+          {"dx", c * ex + s * ey},
+          {"dy", -s * ex + c * ey},
+          {"dtheta_deg", std::remainder(end.z() - start.z(), 2.0 * kPiDouble) * 180.0 / kPiDouble},
+          {"path_m", t.path_m},
+          {"time_s", time_s},
+          {"speed_m_s", time_s > 0.0 ? t.path_m / time_s : 0.0},
+          {"energy", t.e}};
+}
+
 // What `motion` plays: the motion and its repetitions, the robot, the world and its engine.
 struct MotionRequest {
   std::string name, library_path = kDefaultLibrary, robot = kDefaultRobot, trace_path;
+  std::vector<std::string> sequence;  // played once each, in order, instead of `name`
   std::string engine = "ode";
   int repeat = 1;
   double rest_s = 0.0;
@@ -354,13 +389,23 @@ nlohmann::json play_motion(const MotionRequest& request) {
   const std::string& robot = request.robot;
   const std::string& library_path = request.library_path;
   const std::string& trace_path = request.trace_path;
-  const int repeat = request.repeat;
-  if (repeat < 1 || repeat > 10000) throw Error("--repeat: must be in 1..10000");
+  if (request.repeat < 1 || request.repeat > 10000) throw Error("--repeat: must be in 1..10000");
+  const std::vector<std::string>& sequence = request.sequence;
+  const int repeat = sequence.empty() ? request.repeat : static_cast<int>(sequence.size());
+  if (!sequence.empty() && (request.repeat != 1 || request.update || !name.empty())) {
+    throw Error("--sequence: plays each motion once; not with --name, --repeat or --update");
+  }
+  if (sequence.empty() && name.empty()) throw Error("--name or --sequence: one is required");
   if (request.update && request.randomize != 0) {
     throw Error("--update: measures the nominal world only (without --randomize)");
   }
   auto library = stride::host::load_motion_library(library_path);
-  const stride::gait::Motion& motion = find_library_motion(*library, name, library_path);
+  std::vector<const stride::gait::Motion*> motions;
+  for (const std::string& n : sequence) {
+    motions.push_back(&find_library_motion(*library, n, library_path, "--sequence"));
+  }
+  if (sequence.empty()) motions.push_back(&find_library_motion(*library, name, library_path));
+  const stride::gait::Motion& motion = *motions[0];
   RobotModel model = load_urdf(robot);
   const auto map = map_joints(model);
   const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
@@ -385,15 +430,20 @@ nlohmann::json play_motion(const MotionRequest& request) {
   sim.run(0.5);  // settle on the floor
   player.reset(targets);
   if (player.play_now(motion) != stride::Status::kOk) {
-    throw Error(library_path + ": motion '" + name + "' is not playable");
+    throw Error(library_path + ": motion '" + motion.name.data() + "' is not playable");
   }
-  MotionTrial trial(sim, model, map, player, motion, repeat, request.rest_s, !trace_path.empty());
+  const Eigen::Vector3d start = planar_pose(sim);
+  const double start_s = sim.time_s();
+  MotionTrial trial(sim, model, map, player, motions, repeat, request.rest_s, !trace_path.empty());
   const MotionTally tally = trial.run();
   if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trial.trace());
   const bool updated = request.update && !tally.fell && tally.done > 0 &&
                        update_library(*library, name, library_path, tally);
-  return motion_json(name, repeat, motion, sim, tally, updated, wall_now() - t0,
-                     world_json(drawn, model, world), request.engine);
+  nlohmann::json result =
+      motion_json(sequence.empty() ? name : "sequence", repeat, motion, sim, tally, updated,
+                  wall_now() - t0, world_json(drawn, model, world), request.engine);
+  if (!sequence.empty()) result["sequence"] = sequence_json(sequence, sim, start, start_s, tally);
+  return result;
 }
 
 int cmd_motion(const MotionRequest& request) {
@@ -626,7 +676,7 @@ struct MotionFlags {
 
   // The motion and the robot.
   void add_motion(CLI::App& command) {
-    command.add_option("--name", request.name, "Motion name")->required();
+    command.add_option("--name", request.name, "Motion name");
     command.add_option("--repeat", request.repeat, "Repetitions in a row (default 1)");
     command
         .add_option("--rest", request.rest_s,
@@ -658,6 +708,12 @@ void add_motion(CLI::App& app, int& result) {
   auto args = std::make_shared<MotionFlags>();
   auto* motion = app.add_subcommand("motion", "Play a basic motion; measure displacement, energy");
   args->add_motion(*motion);
+  motion
+      ->add_option("--sequence", args->request.sequence,
+                   "Instead of --name: motions played once each, in order, comma-separated (e.g. "
+                   "walk_start,forward,walk_stop of a chained library), each queued while the "
+                   "one before plays unless --rest; adds \"sequence\" to the output")
+      ->delimiter(',');
   motion->add_flag("--update", args->request.update,
                    "Write the measured energy and displacement into the library");
   motion->add_option("--trace", args->request.trace_path,
@@ -672,6 +728,7 @@ void add_compare(CLI::App& app, int& result) {
   auto* compare = app.add_subcommand(
       "compare", "Play a basic motion in ODE and in MuJoCo; print both and their differences");
   args->add_motion(*compare);
+  compare->get_option("--name")->required();  // one motion: compare takes no --sequence
   args->add_world(*compare);
   compare->callback([args, &result] { result = cmd_compare(args->apply()); });
 }
