@@ -47,6 +47,21 @@ TEST(StrideSimCli, MotionWithARestMeasuresEachRepetitionToTheRestsEnd) {
   EXPECT_FALSE(j["fell"].get<bool>()) << r.out;
 }
 
+// The chained library's walks follow each other without a join or a rest: the sequence takes
+// the sum of the motions' durations and walks the sum of their displacements.
+TEST(StrideSimCli, MotionSequencePlaysChainedWalksBackToBack) {
+  const Result r =
+      run("motion --library " + std::string(STRIDE_SOURCE_DIR) +
+          "/data/motions/hit2_chain.yaml --sequence walk_start,forward_short,walk_stop");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto s = nlohmann::json::parse(r.out).at("sequence");
+  EXPECT_EQ(s["completed"].get<int>(), 3) << r.out;
+  EXPECT_NEAR(s["time_s"].get<double>(), 1.02 + 0.80 + 0.78, 0.03) << r.out;
+  EXPECT_NEAR(s["path_m"].get<double>(), 0.1125 + 0.15 + 0.0375, 0.06) << r.out;
+  EXPECT_GT(s["speed_m_s"].get<double>(), 0.08) << r.out;
+  EXPECT_FALSE(nlohmann::json::parse(r.out)["fell"].get<bool>()) << r.out;
+}
+
 TEST(StrideSimCli, RenderWritesAPng) {
   const std::string out = testing::TempDir() + "/stride_sim_render.png";
   std::remove(out.c_str());
