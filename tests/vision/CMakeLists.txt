@@ -13,3 +13,6 @@ if(TARGET stride_vision_test)
 endif()
 stride_add_test(marker_detector_test SOURCES marker_detector_test.cpp LIBS stride_vision)
 stride_add_test(auto_calibrate_test SOURCES auto_calibrate_test.cpp LIBS stride_host HOST_ONLY)
+stride_add_test(camera_model_test SOURCES camera_model_test.cpp LIBS stride_vision)
+stride_add_test(camera_model_opencv_test SOURCES camera_model_opencv_test.cpp
+                LIBS stride_vision stride_opencv HOST_ONLY)
