@@ -9,3 +9,5 @@ stride_add_test(servo_file_test SOURCES servo_file_test.cpp LIBS stride_host HOS
 stride_add_test(data_dir_test SOURCES data_dir_test.cpp LIBS stride_host HOST_ONLY)
 # Robot files (ROBOT.robot.yaml): the joint map, its errors, offsets and signs applied.
 stride_add_test(joint_map_test SOURCES joint_map_test.cpp LIBS stride_host HOST_ONLY)
+# Camera model files: stride's pinhole, ROS camera_info, and stride's file naming one.
+stride_add_test(camera_config_test SOURCES camera_config_test.cpp LIBS stride_host HOST_ONLY)

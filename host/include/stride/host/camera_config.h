@@ -1,6 +1,9 @@
-// Camera model YAML (data/cameras/*.yaml): pinhole intrinsics and the nominal mounting on the
-// robot, loaded into the core's vision::CameraIntrinsics and vision::CameraPose.
+// Camera model files (data/cameras/*.yaml, docs/formats.md "Camera"): pinhole intrinsics, lens
+// distortion and the nominal mounting on the robot, loaded into the core's
+// vision::CameraIntrinsics and vision::CameraPose. One loader reads three forms and tells them
+// apart by their keys:
 //
+// 1. Stride's own file, a distortion-free pinhole and its mount:
 //   name: pro5000
 //   width_px: 640
 //   height_px: 480
@@ -9,6 +12,13 @@
 //   cx_px: 319.5        # principal point, px ((0, 0) = centre of the top-left pixel)
 //   cy_px: 239.5
 //   mount: {x_m: 0.0, y_m: 0.0, height_m: 0.40, yaw_deg: 0.0, pitch_down_deg: 35.0, roll_deg: 0.0}
+// 2. A ROS camera_info YAML as camera_calibration writes it (image_width, image_height,
+//    camera_name, camera_matrix, distortion_model plumb_bob or none, distortion_coefficients,
+//    rectification_matrix, projection_matrix). It holds no mount: the nominal CameraMount.
+// 3. Stride's file naming a camera_info file for its intrinsics and distortion, beside it:
+//      camera_info: kid-wide-info.yaml   # a path relative to this file
+//      mount: {height_m: 0.40, pitch_down_deg: 35.0}
+//    The calibration stays the calibrator's file, untouched; the mount stays ours.
 #pragma once
 
 #include <string>
@@ -38,7 +48,8 @@ struct CameraConfig {
   vision::CameraIntrinsics scaled_to(int width_px, int height_px) const;
 };
 
-/// Parses camera YAML text; `where` prefixes every error. Throws Error.
+/// Parses camera YAML text in any of the three forms; `where` (the file's path) prefixes every
+/// error and is where a camera_info reference resolves from. Throws Error.
 CameraConfig parse_camera_config(const std::string& yaml_text, const std::string& where);
 
 /// Reads and parses a camera file. Throws Error.
