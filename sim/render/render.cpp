@@ -1,6 +1,7 @@
 // The head camera renderer (see render.h).
 #include "render.h"
 
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -118,18 +119,92 @@ struct ShadowPrep {
   float x, y, nx, ny, half, gain;
 };
 
-// The camera's rays: ray(u, v) = A u + B v + C (ground frame), the ray pixel_to_ground casts.
+}  // namespace
+
+// A distorting lens's rays, made once per camera: for each pixel of the (distorted) image the
+// ideal normalised ray (x, y, 1) it sees, and how many pinhole pixels wide one of its pixels is
+// there (a barrel lens's edge pixels see more floor).
+struct LensMap {
+  vision::CameraIntrinsics intrinsics;
+  std::vector<float> x, y, magnification;  // row by row
+};
+
+namespace {
+
+bool same_camera(const vision::CameraIntrinsics& a, const vision::CameraIntrinsics& b) {
+  const vision::LensDistortion &da = a.distortion, &db = b.distortion;
+  return a.width_px == b.width_px && a.height_px == b.height_px && a.fx_px == b.fx_px &&
+         a.fy_px == b.fy_px && a.cx_px == b.cx_px && a.cy_px == b.cy_px && da.k1 == db.k1 &&
+         da.k2 == db.k2 && da.p1 == db.p1 && da.p2 == db.p2 && da.k3 == db.k3;
+}
+
+// The real lens: OpenCV's undistortion of every pixel centre, iterated in double until it
+// converges (the vision's own fixed-step undistortion is the core's, tested against this).
+std::shared_ptr<const LensMap> make_lens_map(const vision::CameraIntrinsics& in) {
+  auto map = std::make_shared<LensMap>();
+  map->intrinsics = in;
+  const int w = in.width_px, h = in.height_px;
+  std::vector<cv::Point2d> pixels, ideal;
+  pixels.reserve(static_cast<std::size_t>(w) * static_cast<std::size_t>(h));
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) pixels.emplace_back(u, v);
+  }
+  const cv::Matx33d k(in.fx_px, 0.0, in.cx_px, 0.0, in.fy_px, in.cy_px, 0.0, 0.0, 1.0);
+  const vision::LensDistortion& d = in.distortion;
+  const cv::Vec<double, 5> coefficients(d.k1, d.k2, d.p1, d.p2, d.k3);
+  cv::undistortPoints(
+      pixels, ideal, k, coefficients, cv::noArray(), cv::noArray(),
+      cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-10));
+  map->x.resize(ideal.size());
+  map->y.resize(ideal.size());
+  map->magnification.resize(ideal.size());
+  for (std::size_t i = 0; i < ideal.size(); ++i) {
+    map->x[i] = static_cast<float>(ideal[i].x);
+    map->y[i] = static_cast<float>(ideal[i].y);
+  }
+  // The ray's change per pixel step (central differences, one-sided at the border), in pinhole
+  // pixels of the mean focal length.
+  const double f = 0.5 * (in.fx_px + in.fy_px);
+  const auto at = [&](int u, int v) { return ideal[static_cast<std::size_t>(v * w + u)]; };
+  for (int v = 0; v < h; ++v) {
+    for (int u = 0; u < w; ++u) {
+      const int u0 = std::max(u - 1, 0), u1 = std::min(u + 1, w - 1);
+      const int v0 = std::max(v - 1, 0), v1 = std::min(v + 1, h - 1);
+      const cv::Point2d du = (at(u1, v) - at(u0, v)) / std::max(u1 - u0, 1);
+      const cv::Point2d dv = (at(u, v1) - at(u, v0)) / std::max(v1 - v0, 1);
+      map->magnification[static_cast<std::size_t>(v * w + u)] =
+          static_cast<float>(f * std::max(std::hypot(du.x, du.y), std::hypot(dv.x, dv.y)));
+    }
+  }
+  return map;
+}
+
+// The camera's rays, the ray pixel_to_ground casts: ray(u, v) = A u + B v + C (ground frame)
+// for a pinhole, R (x, y, 1) with the lens map's ideal (x, y) for a distorting lens.
 struct CameraRays {
   Eigen::Vector3f A, B, C, P;
-  float f = 0.0f;          // mean focal length, px
-  float max_range = 0.0f;  // floor farther than this shows the background
+  Eigen::Matrix3f R;
+  const LensMap* lens = nullptr;  // null: a pinhole
+  float f = 0.0f;                 // mean focal length, px
+  float max_range = 0.0f;         // floor farther than this shows the background
 
   // Where pixel (u, v)'s ray meets the floor, how far from the camera, and the ground
   // footprint of one pixel there (along the steepest direction); false above the horizon.
-  bool cast(float uf, float vf, float& gx, float& gy, float& range, float& fp) const {
-    const float rx = A.x() * uf + (B.x() * vf + C.x());
-    const float ry = A.y() * uf + (B.y() * vf + C.y());
-    const float rz = A.z() * uf + (B.z() * vf + C.z());
+  bool cast(int u, int v, float& gx, float& gy, float& range, float& fp) const {
+    float rx = 0.0f, ry = 0.0f, rz = 0.0f, magnification = 1.0f;
+    if (lens == nullptr) {
+      const float uf = static_cast<float>(u), vf = static_cast<float>(v);
+      rx = A.x() * uf + (B.x() * vf + C.x());
+      ry = A.y() * uf + (B.y() * vf + C.y());
+      rz = A.z() * uf + (B.z() * vf + C.z());
+    } else {
+      const auto i = static_cast<std::size_t>(v * lens->intrinsics.width_px + u);
+      const Eigen::Vector3f ray = R * Eigen::Vector3f(lens->x[i], lens->y[i], 1.0f);
+      rx = ray.x();
+      ry = ray.y();
+      rz = ray.z();
+      magnification = lens->magnification[i];
+    }
     if (!(rz < -1e-6f)) return false;
     const float t = -P.z() / rz;
     gx = P.x() + t * rx;
@@ -137,22 +212,25 @@ struct CameraRays {
     const float r2 = rx * rx + ry * ry + rz * rz;
     range = t * std::sqrt(r2);
     fp = t * r2 / (f * -rz);
+    if (lens != nullptr) fp *= magnification;
     return true;
   }
   // The same, false also beyond the range: the pixel shows the background.
-  bool ground_of(float uf, float vf, float& gx, float& gy, float& fp) const {
+  bool ground_of(int u, int v, float& gx, float& gy, float& fp) const {
     float range = 0.0f;
-    return cast(uf, vf, gx, gy, range, fp) && range <= max_range;
+    return cast(u, v, gx, gy, range, fp) && range <= max_range;
   }
 };
 
 CameraRays camera_rays(const vision::CameraIntrinsics& in, const vision::CameraPose& pose,
-                       double max_range_m) {
+                       double max_range_m, const LensMap* lens) {
   const Eigen::Matrix3f& R = pose.optical_to_ground;
   CameraRays rays;
   rays.A = R.col(0) / in.fx_px;
   rays.B = R.col(1) / in.fy_px;
   rays.C = R.col(2) - rays.A * in.cx_px - rays.B * in.cy_px;
+  rays.R = R;
+  rays.lens = lens;
   rays.P = pose.position_m;
   rays.f = 0.5f * (in.fx_px + in.fy_px);
   rays.max_range = static_cast<float>(max_range_m);
@@ -240,38 +318,43 @@ struct Palette {
   }
 };
 
-// One 16x16 tile's share of the scene. A tile whose four corners see the floor sees a convex
-// patch of it (the rays are linear in u, v), inside the circle of radius `reach` about its
-// corners' mean. A piece, marker or patch farther than that plus its own reach cannot touch any
-// of the tile's pixels, so it is left out of their tests; the image is the same as testing them
+// One 16x16 tile's share of the scene. A pinhole tile whose four corners see the floor sees a
+// convex patch of it (the rays are linear in u, v), inside the circle of radius `reach` about
+// its corners' mean; a distorting lens bends the rays, so there every pixel of the tile bounds
+// the patch. A piece, marker or patch farther than that plus its own reach cannot touch any of
+// the tile's pixels, so it is left out of their tests; the image is the same as testing them
 // all (RenderOptions::tile_culling = false, kept as the benchmark's and the test's reference).
 struct TileScene {
   int u0 = 0, u1 = 0, v0 = 0, v1 = 0;  // pixels [u0, u1) x [v0, v1)
-  bool culled = false;                 // all four corners see the floor: the lists are culled
+  bool culled = false;                 // all bounding pixels see the floor: the lists are culled
   float fp_max = 0.0f, range_max = 0.0f;
-  std::array<std::array<float, 2>, 4> corner{};  // the corners' ground points
+  std::vector<std::array<float, 2>> bound;  // the bounding pixels' ground points
   std::vector<const PaintPiece*> pieces;
   std::vector<const MarkerPrep*> markers;
   std::vector<const Distractor*> near;
 };
 
-// The tile's corner ground points and bounds; false (no culling) when one corner does not see
-// the floor. `cx`, `cy`: the corners' mean, `reach_tile`: their largest distance to it.
+// The tile's bounding ground points (a pinhole's four corners, a lens's every pixel) and
+// bounds; false (no culling) when one of them does not see the floor. `cx`, `cy`: the points'
+// mean, `reach_tile`: their largest distance to it.
 bool tile_bounds(const CameraRays& rays, TileScene& tile, float& cx, float& cy, float& reach_tile) {
-  const float cu[4] = {static_cast<float>(tile.u0), static_cast<float>(tile.u1 - 1),
-                       static_cast<float>(tile.u0), static_cast<float>(tile.u1 - 1)};
-  const float cv[4] = {static_cast<float>(tile.v0), static_cast<float>(tile.v0),
-                       static_cast<float>(tile.v1 - 1), static_cast<float>(tile.v1 - 1)};
-  for (std::size_t k = 0; k < 4; ++k) {
+  const bool every_pixel = rays.lens != nullptr;
+  const int count = every_pixel ? (tile.u1 - tile.u0) * (tile.v1 - tile.v0) : 4;
+  const float weight = 1.0f / static_cast<float>(count);
+  for (int k = 0; k < count; ++k) {
+    const int w = tile.u1 - tile.u0;
+    const int u = every_pixel ? tile.u0 + k % w : (k % 2 == 0 ? tile.u0 : tile.u1 - 1);
+    const int v = every_pixel ? tile.v0 + k / w : (k < 2 ? tile.v0 : tile.v1 - 1);
     // Beyond the range counts as seen here: only the bound matters.
-    float range = 0.0f, fp = 0.0f;
-    if (!rays.cast(cu[k], cv[k], tile.corner[k][0], tile.corner[k][1], range, fp)) return false;
+    float gx = 0.0f, gy = 0.0f, range = 0.0f, fp = 0.0f;
+    if (!rays.cast(u, v, gx, gy, range, fp)) return false;
+    tile.bound.push_back({gx, gy});
     tile.fp_max = std::max(tile.fp_max, fp);
     tile.range_max = std::max(tile.range_max, range);
-    cx += 0.25f * tile.corner[k][0];
-    cy += 0.25f * tile.corner[k][1];
+    cx += weight * gx;
+    cy += weight * gy;
   }
-  for (const auto& c : tile.corner) {
+  for (const auto& c : tile.bound) {
     reach_tile = std::max(reach_tile, std::hypot(c[0] - cx, c[1] - cy));
   }
   // The footprint grows with distance, so a corner holds its tile's largest; a margin covers
@@ -287,7 +370,7 @@ void cull_tile(const CameraRays& rays, const NearScene& scene, bool culling, Til
   tile.near.clear();
   tile.fp_max = 0.0f;
   tile.range_max = 0.0f;
-  tile.corner = {};
+  tile.bound.clear();
   float cx = 0.0f, cy = 0.0f, reach_tile = 0.0f;
   // Without culling every list holds everything, whatever the bounds.
   const bool cull = culling && tile_bounds(rays, tile, cx, cy, reach_tile);
@@ -316,7 +399,8 @@ void cull_tile(const CameraRays& rays, const NearScene& scene, bool culling, Til
 
 // A tile of plain floor (nothing painted near it, all of it in range, each shadow's edge clear
 // of it) has one floor colour, `col`: only the light's gradient varies over it. The range is
-// convex over the patch and a shadow's signed offset linear, so the corners bound both.
+// convex over a pinhole's patch and a shadow's signed offset linear, so the bounding points
+// bound both.
 bool plain_floor(const TileScene& tile, const NearScene& scene, float max_range,
                  const Palette& palette, float* col) {
   if (!(tile.culled && tile.pieces.empty() && tile.markers.empty() && tile.near.empty() &&
@@ -326,7 +410,7 @@ bool plain_floor(const TileScene& tile, const NearScene& scene, float max_range,
   for (std::size_t c = 0; c < 3; ++c) col[c] = palette.fr[c];
   for (const ShadowPrep& sh : scene.shadows) {
     float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-    for (const auto& c : tile.corner) {
+    for (const auto& c : tile.bound) {
       const float signed_off = (c[0] - sh.x) * sh.nx + (c[1] - sh.y) * sh.ny;
       lo = std::min(lo, signed_off);
       hi = std::max(hi, signed_off);
@@ -425,7 +509,7 @@ void shade_tile(const CameraRays& rays, const NearScene& scene, const TileScene&
       const float uf = static_cast<float>(u);
       float col[3];
       float gx = 0.0f, gy = 0.0f, fp = 0.0f;
-      if (!rays.ground_of(uf, vf, gx, gy, fp)) {
+      if (!rays.ground_of(u, v, gx, gy, fp)) {
         for (int c = 0; c < 3; ++c) col[c] = palette.bg[c];
       } else {
         for (int c = 0; c < 3; ++c) col[c] = palette.fr[c];
@@ -548,7 +632,12 @@ void FloorRenderer::render(const vision::CameraIntrinsics& in, const vision::Cam
                            cv::Mat& rgb, std::uint64_t frame_index) const {
   const int w = in.width_px, h = in.height_px;
   rgb.create(h, w, CV_8UC3);
-  const CameraRays rays = camera_rays(in, pose, options_.max_range_m);
+  if (in.distortion.none()) {
+    lens_map_.reset();
+  } else if (!lens_map_ || !same_camera(lens_map_->intrinsics, in)) {
+    lens_map_ = make_lens_map(in);
+  }
+  const CameraRays rays = camera_rays(in, pose, options_.max_range_m, lens_map_.get());
   // Visible floor bounds (clipped by max range) to pick the pieces worth testing.
   const float reach = rays.max_range + 0.2f;
   const NearScene scene = near_scene(*track_, distractors_, lighting_, rays.P, reach);

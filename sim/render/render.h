@@ -1,7 +1,8 @@
 // The head camera's view of the floor: the track's line, gap markers and optional distractor
 // patches, under seeded lighting variation. Each pixel's ray is cast onto the floor with
 // stride::vision::pixel_to_ground's geometry (camera_model.h), so the vision's pixel -> ground
-// mapping and the renderer agree exactly.
+// mapping and the renderer agree exactly for a pinhole; a distorting lens's rays come from
+// OpenCV's undistortion, independent of the vision's own.
 //
 // Images are cv::Mat CV_8UC3 in R, G, B channel order (convert to BGR before cv::imwrite).
 #pragma once
@@ -10,6 +11,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "stride/vision/camera_model.h"
@@ -60,9 +62,13 @@ struct RenderOptions {
   bool tile_culling = true;
 };
 
+struct LensMap;
+
 /// Renders one track's floor for any camera. Construction draws the scene (lighting,
 /// distractors); render() is then cheap and deterministic for a given frame index (the pixel
-/// noise is seeded by light seed and frame index).
+/// noise is seeded by light seed and frame index). A camera whose lens distorts is rendered as
+/// that lens sees: each pixel casts the undistorted ray of its distorted position, from a map
+/// made on the first frame of that camera (so one renderer serves one thread).
 class FloorRenderer {
  public:
   FloorRenderer(const Track& track, const RenderOptions& options);
@@ -80,7 +86,8 @@ class FloorRenderer {
   RenderOptions options_;
   Lighting lighting_;
   std::vector<Distractor> distractors_;
-  std::vector<std::int16_t> noise_;  // Gaussian samples of the lighting's sigma
+  std::vector<std::int16_t> noise_;                  // Gaussian samples of the lighting's sigma
+  mutable std::shared_ptr<const LensMap> lens_map_;  // the last distorting camera's rays
 };
 
 /// One-shot convenience: a frame of `track` seen from `pose`.

@@ -9,6 +9,9 @@ stride_add_test(track_test SOURCES track_test.cpp LIBS stride_track HOST_ONLY)
 stride_add_test(randomize_test SOURCES randomize_test.cpp LIBS stride_randomize HOST_ONLY)
 stride_add_test(gyro_model_test SOURCES gyro_model_test.cpp LIBS stride_simulation HOST_ONLY)
 stride_add_test(render_test SOURCES render_test.cpp LIBS stride_render HOST_ONLY)
+# Lens distortion in the renderer: pinhole frames pinned, the lens's floor found by undistortion.
+stride_add_test(lens_render_test SOURCES lens_render_test.cpp LIBS stride_render stride_host
+                HOST_ONLY)
 if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   stride_add_test(stride_sim_cli_test SOURCES stride_sim_cli_test.cpp HOST_ONLY TIMEOUT 300)
   add_dependencies(stride_sim_cli_test stride-sim)
