@@ -800,6 +800,9 @@ void add_marathon(CLI::App& app, int& result) {
   marathon->add_option("--library", run.motions, "Motion library (default data/motions/hit2.yaml)");
   marathon->add_option("--colors", run.colors, "Colour config (default data/colors/marathon.yaml)");
   marathon->add_option("--camera", run.camera, "Camera model (default data/cameras/pro5000.yaml)");
+  marathon->add_option("--lens", run.lens,
+                       "Camera model the simulated camera renders with, when the vision's "
+                       "--camera is not its calibration (default: --camera)");
   marathon->add_option("--params", run.params,
                        "Marathon parameters: decision, perception, plan, loop (default "
                        "data/marathon.yaml)");

@@ -443,6 +443,11 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   const host::CameraConfig camera = host::load_camera_config(options.camera);
   const vision::CameraIntrinsics intrinsics =
       camera.scaled_to(options.camera_width_px, options.camera_height_px);
+  // The lens the simulated camera has: the vision's model of it, unless --lens names another.
+  const vision::CameraIntrinsics lens =
+      options.lens.empty() ? intrinsics
+                           : host::load_camera_config(options.lens)
+                                 .scaled_to(options.camera_width_px, options.camera_height_px);
 
   // The world (randomised when asked; the controller knows only the nominal robot), the robot
   // standing at the start in the first pose of its forward motion.
@@ -471,7 +476,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   SimServoBus servos(sim);
   SimTiltSensor tilt_sensor(sim);
   SimGyro gyro(sim, GyroConfig{}, options.seed);
-  SimCamera head_camera(sim, renderer, intrinsics);
+  SimCamera head_camera(sim, renderer, lens);
   const std::string colors = options.auto_colors
                                  ? calibrate_colors_on_the_spot(head_camera, options.colors,
                                                                 options.out_dir, result.auto_colors)
@@ -496,7 +501,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
 
   make_directory(options.out_dir);
   VideoRecorder video(options.video, track, intrinsics,
-                      options.video.empty() ? cv::Mat() : first_view(sim, renderer, intrinsics));
+                      options.video.empty() ? cv::Mat() : first_view(sim, renderer, lens));
   host::Telemetry telemetry(
       options.lcm_url.empty() ? default_url(options.out_dir) : options.lcm_url,
       host::EventStamp::kCaller);

@@ -34,6 +34,7 @@ struct MarathonOptions {
   std::string motions;        // motion library YAML
   std::string colors;         // colour configuration YAML
   std::string camera;         // camera model YAML
+  std::string lens;           // camera model the renderer draws with; "" = camera
   std::string video;          // "" = none; else an MJPEG AVI of top view + camera view
   int camera_width_px = 320;  // frames the vision gets
   int camera_height_px = 240;
