@@ -23,6 +23,8 @@ stride_add_test(marker_render_test SOURCES marker_render_test.cpp LIBS stride_re
 # The simulated marathon: the referee, whole runs in-process and through stride-sim.
 stride_add_test(referee_test SOURCES referee_test.cpp LIBS stride_track HOST_ONLY)
 stride_add_test(marathon_test SOURCES marathon_test.cpp LIBS stride_sim_marathon HOST_ONLY TIMEOUT 600)
+stride_add_test(lens_marathon_test SOURCES lens_marathon_test.cpp LIBS stride_sim_marathon HOST_ONLY
+                TIMEOUT 600)
 if(TARGET stride-sim AND NOT STRIDE_CORE_ONLY)
   stride_add_test(gap_crossing_test SOURCES gap_crossing_test.cpp HOST_ONLY TIMEOUT 120)
   add_dependencies(gap_crossing_test stride-sim)
