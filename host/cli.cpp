@@ -7,13 +7,47 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <regex>
+
+#include "stride/host/data_dir.h"
 
 namespace stride::host {
+
+namespace {
+
+// A default as the help shows it: a path of the data folder as "data/...", so the text is the
+// same in a build tree, an install and under $STRIDE_DATA_DIR.
+std::string shown_default(const std::string& value) {
+  if (value.empty()) return "none";
+  const std::string data = data_dir() + "/";
+  return value.rfind(data, 0) == 0 ? "data/" + value.substr(data.size()) : value;
+}
+
+}  // namespace
+
+void show_defaults(CLI::App& app) {
+  static const std::regex kSaysDefault("\\bdefault\\b");
+  for (CLI::Option* option : app.get_options()) {
+    // Flags (no value), --help, --version and required options have no default to show.
+    if (option->get_expected_max() == 0 || option->get_required()) continue;
+    const std::string description = option->get_description();
+    if (std::regex_search(description, kSaysDefault)) {
+      option->default_str("");  // the text says it; CLI11's "=X" would repeat it
+      continue;
+    }
+    option->capture_default_str();
+    const std::string value = shown_default(option->get_default_str());
+    option->default_str("");  // shown once, in the text
+    option->description(description + (description.empty() ? "" : " ") + "(default " + value + ")");
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) show_defaults(*sub);
+}
 
 int run_tool(CLI::App& app, int argc, char** argv) {
   const std::string name = app.get_name();
   // Every tool answers --version with its name and the project's version.
   app.set_version_flag("--version", name + " " + STRIDE_VERSION);
+  show_defaults(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
@@ -21,12 +55,12 @@ int run_tool(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     // CLI11 would print the whole usage; a script wants one line naming the flag.
     std::cerr << name << ": " << e.what() << " (see --help)\n";
-    return 2;
+    return kExitUsage;
   } catch (const std::exception& e) {
     std::cerr << name << ": " << e.what() << "\n";
-    return 1;
+    return kExitBadInput;
   }
-  return 0;
+  return kExitDone;
 }
 
 void print_json(const nlohmann::json& object) { std::cout << object.dump() << std::endl; }

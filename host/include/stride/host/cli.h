@@ -14,11 +14,23 @@
 
 namespace stride::host {
 
-/// Parses argv into `app` and runs the selected callbacks. Returns the process exit code: 0 on
-/// success, 1 for bad input (a host::Error or any other exception; one line "TOOL: message" on
-/// stderr), 2 for usage errors (a flag CLI11 refuses). Every tool gets `--version`: it prints
-/// "TOOL VERSION" (the project's version) and exits 0.
+/// The exit codes of every tool (docs/tools.md "Exit status and errors").
+constexpr int kExitDone = 0;        // success, --help, --version
+constexpr int kExitBadInput = 1;    // a host::Error or any other exception
+constexpr int kExitUsage = 2;       // a command line CLI11 refuses
+constexpr int kExitUnfinished = 3;  // ran, but did not finish (a marathon, a motion that fell)
+
+/// Parses argv into `app` and runs the selected callbacks. Returns the process exit code:
+/// kExitDone, kExitBadInput (one line "TOOL: message" on stderr) or kExitUsage (one line naming
+/// the flag). Every tool gets `--version`: it prints "TOOL VERSION" (the project's version) and
+/// exits 0. Every option that takes a value shows its default in --help (show_defaults).
 int run_tool(CLI::App& app, int argc, char** argv);
+
+/// Appends "(default X)" to the help text of every option of `app` and its subcommands that
+/// takes a value, is not required and does not already say its default: X is the bound
+/// variable's value before parsing ("none" when empty), with a path inside data_dir() shown as
+/// "data/..." whatever folder the data was found in.
+void show_defaults(CLI::App& app);
 
 /// A closed range check for a floating-point flag that also refuses NaN and infinities: CLI11's
 /// Range lets NaN through, since every comparison with NaN is false. Same help text as Range.
@@ -63,7 +75,9 @@ inline double round_to(double value, int decimals) {
   return std::round(value * scale) / scale + 0.0;
 }
 
-/// Prints a JSON object on stdout, one line, as every tool's machine-readable result.
+/// Prints a JSON object on stdout, one line, as every tool's machine-readable result. Keys are
+/// sorted at every level (an ordered_json converts to json, which sorts), the one order of every
+/// tool's output.
 void print_json(const nlohmann::json& object);
 
 /// Writes `contents` to `path` through a temporary file and a rename, so a failed write never
