@@ -48,7 +48,8 @@ JointMap read_map(const YAML::Node& root, const std::string& where) {
   if (!root.IsMap()) yaml_fail(where, "", "expected a mapping at the top");
   for (const auto& entry : root) {
     const std::string key = yaml_key(entry.first, where, "");
-    if (key != "joints") yaml_fail(where, key, "unknown key (joints)");
+    // gait: the robot's defaults for stride-gait generate (robot_defaults.h).
+    if (key != "joints" && key != "gait") yaml_fail(where, key, "unknown key (joints, gait)");
   }
   const YAML::Node joints = root["joints"];
   if (!joints) yaml_fail(where, "joints", "missing");

@@ -22,3 +22,7 @@ joints:
   l_elbow: {urdf: j_low_arm_l}
   neck_yaw: {urdf: j_pan}
   neck_pitch: {urdf: j_tilt}
+# Defaults of `stride-gait generate --robot kid20.urdf` (its flags, without the dashes; a flag
+# given on the command line wins): the MX-64s at 12 V need a slower step than the HIT-2's.
+gait:
+  step-time: 0.45

@@ -62,7 +62,7 @@ TEST(JointMap, BadFilesFailInOneLineNamingTheKey) {
   EXPECT_EQ(map_error(full), "");
   const std::pair<std::string, std::string> cases[] = {
       {"- 1", "r.robot.yaml: expected a mapping at the top"},
-      {"robot: x\n" + full.substr(0), "r.robot.yaml: robot: unknown key (joints)"},
+      {"robot: x\n" + full.substr(0), "r.robot.yaml: robot: unknown key (joints, gait)"},
       {"joints: [a]", "r.robot.yaml: joints: expected a mapping joint -> {urdf, ...}"},
       {"joints:\n" + legs,
        "r.robot.yaml: joints.l_ankle_roll: missing (every leg joint needs a URDF joint)"},

@@ -13,6 +13,7 @@
 #include "stride/host/data_dir.h"
 #include "stride/host/joint_map.h"
 #include "stride/host/motion_library.h"
+#include "stride/host/robot_defaults.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/host/urdf_reader.h"
 #include "stride/math/se2.h"
@@ -211,6 +212,26 @@ void check(const std::string& library_path, const std::string& robot_path, bool 
                     {"motions", motions}});
 }
 
+// The robot file's gait defaults (robot_defaults.h) as the values of the flags of `generate`
+// that the command line did not give, checked as the flags are.
+void apply_robot_gait_defaults(CLI::App& generate, const std::string& robot) {
+  const std::string where = host::robot_file_path(robot);
+  for (const auto& [flag, value] : host::robot_gait_defaults(robot)) {
+    CLI::Option* option = generate.get_option_no_throw("--" + flag);
+    if (option == nullptr || option->get_expected_max() == 0 || option->get_name() == "--robot" ||
+        option->get_name() == "--out") {
+      throw host::Error(where + ": gait." + flag + ": not a value flag of stride-gait generate");
+    }
+    if (option->count() > 0) continue;
+    try {
+      option->add_result(value);
+      option->run_callback();
+    } catch (const CLI::Error& e) {
+      throw host::Error(where + ": gait." + flag + ": " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -219,7 +240,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   Options o;
   CLI::App* gen = app.add_subcommand("generate", "build the motion library from the URDF");
-  gen->add_option("--robot", o.robot, "URDF of the robot")->check(CLI::ExistingFile);
+  gen->add_option("--robot", o.robot,
+                  "URDF of the robot; the gait section of its robot file gives the flags not "
+                  "given here")
+      ->check(CLI::ExistingFile);
   gen->add_flag("--fixture", o.fixture, "use the built-in HIT-2 numbers instead of a URDF");
   gen->add_option("--out", o.out, "motion library to write")->required();
   gen->add_option("--step-length", o.library.step_length_m, "forward/curve step length, m")
@@ -280,14 +304,20 @@ int main(int argc, char** argv) {
   gen->add_option("--short-steps", o.library.short_steps, "steps of forward_short")
       ->check(CLI::Range(std::size_t{2}, std::size_t{16}));
   gen->callback([&]() {
+    if (!o.fixture) apply_robot_gait_defaults(*gen, o.robot);
     o.foot_separation_given = foot_separation->count() > 0;
     generate(o);
   });
-  std::string library_path = stride::host::data_path("motions/hit2.yaml");
+  std::string library_path;
   CLI::App* chk = app.add_subcommand("check", "check a motion library against the robot");
-  chk->add_option("--library", library_path, "motion library to check");
+  chk->add_option("--library", library_path,
+                  "motion library to check (default data/motions/NAME.yaml for --robot "
+                  "NAME.urdf)");
   chk->add_option("--robot", o.robot, "URDF of the robot")->check(CLI::ExistingFile);
   chk->add_flag("--fixture", o.fixture, "use the built-in HIT-2 numbers instead of a URDF");
-  chk->callback([&]() { check(library_path, o.robot, o.fixture); });
+  chk->callback([&]() {
+    if (library_path.empty()) library_path = host::default_motion_library(o.robot);
+    check(library_path, o.robot, o.fixture);
+  });
   return stride::host::run_tool(app, argc, argv);
 }
