@@ -30,6 +30,7 @@
 #include "stride/host/data_dir.h"
 #include "stride/host/joint_map.h"
 #include "stride/host/motion_library.h"
+#include "stride/host/robot_defaults.h"
 #include "stride/host/robot_model_urdf.h"
 #include "stride/math/se2.h"
 #include "track/track.h"
@@ -45,7 +46,6 @@ using namespace stride::sim;
 
 using stride::math::kPiDouble;
 const std::string kDefaultRobot = stride::host::data_path("robots/hit2.urdf");
-const std::string kDefaultLibrary = stride::host::data_path("motions/hit2.yaml");
 
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -116,14 +116,15 @@ int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world
     if (sim.fallen()) fell = true;
   }
   const double wall = wall_now() - t0;
+  using stride::host::round_to;  // lengths to the mm, times to the ms
   stride::host::print_json({{"fell", fell},
-                            {"com_drift_m", drift},
-                            {"min_com_height_m", min_z},
-                            {"seconds", sim.time_s()},
-                            {"start_com_height_m", c0.z()},
-                            {"max_torque_ratio", sim.max_torque_ratio()},
-                            {"wall_s", wall},
-                            {"realtime_factor", sim.time_s() / std::max(wall, 1e-9)},
+                            {"com_drift_m", round_to(drift, 3)},
+                            {"min_com_height_m", round_to(min_z, 3)},
+                            {"seconds", round_to(sim.time_s(), 3)},
+                            {"start_com_height_m", round_to(c0.z(), 3)},
+                            {"max_torque_ratio", round_to(sim.max_torque_ratio(), 3)},
+                            {"wall_s", round_to(wall, 2)},
+                            {"realtime_factor", round_to(sim.time_s() / std::max(wall, 1e-9), 2)},
                             {"robot", robot},
                             {"engine", engine}});
   return 0;
@@ -304,34 +305,37 @@ nlohmann::json motion_json(const std::string& name, int repeat, const stride::ga
                            const nlohmann::ordered_json& world, const std::string& engine) {
   const double n = std::max(t.done, 1);
   const double duration = static_cast<double>(motion.duration_s);
+  // Each number to what it means: mm, ms, 0.01 deg, 0.01 N, energies to 4 decimals.
+  using stride::host::round_to;
+  const auto mm = [](double m) { return round_to(m, 3); };
+  const auto deg = [](double rad) { return round_to(rad * 180.0 / kPiDouble, 2); };
   return nlohmann::json(
       {{"name", name},
        {"repeat", repeat},
        {"completed", t.done},
-       {"dx", t.dx / n},
-       {"dy", t.dy / n},
-       {"dtheta_deg", t.dtheta / n * 180.0 / kPiDouble},
-       {"duration_s", t.done > 0 ? t.time / t.done : duration},
-       {"nominal_duration_s", duration},
-       {"energy", t.e / n},
-       {"P_av", t.p_av / n},
-       {"D_av", t.d_av / n},
-       {"P_L", t.p_l / n},
+       {"dx", mm(t.dx / n)},
+       {"dy", mm(t.dy / n)},
+       {"dtheta_deg", deg(t.dtheta / n)},
+       {"duration_s", round_to(t.done > 0 ? t.time / t.done : duration, 3)},
+       {"nominal_duration_s", round_to(duration, 3)},
+       {"energy", round_to(t.e / n, 4)},
+       {"P_av", round_to(t.p_av / n, 4)},
+       {"D_av", round_to(t.d_av / n, 4)},
+       {"P_L", round_to(t.p_l / n, 4)},
        {"fell", t.fell},
-       {"fell_at_s", t.fell ? sim.time_s() - 0.5 : 0.0},
+       {"fell_at_s", round_to(t.fell ? sim.time_s() - 0.5 : 0.0, 3)},
        {"fall_tilt_deg",
-        {{"roll", sim.true_tilt().roll_rad * 180.0 / kPiDouble},
-         {"pitch", sim.true_tilt().pitch_rad * 180.0 / kPiDouble}}},
-       {"end_com_m", {sim.com().x(), sim.com().y(), sim.com().z()}},
+        {{"roll", deg(sim.true_tilt().roll_rad)}, {"pitch", deg(sim.true_tilt().pitch_rad)}}},
+       {"end_com_m", {mm(sim.com().x()), mm(sim.com().y()), mm(sim.com().z())}},
        {"nominal",
-        {{"dx", motion.displacement.dx_m},
-         {"dy", motion.displacement.dy_m},
-         {"dtheta_deg", motion.displacement.dtheta_rad * 180.0f / static_cast<float>(kPiDouble)}}},
-       {"max_torque_ratio", sim.max_torque_ratio()},
-       {"max_tilt_deg", t.max_tilt_rad * 180.0 / kPiDouble},
-       {"max_foot_force_n", t.max_foot_force_n},
-       {"wall_s", wall_s},
-       {"realtime_factor", sim.time_s() / std::max(wall_s, 1e-9)},
+        {{"dx", mm(motion.displacement.dx_m)},
+         {"dy", mm(motion.displacement.dy_m)},
+         {"dtheta_deg", deg(motion.displacement.dtheta_rad)}}},
+       {"max_torque_ratio", round_to(sim.max_torque_ratio(), 3)},
+       {"max_tilt_deg", deg(t.max_tilt_rad)},
+       {"max_foot_force_n", round_to(t.max_foot_force_n, 2)},
+       {"wall_s", round_to(wall_s, 2)},
+       {"realtime_factor", round_to(sim.time_s() / std::max(wall_s, 1e-9), 2)},
        {"updated", updated},
        {"world", world},
        {"engine", engine}});
@@ -339,7 +343,7 @@ nlohmann::json motion_json(const std::string& name, int repeat, const stride::ga
 
 // What `motion` plays: the motion and its repetitions, the robot, the world and its engine.
 struct MotionRequest {
-  std::string name, library_path = kDefaultLibrary, robot = kDefaultRobot, trace_path;
+  std::string name, library_path, robot = kDefaultRobot, trace_path;  // no library: the robot's own
   std::string engine = "ode";
   int repeat = 1;
   double rest_s = 0.0;
@@ -402,9 +406,10 @@ int cmd_motion(const MotionRequest& request) {
   if (request.update && !result["updated"].get<bool>()) {
     std::cerr << "stride-sim: motion '" << request.name
               << "' fell; energy and displacement not written to " << request.library_path << "\n";
-    return 1;
+    return stride::host::kExitBadInput;
   }
-  return 0;
+  // A fall stops the repetitions: the motion ran but did not finish.
+  return result["fell"].get<bool>() ? stride::host::kExitUnfinished : stride::host::kExitDone;
 }
 
 // Two engines agree on a motion when neither falls, the displacement per repeat differs by at
@@ -430,30 +435,35 @@ int cmd_compare(MotionRequest request) {
   }
   const nlohmann::json& ode = engines["ode"];
   const nlohmann::json& mj = engines["mujoco"];
-  auto diff = [&](const char* key) { return mj[key].get<double>() - ode[key].get<double>(); };
+  // MuJoCo's minus ODE's, to the decimals of the numbers compared (motion_json).
+  auto diff = [&](const char* key, int decimals) {
+    return stride::host::round_to(mj[key].get<double>() - ode[key].get<double>(), decimals);
+  };
   const double ode_m = std::hypot(ode["dx"].get<double>(), ode["dy"].get<double>());
-  const double apart_m = std::hypot(diff("dx"), diff("dy"));
+  const double apart_m = stride::host::round_to(std::hypot(diff("dx", 3), diff("dy", 3)), 3);
   const bool compared = ode_m >= kEngineMinDisplacementM;
   const double share = compared ? apart_m / ode_m : 0.0;
   const bool agree = !ode["fell"].get<bool>() && !mj["fell"].get<bool>() &&
                      share <= kEngineDisplacementTolerance &&
-                     std::abs(diff("dtheta_deg")) <= kEngineHeadingToleranceDeg;
-  stride::host::print_json({{"name", request.name},
-                            {"repeat", request.repeat},
-                            {"ode", ode},
-                            {"mujoco", mj},
-                            {"difference",
-                             {{"displacement_m", apart_m},
-                              {"displacement", compared ? nlohmann::json(share) : nlohmann::json()},
-                              {"dtheta_deg", diff("dtheta_deg")},
-                              {"max_tilt_deg", diff("max_tilt_deg")},
-                              {"max_torque_ratio", diff("max_torque_ratio")},
-                              {"max_foot_force_n", diff("max_foot_force_n")}}},
-                            {"tolerance",
-                             {{"displacement", kEngineDisplacementTolerance},
-                              {"min_displacement_m", kEngineMinDisplacementM},
-                              {"dtheta_deg", kEngineHeadingToleranceDeg}}},
-                            {"agree", agree}});
+                     std::abs(diff("dtheta_deg", 2)) <= kEngineHeadingToleranceDeg;
+  stride::host::print_json(
+      {{"name", request.name},
+       {"repeat", request.repeat},
+       {"ode", ode},
+       {"mujoco", mj},
+       {"difference",
+        {{"displacement_m", apart_m},
+         {"displacement",
+          compared ? nlohmann::json(stride::host::round_to(share, 3)) : nlohmann::json()},
+         {"dtheta_deg", diff("dtheta_deg", 2)},
+         {"max_tilt_deg", diff("max_tilt_deg", 2)},
+         {"max_torque_ratio", diff("max_torque_ratio", 3)},
+         {"max_foot_force_n", diff("max_foot_force_n", 2)}}},
+       {"tolerance",
+        {{"displacement", kEngineDisplacementTolerance},
+         {"min_displacement_m", kEngineMinDisplacementM},
+         {"dtheta_deg", kEngineHeadingToleranceDeg}}},
+       {"agree", agree}});
   return 0;
 }
 
@@ -520,14 +530,14 @@ int cmd_render(const std::string& track_name, const std::string& pose_text, cons
   if (!cv::imencode(".png", bgr, png)) throw Error("--out: PNG encoding failed");
   stride::host::write_file_atomically(out, std::string(png.begin(), png.end()));
   const Eigen::Vector3f axis = cam.optical_to_ground.col(2);
-  stride::host::print_json(
-      {{"out", out},
-       {"width", width},
-       {"height", height},
-       {"track", track.name()},
-       {"camera_height_m", cam.position_m.z()},
-       {"camera_pitch_down_deg", std::asin(-axis.z()) * 180.0f / static_cast<float>(kPiDouble)},
-       {"render_ms", ms}});
+  stride::host::print_json({{"out", out},
+                            {"width", width},
+                            {"height", height},
+                            {"track", track.name()},
+                            {"camera_height_m", stride::host::round_to(cam.position_m.z(), 3)},
+                            {"camera_pitch_down_deg",
+                             stride::host::round_to(std::asin(-axis.z()) * 180.0 / kPiDouble, 2)},
+                            {"render_ms", stride::host::round_to(ms, 2)}});
   return 0;
 }
 
@@ -635,7 +645,7 @@ struct MotionFlags {
         ->check(stride::host::FiniteRange(0.0, 5.0));
     command.add_option("--robot", request.robot, "URDF (default data/robots/hit2.urdf)");
     command.add_option("--library", request.library_path,
-                       "Motion library (default data/motions/hit2.yaml)");
+                       "Motion library (default data/motions/NAME.yaml for --robot NAME.urdf)");
   }
 
   // The world.
@@ -649,6 +659,7 @@ struct MotionFlags {
 
   MotionRequest apply() const {
     MotionRequest r = request;
+    if (r.library_path.empty()) r.library_path = stride::host::default_motion_library(r.robot);
     r.solver_world = world.apply(WorldConfig{});
     return r;
   }
@@ -780,7 +791,6 @@ void add_marathon(CLI::App& app, int& result) {
   auto args = std::make_shared<Args>();
   MarathonOptions& run = args->run;
   run.robot = kDefaultRobot;
-  run.motions = kDefaultLibrary;
   run.colors = stride::host::data_path("colors/marathon.yaml");
   run.camera = stride::host::data_path("cameras/pro5000.yaml");
   run.params = stride::host::data_path("marathon.yaml");
@@ -797,7 +807,8 @@ void add_marathon(CLI::App& app, int& result) {
   marathon->add_option("--out", run.out_dir, "Output folder (default marathon-out)");
   marathon->add_option("--lcm-url", run.lcm_url, "Telemetry LCM URL (default OUT/telemetry.lcm)");
   marathon->add_option("--robot", run.robot, "URDF (default data/robots/hit2.urdf)");
-  marathon->add_option("--library", run.motions, "Motion library (default data/motions/hit2.yaml)");
+  marathon->add_option("--library", run.motions,
+                       "Motion library (default data/motions/NAME.yaml for --robot NAME.urdf)");
   marathon->add_option("--colors", run.colors, "Colour config (default data/colors/marathon.yaml)");
   marathon->add_option("--camera", run.camera, "Camera model (default data/cameras/pro5000.yaml)");
   marathon->add_option("--params", run.params,
@@ -824,6 +835,8 @@ void add_marathon(CLI::App& app, int& result) {
   args->world.add(*marathon);
   marathon->callback([args, &result] {
     MarathonOptions options = args->run;
+    if (options.motions.empty())
+      options.motions = stride::host::default_motion_library(options.robot);
     args->tuning.apply(options);
     options.world = args->world.apply(options.world);
     options.track = Track::with_laps(options.track, args->laps);
@@ -831,7 +844,7 @@ void add_marathon(CLI::App& app, int& result) {
     const MarathonResult r = run_marathon(options);
     print_warnings(r.track_warnings);
     std::cout << summary_json(r) << std::endl;
-    result = 0;
+    result = r.finished ? stride::host::kExitDone : stride::host::kExitUnfinished;
   });
 }
 

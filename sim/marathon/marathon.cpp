@@ -250,7 +250,7 @@ class Walk {
     if (tick.step.decision.warning) ++result_.warnings;
     if (!tick.seen.line.found) ++result_.lost_cycles;
     if (tick.step.planned) ++result_.planned_cycles;
-    if (tick.queued) ++result_.steps;
+    if (tick.queued) ++result_.motions;
     result_.end_mode = decision::to_string(tick.step.decision.mode);
     measure_gap_turn(tick);
     if (video_.enabled()) last_view_ = camera_.last_image().clone();
@@ -355,6 +355,7 @@ class Walk {
         const Eigen::Isometry3d foot = sim_.body_pose(static_cast<std::size_t>(feet_[f]));
         result_.footprints.push_back(
             {foot.translation().x(), foot.translation().y(), yaw_of(foot), f == 0});
+        ++result_.steps;
       }
       foot_down_[f] = down;
     }
@@ -523,6 +524,7 @@ std::string summary_json(const MarathonResult& r) {
   j["left_track"] = r.left_track;
   j["falls"] = r.falls;
   j["steps"] = r.steps;
+  j["motions"] = r.motions;
   j["energy"] = round_to(r.energy, 4);
   j["wall_s"] = round_to(r.wall_s, 2);
   j["realtime_factor"] = round_to(r.realtime_factor, 2);
@@ -548,7 +550,7 @@ std::string summary_json(const MarathonResult& r) {
                {"gap_turns", gaps}};
   if (!r.faults.is_null()) j["faults"] = r.faults;
   if (!r.auto_colors.is_null()) j["auto_colors"] = r.auto_colors;
-  return j.dump();
+  return nlohmann::json(j).dump();  // keys sorted, as every tool prints them (host::print_json)
 }
 
 }  // namespace stride::sim

@@ -102,7 +102,8 @@ struct MarathonResult {
   double max_deviation_m = 0.0;
   bool left_track = false;  // deviation beyond 0.50 m at any time
   int falls = 0;
-  int steps = 0;        // basic motions played
+  int steps = 0;        // footsteps: a foot's touchdowns after the start (footprints)
+  int motions = 0;      // basic motions played
   double energy = 0.0;  // E = P_av + D_av + P_L of docs/method.md §7 over the whole run
   double p_av_w = 0.0;  // its P_av: mean absolute mechanical power of the leg joints
   double work_j = 0.0;  // P_av x run time: the leg joints' absolute mechanical work

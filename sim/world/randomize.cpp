@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "stride/host/cli.h"
+
 namespace stride::sim {
 namespace {
 
@@ -81,26 +83,30 @@ void apply_world(const RandomWorld& world, RobotModel& model, WorldConfig& confi
 
 nlohmann::ordered_json world_json(const RandomWorld& world, const RobotModel& model,
                                   const WorldConfig& config) {
+  // Each number to what it means: scales and friction to 0.001, masses to the gram, angles to
+  // 0.01 deg, the camera's offsets to 0.1 mm.
+  using host::round_to;
   nlohmann::ordered_json mass_scale = nlohmann::ordered_json::object();
   for (std::size_t b = 0; b < model.bodies.size() && b < world.body_mass_scale.size(); ++b) {
-    mass_scale[model.bodies[b].name] = world.body_mass_scale[b];
+    mass_scale[model.bodies[b].name] = round_to(world.body_mass_scale[b], 3);
   }
   const CalibrationError& c = world.calibration;
   nlohmann::ordered_json j;
   j["index"] = world.index;
-  j["friction"] = config.friction;
-  j["servo_strength_scale"] = world.servo_strength_scale;
-  j["mass_kg"] = model.total_mass_kg();
+  j["friction"] = round_to(config.friction, 3);
+  j["servo_strength_scale"] = round_to(world.servo_strength_scale, 3);
+  j["mass_kg"] = round_to(model.total_mass_kg(), 3);
   j["body_mass_scale"] = mass_scale;
   // The nominal world keeps each servo file's own play: null.
-  j["backlash_deg"] = world.index != 0 ? nlohmann::ordered_json(world.backlash_rad * kDegPerRad)
-                                       : nlohmann::ordered_json(nullptr);
-  j["command_period_s"] = config.servo.command_period_s;
-  j["camera_calibration_error"] = {{"pitch_deg", c.pitch_rad * kDegPerRad},
-                                   {"roll_deg", c.roll_rad * kDegPerRad},
-                                   {"x_m", c.offset_m.x()},
-                                   {"y_m", c.offset_m.y()},
-                                   {"z_m", c.offset_m.z()}};
+  j["backlash_deg"] = world.index != 0
+                          ? nlohmann::ordered_json(round_to(world.backlash_rad * kDegPerRad, 2))
+                          : nlohmann::ordered_json(nullptr);
+  j["command_period_s"] = round_to(config.servo.command_period_s, 4);
+  j["camera_calibration_error"] = {{"pitch_deg", round_to(c.pitch_rad * kDegPerRad, 2)},
+                                   {"roll_deg", round_to(c.roll_rad * kDegPerRad, 2)},
+                                   {"x_m", round_to(c.offset_m.x(), 4)},
+                                   {"y_m", round_to(c.offset_m.y(), 4)},
+                                   {"z_m", round_to(c.offset_m.z(), 4)}};
   return j;
 }
 

@@ -54,12 +54,13 @@ TEST(Marathon, TheSummaryReportsTheWorldTheCalibrationErrorAndThePerceptionTime)
   const CalibrationError drawn = draw_calibration_error(3);
   EXPECT_EQ(r.world["index"], 0);
   EXPECT_EQ(r.world["friction"], WorldConfig{}.friction);
+  // Reported to 0.01 deg and 0.1 mm.
   EXPECT_NEAR(r.world["camera_calibration_error"]["pitch_deg"].get<double>(),
-              drawn.pitch_rad * 180.0 / stride::math::kPiDouble, 1e-9);
-  EXPECT_NEAR(r.world["camera_calibration_error"]["z_m"].get<double>(), drawn.offset_m.z(), 1e-12);
+              drawn.pitch_rad * 180.0 / stride::math::kPiDouble, 0.005);
+  EXPECT_NEAR(r.world["camera_calibration_error"]["z_m"].get<double>(), drawn.offset_m.z(), 5e-5);
   const std::string summary = summary_json(r);
   EXPECT_NE(summary.find("\"perception_ms\":60"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"world\":{\"index\":0"), std::string::npos) << summary;
+  EXPECT_EQ(nlohmann::json::parse(summary)["world"]["index"], 0) << summary;
 }
 
 TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
