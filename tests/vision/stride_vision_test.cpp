@@ -55,18 +55,17 @@ void expect_one_line_error(const Result& r, const std::string& what) {
   EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
 }
 
-TEST(StrideVision, SegmentPrintsBlobsInContractOrder) {
+TEST(StrideVision, SegmentPrintsBlobsWithSortedKeys) {
   const Result r = run("segment --colors " + kColors + " --image " + kImages +
                        "fira-marathon_image0.png --overlay " + tmp("overlay.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::vector<std::string>{"width", "height", "blobs"}));
+  EXPECT_EQ(keys(j), (std::vector<std::string>{"blobs", "height", "width"}));
   EXPECT_EQ(j["width"], 640);
   ASSERT_GE(j["blobs"].size(), 2u);
-  const std::vector<std::string> want = {"color",    "n_high", "n_low",   "lambda",
-                                         "accepted", "bbox",   "centroid"};
-  const auto k = keys(j["blobs"][0]);
-  EXPECT_TRUE(std::equal(want.begin(), want.end(), k.begin())) << j["blobs"][0].dump();
+  const std::vector<std::string> want = {"accepted", "bbox",    "centroid", "color",
+                                         "lambda",   "moments", "n_high",   "n_low"};
+  EXPECT_EQ(keys(j["blobs"][0]), want) << j["blobs"][0].dump();
   EXPECT_EQ(j["blobs"][0]["color"], "line");
   EXPECT_TRUE(j["blobs"][0]["accepted"]);
   // Sorted by colour order, then n_high descending.
@@ -85,7 +84,7 @@ TEST(StrideVision, ClassifyWritesTheBitMaskAndCountsPixels) {
                        "fira-marathon_image560.png --mask " + tmp("mask.png"));
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::vector<std::string>{"width", "height", "colors"}));
+  EXPECT_EQ(keys(j), (std::vector<std::string>{"colors", "height", "width"}));
   const cv::Mat mask = cv::imread(tmp("mask.png"), cv::IMREAD_UNCHANGED);
   ASSERT_EQ(mask.type(), CV_8UC1);
   ASSERT_EQ(mask.size(), cv::Size(640, 480));
@@ -135,7 +134,7 @@ TEST(StrideVision, GoalFindsTheCornersOfARectangle) {
       run("goal --colors " + kColors + " --image " + tmp("goal.png") + " --color line");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);
-  EXPECT_EQ(keys(j), (std::vector<std::string>{"found", "seed", "corners"}));
+  EXPECT_EQ(keys(j), (std::vector<std::string>{"corners", "found", "seed"}));
   ASSERT_TRUE(j["found"]);
   EXPECT_NEAR(j["corners"]["ul"][0].get<double>(), 60, 1.0);
   EXPECT_NEAR(j["corners"]["ul"][1].get<double>(), 50, 1.0);
@@ -167,7 +166,11 @@ TEST(StrideVision, CalibrateMakesAnEntryThatLoadsAndAPlot) {
       run("calibrate --image " + kImages +
           "fira-marathon_image560.png --roi 232,300,14,150 --name tape --plot " + tmp("hist.png"));
   ASSERT_EQ(r.code, 0) << r.err;
-  const auto cfg = stride::host::parse_color_config("colors:\n" + r.out, "calibrate output");
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["name"], "tape");
+  EXPECT_EQ(report["pixels"], 14 * 150);
+  const auto cfg = stride::host::parse_color_config("colors:\n" + report["yaml"].get<std::string>(),
+                                                    "calibrate output");
   ASSERT_EQ(cfg.names.size(), 1u);
   EXPECT_EQ(cfg.names[0], "tape");
   const auto& c = cfg.config.colors[0];
@@ -189,9 +192,8 @@ TEST(StrideVision, MarkerOnTheRealFrames) {
       run("marker --colors " + kColors + " --image " + kImages + "fira-marathon_image560.png");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::ordered_json::parse(r.out);
-  const std::vector<std::string> want = {"found", "direction", "bbox", "confidence"};
-  const auto k = keys(j);
-  EXPECT_TRUE(std::equal(want.begin(), want.end(), k.begin())) << r.out;
+  const std::vector<std::string> want = {"bbox", "confidence", "direction", "found", "polarity"};
+  EXPECT_EQ(keys(j), want) << r.out;
   ASSERT_TRUE(j["found"]);
   EXPECT_EQ(j["direction"], "right");
   // The square spans about x 192..313, y 131..234 in the frame.

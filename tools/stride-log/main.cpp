@@ -69,7 +69,9 @@ nlohmann::json summarise(const std::string& path, const stride::log::Log& log, d
          {"bytes", c.bytes},
          {"first_s", static_cast<double>(*first - start) / 1e6},
          {"last_s", static_cast<double>(*last - start) / 1e6},
-         {"rate_hz", span_s > 0.0 ? static_cast<double>(c.times_us.size() - 1) / span_s : 0.0},
+         {"rate_hz",  // to 0.01 Hz; the times are whole microseconds
+          stride::host::round_to(
+              span_s > 0.0 ? static_cast<double>(c.times_us.size() - 1) / span_s : 0.0, 2)},
          {"median_interval_ms", median_ms},
          {"max_gap_ms", max_gap_ms},
          {"gaps", gaps}});

@@ -67,8 +67,7 @@ int main(int argc, char** argv) {
     if (settle->count() > 0) o.settle_s = settle_s;
     o.markers = !no_markers;
     const nlohmann::ordered_json summary = stride::robot::run_robot(o);
-    std::fputs((summary.dump() + "\n").c_str(), stdout);
-    std::fflush(stdout);
+    stride::host::print_json(summary);
   });
   return stride::host::run_tool(app, argc, argv);
 }

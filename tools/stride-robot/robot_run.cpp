@@ -543,7 +543,8 @@ nlohmann::ordered_json run_robot(const RobotOptions& o) {
   run.power_down();
   const nlohmann::ordered_json j =
       summary(o, run, run.elapsed_s(), device, settings, camera, bus, telemetry);
-  if (!o.summary_path.empty()) host::write_file_atomically(o.summary_path, j.dump() + "\n");
+  if (!o.summary_path.empty())
+    host::write_file_atomically(o.summary_path, nlohmann::json(j).dump() + "\n");
   return j;
 }
 

@@ -1,6 +1,6 @@
 // stride-servo-emu: a C3024 board with 24 simulated servos on a pseudo-terminal, for users
-// without hardware and for the tests. Prints one JSON line with the pty path when ready, and one
-// with its statistics when stopped (SIGINT, SIGTERM or --duration-s).
+// without hardware and for the tests. Tells the pty's path on stderr when ready, and prints one
+// JSON object (the link and its statistics) when stopped (SIGINT, SIGTERM or --duration-s).
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,6 +9,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <iostream>
 #include <thread>
 
 #include "c3024/emulator.h"
@@ -180,7 +181,8 @@ void make_link(const std::string& path, const std::string& device) {
   }
 }
 
-// Runs the emulator until a signal or --duration-s; prints the device, then the statistics.
+// Runs the emulator until a signal or --duration-s; tells the device on stderr at the start
+// (a user connects to it while it runs), then prints the link and its statistics.
 void run(EmuOptions& o) {
   const stride::hal::c3024::LinkKind kind = resolve_link(o);
   stride::emu::C3024Emulator emu(kind, o.baud, !o.no_pace, o.faults);
@@ -200,12 +202,9 @@ void run(EmuOptions& o) {
   if (!o.link_path.empty()) make_link(o.link_path, emu.device_path());
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  stride::host::print_json({{"device", emu.device_path()},
-                            {"link", stride::host::link_kind_name(kind)},
-                            {"baud", o.baud},
-                            {"servos", stride::kNumJoints},
-                            {"motion_codes", motions}});
-  std::fflush(stdout);
+  std::cerr << "stride-servo-emu: ready on " << emu.device_path()
+            << (o.link_path.empty() ? "" : " (" + o.link_path + ")") << ", "
+            << stride::host::link_kind_name(kind) << " at " << o.baud << " baud" << std::endl;
   const auto start = std::chrono::steady_clock::now();
   while (g_stop == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -218,7 +217,12 @@ void run(EmuOptions& o) {
   if (!o.link_path.empty() && link_target(o.link_path) == emu.device_path()) {
     ::unlink(o.link_path.c_str());
   }
-  stride::host::print_json({{"stats", stats_json(stats)}});
+  stride::host::print_json({{"device", emu.device_path()},
+                            {"link", stride::host::link_kind_name(kind)},
+                            {"baud", o.baud},
+                            {"servos", stride::kNumJoints},
+                            {"motion_codes", motions},
+                            {"stats", stats_json(stats)}});
 }
 
 }  // namespace

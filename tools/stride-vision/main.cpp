@@ -34,8 +34,6 @@ namespace sv = stride::vision;
 
 using stride::host::round_to;
 
-void print(const ordered_json& j) { std::cout << j.dump() << std::endl; }
-
 std::size_t at(int y, int width, int x) {
   return static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
          static_cast<std::size_t>(x);
@@ -173,12 +171,12 @@ void run_classify(const std::string& colors, const std::string& image, const std
   j["colors"] = ordered_json::array();
   for (std::size_t k = 0; k < n; ++k)
     j["colors"].push_back({{"name", cfg.names[k]}, {"pixels", pixels[k]}});
-  print(j);
+  stride::host::print_json(j);
 }
 
 // ---- segment --------------------------------------------------------------------------------
 void run_segment(const std::string& colors, const std::string& image, const std::string& yuyv,
-                 const std::string& overlay) {
+                 const std::string& overlay, double alpha) {
   const auto cfg = stride::host::load_color_config(colors);
   const auto table = build_table(cfg, colors);
   const Frame f = load_frame(image, yuyv);
@@ -211,9 +209,11 @@ void run_segment(const std::string& colors, const std::string& image, const std:
     static const cv::Scalar kPalette[] = {{0, 255, 255}, {255, 0, 255}, {255, 255, 0}, {0, 255, 0},
                                           {255, 128, 0}, {0, 128, 255}, {128, 0, 255}, {255, 0, 0}};
     for (const sv::Blob& b : blobs) {
-      if (!b.accepted) continue;
+      // The floor is the background the other classes are seen against: left as it is.
+      if (!b.accepted || cfg.names[b.color] == "floor") continue;
       const cv::Scalar colour = kPalette[b.color % 8];
-      // Tint the blob's colour inside its box, then frame it and mark the centroid.
+      // Blend the blob's colour over its pixels inside its box (alpha: the colour's share, the
+      // image keeps the rest), then frame it and mark the centroid.
       for (int y = b.y0; y <= b.y1; ++y) {
         for (int x = b.x0; x <= b.x1; ++x) {
           if ((masks[at(y, f.width, x)] & sv::grow_bit(b.color)) == 0) {
@@ -221,7 +221,7 @@ void run_segment(const std::string& colors, const std::string& image, const std:
           }
           cv::Vec3b& p = bgr.at<cv::Vec3b>(y, x);
           for (int c = 0; c < 3; ++c) {
-            p[c] = static_cast<std::uint8_t>((p[c] + static_cast<int>(colour[c])) / 2);
+            p[c] = cv::saturate_cast<std::uint8_t>((1.0 - alpha) * p[c] + alpha * colour[c]);
           }
         }
       }
@@ -235,7 +235,7 @@ void run_segment(const std::string& colors, const std::string& image, const std:
     }
     stride::host::write_png(overlay, bgr);
   }
-  print(j);
+  stride::host::print_json(j);
 }
 
 // ---- goal -----------------------------------------------------------------------------------
@@ -288,7 +288,7 @@ void run_goal(const std::string& colors, const std::string& image, const std::st
     j["seed"] = nullptr;
     j["corners"] = nullptr;
   }
-  print(j);
+  stride::host::print_json(j);
 }
 
 // ---- line -----------------------------------------------------------------------------------
@@ -345,7 +345,7 @@ void run_line(const std::string& colors, const std::string& image, const std::st
       }
     }
   }
-  print(j);
+  stride::host::print_json(j);
 }
 
 // ---- calibrate ------------------------------------------------------------------------------
@@ -410,8 +410,30 @@ void draw_histogram(cv::Mat& canvas, int top, const std::vector<double>& hist, c
   }
 }
 
+// Where a calibration's YAML goes: inside the JSON report (neither set), to `out` (the report
+// names it), or alone on stdout instead of the report (`yaml`, docs/tools.md).
+struct CalibrationOutput {
+  std::string out;
+  bool yaml = false;
+};
+
+// Prints the report `j` with the YAML placed as `where` asks.
+void print_calibration(ordered_json j, const std::string& yaml, const CalibrationOutput& where) {
+  if (where.yaml) {
+    std::cout << yaml;
+    return;
+  }
+  if (where.out.empty()) {
+    j["yaml"] = yaml;
+  } else {
+    stride::host::write_file_atomically(where.out, yaml);
+    j["out"] = where.out;
+  }
+  stride::host::print_json(j);
+}
+
 void run_calibrate(const std::string& image, const std::string& roi_text, const std::string& name,
-                   const std::string& plot) {
+                   const std::string& plot, const CalibrationOutput& where) {
   if (name.empty() || name.find_first_of(" :#{}[],\n\t") != std::string::npos) {
     throw Error("--name: must be a non-empty word without spaces or YAML punctuation");
   }
@@ -467,13 +489,23 @@ void run_calibrate(const std::string& image, const std::string& roi_text, const 
                    {spec.grow.i_min, spec.grow.i_max}, false);
     stride::host::write_png(plot, canvas);
   }
-  std::cout << stride::host::color_entry_yaml(name, spec);
+  const auto box = [](const sv::HsiBox& b) {
+    return ordered_json{
+        {"h", {b.h_min, b.h_max}}, {"s", {b.s_min, b.s_max}}, {"i", {b.i_min, b.i_max}}};
+  };
+  ordered_json j;
+  j["name"] = name;
+  j["pixels"] = roi.w * roi.h;
+  j["kind"] = spec.kind == sv::ColorKind::kChromatic ? "chromatic" : "achromatic";
+  j["seed"] = box(spec.seed);
+  j["grow"] = box(spec.grow);
+  print_calibration(j, stride::host::color_entry_yaml(name, spec), where);
 }
 
 // Colours calibrated on the spot: the whole configuration from frames of the robot standing on
 // the line (auto_calibrate.h); `base` gives what the frames cannot (marker colours unseen).
 void run_calibrate_auto(const std::vector<std::string>& images, const std::string& base_path,
-                        const std::string& out) {
+                        const CalibrationOutput& where) {
   const auto base = stride::host::load_color_config(base_path);
   std::vector<stride::host::CalibrationFrame> frames;
   for (const std::string& path : images) {
@@ -482,15 +514,7 @@ void run_calibrate_auto(const std::vector<std::string>& images, const std::strin
   const stride::host::AutoCalibration result = stride::host::auto_calibrate(frames, base);
   std::string comment = "Colours calibrated on the spot by `stride-vision calibrate --auto` from";
   for (const std::string& path : images) comment += "\n  " + path;
-  const std::string yaml = stride::host::color_config_yaml(result.colors, comment);
-  ordered_json j = result.report;
-  if (out.empty()) {
-    j["yaml"] = yaml;
-  } else {
-    stride::host::write_file_atomically(out, yaml);
-    j["out"] = out;
-  }
-  print(j);
+  print_calibration(result.report, stride::host::color_config_yaml(result.colors, comment), where);
 }
 
 // ---- marker ---------------------------------------------------------------------------------
@@ -520,7 +544,7 @@ void run_marker(const std::string& colors, const std::string& image) {
     j["bbox"] = nullptr;
     j["confidence"] = round_to(m.confidence, 3);
   }
-  print(j);
+  stride::host::print_json(j);
 }
 
 }  // namespace
@@ -544,9 +568,13 @@ int main(int argc, char** argv) {
   auto* segment = app.add_subcommand("segment", "list the blobs of the seed fill");
   segment->add_option("--colors", colors, "colour configuration YAML")->required();
   segment->add_option("--image", image, "PNG, JPEG, PPM (or raw YUYV with --yuyv)")->required();
-  segment->add_option("--overlay", overlay, "draw the accepted blobs over the image (PNG)");
+  double alpha = 0.5;
+  segment->add_option("--overlay", overlay,
+                      "blend the accepted blobs over the image, the floor left unpainted (PNG)");
+  segment->add_option("--alpha", alpha, "--overlay: the classes' share of a blended pixel")
+      ->check(stride::host::FiniteRange(0.0, 1.0));
   segment->add_option("--yuyv", yuyv, "the image is raw YUYV 4:2:2 of WIDTHxHEIGHT");
-  segment->callback([&] { run_segment(colors, image, yuyv, overlay); });
+  segment->callback([&] { run_segment(colors, image, yuyv, overlay, alpha); });
 
   auto* goal = app.add_subcommand("goal", "find the rectangle (goal) of a colour");
   goal->add_option("--colors", colors, "colour configuration YAML")->required();
@@ -564,7 +592,8 @@ int main(int argc, char** argv) {
   auto* calibrate = app.add_subcommand(
       "calibrate", "make a colour entry from an ROI, or (--auto) a whole configuration");
   std::vector<std::string> images;
-  std::string out, base = stride::host::data_path("colors/marathon.yaml");
+  CalibrationOutput where;
+  std::string base = stride::host::data_path("colors/marathon.yaml");
   bool automatic = false;
   calibrate->add_option("--image", images, "PNG, JPEG or PPM (--auto: one or more)")->required();
   auto* roi_option = calibrate->add_option("--roi", roi, "X,Y,W,H in pixels");
@@ -573,8 +602,13 @@ int main(int argc, char** argv) {
   auto* auto_flag = calibrate->add_flag(
       "--auto", automatic,
       "find the line, floor and marker in frames of the robot standing on the line at the start");
-  auto* out_option =
-      calibrate->add_option("--out", out, "--auto: write the colour configuration YAML here");
+  auto* out_option = calibrate->add_option(
+      "--out", where.out,
+      "write the YAML here (the colour entry, or with --auto the configuration); the JSON "
+      "report names it");
+  calibrate
+      ->add_flag("--yaml", where.yaml, "print the YAML alone on stdout instead of the JSON report")
+      ->excludes(out_option);
   auto* base_option = calibrate->add_option(
       "--colors", base,
       "--auto: connectivity, min_blob, lambda table and unseen marker colours from this "
@@ -582,16 +616,14 @@ int main(int argc, char** argv) {
   auto_flag->excludes(roi_option)->excludes(name_option)->excludes(plot_option);
   calibrate->callback([&] {
     if (automatic) {
-      run_calibrate_auto(images, base, out);
+      run_calibrate_auto(images, base, where);
       return;
     }
-    if (out_option->count() > 0 || base_option->count() > 0) {
-      throw CLI::ValidationError("--out and --colors", "need --auto");
-    }
+    if (base_option->count() > 0) throw CLI::ValidationError("--colors", "needs --auto");
     if (roi_option->count() == 0) throw CLI::RequiredError("--roi");
     if (name_option->count() == 0) throw CLI::RequiredError("--name");
     if (images.size() != 1) throw CLI::ValidationError("--image", "one image without --auto");
-    run_calibrate(images[0], roi, name, plot);
+    run_calibrate(images[0], roi, name, plot, where);
   });
 
   auto* marker = app.add_subcommand("marker", "find a marathon arrow marker");
