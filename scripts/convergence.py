@@ -71,7 +71,7 @@ def run_one(sim, motion, setting, repeat):
         _, status, usage = os.wait4(run.pid, 0)
         out, err = run.stdout.read(), run.stderr.read()
     code = os.waitstatus_to_exitcode(status)
-    if code != 0:
+    if code not in (0, 3):  # 3: the motion fell (docs/tools.md), a result to compare
         raise SystemExit(f"convergence: {' '.join(cmd)} exited {code}: {err.strip()}")
     summary = json.loads(out.strip().splitlines()[-1])
     summary["cpu_s"] = usage.ru_utime + usage.ru_stime

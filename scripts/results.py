@@ -46,9 +46,13 @@ COLUMNS = ["finished", "time_s", "distance_m", "max_deviation_m", "falls", "ener
            "realtime_factor"]
 
 
-def run_json(cmd, allowed_codes=(0,)):
+# Exit 3: the run did not finish (docs/tools.md); its summary says how far it got.
+DONE_OR_UNFINISHED = (0, 3)
+
+
+def run_json(cmd):
     run = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    if run.returncode not in allowed_codes or not run.stdout.strip():
+    if run.returncode not in DONE_OR_UNFINISHED or not run.stdout.strip():
         raise SystemExit(f"results: {' '.join(cmd)} exited {run.returncode}: "
                          f"{run.stderr.strip()}")
     return json.loads(run.stdout.strip().splitlines()[-1])
@@ -62,9 +66,9 @@ def run_marathon(sim, scratch, track, seed, light, max_s, world):
 
 
 def run_motion(sim, library, name, repeat, world):
-    # A fall is a result, not an error: the summary still comes.
+    # A fall is a result, not an error (exit 3): the summary still comes.
     return run_json([sim, "motion", "--name", name, "--repeat", str(repeat), "--library",
-                     library, "--randomize", str(world)], allowed_codes=(0, 1))
+                     library, "--randomize", str(world)])
 
 
 def library_motions(library):

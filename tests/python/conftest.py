@@ -53,6 +53,8 @@ else:
                "fell": step > 0.09, "max_torque_ratio": 0.5 + step,
                "world": {{"index": int(arg("--randomize", 0))}}}}
 print(json.dumps(summary))
+# As the real one: exit 3 for a run that did not finish (docs/tools.md).
+sys.exit(3 if summary.get("finished") is False or summary.get("fell") else 0)
 '''
 
 FAKE_GAIT = r'''

@@ -15,6 +15,7 @@ import subprocess
 import time
 
 _PR_SET_PDEATHSIG = 1
+EXIT_UNFINISHED = 3  # the binaries' exit code for a run that did not finish (docs/tools.md)
 
 
 def _die_with_parent():
@@ -50,7 +51,9 @@ def run_binary(argv, out_dir, name, timeout_s):
     if run.returncode < 0:
         return None, (f"{os.path.basename(argv[0])}: killed by signal "
                       f"{signal.Signals(-run.returncode).name}")
-    if run.returncode != 0:
+    # Exit 3 (docs/tools.md): the run did not finish (a marathon short of the finish, a motion
+    # that fell); its summary is a result like any other.
+    if run.returncode not in (0, EXIT_UNFINISHED):
         why = _last_line(stderr) or "no message"
         return None, f"exit {run.returncode}: {why}"
     try:
