@@ -350,14 +350,18 @@ class Walk {
   void record_footprints() {
     for (std::size_t f = 0; f < 2; ++f) {
       if (feet_[f] < 0) continue;
-      const bool down = sim_.floor_force_n(static_cast<std::size_t>(feet_[f])) > 0.3 * weight_n_;
-      if (down && !foot_down_[f]) {
+      // A touchdown takes 30 % of the weight; the foot is lifted again only below 5 %, so the
+      // contact's flicker while it loads and unloads is not counted as steps.
+      const double force_n = sim_.floor_force_n(static_cast<std::size_t>(feet_[f]));
+      if (!foot_down_[f] && force_n > 0.3 * weight_n_) {
         const Eigen::Isometry3d foot = sim_.body_pose(static_cast<std::size_t>(feet_[f]));
         result_.footprints.push_back(
             {foot.translation().x(), foot.translation().y(), yaw_of(foot), f == 0});
         ++result_.steps;
+        foot_down_[f] = true;
+      } else if (foot_down_[f] && force_n < 0.05 * weight_n_) {
+        foot_down_[f] = false;
       }
-      foot_down_[f] = down;
     }
   }
 
