@@ -72,7 +72,7 @@ TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
   EXPECT_NEAR(r.time_s, 3.0, 0.02);
   const std::string summary = summary_json(r);
   EXPECT_NE(summary.find("\"end_mode\":\"time_limit\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"gyro\":{\"part\":\"MPU-6050\""), std::string::npos) << summary;
+  EXPECT_EQ(nlohmann::json::parse(summary)["gyro"]["part"], "MPU-6050") << summary;
   EXPECT_EQ(MarathonOptions{}.max_seconds, 3600.0) << "the laws' hour by default";
 }
 
