@@ -40,6 +40,7 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
     const float h = state.course_heading_rad;
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
     state.course_heading_rad = math::wrap_angle(h - turn);
+    state.reckoned_heading_rad = math::wrap_angle(state.reckoned_heading_rad + turn);
     if (state.search_cycles > 0) state.search_turned_rad += turn;
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
@@ -50,19 +51,25 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
   state.heading = heading;
 }
 
-// Past a gap's corner, a line far off the course's dead-reckoned direction is the one the robot
-// came along (its end, back in view as the robot turns), not the one it is looking for; so is
-// a piece bent more than the course can bend in view (a stub at the view's edge).
+// Until a line has been followed line_streak_min decisions in a row (after the start, a gap or
+// a loss), a line in view must continue the direction of travel. Past a gap's corner, a line far
+// off it is the one the robot came along (its end, back in view as the robot turns), not the one
+// it is looking for; so is a piece bent more than the course can bend in view (a stub at the
+// view's edge). Elsewhere the tolerance is wider, for a bend that turned the line while it was
+// lost; a line beyond it runs back the way the robot came.
 bool is_course_line(const DecisionParams& params, const MarathonState& state, const LineCue& line) {
+  if (!line.found) return false;
+  if (!state.travel_known || state.line_streak >= params.line_streak_min) return true;
   const bool past_corner = state.crossing && state.gap_turned;
-  return line.found && !(past_corner &&
-                         (std::fabs(math::wrap_angle(line.heading_rad - state.course_heading_rad)) >
-                              params.max_course_heading_error_rad ||
-                          std::fabs(line.curve_rad) > params.max_course_bend_rad));
+  if (past_corner && std::fabs(line.curve_rad) > params.max_course_bend_rad) return false;
+  const float travel = math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
+  return std::fabs(math::wrap_angle(line.heading_rad - travel)) <=
+         (past_corner ? params.max_course_heading_error_rad : params.max_rejoin_heading_error_rad);
 }
 
-// Takes this cycle's line as the reference of the dead reckoning.
-void see_line(MarathonState& state, const LineCue& line) {
+// Takes this cycle's line as the reference of the dead reckoning, and once it has been followed
+// line_streak_min decisions in a row, as the direction of travel.
+void see_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
   if (line.found) {
     state.course_heading_rad = line.heading_rad;
     state.course_offset_m = line.offset_m;
@@ -74,6 +81,10 @@ void see_line(MarathonState& state, const LineCue& line) {
   state.line_streak =
       line.found ? static_cast<std::uint8_t>(state.line_streak < 255 ? state.line_streak + 1 : 255)
                  : 0;
+  if (state.line_streak >= params.line_streak_min) {
+    state.travel_known = true;
+    state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
+  }
 }
 
 // What the intent's motion would do, until note_motion() says what was really chosen.
@@ -192,6 +203,11 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
   // marker is spent.
   if (state.mode == Mode::kSearch ||
       (state.crossing && state.line_streak >= params.line_streak_min)) {
+    // A crossing is over the gap once the new line is seen: past the corner, or past a forward
+    // marker (before a corner, the line in view is the old one's end).
+    if (state.crossing && (state.gap_turned || state.marker == MarkerDirection::kForward)) {
+      ++state.gaps_crossed;
+    }
     state.marker = MarkerDirection::kNone;
     state.crossing = false;
     state.gap_turned = false;
@@ -239,6 +255,8 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
           h + (state.marker == MarkerDirection::kLeft ? kQuarterTurnRad : -kQuarterTurnRad));
       state.gap_turned = true;
       state.course_heading_rad = h2;
+      state.travel_known = true;
+      state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + h2);
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
     }
     // Keep to the course: steer for a point on it pursuit_m on (pure pursuit), turning when that
@@ -326,7 +344,8 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
     dead_reckon(state, heading);
     LineCue seen = line;
     seen.found = is_course_line(params, state, line);
-    see_line(state, seen);
+    if (line.found && !seen.found) ++state.lines_refused;
+    see_line(params, state, seen);
     // A marker seen before its gap (not the one being crossed, if it shows again).
     if (marker.found && marker.direction != MarkerDirection::kNone && !state.crossing) {
       state.marker = marker.direction;

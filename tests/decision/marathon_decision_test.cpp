@@ -436,6 +436,110 @@ TEST_F(MarathonDecisionTest, ACrossingThatWalksFartherThanAGapCanBeSearchesTheMa
   EXPECT_EQ(forwards, static_cast<int>(std::ceil(params_.gap_max_m / 0.3f)));
 }
 
+// The right-turn gap of the laws, with a gyro: the crossing turns right at the corner, walks
+// past where the new line should be and searches toward the marker's side. The line the robot
+// came along (east to the corner) comes into view pointing west, a quarter turn off the course
+// (south): refused, and the search turns on; the new line, pointing south, is taken.
+TEST_F(MarathonDecisionTest, AfterARightGapTheLineItCameAlongIsRefusedAndTheNewOneTaken) {
+  const float turn_rad = -0.5f * math::kPi / static_cast<float>(params_.steps.gap_turn_cycles);
+  HeadingCue heading;
+  heading.valid = true;
+  const auto turned = [&](float dtheta_rad) {
+    note_motion(state_, 0.0f, 0.0f, dtheta_rad);
+    heading.heading_rad = math::wrap_angle(heading.heading_rad + dtheta_rad);
+  };
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kRight;
+  marker.distance_m = params_.marker_past_corner_m;  // the corner at the feet
+  for (int n = 0; n < params_.line_streak_min; ++n) {
+    (void)decide(params_, state_, on_line(0.0f), marker, TiltCue{}, false, heading);
+  }
+  ASSERT_TRUE(state_.travel_known);
+  Decision d;
+  for (int n = 0; n < 40; ++n) {
+    d = decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+    if (d.mode != Mode::kCrossGap) break;
+    if (d.intent == Intent::kTurnRight) turned(turn_rad);
+    if (d.intent == Intent::kTurnLeft) turned(-turn_rad);
+    if (d.intent == Intent::kForward) note_motion(state_, 0.3f, 0.0f, 0.0f);
+  }
+  ASSERT_EQ(d.mode, Mode::kSearch);
+  ASSERT_EQ(d.intent, Intent::kTurnRight);
+  turned(turn_rad);
+  ASSERT_LT(heading.heading_rad, -0.5f * math::kPi) << "turned past the course";
+  const float west_rad = math::wrap_angle(math::kPi - heading.heading_rad);
+  d = decide(params_, state_, on_line(0.1f, west_rad), MarkerCue{}, TiltCue{}, false, heading);
+  EXPECT_EQ(d.mode, Mode::kSearch);
+  EXPECT_EQ(d.intent, Intent::kTurnRight) << "the search goes on";
+  EXPECT_EQ(state_.lines_refused, 1u);
+  turned(turn_rad);
+  const float south_rad = math::wrap_angle(-0.5f * math::kPi - heading.heading_rad);
+  d = decide(params_, state_, on_line(-0.1f, south_rad), MarkerCue{}, TiltCue{}, false, heading);
+  EXPECT_EQ(d.mode, Mode::kCorrect);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft) << "to the new line";
+  EXPECT_EQ(state_.lines_refused, 1u);
+}
+
+// Lost, and spun right round (the gyro says so): the line it came along is straight ahead,
+// pointing back. It is refused until the robot faces the course again.
+TEST_F(MarathonDecisionTest, ALinePointingBackIsRefusedUntilTheRobotFacesTheCourse) {
+  HeadingCue heading;
+  heading.valid = true;
+  for (int n = 0; n < params_.line_streak_min; ++n) {
+    (void)decide(params_, state_, on_line(0.08f), MarkerCue{}, TiltCue{}, false, heading);
+  }
+  ASSERT_EQ(decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading).mode,
+            Mode::kSearch);
+  heading.heading_rad = math::kPi - 0.1f;
+  for (int n = 0; n < 3; ++n) {
+    const Decision d =
+        decide(params_, state_, on_line(0.0f, 0.05f), MarkerCue{}, TiltCue{}, false, heading);
+    ASSERT_EQ(d.mode, Mode::kSearch) << n;
+    ASSERT_NE(d.intent, Intent::kStop) << n;
+  }
+  EXPECT_EQ(state_.lines_refused, 3u);
+  heading.heading_rad = 0.2f;
+  EXPECT_EQ(
+      decide(params_, state_, on_line(0.0f, -0.2f), MarkerCue{}, TiltCue{}, false, heading).mode,
+      Mode::kCorrect);
+  EXPECT_EQ(state_.lines_refused, 3u);
+}
+
+// Without a gyro the direction of travel is reckoned from the motions' turns. A line found
+// after a loss is taken within max_rejoin_heading_error_rad of it (a bend), not beyond.
+TEST_F(MarathonDecisionTest, ALineFoundAfterALossIsTakenWithinTheRejoinTolerance) {
+  const auto walked = [this](const LineCue& line) {
+    const Decision d = step(line);
+    note_motion(state_, 0.3f, 0.0f, 0.0f);  // the controller walked straight on
+    return d;
+  };
+  for (int n = 0; n < params_.line_streak_min; ++n) walked(on_line(0.0f));
+  ASSERT_EQ(walked(LineCue{}).intent, Intent::kForward);  // on blind
+  const float tolerance = params_.max_rejoin_heading_error_rad;
+  EXPECT_EQ(walked(on_line(0.0f, tolerance + 0.1f)).mode, Mode::kSearch);
+  EXPECT_EQ(state_.lines_refused, 1u);
+  EXPECT_EQ(walked(on_line(0.0f, tolerance - 0.1f)).intent, Intent::kTurnLeft);
+  EXPECT_EQ(state_.lines_refused, 1u);
+  // Followed again, the line is the course however it turns: the bend is the course's.
+  for (int n = 1; n < params_.line_streak_min; ++n) walked(on_line(0.0f, tolerance - 0.1f));
+  EXPECT_EQ(walked(on_line(0.0f, 2.0f * tolerance)).mode, Mode::kCorrect);
+  EXPECT_EQ(state_.lines_refused, 1u);
+}
+
+TEST_F(MarathonDecisionTest, AGapIsCountedCrossedOnceItsNewLineIsFollowed) {
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kForward;
+  for (int n = 0; n < params_.line_streak_min; ++n) step(on_line(0.0f), marker);
+  for (int n = 0; n < 4; ++n) ASSERT_EQ(step(LineCue{}).mode, Mode::kCrossGap);
+  for (int n = 0; n + 1 < params_.line_streak_min; ++n) step(on_line(0.02f, 0.1f));
+  EXPECT_EQ(state_.gaps_crossed, 0u) << "not yet followed";
+  step(on_line(0.02f, 0.1f));
+  EXPECT_EQ(state_.gaps_crossed, 1u);
+  EXPECT_EQ(state_.lines_refused, 0u);
+}
+
 TEST_F(MarathonDecisionTest, ATiltBeyondTheThresholdIsAFallAndFinal) {
   TiltCue tilt;
   tilt.pitch_rad = 0.9f;

@@ -126,6 +126,10 @@ struct DecisionParams {
   // ... and so is a piece bent more than this: the laws' tightest bend (1 m radius) turns the
   // line by 0.4 rad over the camera's 0.4 m of floor. [0.05, pi]
   float max_course_bend_rad = 0.6f;
+  // Elsewhere, a line found after a gap or a loss more than this off the direction of travel
+  // runs back the way the robot came: at a 90 deg corner the line it came along lies a quarter
+  // turn off the course ahead, and a bend turns the line by less while it is lost. [0.05, pi]
+  float max_rejoin_heading_error_rad = 1.04719758f;  // 60 deg
   // Decisions in a row with the line in view after a gap before its marker is spent (a glimpse
   // of its tip at the edge of the view may vanish again as the robot turns to it). [1, 255]
   std::uint8_t line_streak_min = 3;
@@ -156,6 +160,7 @@ if_params_t<P, DecisionParams> visit_params(P& p, F&& f) {
   f("corner_lead_steps", p.corner_lead_steps, 0.0f, 2.0f);
   f("max_course_heading_error_rad", p.max_course_heading_error_rad, 0.05f, math::kPi);
   f("max_course_bend_rad", p.max_course_bend_rad, 0.05f, math::kPi);
+  f("max_rejoin_heading_error_rad", p.max_rejoin_heading_error_rad, 0.05f, math::kPi);
   f("line_streak_min", p.line_streak_min, std::uint8_t{1}, std::uint8_t{255});
 }
 
@@ -247,6 +252,16 @@ struct MarathonState {
   float line_end_ahead_m = 0.0f;
   Odometry odometry{};
   HeadingCue heading{};  // the gyro's heading at the last decision
+  // The direction of travel, so that no line is followed back the way the robot came. Both
+  // angles share one frame: the robot's heading, reckoned from the turns it made (the gyro's
+  // where it measured, else the motions'), and the course's, taken from a line followed for
+  // line_streak_min decisions in a row and turned by a marker's corner. Until a line has been
+  // followed that long again, a line in view must continue this course.
+  float reckoned_heading_rad = 0.0f;
+  bool travel_known = false;
+  float travel_heading_rad = 0.0f;
+  std::uint32_t gaps_crossed = 0;   // crossings that ended with the line followed again
+  std::uint32_t lines_refused = 0;  // decisions that refused the line in view as off the course
 };
 
 /// One decision cycle. `finish_crossed` comes from outside (the referee, or the simulator's
