@@ -249,6 +249,8 @@ class Walk {
     host::publish_look(telemetry_, utime(sim_), frame_, loop_, loop_config_, work_, tick);
     if (tick.step.decision.warning) ++result_.warnings;
     if (!tick.seen.line.found) ++result_.lost_cycles;
+    result_.gaps_crossed = static_cast<int>(loop_.state().gaps_crossed);
+    result_.lines_refused = static_cast<int>(loop_.state().lines_refused);
     if (tick.step.planned) ++result_.planned_cycles;
     if (tick.queued) ++result_.steps;
     result_.end_mode = decision::to_string(tick.step.decision.mode);
@@ -530,6 +532,8 @@ std::string summary_json(const MarathonResult& r) {
   j["work_j"] = round_to(r.work_j, 2);
   j["warnings"] = r.warnings;
   j["lost_cycles"] = r.lost_cycles;
+  j["gaps_crossed"] = r.gaps_crossed;
+  j["lines_refused"] = r.lines_refused;
   j["planned_cycles"] = r.planned_cycles;
   j["end_mode"] = r.end_mode;
   j["cost"] = r.measured_energies ? "energy" : "duration";

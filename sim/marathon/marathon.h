@@ -110,6 +110,8 @@ struct MarathonResult {
   double realtime_factor = 0.0;
   int warnings = 0;                // decision cycles that raised the warning band
   int lost_cycles = 0;             // decision cycles without the line in view
+  int gaps_crossed = 0;            // crossings that ended with the new line followed
+  int lines_refused = 0;           // decision cycles that refused the line in view as off course
   int planned_cycles = 0;          // decision cycles the local planner chose the motion
   std::string end_mode;            // the decision's last mode, or "time_limit"
   std::vector<GapTurn> gap_turns;  // every gap crossed, with the heading's error
