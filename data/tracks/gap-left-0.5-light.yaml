@@ -1,0 +1,9 @@
+# A left gap of 0.5 m, its marker a white square with a black arrow: 1.2 m of line, the gap, then
+# 1.6 m of line, finished 1.0 m into it (the line runs on past the finish so the camera still
+# sees it). A cell of the gap grid (docs/formats.md); gap-left.yaml is its 1.0 m dark cell.
+# Run: build/bin/stride-sim marathon --track data/tracks/gap-left-0.5-light.yaml
+segments:
+  - straight: 1.2
+  - gap: {length: 0.5, marker: left, style: light}
+  - straight: 1.6
+finish: 2.7

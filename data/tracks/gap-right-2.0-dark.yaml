@@ -1,0 +1,9 @@
+# A right gap of 2.0 m, its marker a black square with a white arrow: 1.2 m of line, the gap, then
+# 1.6 m of line, finished 1.0 m into it (the line runs on past the finish so the camera still
+# sees it). A cell of the gap grid (docs/formats.md); gap-right.yaml is its 1.0 m dark cell.
+# Run: build/bin/stride-sim marathon --track data/tracks/gap-right-2.0-dark.yaml
+segments:
+  - straight: 1.2
+  - gap: {length: 2.0, marker: right, style: dark}
+  - straight: 1.6
+finish: 4.2
