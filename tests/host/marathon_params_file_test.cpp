@@ -93,7 +93,7 @@ TEST(MarathonParamsFile, TheShippedFileHoldsEveryKeyAndEqualsTheCoreDefaults) {
         << path << ": the shipped file and the core's default differ";
     ++keys;
   });
-  EXPECT_EQ(keys, 37);
+  EXPECT_EQ(keys, 38);
   EXPECT_EQ(marathon::validate(loaded), Status::kOk);
 }
 
@@ -147,7 +147,7 @@ TEST(MarathonParamsFile, EveryKeyIsAcceptedOnItsBoundsAndRefusedJustOutsideNamin
       ++refused;
     }
   });
-  EXPECT_EQ(refused, 72);  // two bounds of 36 numbers (use_planner is a bool)
+  EXPECT_EQ(refused, 74);  // two bounds of 37 numbers (use_planner is a bool)
 }
 
 TEST(MarathonParamsFile, TheMessageGivesTheRangeAsItIsWritten) {
