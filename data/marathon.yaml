@@ -32,7 +32,7 @@
 # decision.corner_lead_steps            steps   0.5          [0, 2]           take a marker's corner once it is less than this many forward steps ahead
 # decision.max_course_heading_error_rad rad     0.785398185  [0.05, pi]       past a corner, a line further off the course's direction is the old one (45 deg)
 # decision.max_course_bend_rad          rad     0.6          [0.05, pi]       past a corner, a piece bent more than this is not the course
-# decision.max_rejoin_heading_error_rad rad     1.04719758   [0.05, pi]       after a loss, a line further off the direction of travel runs back (60 deg)
+# decision.max_rejoin_heading_error_rad rad     1.04719758   [0.05, pi]       after a gap, a line further off the marker's course runs back (60 deg)
 # decision.line_streak_min              count   3            [1, 255]         looks in a row with the line after a gap before its marker is spent
 # perception.line_min_points            count   3            [2, 240]         centre points the line's fit needs in each half
 # perception.marker_min_square_px       px      150          [1, 307200]      least pixels of a marker square's own colour

@@ -13,6 +13,9 @@ constexpr float kQuarterTurnRad = 0.5f * math::kPi;
 // A bend below this along the goal's distance is taken as straight: the arc's formulas divide
 // by the curvature.
 constexpr float kMinArcBendRad = 1e-3f;
+// A line more than a quarter turn off the direction of travel runs, in part, back the way the
+// robot came.
+constexpr float kBackwardRad = kQuarterTurnRad;
 // A lost line is searched for toward its side, then back past where the search began as far
 // the other way: three sweeps of search_cycles_max turns, then the search has run out.
 constexpr int kSearchSweeps = 3;
@@ -55,16 +58,19 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
 // a loss), a line in view must continue the direction of travel. Past a gap's corner, a line far
 // off it is the one the robot came along (its end, back in view as the robot turns), not the one
 // it is looking for; so is a piece bent more than the course can bend in view (a stub at the
-// view's edge). Elsewhere the tolerance is wider, for a bend that turned the line while it was
-// lost; a line beyond it runs back the way the robot came.
+// view's edge). While the course is still the one a marker announced (a crossing that missed
+// the line and searches), the tolerance is wider; after a plain loss (a bend, a glimpse lost)
+// only a line pointing back is refused, as the bend may have turned the course far.
 bool is_course_line(const DecisionParams& params, const MarathonState& state, const LineCue& line) {
   if (!line.found) return false;
   if (!state.travel_known || state.line_streak >= params.line_streak_min) return true;
   const bool past_corner = state.crossing && state.gap_turned;
   if (past_corner && std::fabs(line.curve_rad) > params.max_course_bend_rad) return false;
   const float travel = math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
-  return std::fabs(math::wrap_angle(line.heading_rad - travel)) <=
-         (past_corner ? params.max_course_heading_error_rad : params.max_rejoin_heading_error_rad);
+  const float tolerance = past_corner              ? params.max_course_heading_error_rad
+                          : state.travel_by_marker ? params.max_rejoin_heading_error_rad
+                                                   : kBackwardRad;
+  return std::fabs(math::wrap_angle(line.heading_rad - travel)) <= tolerance;
 }
 
 // Takes this cycle's line as the reference of the dead reckoning, and once it has been followed
@@ -83,6 +89,7 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
                  : 0;
   if (state.line_streak >= params.line_streak_min) {
     state.travel_known = true;
+    state.travel_by_marker = false;
     state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
   }
 }
@@ -256,6 +263,7 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
       state.gap_turned = true;
       state.course_heading_rad = h2;
       state.travel_known = true;
+      state.travel_by_marker = true;
       state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + h2);
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
     }

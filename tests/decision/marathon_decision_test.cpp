@@ -507,8 +507,8 @@ TEST_F(MarathonDecisionTest, ALinePointingBackIsRefusedUntilTheRobotFacesTheCour
 }
 
 // Without a gyro the direction of travel is reckoned from the motions' turns. A line found
-// after a loss is taken within max_rejoin_heading_error_rad of it (a bend), not beyond.
-TEST_F(MarathonDecisionTest, ALineFoundAfterALossIsTakenWithinTheRejoinTolerance) {
+// after a plain loss is taken within a quarter turn of it (a bend), not beyond.
+TEST_F(MarathonDecisionTest, ALineFoundAfterAPlainLossIsTakenWithinAQuarterTurn) {
   const auto walked = [this](const LineCue& line) {
     const Decision d = step(line);
     note_motion(state_, 0.3f, 0.0f, 0.0f);  // the controller walked straight on
@@ -516,7 +516,7 @@ TEST_F(MarathonDecisionTest, ALineFoundAfterALossIsTakenWithinTheRejoinTolerance
   };
   for (int n = 0; n < params_.line_streak_min; ++n) walked(on_line(0.0f));
   ASSERT_EQ(walked(LineCue{}).intent, Intent::kForward);  // on blind
-  const float tolerance = params_.max_rejoin_heading_error_rad;
+  const float tolerance = 0.5f * math::kPi;
   EXPECT_EQ(walked(on_line(0.0f, tolerance + 0.1f)).mode, Mode::kSearch);
   EXPECT_EQ(state_.lines_refused, 1u);
   EXPECT_EQ(walked(on_line(0.0f, tolerance - 0.1f)).intent, Intent::kTurnLeft);

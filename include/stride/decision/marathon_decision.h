@@ -126,9 +126,9 @@ struct DecisionParams {
   // ... and so is a piece bent more than this: the laws' tightest bend (1 m radius) turns the
   // line by 0.4 rad over the camera's 0.4 m of floor. [0.05, pi]
   float max_course_bend_rad = 0.6f;
-  // Elsewhere, a line found after a gap or a loss more than this off the direction of travel
-  // runs back the way the robot came: at a 90 deg corner the line it came along lies a quarter
-  // turn off the course ahead, and a bend turns the line by less while it is lost. [0.05, pi]
+  // Before the corner or once a crossing has turned into a search, a line found more than this
+  // off the course the marker announced runs back the way the robot came: at a 90 deg corner
+  // the line it came along lies a quarter turn off the course ahead. [0.05, pi]
   float max_rejoin_heading_error_rad = 1.04719758f;  // 60 deg
   // Decisions in a row with the line in view after a gap before its marker is spent (a glimpse
   // of its tip at the edge of the view may vanish again as the robot turns to it). [1, 255]
@@ -260,6 +260,7 @@ struct MarathonState {
   float reckoned_heading_rad = 0.0f;
   bool travel_known = false;
   float travel_heading_rad = 0.0f;
+  bool travel_by_marker = false;    // the course is a marker's corner's, no line followed since
   std::uint32_t gaps_crossed = 0;   // crossings that ended with the line followed again
   std::uint32_t lines_refused = 0;  // decisions that refused the line in view as off the course
 };
