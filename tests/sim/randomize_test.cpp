@@ -117,11 +117,13 @@ TEST_F(RandomizeTest, ApplyingAWorldScalesTheModelAndTheWorld) {
   }
   const nlohmann::ordered_json j = world_json(w, model, config);
   EXPECT_EQ(j["index"], 5);
-  EXPECT_EQ(j["friction"], config.friction);
-  EXPECT_DOUBLE_EQ(j["mass_kg"].get<double>(), model.total_mass_kg());
+  // The report rounds each value to what it means (docs/simulator.md).
+  EXPECT_NEAR(j["friction"].get<double>(), config.friction, 5e-4);
+  EXPECT_NEAR(j["mass_kg"].get<double>(), model.total_mass_kg(), 5e-4);
   EXPECT_EQ(j["body_mass_scale"].size(), model.bodies.size());
-  EXPECT_DOUBLE_EQ(j["backlash_deg"].get<double>(),
-                   w.backlash_rad * 180.0 / stride::math::kPiDouble);
+  EXPECT_NEAR(j["backlash_deg"].get<double>(), w.backlash_rad * 180.0 / stride::math::kPiDouble,
+              5e-3);
+  EXPECT_NEAR(j["command_latency_s"].get<double>(), w.command_latency_s, 5e-5);
 }
 
 TEST(CalibrationErrorTest, TheRunsSeedDrawsItWithinOneDegreeAndOneCentimetre) {
