@@ -97,6 +97,14 @@ Eigen::Vector3d planar_pose(const World& sim) {
   return {p.translation().x(), p.translation().y(), std::atan2(x.y(), x.x())};
 }
 
+// `end` in the frame of `start` (planar poses x, y, heading): dx, dy and the heading change
+// within +-pi.
+Eigen::Vector3d displacement_from(const Eigen::Vector3d& start, const Eigen::Vector3d& end) {
+  const double c = std::cos(start.z()), s = std::sin(start.z());
+  const double ex = end.x() - start.x(), ey = end.y() - start.y();
+  return {c * ex + s * ey, -s * ex + c * ey, std::remainder(end.z() - start.z(), 2.0 * kPiDouble)};
+}
+
 int cmd_stand(double seconds, const std::string& robot, const WorldConfig& world,
               const std::string& engine) {
   if (!(seconds > 0.0) || seconds > 36000.0) throw Error("--seconds: must be in (0, 36000]");
@@ -253,12 +261,11 @@ class MotionTrial {
     if (resting_ && tally_.done + 1 < repeat_) (void)player_.play_now(next_motion());
     resting_ = false;
     const Eigen::Vector3d end = planar_pose(sim_);
-    const double c = std::cos(start_.z()), s = std::sin(start_.z());
-    const double ex = end.x() - start_.x(), ey = end.y() - start_.y();
-    tally_.dx += c * ex + s * ey;
-    tally_.dy += -s * ex + c * ey;
-    tally_.path_m += std::hypot(ex, ey);
-    tally_.dtheta += std::remainder(end.z() - start_.z(), 2.0 * kPiDouble);
+    const Eigen::Vector3d d = displacement_from(start_, end);
+    tally_.dx += d.x();
+    tally_.dy += d.y();
+    tally_.path_m += std::hypot(d.x(), d.y());
+    tally_.dtheta += d.z();
     stride::gait::EnergyMeasures m;
     if (meter_.result(static_cast<float>(sim_.config().step_s), m) == stride::Status::kOk) {
       tally_.p_av += static_cast<double>(m.p_av_w);
@@ -361,16 +368,13 @@ nlohmann::json motion_json(const std::string& name, int repeat, const stride::ga
 nlohmann::json sequence_json(const std::vector<std::string>& names, const World& sim,
                              const Eigen::Vector3d& start, double start_s, const MotionTally& t) {
   const double time_s = sim.time_s() - start_s;
-  const Eigen::Vector3d end = planar_pose(sim);
-  const double c = std::cos(start.z()), s = std::sin(start.z());
-  const double ex = end.x() - start.x(), ey = end.y() - start.y();
+  const Eigen::Vector3d d = displacement_from(start, planar_pose(sim));
   using stride::host::round_to;  // mm, ms, 0.01 deg, energies to 4 decimals
   return {{"motions", names},
           {"completed", t.done},
-          {"dx", round_to(c * ex + s * ey, 3)},
-          {"dy", round_to(-s * ex + c * ey, 3)},
-          {"dtheta_deg",
-           round_to(std::remainder(end.z() - start.z(), 2.0 * kPiDouble) * 180.0 / kPiDouble, 2)},
+          {"dx", round_to(d.x(), 3)},
+          {"dy", round_to(d.y(), 3)},
+          {"dtheta_deg", round_to(d.z() * 180.0 / kPiDouble, 2)},
           {"path_m", round_to(t.path_m, 3)},
           {"time_s", round_to(time_s, 3)},
           {"speed_m_s", round_to(time_s > 0.0 ? t.path_m / time_s : 0.0, 4)},
