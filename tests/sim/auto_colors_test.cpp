@@ -9,6 +9,7 @@
 
 #include "marathon/marathon.h"
 #include "render/render.h"
+#include "shipped_marathon_options.h"
 #include "stride/host/auto_calibrate.h"
 #include "stride/host/color_config.h"
 #include "stride/vision/camera_model.h"
@@ -98,15 +99,8 @@ TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
 }
 
 TEST(AutoColors, MarathonWalksABlueOnBeigeCourseOnItsOwnColours) {
-  MarathonOptions o;
-  o.track = kTracks + "circle-blue-beige.yaml";
-  o.robot = STRIDE_SOURCE_DIR "/data/robots/hit2.urdf";
-  o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
-  o.colors = kShipped;
-  o.camera = STRIDE_SOURCE_DIR "/data/cameras/pro5000.yaml";
-  o.params = STRIDE_SOURCE_DIR "/data/marathon.yaml";
+  MarathonOptions o = shipped_marathon_options(kTracks + "circle-blue-beige.yaml");
   o.out_dir = ::testing::TempDir() + "auto_colors_test";
-  o.lcm_url = "memq://";
   o.light_seed = 1;
   o.max_seconds = 12.0;
   o.auto_colors = true;

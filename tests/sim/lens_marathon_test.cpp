@@ -5,21 +5,13 @@
 #include <string>
 
 #include "marathon/marathon.h"
+#include "shipped_marathon_options.h"
 
 namespace stride::sim {
 namespace {
 
 MarathonOptions short_straight() {
-  MarathonOptions o;
-  o.track = STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml";
-  o.robot = STRIDE_SOURCE_DIR "/data/robots/hit2.urdf";
-  o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
-  o.colors = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
-  o.params = STRIDE_SOURCE_DIR "/data/marathon.yaml";
-  o.out_dir = ::testing::TempDir();
-  o.lcm_url = "memq://";
-  o.max_seconds = 60.0;
-  return o;
+  return shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
 }
 
 TEST(LensMarathon, ShortStraightIsFinishedThroughABarrelLens) {

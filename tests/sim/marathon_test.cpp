@@ -11,29 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "shipped_marathon_options.h"
 #include "stride/host/error.h"
 #include "stride/truth_t.hpp"
 
 namespace stride::sim {
 namespace {
 
-MarathonOptions options_for(const std::string& track) {
-  MarathonOptions o;
-  o.track = track;
-  o.robot = STRIDE_SOURCE_DIR "/data/robots/hit2.urdf";
-  o.motions = STRIDE_SOURCE_DIR "/data/motions/hit2.yaml";
-  o.colors = STRIDE_SOURCE_DIR "/data/colors/marathon.yaml";
-  o.camera = STRIDE_SOURCE_DIR "/data/cameras/pro5000.yaml";
-  o.params = STRIDE_SOURCE_DIR "/data/marathon.yaml";
-  o.out_dir = ::testing::TempDir();
-  o.lcm_url = "memq://";
-  o.max_seconds = 60.0;
-  return o;
-}
-
 TEST(Marathon, ShortStraightIsFinishedOnTheLineWithoutAFall) {
   const MarathonResult r =
-      run_marathon(options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml"));
+      run_marathon(shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml"));
   EXPECT_TRUE(r.finished) << "along " << r.distance_m << " m in " << r.time_s << " s, mode "
                           << r.end_mode;
   EXPECT_EQ(r.falls, 0);
@@ -47,7 +34,8 @@ TEST(Marathon, ShortStraightIsFinishedOnTheLineWithoutAFall) {
 // The nominal world's calibration error comes from the seed, the perception's delay is the
 // default's, and the summary reports both.
 TEST(Marathon, TheSummaryReportsTheWorldTheCalibrationErrorAndThePerceptionTime) {
-  MarathonOptions o = options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  MarathonOptions o =
+      shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
   o.seed = 3;
   const MarathonResult r = run_marathon(o);
   EXPECT_TRUE(r.finished) << "along " << r.distance_m << " m in " << r.time_s << " s";
@@ -64,7 +52,8 @@ TEST(Marathon, TheSummaryReportsTheWorldTheCalibrationErrorAndThePerceptionTime)
 }
 
 TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
-  MarathonOptions o = options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  MarathonOptions o =
+      shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
   o.max_seconds = 3.0;
   const MarathonResult r = run_marathon(o);
   EXPECT_FALSE(r.finished);
@@ -79,7 +68,8 @@ TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
 // The log is stamped in simulated time (the messages' own utime, 100 Hz truth), and the video's
 // frames show each instant: a camera pane from the first frame on, a caption that moves on.
 TEST(Marathon, TheLogIsInSimulatedTimeAndTheVideoShowsEachInstant) {
-  MarathonOptions o = options_for(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  MarathonOptions o =
+      shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
   o.out_dir = ::testing::TempDir() + "stride_sim_time_" + std::to_string(::getpid());
   o.lcm_url = "";
   o.video = o.out_dir + "/run.avi";
@@ -122,11 +112,11 @@ TEST(Marathon, TheLogIsInSimulatedTimeAndTheVideoShowsEachInstant) {
 }
 
 TEST(Marathon, AnUnknownTrackIsABadInputNotACrash) {
-  EXPECT_THROW(run_marathon(options_for("no-such-track")), host::Error);
+  EXPECT_THROW(run_marathon(shipped_marathon_options("no-such-track")), host::Error);
 }
 
 TEST(Marathon, AMissingMotionLibraryIsABadInput) {
-  MarathonOptions o = options_for("straight");
+  MarathonOptions o = shipped_marathon_options("straight");
   o.motions = "/nonexistent/motions.yaml";
   EXPECT_THROW(run_marathon(o), host::Error);
 }
