@@ -5,6 +5,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 
 #include "stride/host/cli.h"
@@ -86,6 +87,18 @@ JointOrder read_joint_order(const YAML::Node& node, const std::string& source) {
   return order;
 }
 
+// The `chain:` key's values, indexed by gait::Chain.
+constexpr const char* kChainNames[] = {"stand", "start", "walk", "stop"};
+
+gait::Chain read_chain(const YAML::Node& node, const std::string& source, const std::string& at) {
+  if (!node || node.IsNull()) return gait::Chain::kStand;
+  const std::string text = read_string(node, source, at);
+  for (std::size_t c = 0; c < std::size(kChainNames); ++c) {
+    if (text == kChainNames[c]) return static_cast<gait::Chain>(c);
+  }
+  yaml_fail(source, at, "expected stand, start, walk or stop, got '" + text + "'");
+}
+
 gait::Displacement read_displacement(const YAML::Node& node, const std::string& source,
                                      const std::string& at) {
   if (!node.IsMap()) yaml_fail(source, at, "expected {dx, dy, dtheta_deg}");
@@ -101,6 +114,7 @@ void read_motion(gait::Motion& motion, const YAML::Node& node, const std::string
                  const std::string& at, const JointOrder& order) {
   if (!node.IsMap()) yaml_fail(source, at, "expected a map");
   read_name(motion.name, node["name"], source, at + ".name");
+  motion.chain = read_chain(node["chain"], source, at + ".chain");
   const double duration_s = read_number(node["duration_s"], source, at + ".duration_s");
   if (!(duration_s > 0.0)) yaml_fail(source, at + ".duration_s", "must be > 0");
   motion.duration_s = static_cast<float>(duration_s);
@@ -242,6 +256,11 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
     }
     out << YAML::BeginMap;
     out << YAML::Key << "name" << YAML::Value << motion.name.data();
+    // Standing motions have no key, so a library without walks reads and writes as before.
+    if (motion.chain != gait::Chain::kStand) {
+      out << YAML::Key << "chain" << YAML::Value
+          << kChainNames[static_cast<std::size_t>(motion.chain)];
+    }
     out << YAML::Key << "duration_s" << YAML::Value << number(motion.duration_s);
     out << YAML::Key << "displacement" << YAML::Value;
     write_displacement(out, motion.displacement);
@@ -275,6 +294,22 @@ std::string motion_library_to_yaml(const gait::MotionLibrary& library) {
   out << YAML::EndMap;
   if (!out.good()) throw Error("motion library: YAML emitter failed: " + out.GetLastError());
   return std::string(out.c_str()) + "\n";
+}
+
+const gait::Motion* find_chain_motion(const gait::MotionLibrary& library, gait::Chain chain,
+                                      const std::string& path) {
+  const gait::Motion* found = nullptr;
+  for (std::size_t k = 0; k < library.count; ++k) {
+    const gait::Motion& m = library.motions[k];
+    if (m.chain != chain) continue;
+    if (found != nullptr) {
+      throw Error(path +
+                  ": two motions of 'chain: " + kChainNames[static_cast<std::size_t>(chain)] +
+                  "', '" + found->name.data() + "' and '" + m.name.data() + "'");
+    }
+    found = &m;
+  }
+  return found;
 }
 
 void save_motion_library(const std::string& path, const gait::MotionLibrary& library) {

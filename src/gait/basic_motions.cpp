@@ -214,6 +214,10 @@ Status build_library(const RobotModel& model, const GaitParams& gait, const Libr
       status = pattern_to_motion(model, basic_motion_gait(motion, params, gait), scratch.pattern,
                                  basic_motion_name(motion), scratch.motion, report);
     }
+    if (handover != nullptr) {
+      const PatternEnds ends = chained_motion_ends(motion);
+      scratch.motion.chain = chain_of(ends.begins_walking, ends.ends_walking);
+    }
     if (ok(status) && !(report.zmp_margin_m > 0.0f)) {
       status =
           report_error(Status::kOutOfRange, "gait::build_motion_library: ZMP leaves the support");

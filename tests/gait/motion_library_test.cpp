@@ -166,6 +166,31 @@ TEST(MotionLibrary, MeasuredDisplacementIsReadAndOptional) {
   EXPECT_EQ(error_of(bad), "lib.yaml: motions[0].measured: expected {dx, dy, dtheta_deg}");
 }
 
+TEST(MotionLibrary, ChainStateIsReadWrittenAndOptional) {
+  std::string yaml = std::string(kHeader) + motion("walk_start") + motion("forward") +
+                     motion("walk_stop") + motion("turn_left");
+  yaml.replace(yaml.find("name: walk_start\n"), 17, "name: walk_start\n    chain: start\n");
+  yaml.replace(yaml.find("name: forward\n"), 14, "name: forward\n    chain: walk\n");
+  yaml.replace(yaml.find("name: walk_stop\n"), 16, "name: walk_stop\n    chain: stop\n");
+  const auto library = parse_motion_library(yaml, "mem");
+  EXPECT_EQ(library->motions[0].chain, gait::Chain::kStart);
+  EXPECT_EQ(library->motions[1].chain, gait::Chain::kWalk);
+  EXPECT_EQ(library->motions[2].chain, gait::Chain::kStop);
+  EXPECT_EQ(library->motions[3].chain, gait::Chain::kStand) << "no key: a standing motion";
+  const std::string text = motion_library_to_yaml(*library);
+  EXPECT_NE(text.find("name: forward\n    chain: walk\n"), std::string::npos) << text;
+  EXPECT_EQ(text.find("name: turn_left\n    chain:"), std::string::npos)
+      << "a standing motion is written without the key";
+  const auto back = parse_motion_library(text, "mem");
+  for (std::size_t i = 0; i < library->count; ++i) {
+    EXPECT_EQ(back->motions[i].chain, library->motions[i].chain) << i;
+  }
+  std::string bad = yaml;
+  bad.replace(bad.find("chain: walk"), 11, "chain: run");
+  EXPECT_EQ(error_of(bad),
+            "lib.yaml: motions[1].chain: expected stand, start, walk or stop, got 'run'");
+}
+
 TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {
   EXPECT_EQ(error_of(std::string(kHeader) + motion("a") + motion("b")), "(no error)");
   EXPECT_EQ(error_of("robot: [unclosed\n").rfind("lib.yaml: not valid YAML (line", 0), 0u);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "stride/config.h"
 #include "stride/joints.h"
@@ -33,10 +34,33 @@ struct Displacement {
   float dtheta_rad = 0.0f;
 };
 
+/// The state a motion begins and ends in: standing still, or the chained walks' handover (a
+/// double support at walking speed, gait::walking_handover), in which a walk follows a walk
+/// without stopping. A standing motion needs the robot standing, a walk needs it walking.
+enum class Chain : std::uint8_t {
+  kStand,  // begins and ends standing
+  kStart,  // begins standing, ends in the handover (walk_start)
+  kWalk,   // begins and ends in the handover
+  kStop,   // begins in the handover, ends standing (walk_stop)
+};
+
+inline constexpr bool begins_walking(Chain chain) {
+  return chain == Chain::kWalk || chain == Chain::kStop;
+}
+inline constexpr bool ends_walking(Chain chain) {
+  return chain == Chain::kStart || chain == Chain::kWalk;
+}
+/// The chain state of a motion that begins and ends as given.
+inline constexpr Chain chain_of(bool begins_walking, bool ends_walking) {
+  if (begins_walking) return ends_walking ? Chain::kWalk : Chain::kStop;
+  return ends_walking ? Chain::kStart : Chain::kStand;
+}
+
 /// One basic motion M(k, t, d, theta, e). Keyframes are in strictly increasing time, the first
 /// at 0 s and the last at duration_s; the player joins them with docs/method.md §6's raised cosine.
 struct Motion {
   Name name = {};
+  Chain chain = Chain::kStand;
   float duration_s = 0.0f;
   Displacement displacement = {};
   bool has_energy = false;  // false: energy not yet measured (written as `energy: null`)

@@ -9,6 +9,7 @@
 //       duration_s: 2.9
 //       displacement: {dx: 0.25, dy: 0.0, dtheta_deg: 0.0}   # robot frame at the motion's start
 //       energy: null            # null (or absent) = not yet measured; a number once measured
+//       chain: walk             # optional: stand (absent), start, walk or stop (gait::Chain)
 //       keyframes:              # t in s from the start; q_rad: 24 joint angles, rad
 //         - {t: 0.0, q_rad: [0.0, ...]}
 //
@@ -37,6 +38,11 @@ std::unique_ptr<gait::MotionLibrary> parse_motion_library(const std::string& yam
 /// The YAML text of `library` (floats written with round-trip precision). Throws Error
 /// if a motion is invalid (gait::validate).
 std::string motion_library_to_yaml(const gait::MotionLibrary& library);
+
+/// The library's motion in chain state `chain` (e.g. kStart: its walk_start), or nullptr when
+/// it has none. Throws Error naming `path` when it has two.
+const gait::Motion* find_chain_motion(const gait::MotionLibrary& library, gait::Chain chain,
+                                      const std::string& path);
 
 /// Writes `library` to `path` atomically (never a half file over a good one). Throws Error.
 void save_motion_library(const std::string& path, const gait::MotionLibrary& library);
