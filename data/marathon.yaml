@@ -87,6 +87,7 @@ plan:
   max_nodes: 100000
 loop:
   look_ahead_s: 0
+  walk_look_ahead_s: 0.3
   settle_s: 0.3
   watch_period_s: 0.25
   tilt_gain_pitch: 0

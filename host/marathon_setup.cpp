@@ -30,9 +30,14 @@ MarathonLibrary load_marathon_library(const std::string& path) {
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
     lib.energies = lib.energies || lib.motions->motions[k].has_energy;
   }
+  lib.walk_start = find_chain_motion(*lib.motions, gait::Chain::kStart, path);
+  lib.walk_stop = find_chain_motion(*lib.motions, gait::Chain::kStop, path);
+  bool walks = false;
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
     const gait::Motion& m = lib.motions->motions[k];
+    if (&m == lib.walk_start || &m == lib.walk_stop) continue;  // the loop's, not the planner's
     if (lib.energies && !m.has_energy) continue;
+    walks = walks || m.chain == gait::Chain::kWalk;
     // The planner plans with what the motion really does, where that has been measured.
     const gait::Displacement& d = m.has_measured ? m.measured : m.displacement;
     lib.table.push_back(
@@ -40,6 +45,10 @@ MarathonLibrary load_marathon_library(const std::string& path) {
     lib.library_index.push_back(k);
   }
   if (lib.table.empty()) throw Error(path + ": has no motions");
+  if (walks && (lib.walk_start == nullptr || lib.walk_stop == nullptr)) {
+    throw Error(path + ": has walks ('chain: walk') but no " +
+                (lib.walk_start == nullptr ? "'chain: start'" : "'chain: stop'") + " motion");
+  }
   return lib;
 }
 
@@ -103,6 +112,14 @@ decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib,
   return config;
 }
 
+const gait::Motion& start_motion(const MarathonLibrary& lib,
+                                 const decision::ControllerConfig& controller) {
+  const gait::Motion& forward =
+      lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
+  return gait::begins_walking(forward.chain) && lib.walk_start != nullptr ? *lib.walk_start
+                                                                          : forward;
+}
+
 std::unique_ptr<MarathonVision> make_marathon_vision(const std::string& colors_path,
                                                      const vision::CameraIntrinsics& intrinsics,
                                                      const vision::CameraPose& camera,
@@ -151,6 +168,8 @@ marathon::MarathonLoopConfig make_marathon_loop_config(const MarathonLibrary& li
   for (std::size_t k = 0; k < lib.table.size(); ++k) {
     config.motions[k] = &lib.motion(static_cast<std::int16_t>(k));
   }
+  config.walk_start = lib.walk_start;
+  config.walk_stop = lib.walk_stop;
   config.loop = loop;
   config.player.control_period_s = control_period_s;
   return config;

@@ -472,9 +472,7 @@ MarathonResult run_marathon(const MarathonOptions& options) {
   result.world = world_json(drawn, robot.model, world);
   result.perception_ms = options.perception_ms;
   Simulation sim(robot.model, world);
-  const gait::Motion& forward =
-      lib.motion(controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
-  const JointArray<float> pose0 = forward.keyframes[0].angle_rad;
+  const JointArray<float> pose0 = host::start_motion(lib, controller).keyframes[0].angle_rad;
   stand_at_start(sim, robot, track.start(), pose0);
 
   RenderOptions render_options;

@@ -461,6 +461,164 @@ TEST_F(MarathonLoopTest, WithoutWatchingTheCameraIsReadOnlyToLook) {
   EXPECT_EQ(static_cast<std::size_t>(camera_.grabs), looks);
 }
 
+// A chained library: forward and the turns are walks, a side step stands, and walk_start and
+// walk_stop lead into and out of the walking.
+class ChainedLoopTest : public MarathonLoopTest {
+ protected:
+  void SetUp() override {
+    MarathonLoopTest::SetUp();
+    chained_ = {chain(make_motion("forward", 0.6f, 0.06f, 0.0f), gait::Chain::kWalk),
+                chain(make_motion("turn_left", 0.6f, 0.05f, 0.3f), gait::Chain::kWalk),
+                chain(make_motion("turn_right", 0.6f, 0.05f, -0.3f), gait::Chain::kWalk),
+                make_motion("side", 0.4f, 0.0f, 0.0f)};
+    for (std::size_t k = 0; k < chained_.size(); ++k) {
+      const gait::Motion& m = chained_[k];
+      chained_entries_[k] = {m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
+                             m.duration_s, m.duration_s};
+      config_.motions[k] = &chained_[k];
+    }
+    config_.table = planner::MotionTable{chained_entries_.data(), chained_.size()};
+    walk_start_ = chain(make_motion("walk_start", 0.3f, 0.02f, 0.0f), gait::Chain::kStart);
+    walk_stop_ = chain(make_motion("walk_stop", 0.3f, 0.01f, 0.0f), gait::Chain::kStop);
+    config_.walk_start = &walk_start_;
+    config_.walk_stop = &walk_stop_;
+    config_.loop.settle_s = 0.2f;
+    config_.loop.look_ahead_s = 0.0f;
+    config_.loop.walk_look_ahead_s = 0.15f;
+  }
+
+  static gait::Motion chain(gait::Motion m, gait::Chain state) {
+    m.chain = state;
+    return m;
+  }
+
+  // Runs `ticks` periods from `first` on, recording each motion as it begins to play (in
+  // `played_`) and the ticks the player stood idle after the first motion began.
+  void play(MarathonLoop& loop, int first, int ticks, bool finish = false) {
+    for (int i = first; i < first + ticks; ++i) {
+      LoopTick tick;
+      loop.tick(static_cast<float>(i) * kPeriodS, finish, tick);
+      if (tick.looked) looks_.push_back(tick);
+      const gait::Motion* now = loop.player().current();
+      if (now != nullptr && (now != last_playing_ || loop.player().motions_completed() != count_)) {
+        if (played_.size() < played_.capacity()) played_.push_back(now);
+      }
+      if (now == nullptr && !played_.empty()) ++idle_ticks_;
+      last_playing_ = now;
+      count_ = loop.player().motions_completed();
+    }
+  }
+
+  // A fixed-capacity list (the test runs under the core's no-heap checks too).
+  template <class T>
+  struct List {
+    std::array<T, 32> items{};
+    std::size_t count = 0;
+    void push_back(const T& t) {
+      if (count < items.size()) items[count++] = t;
+    }
+    std::size_t size() const { return count; }
+    std::size_t capacity() const { return items.size(); }
+    bool empty() const { return count == 0; }
+    const T& operator[](std::size_t i) const { return items[i]; }
+  };
+
+  std::array<gait::Motion, 4> chained_;
+  std::array<planner::BasicMotion, 4> chained_entries_{};
+  gait::Motion walk_start_, walk_stop_;
+  List<const gait::Motion*> played_;
+  List<LoopTick> looks_;
+  const gait::Motion* last_playing_ = nullptr;
+  std::size_t count_ = 0;
+  int idle_ticks_ = 0;
+};
+
+TEST_F(ChainedLoopTest, AWalkChosenStandingStartsWithWalkStartAndWalksFollowWalksWithoutAStop) {
+  MarathonLoop loop = make_loop();
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  play(loop, 0, 300);
+  ASSERT_GE(played_.size(), 5u);
+  EXPECT_EQ(played_[0], &walk_start_);
+  for (std::size_t k = 1; k < played_.size(); ++k) EXPECT_EQ(played_[k], &chained_[0]) << k;
+  EXPECT_EQ(idle_ticks_, 0) << "the walks follow each other, looked for while walking";
+  ASSERT_GE(looks_.size(), 2u);
+  EXPECT_EQ(looks_[0].bridge, &walk_start_);
+  EXPECT_TRUE(looks_[0].queued);
+  EXPECT_EQ(looks_[1].bridge, nullptr);
+  // The first look while walking comes 0.15 s before the first forward ends: after the settle
+  // (20 ticks), walk_start (30) and 45 ticks of forward.
+  EXPECT_NEAR(looks_[1].frame_time_s, 0.95f, 0.021f);
+}
+
+TEST_F(ChainedLoopTest, AStandingMotionWhileWalkingGetsWalkStopFirstAndWalkingAgainWalkStart) {
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  play(loop, 0, 120);  // walking forward
+  ASSERT_GE(played_.size(), 2u);
+  // The decision now asks for the side step, a standing motion.
+  config_.controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)] = 3;
+  const std::size_t before = played_.size();
+  play(loop, 120, 100);
+  config_.controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)] = 0;
+  play(loop, 220, 200);
+  ASSERT_GE(played_.size(), before + 4);
+  EXPECT_EQ(played_[before], &walk_stop_);
+  EXPECT_EQ(played_[before + 1], &chained_[3]);
+  EXPECT_EQ(played_[before + 2], &walk_start_);
+  EXPECT_EQ(played_[before + 3], &chained_[0]);
+  bool stop_bridged = false;
+  for (std::size_t k = 0; k < looks_.size(); ++k) {
+    if (looks_[k].step.motion == 3) stop_bridged = looks_[k].bridge == &walk_stop_;
+  }
+  EXPECT_TRUE(stop_bridged);
+}
+
+TEST_F(ChainedLoopTest, TheFinishWhileWalkingStopsThroughWalkStop) {
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  play(loop, 0, 120);
+  ASSERT_GE(played_.size(), 2u);
+  const std::size_t before = played_.size();
+  play(loop, 120, 200, true);
+  EXPECT_TRUE(loop.stopped());
+  ASSERT_EQ(played_.size(), before + 1);
+  EXPECT_EQ(played_[before], &walk_stop_);
+  EXPECT_FALSE(loop.player().busy()) << "standing after walk_stop";
+}
+
+// The decision plans from where the chosen motion begins. A turning walk still turns when the
+// loop looks ahead; the straight line ahead will lie turned the other way by then.
+TEST_F(ChainedLoopTest, TheLineIsCarriedToWhereTheNextMotionBegins) {
+  config_.controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)] = 1;
+  config_.controller.decision.heading_tolerance_rad = 0.5f;  // the decision follows the line
+  walk_start_.displacement.dtheta_rad = 0.2f;                // a start that turns, to show its part
+  MarathonLoop loop = make_loop();
+  loop.reset(JointArray<float>{});
+  play(loop, 0, 120);
+  ASSERT_GE(looks_.size(), 2u);
+  // From standing, past walk_start: the line lies 0.2 rad to the right of the robot then.
+  EXPECT_NEAR(looks_[0].seen.line.heading_rad, 0.0f, 0.02f);
+  EXPECT_NEAR(looks_[0].step.decision.goal_theta_rad, -0.2f, 0.03f);
+  // While turn_left plays, 0.15 s of its 0.6 s (a quarter of 0.3 rad) are still to come.
+  EXPECT_NEAR(looks_[1].step.decision.goal_theta_rad - looks_[1].seen.line.heading_rad, -0.075f,
+              0.03f);
+  EXPECT_NEAR(looks_[1].heading.heading_rad, 0.075f, 1e-4f) << "the heading cue turns with it";
+}
+
+TEST_F(ChainedLoopTest, ValidateRefusesWalksWithoutAStartOrStop) {
+  config_.walk_stop = nullptr;
+  {
+    MarathonLoop loop = make_loop();
+    expect_core_error(Status::kInvalidArgument);
+    EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+  }
+  config_.walk_stop = &walk_start_;  // not a stop
+  MarathonLoop loop = make_loop();
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(loop.validate(), Status::kInvalidArgument);
+}
+
 TEST_F(MarathonLoopTest, ValidateRefusesMissingMotionsAndNegativeTimes) {
   config_.motions[1] = nullptr;
   {

@@ -215,9 +215,9 @@ void load_setup(const RobotOptions& o, const CameraSource& camera, RobotSetup& s
     }
     setup.replay_motion = &setup.lib.motions->motions[index];
   }
-  const gait::Motion& forward = setup.lib.motion(
-      controller.intent_motion[static_cast<std::size_t>(decision::Intent::kForward)]);
-  setup.pose0 = (replay ? *setup.replay_motion : forward).keyframes[0].angle_rad;
+  setup.pose0 = (replay ? *setup.replay_motion : host::start_motion(setup.lib, controller))
+                    .keyframes[0]
+                    .angle_rad;
   if (replay) return;
   setup.loop_config = host::make_marathon_loop_config(setup.lib, controller, *setup.vision,
                                                       params.loop, setup.period_s, o.motions_path);

@@ -6,6 +6,11 @@
 // the camera is also watched for gap markers. Every period the gyro, when there is one, is read
 // and its heading integrated, the bias learnt while the robot stands. The loop reports what it saw
 // and chose each tick; the application publishes that as telemetry.
+// With a chained library (gait::Chain) walks follow walks at walking speed: walk_start leads
+// into a walk chosen while the robot stands, walk_stop out of the walking before a standing
+// motion or a stop. The decision plans from where the robot will be when the chosen motion
+// begins: the line it saw is carried past what the playing motion still walks, and past the
+// start or stop played first.
 #pragma once
 
 #include <array>
@@ -36,6 +41,10 @@ struct MarathonLoopConfig {
   /// The planner's view of the playable motions; entry k is played as motions[k].
   planner::MotionTable table{};
   std::array<const gait::Motion*, config::kMaxMotions> motions{};
+  /// The chained library's start (gait::Chain::kStart) and stop (kStop), not in the table;
+  /// required when a table motion begins or ends walking, null otherwise.
+  const gait::Motion* walk_start = nullptr;
+  const gait::Motion* walk_stop = nullptr;
   gait::PlayerParams player{};
   LoopParams loop{};  // when to look, and the tilt correction
   /// Loop time from reading a frame to its perception's result, s [0, 2]. 0 on the robot, where
@@ -73,7 +82,10 @@ struct LoopTick {
   float yaw_rate_rad_s = 0.0f;
   decision::HeadingCue integrated_heading{};
   float gyro_bias_rad_s = 0.0f;
-  bool queued = false;              // when looked: step.motion was queued
+  bool queued = false;  // when looked: step.motion was queued
+  /// When looked: walk_start or walk_stop, queued before step.motion (or before standing still
+  /// for good), else null.
+  const gait::Motion* bridge = nullptr;
   bool stopped = false;             // the decision stands the robot still for good
   JointArray<float> targets_rad{};  // what went to the servo bus
   /// Status of the perception (kOk when looked and fine), the plan (a planner error falls
@@ -94,7 +106,8 @@ class MarathonLoop {
                hal::FrameBuffer frame, decision::PerceptionWork& work, hal::Gyro* gyro = nullptr);
 
   /// Checks the configuration: controller against the table, perception, every table entry's
-  /// motion set and valid for the player, the loop's and the heading's params.
+  /// motion set and valid for the player, walk_start and walk_stop set (valid, and of their
+  /// chain state) when a motion begins or ends walking, the loop's and the heading's params.
   /// kInvalidArgument otherwise.
   Status validate() const;
 
@@ -133,6 +146,7 @@ class MarathonLoop {
     std::uint64_t perception_us = 0;
     std::size_t motion = 0;            // player_.motions_completed() at the frame
     float remaining_forward_m = 0.0f;  // what the playing motion still had to walk then
+    gait::Displacement ahead{};        // the same, as the planner sees the motion
   };
 
   bool time_to_look(float time_s);
@@ -143,6 +157,19 @@ class MarathonLoop {
   // The sight's result: a look's decision, or a watch's marker kept for the next decision.
   void arrive(bool finish_crossed, LoopTick& out);
   void decide(bool finish_crossed, LoopTick& out);
+  // The decision and plan for the line, marker and heading as they will be once the robot
+  // has walked `ahead` (into out.step and out.plan_status; `state` advances).
+  void plan_from(const gait::Displacement& ahead, decision::MarathonState& state,
+                 const decision::TiltCue& tilt, bool finish_crossed, LoopTick& out) const;
+  // The table motion `step` chose, or nullptr.
+  const gait::Motion* chosen(const decision::ControllerStep& step) const;
+  // walk_start or walk_stop when `next` (nullptr: standing still) cannot follow the last
+  // motion queued as it ends, else nullptr.
+  const gait::Motion* bridge_before(const gait::Motion* next) const;
+  // Queues the bridge (when one) and `next`, and notes where the robot will be.
+  void queue(const gait::Motion* bridge, const gait::Motion* next, LoopTick& out);
+  // The part of the playing motion's time still to come (0 when none plays).
+  float time_left_fraction() const;
   // How far the playing motion has still to take the robot forward (0 when none plays).
   float remaining_forward_m() const;
   // Reads the gyro and integrates its sample (standing: idle for heading.still_after_s).
@@ -162,10 +189,16 @@ class MarathonLoop {
   float stood_since_s_ = -1.0f;         // no motion playing since (-1: one plays)
   gait::KeyframePlayer player_;
   decision::MarathonState state_{};
-  // player_.motions_completed() when the playing motion's successor was chosen; a new value
-  // means a new motion is playing.
-  std::size_t looked_during_ = kNotLooked;
+  // player_.motions_completed() while the last motion chosen plays: the look for its successor
+  // is due then, not while a bridge before it plays.
+  std::size_t look_during_ = kNotLooked;
   static constexpr std::size_t kNotLooked = ~std::size_t{0};
+  // The robot walks (in the handover) when the last motion queued ends.
+  bool walking_ = false;
+  // The motion chosen behind a bridge queued while another motion played: the player holds one
+  // motion waiting, so it is queued once `pending_after_` (the bridge) plays.
+  const gait::Motion* pending_ = nullptr;
+  const gait::Motion* pending_after_ = nullptr;
   float idle_since_s_ = -1.0f;
   float watched_at_s_ = -1.0f;             // last watch's time (-1: none in this motion) ...
   std::size_t watch_motion_ = kNotLooked;  // ... and its motion (motions_completed())

@@ -22,6 +22,9 @@ struct LoopParams {
   /// computing time is hidden. 0: look only once the motion has ended and settle_s has passed
   /// (in the simulator the HIT-2's motions need the rest; docs/simulator.md). s [0, 2]
   float look_ahead_s = 0.0f;
+  /// The same for a walk that ends walking (gait::Chain::kWalk, kStart): the next walk must be
+  /// queued before it ends, or the robot halts mid-stride. s [0, 2]
+  float walk_look_ahead_s = 0.3f;
   /// When idle (at the start, or after a motion), stand this long before looking. s [0, 2]
   float settle_s = 0.3f;
   /// While a motion plays, look this often for a gap's arrow marker (0: never). A long motion
@@ -39,6 +42,7 @@ struct LoopParams {
 template <class P, class F>
 decision::if_params_t<P, LoopParams> visit_params(P& p, F&& f) {
   f("look_ahead_s", p.look_ahead_s, 0.0f, 2.0f);
+  f("walk_look_ahead_s", p.walk_look_ahead_s, 0.0f, 2.0f);
   f("settle_s", p.settle_s, 0.0f, 2.0f);
   f("watch_period_s", p.watch_period_s, 0.0f, 5.0f);
   f("tilt_gain_pitch", p.tilt_correction.gain_pitch, 0.0f, 2.0f);

@@ -23,18 +23,23 @@ namespace stride::host {
 /// measured by `stride-sim motion --update` has been walked in the simulator (which refuses to
 /// record a motion that fell): only those are played. A library with none measured is played
 /// whole, durations standing in for the energies, so the planner picks the quickest sequence.
-/// The table's displacements are the measured ones where the library has them.
+/// The table's displacements are the measured ones where the library has them. A chained
+/// library's start and stop (`chain: start`, `chain: stop`) are not in the table: the loop plays
+/// them around its walks.
 struct MarathonLibrary {
   std::unique_ptr<gait::MotionLibrary> motions;
   std::vector<planner::BasicMotion> table;
-  std::vector<std::size_t> library_index;  // table entry -> index in `motions`
-  bool energies = false;                   // the table's costs are measured energies
+  std::vector<std::size_t> library_index;    // table entry -> index in `motions`
+  bool energies = false;                     // the table's costs are measured energies
+  const gait::Motion* walk_start = nullptr;  // in `motions`; null without one
+  const gait::Motion* walk_stop = nullptr;
   const gait::Motion& motion(std::int16_t entry) const {
     return motions->motions[library_index[static_cast<std::size_t>(entry)]];
   }
 };
 
-/// Loads `path` (Error naming it when unreadable, invalid or without playable motions).
+/// Loads `path` (Error naming it when unreadable, invalid or without playable motions, with two
+/// starts or two stops, or with walks and no start or stop to walk them with).
 MarathonLibrary load_marathon_library(const std::string& path);
 
 /// Which table entry carries out each intent (decision::kNoMotion: none).
@@ -58,6 +63,11 @@ decision::MotionSteps derive_motion_steps(const MarathonLibrary& lib, const Inte
 decision::ControllerConfig make_marathon_controller(const MarathonLibrary& lib,
                                                     const marathon::MarathonParams& params,
                                                     const std::string& path);
+
+/// The motion whose first keyframe the robot stands in at the start: `controller`'s forward
+/// motion, or walk_start when that is a chained walk (it begins walking).
+const gait::Motion& start_motion(const MarathonLibrary& lib,
+                                 const decision::ControllerConfig& controller);
 
 /// The line perception's colour setup, owning the colours and table the core's config points
 /// to (so it stays where it is made: held by unique_ptr).
