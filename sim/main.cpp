@@ -171,17 +171,19 @@ struct MotionTally {
 
 // Motions played `repeat` times in turn (one motion repeated, or a sequence once) on the
 // simulated robot by the core's keyframe player (docs/method.md §6), each repetition's
-// displacement and energy (§7) measured, as on the robot.
+// displacement and energy (§7) measured, as on the robot; with `measured`, only the
+// repetitions that play it.
 class MotionTrial {
  public:
   MotionTrial(World& sim, const RobotModel& model, const std::array<int, stride::kNumJoints>& map,
               stride::gait::KeyframePlayer& player,
               std::vector<const stride::gait::Motion*> motions, int repeat, double rest_s,
-              bool trace)
+              bool trace, const stride::gait::Motion* measured = nullptr)
       : sim_(sim),
         map_(map),
         player_(player),
         motions_(std::move(motions)),
+        measured_(measured),
         repeat_(repeat),
         rest_s_(rest_s),
         trace_(trace),
@@ -203,8 +205,8 @@ class MotionTrial {
     // With a rest, each repetition is measured from its start to the rest's end (as the
     // marathon loop stands settle_s before its next look): the robot may still turn or slide
     // meanwhile.
-    while (tally_.done < repeat_ && !tally_.fell) {
-      if (rest_s_ <= 0.0 && tally_.done + 1 < repeat_) (void)player_.enqueue(next_motion());
+    while (played_ < repeat_ && !tally_.fell) {
+      if (rest_s_ <= 0.0 && played_ + 1 < repeat_) (void)player_.enqueue(next_motion());
       player_.tick(targets_);
       for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
         if (map_[i] < 0) continue;  // a joint the robot lacks
@@ -214,11 +216,11 @@ class MotionTrial {
       for (int k = 0; k < steps_per_tick && !tally_.fell; ++k) step_physics();
       if (tally_.fell) break;
       if (sim_.time_s() > 0.5 + 3.0 * (duration + rest_s_) * repeat_ + 10.0) break;  // never ends
-      const bool completed = player_.motions_completed() > static_cast<std::size_t>(tally_.done);
+      const bool completed = player_.motions_completed() > static_cast<std::size_t>(played_);
       if (completed && rest_s_ > 0.0 && !resting_) {
         resting_ = true;
         rest_until_s_ = sim_.time_s() + rest_s_;
-        tally_.time += sim_.time_s() - t_start_;
+        if (counted()) tally_.time += sim_.time_s() - t_start_;
       }
       if (resting_ && sim_.time_s() < rest_until_s_ - 1e-9) continue;
       if (completed) end_repetition();
@@ -258,9 +260,18 @@ class MotionTrial {
 
   // A repetition has ended (and its rest, if any): its displacement and energy are added.
   void end_repetition() {
-    if (resting_ && tally_.done + 1 < repeat_) (void)player_.play_now(next_motion());
+    if (resting_ && played_ + 1 < repeat_) (void)player_.play_now(next_motion());
     resting_ = false;
     const Eigen::Vector3d end = planar_pose(sim_);
+    if (counted()) add_repetition(end);
+    meter_.reset();
+    start_ = end;
+    t_start_ = sim_.time_s();
+    ++played_;
+  }
+
+  // The repetition that ends at `end` in the tally.
+  void add_repetition(const Eigen::Vector3d& end) {
     const Eigen::Vector3d d = displacement_from(start_, end);
     tally_.dx += d.x();
     tally_.dy += d.y();
@@ -274,21 +285,25 @@ class MotionTrial {
       tally_.e += static_cast<double>(m.e);
     }
     if (rest_s_ <= 0.0) tally_.time += sim_.time_s() - t_start_;
-    meter_.reset();
-    start_ = end;
-    t_start_ = sim_.time_s();
     ++tally_.done;
+  }
+
+  // The repetition playing is measured.
+  bool counted() const {
+    return measured_ == nullptr ||
+           motions_[static_cast<std::size_t>(played_) % motions_.size()] == measured_;
   }
 
   // The motion after the current repetition's.
   const stride::gait::Motion& next_motion() const {
-    return *motions_[static_cast<std::size_t>(tally_.done + 1) % motions_.size()];
+    return *motions_[static_cast<std::size_t>(played_ + 1) % motions_.size()];
   }
 
   World& sim_;
   const std::array<int, stride::kNumJoints>& map_;
   stride::gait::KeyframePlayer& player_;
   const std::vector<const stride::gait::Motion*> motions_;
+  const stride::gait::Motion* measured_;  // null: every repetition
   const int repeat_;
   const double rest_s_;
   const bool trace_;
@@ -301,6 +316,7 @@ class MotionTrial {
   Eigen::Vector3d start_;
   double t_start_ = 0.0, rest_until_s_ = 0.0;
   bool resting_ = false;
+  int played_ = 0;  // repetitions ended, measured or not
 };
 
 // Writes the mean measured energy and displacement into the library's motion; true if done.
@@ -393,6 +409,30 @@ struct MotionRequest {
   WorldConfig solver_world;
 };
 
+// What a chained motion (`chain:` start, walk or stop) is measured in: walk_start, the walk
+// `repeat` times, walk_stop, as the marathon walks it (the start or the stop: the two, `repeat`
+// times), so that it begins and ends in its chain states.
+std::vector<const stride::gait::Motion*> chained_trial(const stride::gait::MotionLibrary& library,
+                                                       const stride::gait::Motion& motion,
+                                                       int repeat, const std::string& path) {
+  using stride::gait::Chain;
+  const stride::gait::Motion* start = stride::host::find_chain_motion(library, Chain::kStart, path);
+  const stride::gait::Motion* stop = stride::host::find_chain_motion(library, Chain::kStop, path);
+  if (start == nullptr || stop == nullptr) {
+    throw Error(path + ": '" + motion.name.data() + "' is chained but the library has no " +
+                (start == nullptr ? "'chain: start'" : "'chain: stop'") + " motion");
+  }
+  std::vector<const stride::gait::Motion*> trial;
+  if (motion.chain == Chain::kWalk) {
+    trial.push_back(start);
+    trial.insert(trial.end(), static_cast<std::size_t>(repeat), &motion);
+    trial.push_back(stop);
+    return trial;
+  }
+  for (int k = 0; k < repeat; ++k) trial.insert(trial.end(), {start, stop});
+  return trial;
+}
+
 // Plays the motion as `stride-sim motion` does; its JSON ("updated": written to the library).
 nlohmann::json play_motion(const MotionRequest& request) {
   const std::string& name = request.name;
@@ -401,7 +441,7 @@ nlohmann::json play_motion(const MotionRequest& request) {
   const std::string& trace_path = request.trace_path;
   if (request.repeat < 1 || request.repeat > 10000) throw Error("--repeat: must be in 1..10000");
   const std::vector<std::string>& sequence = request.sequence;
-  const int repeat = sequence.empty() ? request.repeat : static_cast<int>(sequence.size());
+  int repeat = sequence.empty() ? request.repeat : static_cast<int>(sequence.size());
   if (!sequence.empty() && (request.repeat != 1 || request.update || !name.empty())) {
     throw Error("--sequence: plays each motion once; not with --name, --repeat or --update");
   }
@@ -416,6 +456,16 @@ nlohmann::json play_motion(const MotionRequest& request) {
   }
   if (sequence.empty()) motions.push_back(&find_library_motion(*library, name, library_path));
   const stride::gait::Motion& motion = *motions[0];
+  const stride::gait::Motion* measured = nullptr;  // all repetitions
+  if (sequence.empty() && motion.chain != stride::gait::Chain::kStand) {
+    if (request.rest_s > 0.0) {
+      throw Error("--rest: '" + name + "' is chained; it is measured walking, without rests");
+    }
+    measured = &motion;
+    motions = chained_trial(*library, motion, request.repeat, library_path);
+    repeat = static_cast<int>(motions.size());
+  }
+  const stride::gait::Motion& first = *motions[0];
   RobotModel model = load_urdf(robot);
   const auto map = map_joints(model);
   const stride::gait::RobotModel gait_model = stride::host::load_robot_model_urdf(robot);
@@ -432,26 +482,27 @@ nlohmann::json play_motion(const MotionRequest& request) {
   std::vector<double> q0 = stand_pose(model);
   stride::JointArray<float> targets{};
   for (std::size_t i = 0; i < stride::kNumJoints; ++i) {
-    targets[i] = motion.keyframes[0].angle_rad[i];
+    targets[i] = first.keyframes[0].angle_rad[i];
     if (map[i] < 0) continue;
     q0[static_cast<std::size_t>(map[i])] = static_cast<double>(targets[i]);
   }
   sim.place(q0);
   sim.run(0.5);  // settle on the floor
   player.reset(targets);
-  if (player.play_now(motion) != stride::Status::kOk) {
-    throw Error(library_path + ": motion '" + motion.name.data() + "' is not playable");
+  if (player.play_now(first) != stride::Status::kOk) {
+    throw Error(library_path + ": motion '" + first.name.data() + "' is not playable");
   }
   const Eigen::Vector3d start = planar_pose(sim);
   const double start_s = sim.time_s();
-  MotionTrial trial(sim, model, map, player, motions, repeat, request.rest_s, !trace_path.empty());
+  MotionTrial trial(sim, model, map, player, motions, repeat, request.rest_s, !trace_path.empty(),
+                    measured);
   const MotionTally tally = trial.run();
   if (!trace_path.empty()) stride::host::write_file_atomically(trace_path, trial.trace());
   const bool updated = request.update && !tally.fell && tally.done > 0 &&
                        update_library(*library, name, library_path, tally);
-  nlohmann::json result =
-      motion_json(sequence.empty() ? name : "sequence", repeat, motion, sim, tally, updated,
-                  wall_now() - t0, world_json(drawn, model, world), request.engine);
+  nlohmann::json result = motion_json(
+      sequence.empty() ? name : "sequence", measured ? request.repeat : repeat, motion, sim, tally,
+      updated, wall_now() - t0, world_json(drawn, model, world), request.engine);
   if (!sequence.empty()) result["sequence"] = sequence_json(sequence, sim, start, start_s, tally);
   return result;
 }

@@ -5,8 +5,8 @@ motions:
     chain: walk
     duration_s: 2.3999999
     displacement: {dx: 0.44999993, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.4679363, dy: -0.0001468436, dtheta_deg: 0.09359382}
+    energy: 10.062473
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016624108, -0.5963396, 0.82988524, -0.23354568, -0.016624108, 0, 0.016624108, -0.16256277, 0.7833289, -0.6207661, -0.016624108, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -133,8 +133,8 @@ motions:
     chain: walk
     duration_s: 4.7999997
     displacement: {dx: 0.9, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.9368495, dy: -0.0012530792, dtheta_deg: 0.074972495}
+    energy: 10.074656
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016624108, -0.5963396, 0.82988524, -0.23354568, -0.016624108, 0, 0.016624108, -0.16256277, 0.7833289, -0.6207661, -0.016624108, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -381,8 +381,8 @@ motions:
     chain: walk
     duration_s: 0.79999995
     displacement: {dx: 0.14999998, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.15620448, dy: -3.7383325e-05, dtheta_deg: 0.077945}
+    energy: 10.204367
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016624108, -0.5963396, 0.82988524, -0.23354568, -0.016624108, 0, 0.016624108, -0.16256277, 0.7833289, -0.6207661, -0.016624108, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -429,8 +429,8 @@ motions:
     chain: walk
     duration_s: 2.3999999
     displacement: {dx: 0.44139317, dy: 0.071032956, dtheta_deg: 17.188734}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.46157274, dy: 0.07118126, dtheta_deg: 16.643269}
+    energy: 10.362658
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016622452, -0.5963396, 0.82988524, -0.23354568, -0.016622452, 0, 0.016622452, -0.16256277, 0.7833289, -0.6207661, -0.016622452, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -557,8 +557,8 @@ motions:
     chain: walk
     duration_s: 2.3999999
     displacement: {dx: 0.44270855, dy: -0.06232961, dtheta_deg: -17.188734}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.4649084, dy: -0.06200575, dtheta_deg: -16.46337}
+    energy: 10.405884
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016622577, -0.5963396, 0.82988524, -0.23354568, -0.016622577, 0, 0.016622577, -0.16256277, 0.7833289, -0.6207661, -0.016622577, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -685,8 +685,8 @@ motions:
     chain: walk
     duration_s: 4.7999997
     displacement: {dx: 0.80996686, dy: 0.32243073, dtheta_deg: 42.971832}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.8532178, dy: 0.3231889, dtheta_deg: 41.23777}
+    energy: 10.39011
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016622452, -0.5963396, 0.82988524, -0.23354568, -0.016622452, 0, 0.016622452, -0.16256277, 0.7833289, -0.6207661, -0.016622452, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -933,8 +933,8 @@ motions:
     chain: walk
     duration_s: 4.7999997
     displacement: {dx: 0.8125115, dy: -0.31596583, dtheta_deg: -42.971832}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.8608875, dy: -0.31497, dtheta_deg: -40.85851}
+    energy: 10.40762
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016622577, -0.5963396, 0.82988524, -0.23354568, -0.016622577, 0, 0.016622577, -0.16256277, 0.7833289, -0.6207661, -0.016622577, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1181,8 +1181,8 @@ motions:
     chain: walk
     duration_s: 4.7999997
     displacement: {dx: 0.8962654, dy: 0.06827077, dtheta_deg: 8.594367}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.9342915, dy: 0.064560466, dtheta_deg: 7.811089}
+    energy: 10.076839
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016623776, -0.5963396, 0.82988524, -0.23354568, -0.016623776, 0, 0.016623776, -0.16256277, 0.7833289, -0.6207661, -0.016623776, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1429,8 +1429,8 @@ motions:
     chain: walk
     duration_s: 4.7999997
     displacement: {dx: 0.89640844, dy: -0.06636801, dtheta_deg: -8.594367}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.93536556, dy: -0.061070908, dtheta_deg: -7.684868}
+    energy: 10.096888
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016623797, -0.5963396, 0.8298856, -0.233546, -0.016623797, 0, 0.016623797, -0.16256261, 0.7833289, -0.6207663, -0.016623797, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1677,8 +1677,8 @@ motions:
     chain: start
     duration_s: 1.02
     displacement: {dx: 0.112500004, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.10959103, dy: 0.0021853156, dtheta_deg: -0.26811287}
+    energy: 7.776589
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0047650654, -0.4461519, 0.9019588, -0.4558069, -0.0047650654, 0, 0.0047650654, -0.4461519, 0.9019588, -0.4558069, -0.0047650654, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1736,8 +1736,8 @@ motions:
     chain: stop
     duration_s: 0.78
     displacement: {dx: 0.037499994, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.04789985, dy: -0.0008760308, dtheta_deg: 0.29979643}
+    energy: 6.5168877
     keyframes:
       - {t: 0, q_rad: [0, -0.005960248, -0.61146915, 0.80554384, -0.19407472, 0.0059602484, 0, -0.005960248, -0.20391037, 0.8119846, -0.60807425, 0.0059602484, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.016636977, -0.59635437, 0.8298627, -0.23350832, -0.016636977, 0, 0.016636977, -0.16260242, 0.7833569, -0.6207545, -0.016636977, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1782,8 +1782,8 @@ motions:
   - name: backward
     duration_s: 2.2
     displacement: {dx: -0.12, dy: 0, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: -0.110181674, dy: 0.000775997, dtheta_deg: 0.24719621}
+    energy: 6.15664
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0047650654, -0.44704658, 0.90197486, -0.45492825, -0.0047650654, 0, 0.0047650654, -0.44704658, 0.90197486, -0.45492825, -0.0047650654, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1899,8 +1899,8 @@ motions:
   - name: left
     duration_s: 1.4
     displacement: {dx: 0, dy: 0.04, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.0036353215, dy: 0.04098274, dtheta_deg: 0.39264777}
+    energy: 5.092159
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0036576805, -0.44674522, 0.90198886, -0.45524365, -0.0036576805, 0, 0.0036576805, -0.44674522, 0.90198886, -0.45524365, -0.0036576805, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -1976,8 +1976,8 @@ motions:
   - name: right
     duration_s: 1.4
     displacement: {dx: 0, dy: -0.04, dtheta_deg: 0}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.0036342822, dy: -0.04104988, dtheta_deg: -0.50365806}
+    energy: 5.135275
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.0036576805, -0.44674522, 0.90198886, -0.45524365, 0.0036576805, 0, -0.0036576805, -0.44674522, 0.90198886, -0.45524365, 0.0036576805, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -2053,8 +2053,8 @@ motions:
   - name: turn_left
     duration_s: 1.8
     displacement: {dx: 1.8626451e-09, dy: -7.450581e-09, dtheta_deg: 20.000002}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.003420886, dy: 0.0019900643, dtheta_deg: 19.725658}
+    energy: 5.266874
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, 0.0038887695, -0.446933, 0.9019882, -0.4550552, -0.0038887695, 0, 0.0038887695, -0.446933, 0.9019882, -0.4550552, -0.0038887695, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
@@ -2150,8 +2150,8 @@ motions:
   - name: turn_right
     duration_s: 1.8
     displacement: {dx: 1.8626451e-09, dy: 7.450581e-09, dtheta_deg: -20.000002}
-    measured: null  # not yet measured (stride-sim motion fills it)
-    energy: null  # not yet measured (stride-sim motion fills it)
+    measured: {dx: 0.0035526077, dy: -0.0019869388, dtheta_deg: -19.708637}
+    energy: 5.2579417
     keyframes:
       - {t: 0, q_rad: [0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, 0, -0.4467588, 0.9020162, -0.4552574, 0, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
       - {t: 0.02, q_rad: [0, -0.0038887695, -0.446933, 0.9019882, -0.4550552, 0.0038887695, 0, -0.0038887695, -0.446933, 0.9019882, -0.4550552, 0.0038887695, 0, -0.12, 0, 0, 0, 0.12, 0, 0, 0, 0, 0, 1]}
