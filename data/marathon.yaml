@@ -45,6 +45,7 @@
 # plan.angle_weight_m_per_rad           m/rad   0.2          [0, 10]          heading error's weight in the miss of a plan that does not reach
 # plan.max_nodes                        count   100000       [1, 4e9]         the exact planner's node budget: past it, the best plan so far
 # loop.look_ahead_s                     s       0            [0, 2]           look and decide this long before a motion ends (0: after it and settle_s)
+# loop.walk_look_ahead_s                s       0.3          [0, 2]           the same before a chained walk ends walking, so the next walk follows at speed
 # loop.settle_s                         s       0.3          [0, 2]           when idle, stand this long before looking
 # loop.watch_period_s                   s       0.25         [0, 5]           while walking, look for gap markers this often (0: never)
 # loop.tilt_gain_pitch                  rad/rad 0            [0, 2]           on-line tilt correction gain, pitch (0: off)

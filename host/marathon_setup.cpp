@@ -32,6 +32,8 @@ MarathonLibrary load_marathon_library(const std::string& path) {
   }
   lib.walk_start = find_chain_motion(*lib.motions, gait::Chain::kStart, path);
   lib.walk_stop = find_chain_motion(*lib.motions, gait::Chain::kStop, path);
+  // The planner's cost: measured energies, else durations.
+  const auto cost = [&](const gait::Motion& m) { return lib.energies ? m.energy : m.duration_s; };
   bool walks = false;
   for (std::size_t k = 0; k < lib.motions->count; ++k) {
     const gait::Motion& m = lib.motions->motions[k];
@@ -40,14 +42,23 @@ MarathonLibrary load_marathon_library(const std::string& path) {
     walks = walks || m.chain == gait::Chain::kWalk;
     // The planner plans with what the motion really does, where that has been measured.
     const gait::Displacement& d = m.has_measured ? m.measured : m.displacement;
-    lib.table.push_back(
-        {d.dx_m, d.dy_m, d.dtheta_rad, m.duration_s, lib.energies ? m.energy : m.duration_s});
+    lib.table.push_back({d.dx_m, d.dy_m, d.dtheta_rad, m.duration_s, cost(m)});
     lib.library_index.push_back(k);
   }
   if (lib.table.empty()) throw Error(path + ": has no motions");
   if (walks && (lib.walk_start == nullptr || lib.walk_stop == nullptr)) {
     throw Error(path + ": has walks ('chain: walk') but no " +
                 (lib.walk_start == nullptr ? "'chain: start'" : "'chain: stop'") + " motion");
+  }
+  if (walks) {
+    // Among walks a standing motion is played between walk_stop and walk_start: it costs theirs
+    // too, or the planner would stop the robot for a cheap correction at every look.
+    const float bridges = cost(*lib.walk_stop) + cost(*lib.walk_start);
+    for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
+      if (lib.motions->motions[lib.library_index[entry]].chain == gait::Chain::kStand) {
+        lib.table[entry].energy += bridges;
+      }
+    }
   }
   return lib;
 }

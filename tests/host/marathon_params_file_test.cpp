@@ -93,7 +93,7 @@ TEST(MarathonParamsFile, TheShippedFileHoldsEveryKeyAndEqualsTheCoreDefaults) {
         << path << ": the shipped file and the core's default differ";
     ++keys;
   });
-  EXPECT_EQ(keys, 38);
+  EXPECT_EQ(keys, 39);
   EXPECT_EQ(marathon::validate(loaded), Status::kOk);
 }
 
@@ -108,6 +108,36 @@ TEST(MarathonParamsFile, TheHit2LibraryGivesTheDefaultMotionSteps) {
   EXPECT_EQ(controller.decision.steps.gap_turn_cycles, defaults.gap_turn_cycles);
   EXPECT_EQ(controller.decision.steps.search_cycles_max, defaults.search_cycles_max);
   EXPECT_TRUE(controller.plan.use_planner);
+}
+
+// The chained library's start and stop are the loop's bridges, found by their chain field and
+// kept out of the planner's table; a standing motion costs the bridges around it too.
+TEST(MarathonParamsFile, TheChainedLibraryGivesTheLoopItsStartAndStop) {
+  const MarathonLibrary lib =
+      load_marathon_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_chain.yaml");
+  ASSERT_NE(lib.walk_start, nullptr);
+  ASSERT_NE(lib.walk_stop, nullptr);
+  EXPECT_STREQ(lib.walk_start->name.data(), "walk_start");
+  EXPECT_STREQ(lib.walk_stop->name.data(), "walk_stop");
+  const float bridges = lib.walk_start->energy + lib.walk_stop->energy;
+  bool stands = false;
+  for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
+    const gait::Motion& m = lib.motion(static_cast<std::int16_t>(entry));
+    EXPECT_NE(&m, lib.walk_start);
+    EXPECT_NE(&m, lib.walk_stop);
+    const float extra = m.chain == gait::Chain::kStand ? bridges : 0.0f;
+    stands = stands || m.chain == gait::Chain::kStand;
+    EXPECT_FLOAT_EQ(lib.table[entry].energy, m.energy + extra) << m.name.data();
+  }
+  EXPECT_TRUE(stands);
+  const decision::ControllerConfig controller =
+      make_marathon_controller(lib, load_marathon_params(kShipped), "hit2_chain.yaml");
+  EXPECT_EQ(&start_motion(lib, controller), lib.walk_start) << "it starts standing";
+  const MarathonVision vision;
+  const marathon::MarathonLoopConfig loop =
+      make_marathon_loop_config(lib, controller, vision, marathon::LoopParams{}, 0.01f, "x");
+  EXPECT_EQ(loop.walk_start, lib.walk_start);
+  EXPECT_EQ(loop.walk_stop, lib.walk_stop);
 }
 
 TEST(MarathonParamsFile, AMissingKeyKeepsItsDefaultAndAnEmptyFileIsTheDefaults) {
@@ -147,7 +177,7 @@ TEST(MarathonParamsFile, EveryKeyIsAcceptedOnItsBoundsAndRefusedJustOutsideNamin
       ++refused;
     }
   });
-  EXPECT_EQ(refused, 74);  // two bounds of 37 numbers (use_planner is a bool)
+  EXPECT_EQ(refused, 76);  // two bounds of 38 numbers (use_planner is a bool)
 }
 
 TEST(MarathonParamsFile, TheMessageGivesTheRangeAsItIsWritten) {
