@@ -48,8 +48,8 @@ math::Pose2 point_on_line(const decision::LineCue& line, float along) {
 // direction there, in that frame. Its bend and whether it runs out of view stay; an end in
 // view comes nearer by the distance along the line.
 decision::LineCue line_after(const decision::LineCue& line, const math::Pose2& ahead) {
-  const bool walks = ahead.x_m != 0.0f || ahead.y_m != 0.0f || ahead.theta_rad != 0.0f;
-  if (!line.found || !walks) return line;
+  const bool moved = ahead.x_m != 0.0f || ahead.y_m != 0.0f || ahead.theta_rad != 0.0f;
+  if (!line.found || !moved) return line;
   const math::Pose2 back = math::inverse(ahead);
   float along = ahead.x_m * std::cos(line.heading_rad) + ahead.y_m * std::sin(line.heading_rad);
   math::Pose2 seen = math::compose(back, point_on_line(line, along));
@@ -282,7 +282,7 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
     // the bridge too, so that it reckons from there; the second plan is kept when it still
     // needs this bridge, else the first is played after it and the bridge is reckoned with it.
     decision::MarathonState past_bridge = before;
-    decision::Odometry& last = past_bridge.odometry;
+    const decision::Odometry& last = past_bridge.odometry;
     const math::Pose2 last_pose =
         last.pending ? math::Pose2{last.dx_m, last.dy_m, last.dtheta_rad} : math::Pose2{};
     const math::Pose2 carried = math::compose(last_pose, pose_of(planned_displacement(*bridge)));
@@ -299,7 +299,7 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
       out.heading = second.heading;
       next = second_next;
     } else {
-      decision::Odometry& noted = state_.odometry;
+      const decision::Odometry& noted = state_.odometry;
       const math::Pose2 both = math::compose(pose_of(planned_displacement(*bridge)),
                                              math::Pose2{noted.dx_m, noted.dy_m, noted.dtheta_rad});
       decision::note_motion(state_, both.x_m, both.y_m, both.theta_rad);
