@@ -160,13 +160,7 @@ class MarathonLoopTest : public test::CoreTest {
     motions_ = {make_motion("forward", 0.6f, 0.06f, 0.0f),
                 make_motion("turn_left", 0.5f, 0.0f, 0.3f),
                 make_motion("turn_right", 0.5f, 0.0f, -0.3f)};
-    for (std::size_t k = 0; k < motions_.size(); ++k) {
-      const gait::Motion& m = motions_[k];
-      table_entries_[k] = {m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                           m.duration_s, m.duration_s};
-      config_.motions[k] = &motions_[k];
-    }
-    config_.table = planner::MotionTable{table_entries_.data(), motions_.size()};
+    use_table(motions_, table_entries_);
     decision::ControllerConfig& c = config_.controller;
     c.plan.use_planner = false;
     c.intent_motion.fill(decision::kNoMotion);
@@ -176,6 +170,19 @@ class MarathonLoopTest : public test::CoreTest {
     c.intent_motion[static_cast<std::size_t>(decision::Intent::kCurveLeft)] = 1;
     c.intent_motion[static_cast<std::size_t>(decision::Intent::kCurveRight)] = 2;
     config_.player.control_period_s = kPeriodS;
+  }
+
+  // Plays `motions` as the table `entries` (the durations as their costs).
+  template <std::size_t N>
+  void use_table(std::array<gait::Motion, N>& motions,
+                 std::array<planner::BasicMotion, N>& entries) {
+    for (std::size_t k = 0; k < N; ++k) {
+      const gait::Motion& m = motions[k];
+      entries[k] = {m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
+                    m.duration_s, m.duration_s};
+      config_.motions[k] = &motions[k];
+    }
+    config_.table = planner::MotionTable{entries.data(), N};
   }
 
   MarathonLoop make_loop(hal::Gyro* gyro = nullptr) {
@@ -471,13 +478,7 @@ class ChainedLoopTest : public MarathonLoopTest {
                 chain(make_motion("turn_left", 0.6f, 0.05f, 0.3f), gait::Chain::kWalk),
                 chain(make_motion("turn_right", 0.6f, 0.05f, -0.3f), gait::Chain::kWalk),
                 make_motion("side", 0.4f, 0.0f, 0.0f)};
-    for (std::size_t k = 0; k < chained_.size(); ++k) {
-      const gait::Motion& m = chained_[k];
-      chained_entries_[k] = {m.displacement.dx_m, m.displacement.dy_m, m.displacement.dtheta_rad,
-                             m.duration_s, m.duration_s};
-      config_.motions[k] = &chained_[k];
-    }
-    config_.table = planner::MotionTable{chained_entries_.data(), chained_.size()};
+    use_table(chained_, chained_entries_);
     walk_start_ = chain(make_motion("walk_start", 0.3f, 0.02f, 0.0f), gait::Chain::kStart);
     walk_stop_ = chain(make_motion("walk_stop", 0.3f, 0.01f, 0.0f), gait::Chain::kStop);
     config_.walk_start = &walk_start_;
