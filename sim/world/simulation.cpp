@@ -17,6 +17,10 @@ namespace {
 // pi in double: the sums here are in double, and math::kPi is a float.
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxContacts = 512;
+// The world's constraint softness: every row without its own CFM, the gear friction's among them.
+constexpr double kWorldCfm = 1e-7;
+// A folded joint's guess holds within this fraction of its bound (round-off, not physics).
+constexpr double kCapTolerance = 1e-6;
 
 void init_ode_once() {
   static std::once_flag once;
@@ -59,6 +63,33 @@ struct Simulation::Ode {
   std::vector<dJointFeedback> contact_feedback;
   std::vector<int> contact_body;  // robot body of each floor contact (-1: robot-robot)
   const WorldConfig* config = nullptr;
+  // The bodies' states before a step, to take it again.
+  struct BodyState {
+    dVector3 position, linear_vel, angular_vel;
+    dQuaternion orientation;
+  };
+  std::vector<BodyState> saved;
+
+  void save_bodies() {
+    saved.resize(bodies.size());
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      BodyState& s = saved[b];
+      std::copy_n(dBodyGetPosition(bodies[b]), 3, s.position);
+      std::copy_n(dBodyGetQuaternion(bodies[b]), 4, s.orientation);
+      std::copy_n(dBodyGetLinearVel(bodies[b]), 3, s.linear_vel);
+      std::copy_n(dBodyGetAngularVel(bodies[b]), 3, s.angular_vel);
+    }
+  }
+
+  void restore_bodies() {
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const BodyState& s = saved[b];
+      dBodySetPosition(bodies[b], s.position[0], s.position[1], s.position[2]);
+      dBodySetQuaternion(bodies[b], s.orientation);
+      dBodySetLinearVel(bodies[b], s.linear_vel[0], s.linear_vel[1], s.linear_vel[2]);
+      dBodySetAngularVel(bodies[b], s.angular_vel[0], s.angular_vel[1], s.angular_vel[2]);
+    }
+  }
 
   // The world, its space and the floor plane, with the solver settings of `cfg`.
   void create_world(const WorldConfig& cfg) {
@@ -67,7 +98,7 @@ struct Simulation::Ode {
     dWorldSetGravity(world, 0.0, 0.0, -9.81);
     dWorldSetQuickStepNumIterations(world, cfg.quickstep_iterations);
     dWorldSetQuickStepW(world, cfg.quickstep_sor_w);
-    dWorldSetCFM(world, 1e-7);
+    dWorldSetCFM(world, kWorldCfm);
     dWorldSetERP(world, 0.2);
     dWorldSetContactSurfaceLayer(world, 0.0005);
     dWorldSetAutoDisableFlag(world, 0);
@@ -206,6 +237,41 @@ struct Simulation::Ode {
   }
 };
 
+// One joint's servo rows of a step in two forms with the same exact solution.
+// - Bounded: ODE's rows as the servo model states them: the hinge's motor row (the DC line,
+//   capped), an angular motor's rotor row (unbounded) and friction row (capped).
+// - Folded (off the stops): the DC line and the rotor in the hinge's motor row, unbounded (rows
+//   on one axis add their forces: CFM 1 / the sum of the gains, the target the gain-weighted
+//   mean), the friction row as it is.
+// The exact solver factors the unbounded rows in one block and pivots on each capped row one at
+// a time, so the folded form costs it less. It rests on the guess that the DC line stays under
+// its cap, checked after the step at its end speed; a joint whose line exceeds it takes the
+// bounded form and the step is taken again (rows only ever turn bounded: a few trials at most).
+struct Simulation::JointRows {
+  double motor_vel = 0.0, motor_fmax = 0.0, motor_cfm = 0.0;  // the hinge's motor row
+  bool rotor = false;                                         // the rotor row is on
+  double rotor_vel = 0.0, rotor_cfm = 0.0;
+  double friction_nm = 0.0;  // the friction row's cap (0: off)
+  // On a stop, the motor's torque that ODE applies (NaN: off the stops).
+  double stop_motor_nm = std::numeric_limits<double>::quiet_NaN();
+  bool fold = false;  // this step's trial folds the motor and rotor rows
+
+  double motor_gain() const { return motor_fmax > 0.0 ? 1.0 / motor_cfm : 0.0; }
+  double rotor_gain() const { return rotor ? 1.0 / rotor_cfm : 0.0; }
+  // The folded rows' torques at the step's end speed `w`.
+  double motor_torque(double w) const { return motor_gain() * (motor_vel - w); }
+  double rotor_torque(double w) const { return rotor_gain() * (rotor_vel - w); }
+
+  // After a folded trial ending at `w`: true (and the rows bounded) when the line broke its cap.
+  bool revise(double w) {
+    if (!(motor_fmax > 0.0) || std::abs(motor_torque(w)) <= motor_fmax * (1.0 + kCapTolerance)) {
+      return false;
+    }
+    fold = false;
+    return true;
+  }
+};
+
 Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
     : model_(model),
       config_(config),
@@ -224,7 +290,6 @@ Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
   const std::size_t nj = model_.joints.size();
   floor_force_.assign(nb, 0.0);
   servos_ = make_servo_drives(model_, config_.servo);
-  stop_motor_torque_.assign(nj, std::numeric_limits<double>::quiet_NaN());
   imu_frame_ = model_.find_frame("imu_link");
   trunk_body_ = imu_frame_ >= 0 ? model_.frames[static_cast<std::size_t>(imu_frame_)].body : 0;
   place(std::vector<double>(nj, 0.0));
@@ -278,7 +343,9 @@ void Simulation::place(const std::vector<double>& q_in, double x, double y, doub
   latch_.reset(q);
   for (std::size_t j = 0; j < q.size(); ++j) servos_[j].reset(q[j]);
   battery_ = Battery(config_.servo.battery, config_.servo.initial_charge);
-  steps_ = 0;
+  steps_ = solves_ = 0;
+  rows_.assign(q.size(), JointRows{});
+  output_torque_nm_.assign(q.size(), 0.0);
   peaks_ = ServoPeaks{};
   start_com_z_ = com().z();
   ode_rand_ = static_cast<unsigned long>(config_.seed);
@@ -300,7 +367,7 @@ double Simulation::joint_velocity(std::size_t j) const {
   return dJointGetHingeAngleRate(ode_->hinges[j]);
 }
 
-double Simulation::joint_torque(std::size_t j) const { return hinge_torque(j) + gear_torque(j); }
+double Simulation::joint_torque(std::size_t j) const { return output_torque_nm_[j]; }
 
 double Simulation::hinge_torque(std::size_t j) const {
   // The hinge's motor/limit row acts about the axis; the other rows have no axial torque.
@@ -327,11 +394,11 @@ double Simulation::gear_torque(std::size_t j) const {
 }
 
 void Simulation::control() {
-  Ode& o = *ode_;
   latch_.update(time_s(), config_.servo.command_period_s);
   const std::vector<double>& setpoint = latch_.setpoints();
   const double volts = battery_.voltage_v();
-  for (std::size_t j = 0; j < o.hinges.size(); ++j) {
+  const bool fold = config_.fold_servo_rows && config_.solver == WorldConfig::Solver::kExact;
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
     const JointSpec& spec = model_.joints[j];
     const double q = joint_angle(j), w = joint_velocity(j);
     const ServoRows rows = servos_[j].plan(setpoint[j], q, w, volts, torque_on_, config_.step_s);
@@ -347,39 +414,62 @@ void Simulation::control() {
     // it the DC line's torque there.
     const bool on_stop =
         spec.limited && (q <= std::max(spec.lower_rad, -kPi) || q >= std::min(spec.upper_rad, kPi));
-    stop_motor_torque_[j] = std::numeric_limits<double>::quiet_NaN();
+    JointRows& r = rows_[j];
+    r.stop_motor_nm = std::numeric_limits<double>::quiet_NaN();
     if (on_stop && fmax > 0.0) {
       const double torque = dc_motor_torque(motor, rows.u, w);
-      stop_motor_torque_[j] = torque;
+      r.stop_motor_nm = torque;
       vel = torque >= 0.0 ? 1e-9 : -1e-9;
       fmax = std::abs(torque);
     }
-    dJointSetHingeParam(o.hinges[j], dParamVel, vel);
-    dJointSetHingeParam(o.hinges[j], dParamFMax, fmax);
-    dJointSetHingeParam(o.hinges[j], dParamCFM, rows.motor_cfm);
+    r.motor_vel = vel;
+    r.motor_fmax = fmax;
+    r.motor_cfm = rows.motor_cfm;
     // The rotor: an unbounded row holding the joint to the rotor's speed with CFM = h / J,
     // i.e. the force J (rotor speed - new speed) / h of an inertia J. The friction: a row
     // holding the joint still, capped at the friction torque.
-    const dJointID gear = o.gears[j];
-    const bool rotor = rows.engaged && rows.rotor_cfm > 0.0;
-    dJointSetAMotorParam(gear, dParamVel, rows.rotor_vel);
-    dJointSetAMotorParam(gear, dParamFMax, rotor ? dInfinity : 0.0);
-    dJointSetAMotorParam(gear, dParamCFM, rotor ? rows.rotor_cfm : 0.0);
-    dJointSetAMotorParam(gear, dParamVel2, 0.0);
-    dJointSetAMotorParam(gear, dParamFMax2, rows.engaged ? rows.friction_nm : 0.0);
+    r.rotor = rows.engaged && rows.rotor_cfm > 0.0;
+    r.rotor_vel = rows.rotor_vel;
+    r.rotor_cfm = rows.rotor_cfm;
+    r.friction_nm = rows.engaged ? rows.friction_nm : 0.0;
+    r.fold = fold && !on_stop;
   }
 }
 
-void Simulation::step() {
+void Simulation::apply_rows() {
   Ode& o = *ode_;
-  control();
+  for (std::size_t j = 0; j < rows_.size(); ++j) {
+    const JointRows& r = rows_[j];
+    const dJointID hinge = o.hinges[j], gear = o.gears[j];
+    if (r.fold) {
+      const double gain = r.motor_gain() + r.rotor_gain();
+      const double pull = r.motor_gain() * r.motor_vel + r.rotor_gain() * r.rotor_vel;
+      dJointSetHingeParam(hinge, dParamVel, gain > 0.0 ? pull / gain : 0.0);
+      dJointSetHingeParam(hinge, dParamFMax, gain > 0.0 ? dInfinity : 0.0);
+      dJointSetHingeParam(hinge, dParamCFM, gain > 0.0 ? 1.0 / gain : r.motor_cfm);
+      dJointSetAMotorParam(gear, dParamFMax, 0.0);
+      dJointSetAMotorParam(gear, dParamVel2, 0.0);
+      dJointSetAMotorParam(gear, dParamFMax2, r.friction_nm);
+      continue;
+    }
+    dJointSetHingeParam(hinge, dParamVel, r.motor_vel);
+    dJointSetHingeParam(hinge, dParamFMax, r.motor_fmax);
+    dJointSetHingeParam(hinge, dParamCFM, r.motor_cfm);
+    dJointSetAMotorParam(gear, dParamVel, r.rotor_vel);
+    dJointSetAMotorParam(gear, dParamFMax, r.rotor ? dInfinity : 0.0);
+    dJointSetAMotorParam(gear, dParamCFM, r.rotor ? r.rotor_cfm : 0.0);
+    dJointSetAMotorParam(gear, dParamVel2, 0.0);
+    dJointSetAMotorParam(gear, dParamFMax2, r.friction_nm);
+  }
+}
+
+void Simulation::solve() {
+  Ode& o = *ode_;
+  apply_rows();
   if (trunk_push_n_ != Eigen::Vector3d::Zero()) {
     dBodyAddForce(o.bodies[static_cast<std::size_t>(trunk_body_)], trunk_push_n_.x(),
                   trunk_push_n_.y(), trunk_push_n_.z());
   }
-  o.contact_feedback.clear();
-  o.contact_body.clear();
-  dSpaceCollide(o.space, &o, &Ode::near_callback);
   // QuickStep reorders constraints with ODE's global random generator: give it this world's
   // own state, so a run depends only on its seed, not on other worlds in the process.
   dRandSetSeed(ode_rand_);
@@ -387,6 +477,30 @@ void Simulation::step() {
     dWorldStep(o.world, config_.step_s);
   } else {
     dWorldQuickStep(o.world, config_.step_s);
+  }
+  ++solves_;
+}
+
+void Simulation::step() {
+  Ode& o = *ode_;
+  control();
+  o.contact_feedback.clear();
+  o.contact_body.clear();
+  dSpaceCollide(o.space, &o, &Ode::near_callback);
+  // The folded rows' guesses (JointRows) are checked after each trial; a failed one turns its
+  // rows bounded and the step is taken again.
+  const bool any_fold =
+      std::any_of(rows_.begin(), rows_.end(), [](const JointRows& r) { return r.fold; });
+  if (any_fold) o.save_bodies();
+  for (;;) {
+    solve();
+    if (!any_fold) break;
+    bool revised = false;
+    for (std::size_t j = 0; j < rows_.size(); ++j) {
+      if (rows_[j].fold) revised = rows_[j].revise(joint_velocity(j)) || revised;
+    }
+    if (!revised) break;
+    o.restore_bodies();
   }
   ode_rand_ = dRandGetSeed();
   std::fill(floor_force_.begin(), floor_force_.end(), 0.0);
@@ -399,13 +513,23 @@ void Simulation::step() {
   double current_a = 0.0;
   for (std::size_t j = 0; j < o.hinges.size(); ++j) {
     const JointSpec& spec = model_.joints[j];
-    const double qj = joint_angle(j);
-    const double motor =
-        std::isnan(stop_motor_torque_[j]) ? hinge_torque(j) : stop_motor_torque_[j];
+    const JointRows& r = rows_[j];
+    const double qj = joint_angle(j), w = joint_velocity(j);
+    double motor = 0.0, gear = 0.0;
+    if (r.fold) {
+      motor = r.motor_torque(w);
+      gear = r.rotor_torque(w) + gear_torque(j);
+      output_torque_nm_[j] = motor + gear;
+    } else {
+      const double hinge = hinge_torque(j);
+      motor = std::isnan(r.stop_motor_nm) ? hinge : r.stop_motor_nm;
+      gear = gear_torque(j);
+      output_torque_nm_[j] = hinge + gear;
+    }
     ServoDrive& servo = servos_[j];
-    servo.finish(qj, joint_velocity(j), motor, motor + gear_torque(j), config_.step_s);
+    servo.finish(qj, w, motor, motor + gear, config_.step_s);
     current_a += servo.current_a();
-    peaks_.add(spec, servo, qj, joint_velocity(j));
+    peaks_.add(spec, servo, qj, w);
   }
   battery_.draw(current_a, config_.step_s);
   update_tilt();

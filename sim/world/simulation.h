@@ -41,6 +41,10 @@ struct WorldConfig {
   double quickstep_sor_w = 1.3;   // QuickStep's over-relaxation (ODE's default)
   /// Contact points dCollide may return per geom pair (at most kMaxContactsPerPair).
   int max_contacts_per_pair = 8;
+  /// With the exact solver: each servo's rows folded into one unbounded row and torques for the
+  /// parts at their caps, the caps an active set (simulation.cpp, JointRows), instead of the
+  /// capped rows; the same solution, found faster.
+  bool fold_servo_rows = true;
   bool self_collision = true;  // between bodies more than two joints apart in the tree
   std::uint64_t seed = 1;      // sensor noise
   ServoConfig servo;
@@ -83,13 +87,15 @@ class Simulation : public World {
   const WorldConfig& config() const override { return config_; }
   double time_s() const override { return static_cast<double>(steps_) * config_.step_s; }
   std::uint64_t steps() const override { return steps_; }
+  /// The solver's runs since place(): one a step, more where folded rows' guesses failed.
+  std::uint64_t solves() const { return solves_; }
 
   std::size_t joint_count() const { return model_.joints.size(); }
   double joint_angle(std::size_t j) const;
   double joint_velocity(std::size_t j) const override;
-  /// Torque the servo applied to the child link about the joint axis in the last step (N m),
-  /// from ODE's joint feedback: motor, rotor inertia and gear friction (and the stop, when the
-  /// joint rests on one).
+  /// Torque the servo applied to the child link about the joint axis in the last step (N m):
+  /// motor, rotor inertia and gear friction (and the stop, when the joint rests on one), from
+  /// ODE's joint feedback or, for folded rows, their laws at the step's end speed.
   double joint_torque(std::size_t j) const override;
   /// A joint's servo (its motor at the present voltage, the gear play) and the pack.
   const ServoDrive& servo(std::size_t j) const { return servos_[j]; }
@@ -121,7 +127,12 @@ class Simulation : public World {
 
  private:
   struct Ode;
+  struct JointRows;
+  // Each joint's rows of the next step (JointRows).
   void control();
+  // Sets the rows in ODE (JointRows::fold: folded, else bounded) and runs the solver once.
+  void apply_rows();
+  void solve();
   // Axial torques on the child of the last step: the hinge's motor (or stop) row, and the
   // gear's rotor and friction rows.
   double hinge_torque(std::size_t j) const;
@@ -131,12 +142,13 @@ class Simulation : public World {
   RobotModel model_;
   WorldConfig config_;
   std::unique_ptr<Ode> ode_;
-  std::uint64_t steps_ = 0;
+  std::uint64_t steps_ = 0, solves_ = 0;
   bool torque_on_ = true;
   CommandLatch latch_;
   std::vector<double> floor_force_;
   std::vector<ServoDrive> servos_;
-  std::vector<double> stop_motor_torque_;  // the motor's torque at a stop (NaN: off the stops)
+  std::vector<JointRows> rows_;
+  std::vector<double> output_torque_nm_;  // joint_torque of the last step
   Battery battery_;
   ServoPeaks peaks_;
   double start_com_z_ = 0.0;

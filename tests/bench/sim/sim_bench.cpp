@@ -1,8 +1,13 @@
 // Simulator speed: the real-time factor of `stand` with and without the head camera rendering
-// at 30 Hz (target >= 5 on one core with it), the world stepping the walking robot at the
-// default solver settings against the previous ones, and the renderer's frames per second.
+// at 30 Hz, the world stepping the walking robot at the default solver settings against the
+// previous ones, the whole marathon loop (target >= 5 on one core) with the servos' rows folded
+// and bounded, and the renderer's frames per second.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+#include <filesystem>
+
+#include "marathon/marathon.h"
 #include "render/render.h"
 #include "stride/gait/keyframe_player.h"
 #include "stride/host/motion_library.h"
@@ -45,8 +50,9 @@ BENCHMARK(BM_StandPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The world stepping the robot walking `forward` over and over, commanded by the core's keyframe
 // player every 10 ms as the marathon does; items = simulated seconds, so items/s is the
 // real-time factor. Arguments: step in us, QuickStep iterations (0: the exact solver), contact
-// points per geom pair; WorldConfig{} is ours, 1000 us / 60 iterations / 8 points (the cheapest
-// QuickStep setting at which `forward` converges, docs/simulator.md) the baseline.
+// points per geom pair, the servos' rows folded (WorldConfig::fold_servo_rows); WorldConfig{} is
+// ours, the exact solver with bounded rows and 1000 us / 60 iterations / 8 points (the cheapest
+// QuickStep setting at which `forward` converges, docs/simulator.md) the baselines.
 void BM_WalkPhysics(benchmark::State& state) {
   const RobotModel model = load_urdf(STRIDE_DATA_DIR "/robots/hit2.urdf");
   const auto library = stride::host::load_motion_library(STRIDE_DATA_DIR "/motions/hit2.yaml");
@@ -56,6 +62,7 @@ void BM_WalkPhysics(benchmark::State& state) {
   world.solver = state.range(1) > 0 ? WorldConfig::Solver::kQuickStep : WorldConfig::Solver::kExact;
   world.quickstep_iterations = static_cast<int>(std::max<std::int64_t>(state.range(1), 1));
   world.max_contacts_per_pair = static_cast<int>(state.range(2));
+  world.fold_servo_rows = state.range(3) != 0;
   load_robot_servos(model, world.servo);
   Simulation sim(model, world);
   const auto map = map_joints(model);
@@ -85,17 +92,55 @@ void BM_WalkPhysics(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["realtime_factor"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  // Solver runs per step: above 1 where the folded rows' guesses failed and a step was retaken.
+  state.counters["solves_per_step"] = static_cast<double>(sim.solves()) /
+                                      static_cast<double>(std::max<std::uint64_t>(sim.steps(), 1));
 }
+const std::int64_t kOurStepUs = static_cast<std::int64_t>(WorldConfig{}.step_s * 1e6);
+const std::int64_t kOurIterations =
+    WorldConfig{}.solver == WorldConfig::Solver::kExact ? 0 : WorldConfig{}.quickstep_iterations;
 BENCHMARK(BM_WalkPhysics)
-    ->ArgNames({"step_us", "iterations", "contacts"})
-    ->Args({1000, 60, 8})
-    ->Args({static_cast<std::int64_t>(WorldConfig{}.step_s * 1e6),
-            WorldConfig{}.solver == WorldConfig::Solver::kExact
-                ? 0
-                : WorldConfig{}.quickstep_iterations,
-            WorldConfig{}.max_contacts_per_pair})
+    ->ArgNames({"step_us", "iterations", "contacts", "fold"})
+    ->Args({1000, 60, 8, 0})
+    ->Args({kOurStepUs, kOurIterations, WorldConfig{}.max_contacts_per_pair, 0})
+    ->Args({kOurStepUs, kOurIterations, WorldConfig{}.max_contacts_per_pair,
+            WorldConfig{}.fold_servo_rows ? 1 : 0})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// The whole loop as `stride-sim marathon` runs it (physics, camera, perception, decision, gait,
+// telemetry into memq://) on the circle in seeded light, 15 simulated seconds an iteration.
+// Process CPU time, so that other processes on the machine do not count; the real-time factor
+// is simulated seconds per CPU second. The argument folds the servos' rows (1, ours) or leaves
+// them bounded (0, the baseline).
+void BM_MarathonLoop(benchmark::State& state) {
+  MarathonOptions options;
+  options.robot = STRIDE_DATA_DIR "/robots/hit2.urdf";
+  options.motions = STRIDE_DATA_DIR "/motions/hit2.yaml";
+  options.colors = STRIDE_DATA_DIR "/colors/marathon.yaml";
+  options.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
+  options.params = STRIDE_DATA_DIR "/marathon.yaml";
+  options.light_seed = 7;
+  options.max_seconds = 15.0;
+  options.lcm_url = "memq://";
+  options.out_dir = (std::filesystem::temp_directory_path() / "stride-bench-marathon").string();
+  options.world.fold_servo_rows = state.range(0) != 0;
+  double simulated_s = 0.0, cpu_s = 0.0;
+  for (auto _ : state) {
+    const std::clock_t start = std::clock();
+    const MarathonResult result = run_marathon(options);
+    cpu_s += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    if (result.falls > 0) state.SkipWithError("the robot fell");
+    simulated_s += result.time_s;
+  }
+  state.counters["realtime_factor"] = simulated_s / std::max(cpu_s, 1e-9);
+}
+BENCHMARK(BM_MarathonLoop)
+    ->ArgName("fold")
+    ->Arg(0)
+    ->Arg(WorldConfig{}.fold_servo_rows ? 1 : 0)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 // Ours: physics plus the head camera at 30 Hz (width x height from the arguments).
 void BM_StandWithCamera30Hz(benchmark::State& state) {
