@@ -515,17 +515,16 @@ void Simulation::step() {
     const JointSpec& spec = model_.joints[j];
     const JointRows& r = rows_[j];
     const double qj = joint_angle(j), w = joint_velocity(j);
-    double motor = 0.0, gear = 0.0;
-    if (r.fold) {
-      motor = r.motor_torque(w);
-      gear = r.rotor_torque(w) + gear_torque(j);
-      output_torque_nm_[j] = motor + gear;
-    } else {
-      const double hinge = hinge_torque(j);
-      motor = std::isnan(r.stop_motor_nm) ? hinge : r.stop_motor_nm;
-      gear = gear_torque(j);
-      output_torque_nm_[j] = hinge + gear;
-    }
+    // The torques read back as the bounded rows give them: a folded row's feedback is the
+    // motor's and the rotor's, the rotor's share its law at the end speed.
+    // ODE leaves the feedback of a joint without rows as it was: the angular motor's counts only
+    // while it has a row.
+    const bool gear_rows = r.friction_nm > 0.0 || (r.rotor && !r.fold);
+    const double gear_rows_nm = gear_rows ? gear_torque(j) : 0.0;
+    const double hinge = hinge_torque(j), rotor = r.fold ? r.rotor_torque(w) : 0.0;
+    const double motor = std::isnan(r.stop_motor_nm) ? hinge - rotor : r.stop_motor_nm;
+    const double gear = rotor + gear_rows_nm;
+    output_torque_nm_[j] = hinge + gear_rows_nm;
     ServoDrive& servo = servos_[j];
     servo.finish(qj, w, motor, motor + gear, config_.step_s);
     current_a += servo.current_a();

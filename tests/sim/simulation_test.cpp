@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "world/sim_hal.h"
 
@@ -65,6 +67,58 @@ TEST(Simulation, SameSeedSameTrajectory) {
   EXPECT_EQ(a.com(), b.com());
   EXPECT_EQ(a.tilt().roll_rad, b.tilt().roll_rad);
   EXPECT_EQ(a.joint_angle(3), b.joint_angle(3));
+}
+
+TEST(Simulation, FoldedServoRowsSolveAsTheBoundedOnes) {
+  // The exact solver with the servo's motor and rotor rows folded into one (the default) and with
+  // the bounded rows solves the same LCP: the motions differ by round-off, which this world
+  // amplifies (a stall torque changed by 1e-12 moves a joint by ~1e-6 rad within a few steps).
+  // So the folded world must stay as close to the bounded one as that perturbed one does. Arms
+  // flung at once and a crouch: motors at full drive, some past their cap (steps retaken).
+  const RobotModel model = load_urdf(kHit2);
+  WorldConfig bounded, perturbed;
+  bounded.fold_servo_rows = perturbed.fold_servo_rows = false;
+  perturbed.servo.strength_scale = 1.0 + 1e-12;
+  ASSERT_TRUE(WorldConfig{}.fold_servo_rows);
+  std::vector<double> target = stand_pose(model);
+  for (const char* name : {"r_shoulder_pitch", "l_shoulder_pitch"}) {
+    target[static_cast<std::size_t>(model.find_joint(name))] = -1.2;
+  }
+  for (std::size_t j = 0; j < target.size(); ++j) {
+    if (model.joints[j].name.find("knee") != std::string::npos) target[j] = 0.8;
+  }
+  struct Gap {
+    double angle_rad = 0.0, torque_nm = 0.0;
+    std::uint64_t solves = 0;
+  };
+  // The largest differences to the bounded world over 40 steps (0.1 s); the steps retaken.
+  const auto gap_to_bounded = [&](const WorldConfig& config) {
+    Simulation a(model, config), b(model, bounded);
+    a.place(stand_pose(model));
+    b.place(stand_pose(model));
+    a.command(target, 0.0);
+    b.command(target, 0.0);
+    Gap gap;
+    for (int i = 0; i < 40; ++i) {
+      a.step();
+      b.step();
+      for (std::size_t j = 0; j < model.joints.size(); ++j) {
+        gap.angle_rad = std::max(gap.angle_rad, std::abs(a.joint_angle(j) - b.joint_angle(j)));
+        gap.torque_nm = std::max(gap.torque_nm, std::abs(a.joint_torque(j) - b.joint_torque(j)));
+      }
+    }
+    EXPECT_EQ(b.solves(), b.steps());
+    gap.solves = a.solves() - a.steps();
+    return gap;
+  };
+  const Gap folded = gap_to_bounded(WorldConfig{});
+  const Gap noise = gap_to_bounded(perturbed);
+  EXPECT_GT(folded.solves, 0U);  // some motors broke their cap: those steps were retaken
+  EXPECT_LT(folded.angle_rad, 10.0 * noise.angle_rad + 1e-9);
+  EXPECT_LT(folded.angle_rad, 1e-4);
+  // The read-back torque splits ODE's feedback and the rows' laws a little differently: under
+  // 1 % of the 3.3 N m stall (a row lost or counted twice shows as tenths of a N m).
+  EXPECT_LT(folded.torque_nm, 0.02);
 }
 
 TEST(Simulation, ServoCapsAndJointLimitsHold) {
