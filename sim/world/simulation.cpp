@@ -517,14 +517,10 @@ void Simulation::step() {
     const double qj = joint_angle(j), w = joint_velocity(j);
     // The torques read back as the bounded rows give them: a folded row's feedback is the
     // motor's and the rotor's, the rotor's share its law at the end speed.
-    // ODE leaves the feedback of a joint without rows as it was: the angular motor's counts only
-    // while it has a row.
-    const bool gear_rows = r.friction_nm > 0.0 || (r.rotor && !r.fold);
-    const double gear_rows_nm = gear_rows ? gear_torque(j) : 0.0;
     const double hinge = hinge_torque(j), rotor = r.fold ? r.rotor_torque(w) : 0.0;
     const double motor = std::isnan(r.stop_motor_nm) ? hinge - rotor : r.stop_motor_nm;
-    const double gear = rotor + gear_rows_nm;
-    output_torque_nm_[j] = hinge + gear_rows_nm;
+    const double gear = rotor + gear_torque(j);
+    output_torque_nm_[j] = hinge + gear_torque(j);
     ServoDrive& servo = servos_[j];
     servo.finish(qj, w, motor, motor + gear, config_.step_s);
     current_a += servo.current_a();

@@ -41,10 +41,11 @@ struct WorldConfig {
   double quickstep_sor_w = 1.3;   // QuickStep's over-relaxation (ODE's default)
   /// Contact points dCollide may return per geom pair (at most kMaxContactsPerPair).
   int max_contacts_per_pair = 8;
-  /// With the exact solver: each servo's rows folded into one unbounded row and torques for the
-  /// parts at their caps, the caps an active set (simulation.cpp, JointRows), instead of the
-  /// capped rows; the same solution, found faster.
-  bool fold_servo_rows = true;
+  /// With the exact solver: each servo's motor and rotor rows folded into one unbounded row, the
+  /// motor's cap checked after the step (simulation.cpp, JointRows); the same solution up to
+  /// round-off, found faster. Off by default: the circle's outcome moves with round-off alone
+  /// (docs/simulator.md), so turning it on changes the marathon's results.
+  bool fold_servo_rows = false;
   bool self_collision = true;  // between bodies more than two joints apart in the tree
   std::uint64_t seed = 1;      // sensor noise
   ServoConfig servo;

@@ -70,16 +70,16 @@ TEST(Simulation, SameSeedSameTrajectory) {
 }
 
 TEST(Simulation, FoldedServoRowsSolveAsTheBoundedOnes) {
-  // The exact solver with the servo's motor and rotor rows folded into one (the default) and with
+  // The exact solver with the servo's motor and rotor rows folded into one and with
   // the bounded rows solves the same LCP: the motions differ by round-off, which this world
   // amplifies (a stall torque changed by 1e-12 moves a joint by ~1e-6 rad within a few steps).
   // So the folded world must stay as close to the bounded one as that perturbed one does. Arms
   // flung at once and a crouch: motors at full drive, some past their cap (steps retaken).
   const RobotModel model = load_urdf(kHit2);
-  WorldConfig bounded, perturbed;
+  WorldConfig folded_config, bounded, perturbed;
+  folded_config.fold_servo_rows = true;
   bounded.fold_servo_rows = perturbed.fold_servo_rows = false;
   perturbed.servo.strength_scale = 1.0 + 1e-12;
-  ASSERT_TRUE(WorldConfig{}.fold_servo_rows);
   std::vector<double> target = stand_pose(model);
   for (const char* name : {"r_shoulder_pitch", "l_shoulder_pitch"}) {
     target[static_cast<std::size_t>(model.find_joint(name))] = -1.2;
@@ -104,6 +104,8 @@ TEST(Simulation, FoldedServoRowsSolveAsTheBoundedOnes) {
       b.step();
       for (std::size_t j = 0; j < model.joints.size(); ++j) {
         gap.angle_rad = std::max(gap.angle_rad, std::abs(a.joint_angle(j) - b.joint_angle(j)));
+        // Inside the gear play ODE leaves a joint's feedback as it was: meshed joints only.
+        if (!a.servo(j).engaged() || !b.servo(j).engaged()) continue;
         gap.torque_nm = std::max(gap.torque_nm, std::abs(a.joint_torque(j) - b.joint_torque(j)));
       }
     }
@@ -111,7 +113,7 @@ TEST(Simulation, FoldedServoRowsSolveAsTheBoundedOnes) {
     gap.solves = a.solves() - a.steps();
     return gap;
   };
-  const Gap folded = gap_to_bounded(WorldConfig{});
+  const Gap folded = gap_to_bounded(folded_config);
   const Gap noise = gap_to_bounded(perturbed);
   EXPECT_GT(folded.solves, 0U);  // some motors broke their cap: those steps were retaken
   EXPECT_LT(folded.angle_rad, 10.0 * noise.angle_rad + 1e-9);

@@ -50,9 +50,10 @@ BENCHMARK(BM_StandPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The world stepping the robot walking `forward` over and over, commanded by the core's keyframe
 // player every 10 ms as the marathon does; items = simulated seconds, so items/s is the
 // real-time factor. Arguments: step in us, QuickStep iterations (0: the exact solver), contact
-// points per geom pair, the servos' rows folded (WorldConfig::fold_servo_rows); WorldConfig{} is
-// ours, the exact solver with bounded rows and 1000 us / 60 iterations / 8 points (the cheapest
-// QuickStep setting at which `forward` converges, docs/simulator.md) the baselines.
+// points per geom pair, the servos' rows folded (WorldConfig::fold_servo_rows); the exact solver
+// at WorldConfig{}'s step with folded rows is ours, with bounded rows (the default) and 1000 us /
+// 60 iterations / 8 points (the cheapest QuickStep setting at which `forward` converges,
+// docs/simulator.md) the baselines.
 void BM_WalkPhysics(benchmark::State& state) {
   const RobotModel model = load_urdf(STRIDE_DATA_DIR "/robots/hit2.urdf");
   const auto library = stride::host::load_motion_library(STRIDE_DATA_DIR "/motions/hit2.yaml");
@@ -103,8 +104,7 @@ BENCHMARK(BM_WalkPhysics)
     ->ArgNames({"step_us", "iterations", "contacts", "fold"})
     ->Args({1000, 60, 8, 0})
     ->Args({kOurStepUs, kOurIterations, WorldConfig{}.max_contacts_per_pair, 0})
-    ->Args({kOurStepUs, kOurIterations, WorldConfig{}.max_contacts_per_pair,
-            WorldConfig{}.fold_servo_rows ? 1 : 0})
+    ->Args({kOurStepUs, kOurIterations, WorldConfig{}.max_contacts_per_pair, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
@@ -112,7 +112,7 @@ BENCHMARK(BM_WalkPhysics)
 // telemetry into memq://) on the circle in seeded light, 15 simulated seconds an iteration.
 // Process CPU time, so that other processes on the machine do not count; the real-time factor
 // is simulated seconds per CPU second. The argument folds the servos' rows (1, ours) or leaves
-// them bounded (0, the baseline).
+// them bounded (0, the default world, the baseline).
 void BM_MarathonLoop(benchmark::State& state) {
   MarathonOptions options;
   options.robot = STRIDE_DATA_DIR "/robots/hit2.urdf";
@@ -138,7 +138,7 @@ void BM_MarathonLoop(benchmark::State& state) {
 BENCHMARK(BM_MarathonLoop)
     ->ArgName("fold")
     ->Arg(0)
-    ->Arg(WorldConfig{}.fold_servo_rows ? 1 : 0)
+    ->Arg(1)
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 
