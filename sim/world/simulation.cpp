@@ -256,6 +256,8 @@ struct Simulation::JointRows {
   double stop_motor_nm = std::numeric_limits<double>::quiet_NaN();
   bool fold = false;  // this step's trial folds the motor and rotor rows
 
+  // The angular motor has a row this step: without one ODE leaves its feedback as it was.
+  bool gear_rows() const { return (rotor && !fold) || friction_nm > 0.0; }
   double motor_gain() const { return motor_fmax > 0.0 ? 1.0 / motor_cfm : 0.0; }
   double rotor_gain() const { return rotor ? 1.0 / rotor_cfm : 0.0; }
   // The folded rows' torques at the step's end speed `w`.
@@ -386,7 +388,9 @@ double Simulation::hinge_torque(std::size_t j) const {
 }
 
 double Simulation::gear_torque(std::size_t j) const {
-  // The angular motor's rows (rotor, friction) are pure torques about the axis.
+  // The angular motor's rows (rotor, friction) are pure torques about the axis; none inside the
+  // gear play.
+  if (!rows_[j].gear_rows()) return 0.0;
   const dJointFeedback& f = ode_->gear_feedback[j];
   dVector3 axis;
   dJointGetHingeAxis(ode_->hinges[j], axis);

@@ -132,6 +132,39 @@ TEST(Servo, OutputFallsFreelyThroughThePlay) {
   EXPECT_LT(fallen, play + stop);
 }
 
+TEST(Servo, NoGearTorqueInsideThePlay) {
+  // Full drive one way, then the other: the motor side turns back through the 2 deg play while
+  // the arm coasts. Meshed, the rotor and friction rows load the arm; inside the play nothing
+  // acts on it about the axis, so the servo's torque reads 0 there (the energy meter's input), up
+  // to the hinge read-back's lever error of the step's rotation (under 1e-3 N m here).
+  const RobotModel rig = parse_urdf(rig_urdf("0 0 1"), "rig");
+  ServoSpec s = test_servo();
+  s.backlash_rad = 2.0 * kRadPerDeg;
+  s.rotor_inertia_kg_m2 = 0.001;
+  s.friction_nm = 0.2;
+  for (const bool fold : {false, true}) {
+    WorldConfig world = rig_world(s);
+    world.solver = WorldConfig::Solver::kExact;
+    world.fold_servo_rows = fold;
+    Simulation sim(rig, world);
+    sim.place({0.0});
+    sim.command({1000.0}, 0.0);
+    sim.run(0.1);
+    ASSERT_TRUE(sim.servo(0).engaged());
+    EXPECT_GT(std::abs(sim.joint_torque(0)), 0.1);  // friction and rotor at speed
+    sim.command({-1000.0}, 0.0);
+    int apart = 0;
+    for (int i = 0; i < 200; ++i) {
+      sim.step();
+      if (sim.servo(0).engaged()) continue;
+      EXPECT_NEAR(sim.joint_torque(0), 0.0, 0.01)
+          << "step " << i << (fold ? " folded" : " bounded");
+      ++apart;
+    }
+    EXPECT_GT(apart, 3) << (fold ? "folded" : "bounded");
+  }
+}
+
 TEST(Servo, BacklashOverrideAndStrengthScale) {
   const RobotModel rig = parse_urdf(rig_urdf("0 0 1"), "rig");
   ServoSpec s = test_servo();
