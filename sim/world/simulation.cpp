@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 
@@ -21,6 +22,32 @@ constexpr std::size_t kMaxContacts = 512;
 constexpr double kWorldCfm = 1e-7;
 // A folded joint's guess holds within this fraction of its bound (round-off, not physics).
 constexpr double kCapTolerance = 1e-6;
+
+// A number from the environment variable `name` (`fallback` when unset); bad text throws
+// host::Error naming it.
+double env_number(const char* name, double fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (*end != '\0' || !std::isfinite(value)) {
+    throw host::Error(std::string(name) + ": '" + text + "' is not a number");
+  }
+  return value;
+}
+
+// Debug options for measuring outcome distributions (docs/simulator.md "Debug options"):
+// STRIDE_SIM_FOLD=0|1 overrides WorldConfig::fold_servo_rows, STRIDE_SIM_STALL_SCALE multiplies
+// every stall torque (1.000000000001: a perturbation of the world at round-off).
+WorldConfig with_debug_options(WorldConfig config) {
+  const double fold = env_number("STRIDE_SIM_FOLD", config.fold_servo_rows ? 1.0 : 0.0);
+  if (fold != 0.0 && fold != 1.0) throw host::Error("STRIDE_SIM_FOLD: must be 0 or 1");
+  config.fold_servo_rows = fold == 1.0;
+  const double stall_scale = env_number("STRIDE_SIM_STALL_SCALE", 1.0);
+  if (!(stall_scale > 0.0)) throw host::Error("STRIDE_SIM_STALL_SCALE: must be above 0");
+  config.servo.strength_scale *= stall_scale;
+  return config;
+}
 
 void init_ode_once() {
   static std::once_flag once;
@@ -276,7 +303,7 @@ struct Simulation::JointRows {
 
 Simulation::Simulation(const RobotModel& model, const WorldConfig& config)
     : model_(model),
-      config_(config),
+      config_(with_debug_options(config)),
       ode_(std::make_unique<Ode>()),
       battery_(config.servo.battery, config.servo.initial_charge),
       rng_(config.seed) {
