@@ -104,7 +104,8 @@ TEST(Simulation, FoldedServoRowsSolveAsTheBoundedOnes) {
       b.step();
       for (std::size_t j = 0; j < model.joints.size(); ++j) {
         gap.angle_rad = std::max(gap.angle_rad, std::abs(a.joint_angle(j) - b.joint_angle(j)));
-        // Inside the gear play ODE leaves a joint's feedback as it was: meshed joints only.
+        // A joint in its gear play in one world and meshed in the other differs by its whole
+        // gear torque: meshed joints only.
         if (!a.servo(j).engaged() || !b.servo(j).engaged()) continue;
         gap.torque_nm = std::max(gap.torque_nm, std::abs(a.joint_torque(j) - b.joint_torque(j)));
       }
