@@ -43,9 +43,9 @@ struct WorldConfig {
   int max_contacts_per_pair = 8;
   /// With the exact solver: each servo's motor and rotor rows folded into one unbounded row, the
   /// motor's cap checked after the step (simulation.cpp, JointRows); the same solution up to
-  /// round-off, found faster. Off by default: the circle's outcome moves with round-off alone
-  /// (docs/simulator.md), so turning it on changes the marathon's results.
-  bool fold_servo_rows = false;
+  /// round-off, found faster. The circle's outcome moves with round-off alone: the choice was
+  /// made on its distribution over perturbations, no worse folded (docs/simulator.md "Speed").
+  bool fold_servo_rows = true;
   bool self_collision = true;  // between bodies more than two joints apart in the tree
   std::uint64_t seed = 1;      // sensor noise
   ServoConfig servo;

@@ -51,7 +51,7 @@ BENCHMARK(BM_StandPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // player every 10 ms as the marathon does; items = simulated seconds, so items/s is the
 // real-time factor. Arguments: step in us, QuickStep iterations (0: the exact solver), contact
 // points per geom pair, the servos' rows folded (WorldConfig::fold_servo_rows); the exact solver
-// at WorldConfig{}'s step with folded rows is ours, with bounded rows (the default) and 1000 us /
+// at WorldConfig{}'s step with folded rows is ours (the default), with bounded rows and 1000 us /
 // 60 iterations / 8 points (the cheapest QuickStep setting at which `forward` converges,
 // docs/simulator.md) the baselines.
 void BM_WalkPhysics(benchmark::State& state) {
@@ -111,8 +111,8 @@ BENCHMARK(BM_WalkPhysics)
 // The whole loop as `stride-sim marathon` runs it (physics, camera, perception, decision, gait,
 // telemetry into memq://) on the circle in seeded light, 15 simulated seconds an iteration.
 // Process CPU time, so that other processes on the machine do not count; the real-time factor
-// is simulated seconds per CPU second. The argument folds the servos' rows (1, ours) or leaves
-// them bounded (0, the default world, the baseline).
+// is simulated seconds per CPU second. The argument folds the servos' rows (1, ours, the default
+// world) or leaves them bounded (0, the baseline).
 void BM_MarathonLoop(benchmark::State& state) {
   MarathonOptions options;
   options.robot = STRIDE_DATA_DIR "/robots/hit2.urdf";
