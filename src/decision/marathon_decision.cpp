@@ -23,6 +23,9 @@ constexpr int kSearchSweeps = 3;
 // stuck on something) still end it after this many times the turns of the sweeps.
 constexpr int kSearchTurnSlack = 2;
 
+// A motion that shifts the robot less than this in its library displacement turns on the spot.
+constexpr float kSpotTurnMaxShiftM = 0.005f;
+
 // The nominal turn of one turning motion, as far as the parameters tell.
 float turn_step_rad(const MotionSteps& steps) {
   return kQuarterTurnRad /
@@ -44,6 +47,10 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
     state.course_heading_rad = math::wrap_angle(h - turn);
     state.reckoned_heading_rad = math::wrap_angle(state.reckoned_heading_rad + turn);
+    if (o.dtheta_rad != 0.0f && std::fabs(o.dx_m) < kSpotTurnMaxShiftM &&
+        std::fabs(o.dy_m) < kSpotTurnMaxShiftM) {
+      state.spot_turn_rad = std::fabs(turn);
+    }
     if (state.search_cycles > 0) state.search_turned_rad += turn;
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
@@ -268,11 +275,15 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
     }
     // Keep to the course: steer for a point on it pursuit_m on (pure pursuit), turning when that
-    // is off by more than the heading tolerance, else walking on.
+    // is off by more than the heading tolerance, else walking on. A turn on the spot moves the
+    // aim by a whole turn: within half a turn of the aim it would leave the robot as far off the
+    // other way, and the next decision would turn it back, over and over.
     const float aim =
         state.course_heading_rad +
         std::atan2(state.course_offset_m * std::cos(state.course_heading_rad), params.pursuit_m);
-    if (std::fabs(aim) > params.heading_tolerance_rad) {
+    const float turn_rad =
+        state.spot_turn_rad > 0.0f ? state.spot_turn_rad : turn_step_rad(params.steps);
+    if (std::fabs(aim) > std::fmax(params.heading_tolerance_rad, 0.5f * turn_rad)) {
       d.intent = aim > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
     }

@@ -331,6 +331,34 @@ TEST_F(MarathonDecisionTest, WithAGyroTheGapTurnGoesOnUntilTheHeadingSaysItIsDon
   EXPECT_NEAR(with_gyro.course_heading_rad, -0.5f * math::kPi - turned, 1e-4f);
 }
 
+TEST_F(MarathonDecisionTest, WithAGyroAGapTurnEndsWithinHalfATurnNotTurningBackAndForth) {
+  // Each turn motion turns 20.4 deg by the gyro (the library says 20), and the line ran 2.1 deg
+  // to the left: five left turns leave the course 9.9 deg to the right, past the heading
+  // tolerance but within half a turn, and a sixth turn (right) would leave it 10.5 deg left.
+  const float deg = math::kPi / 180.0f, measured = 20.4f * deg;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  marker.distance_m = params_.marker_past_corner_m;  // at the corner already
+  HeadingCue heading;
+  heading.valid = true;
+  (void)decide(params_, state_, on_line(0.0f, 2.1f * deg), marker, TiltCue{}, false, heading);
+  note_motion(state_, 0.0f, 0.0f, 0.0f);
+  int left_turns = 0, right_turns = 0;
+  for (int n = 0; n < 20; ++n) {
+    const Decision d = decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+    ASSERT_EQ(d.mode, Mode::kCrossGap);
+    if (d.intent == Intent::kForward) break;
+    const float sign = d.intent == Intent::kTurnLeft ? 1.0f : -1.0f;
+    ++(sign > 0.0f ? left_turns : right_turns);
+    note_motion(state_, 0.0f, 0.0f, sign * 20.0f * deg);
+    heading.heading_rad = math::wrap_angle(heading.heading_rad + sign * measured);
+  }
+  EXPECT_EQ(left_turns, 5);
+  EXPECT_EQ(right_turns, 0);
+  EXPECT_NEAR(state_.course_heading_rad, -9.9f * deg, 1e-4f);
+}
+
 TEST_F(MarathonDecisionTest, WithAGyroTheSearchSweepsItsAngleNotItsCount) {
   // Each search turn turns only 10 deg (the library says 18): 75 deg takes 7 of them, less
   // half a turn's 9 deg: 7 x 10 = 70 >= 66.
