@@ -47,10 +47,9 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
     state.course_heading_rad = math::wrap_angle(h - turn);
     state.reckoned_heading_rad = math::wrap_angle(state.reckoned_heading_rad + turn);
-    if (o.dtheta_rad != 0.0f && std::fabs(o.dx_m) < kSpotTurnMaxShiftM &&
-        std::fabs(o.dy_m) < kSpotTurnMaxShiftM) {
-      state.spot_turn_rad = std::fabs(turn);
-    }
+    state.turned_on_spot = o.dtheta_rad != 0.0f && std::fabs(o.dx_m) < kSpotTurnMaxShiftM &&
+                           std::fabs(o.dy_m) < kSpotTurnMaxShiftM;
+    if (state.turned_on_spot) state.spot_turn_rad = std::copysign(std::fabs(turn), o.dtheta_rad);
     if (state.search_cycles > 0) state.search_turned_rad += turn;
     state.marker_ahead_m -= o.dx_m;
     state.line_end_ahead_m -= o.dx_m;
@@ -276,14 +275,19 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
     }
     // Keep to the course: steer for a point on it pursuit_m on (pure pursuit), turning when that
     // is off by more than the heading tolerance, else walking on. A turn on the spot moves the
-    // aim by a whole turn: within half a turn of the aim it would leave the robot as far off the
-    // other way, and the next decision would turn it back, over and over.
+    // aim by a whole turn (the last one's, as measured): within half a turn of the aim it would
+    // leave the robot as far off the other way, and the next decision would turn it back, over
+    // and over. A turn straight back lands where the last turn began, which needed that turn:
+    // it is taken only when the last turn overshot by more than a whole turn.
     const float aim =
         state.course_heading_rad +
         std::atan2(state.course_offset_m * std::cos(state.course_heading_rad), params.pursuit_m);
     const float turn_rad =
-        state.spot_turn_rad > 0.0f ? state.spot_turn_rad : turn_step_rad(params.steps);
-    if (std::fabs(aim) > std::fmax(params.heading_tolerance_rad, 0.5f * turn_rad)) {
+        state.spot_turn_rad != 0.0f ? std::fabs(state.spot_turn_rad) : turn_step_rad(params.steps);
+    const bool turn_back = state.turned_on_spot && (aim > 0.0f) != (state.spot_turn_rad > 0.0f);
+    const float turn_beyond_rad =
+        turn_back ? turn_rad : std::fmax(params.heading_tolerance_rad, 0.5f * turn_rad);
+    if (std::fabs(aim) > turn_beyond_rad) {
       d.intent = aim > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
     }

@@ -18,6 +18,10 @@ class MarathonDecisionTest : public test::CoreTest {
                 bool finish = false) {
     return decide(params_, state_, line, marker, tilt, finish);
   }
+  // A decision without the line, with the gyro's heading.
+  Decision step_with(const HeadingCue& heading) {
+    return decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+  }
   static LineCue on_line(float offset_m, float heading_rad = 0.0f, float curve_rad = 0.0f) {
     LineCue cue;
     cue.found = true;
@@ -357,6 +361,32 @@ TEST_F(MarathonDecisionTest, WithAGyroAGapTurnEndsWithinHalfATurnNotTurningBackA
   EXPECT_EQ(left_turns, 5);
   EXPECT_EQ(right_turns, 0);
   EXPECT_NEAR(state_.course_heading_rad, -9.9f * deg, 1e-4f);
+}
+
+TEST_F(MarathonDecisionTest, AGapTurnIsNotUndoneByATurnStraightBack) {
+  // Four left turns of 20.4 deg by the gyro leave the course 10.4 deg to the left of a line
+  // that ran 2 deg left, past half a turn; the fifth turns 21 deg and leaves it 10.6 deg right,
+  // past half of that turn too. A turn back would land where the fifth began, which needed it:
+  // the robot walks on instead, and turns again after that step if it must.
+  const float deg = math::kPi / 180.0f;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  marker.distance_m = params_.marker_past_corner_m;
+  HeadingCue heading;
+  heading.valid = true;
+  (void)decide(params_, state_, on_line(0.0f, 2.0f * deg), marker, TiltCue{}, false, heading);
+  note_motion(state_, 0.0f, 0.0f, 0.0f);
+  for (int n = 0; n < 5; ++n) {
+    ASSERT_EQ(step_with(heading).intent, Intent::kTurnLeft) << n;
+    note_motion(state_, 0.0f, 0.0f, 20.0f * deg);
+    heading.heading_rad += (n < 4 ? 20.4f : 21.0f) * deg;
+  }
+  EXPECT_EQ(step_with(heading).intent, Intent::kForward);
+  EXPECT_NEAR(state_.course_heading_rad, -10.6f * deg, 1e-4f);
+  // One forward step on, the course lies farther right still (12.7 deg, with the pursuit): a
+  // turn right is no longer one straight back.
+  EXPECT_EQ(step_with(heading).intent, Intent::kTurnRight);
 }
 
 TEST_F(MarathonDecisionTest, WithAGyroTheSearchSweepsItsAngleNotItsCount) {

@@ -236,7 +236,8 @@ struct MarathonState {
   bool search_back = false;
   std::uint16_t gap_cycles = 0;
   std::uint16_t gap_turns = 0;  // turn motions made at the current marker
-  float spot_turn_rad = 0.0f;   // what the last turn on the spot turned, |rad| (0: none yet)
+  float spot_turn_rad = 0.0f;   // what the last turn on the spot turned (+: left; 0: none yet),
+  bool turned_on_spot = false;  // and whether it was the last motion
   float blind_walked_m = 0.0f;  // walked on since the line was lost straight ahead
   std::uint32_t cycles = 0;
   // Crossing a gap: the course's direction relative to the robot, dead-reckoned from the line's
