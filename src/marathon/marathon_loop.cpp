@@ -281,16 +281,16 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
     // ... or past the bridge that must come first. The state's last motion is carried past
     // the bridge too, so that it reckons from there; the second plan is kept when it still
     // needs this bridge, else the first is played after it and the bridge is reckoned with it.
+    const math::Pose2 bridge_walks = pose_of(planned_displacement(*bridge));
     decision::MarathonState past_bridge = before;
     const decision::Odometry& last = past_bridge.odometry;
     const math::Pose2 last_pose =
         last.pending ? math::Pose2{last.dx_m, last.dy_m, last.dtheta_rad} : math::Pose2{};
-    const math::Pose2 carried = math::compose(last_pose, pose_of(planned_displacement(*bridge)));
+    const math::Pose2 carried = math::compose(last_pose, bridge_walks);
     decision::note_motion(past_bridge, carried.x_m, carried.y_m, carried.theta_rad);
     LoopTick second = out;
-    plan_from(displacement_of(
-                  math::compose(pose_of(sight_.ahead), pose_of(planned_displacement(*bridge)))),
-              past_bridge, tilt_cue, finish_crossed, second);
+    plan_from(displacement_of(math::compose(pose_of(sight_.ahead), bridge_walks)), past_bridge,
+              tilt_cue, finish_crossed, second);
     const gait::Motion* second_next = chosen(second.step);
     if (second_next != nullptr && bridge_before(second_next) == bridge) {
       state_ = past_bridge;
@@ -300,8 +300,8 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
       next = second_next;
     } else {
       const decision::Odometry& noted = state_.odometry;
-      const math::Pose2 both = math::compose(pose_of(planned_displacement(*bridge)),
-                                             math::Pose2{noted.dx_m, noted.dy_m, noted.dtheta_rad});
+      const math::Pose2 both =
+          math::compose(bridge_walks, math::Pose2{noted.dx_m, noted.dy_m, noted.dtheta_rad});
       decision::note_motion(state_, both.x_m, both.y_m, both.theta_rad);
     }
   }
