@@ -174,8 +174,12 @@ def with_other_sections(doc, path):
         old = open(path, encoding="utf-8").read()
     except OSError:
         return doc
-    headers = {line for line in doc.splitlines() if line.startswith("## ")}
-    kept = [part for part in old.split("\n## ")[1:] if "## " + part.splitlines()[0] not in headers]
+    # A section is named by its heading up to a colon: a heading's tail may hold a count.
+    def name(heading):
+        return heading.split(":")[0]
+
+    names = {name(line[3:]) for line in doc.splitlines() if line.startswith("## ")}
+    kept = [part for part in old.split("\n## ")[1:] if name(part.splitlines()[0]) not in names]
     return doc.rstrip("\n") + "".join("\n\n## " + part.rstrip("\n") for part in kept) + "\n"
 
 
