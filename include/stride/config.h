@@ -29,7 +29,7 @@ inline constexpr std::size_t kNumLegJoints = 12;
 
 // Gait and motion library (paper §3.1-3.3).
 inline constexpr std::size_t kMaxKeyframes = 320;  // 6.4 s of keyframes at 20 ms (gait)
-inline constexpr std::size_t kMaxMotions = 16;
+inline constexpr std::size_t kMaxMotions = 18;
 /// Longest motion or robot name, in characters (the stored array adds a terminating NUL).
 inline constexpr std::size_t kMaxNameLength = 31;
 /// Most samples of one walking pattern at the control period (6.4 s at 10 ms).

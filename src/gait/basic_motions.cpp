@@ -9,10 +9,10 @@ namespace {
 bool library_params_valid(const LibraryParams& p, float w) {
   return p.step_length_m > 0.0f && p.back_step_m > 0.0f && p.side_step_m > 0.0f &&
          p.turn_rad > 0.0f && p.curve_radius_m > 0.0f && p.veer_radius_m > 0.0f &&
-         p.short_step_m > 0.0f && p.forward_steps >= 2 && p.forward_steps <= kMaxFootsteps &&
-         p.backward_steps >= 2 && p.backward_steps <= kMaxFootsteps && p.long_steps >= 2 &&
-         p.long_steps <= kMaxFootsteps && p.short_steps >= 2 && p.short_steps <= kMaxFootsteps &&
-         w > 0.0f;
+         p.short_step_m > 0.0f && p.turn_walk_step_m >= 0.0f && p.forward_steps >= 2 &&
+         p.forward_steps <= kMaxFootsteps && p.backward_steps >= 2 &&
+         p.backward_steps <= kMaxFootsteps && p.long_steps >= 2 && p.long_steps <= kMaxFootsteps &&
+         p.short_steps >= 2 && p.short_steps <= kMaxFootsteps && w > 0.0f;
 }
 
 // `n` rounded down to even: a chained walk ends on the right foot.
@@ -48,18 +48,26 @@ std::size_t curve_steps(BasicMotion motion, const LibraryParams& p, float& turn_
 bool chained_walk_steps(BasicMotion motion, const LibraryParams& p, float w, float open_m,
                         std::array<StepCommand, kMaxFootsteps>& s, std::size_t& n) {
   const float step_m = p.step_length_m;
-  // Strides that turn, but for the last two: the last swing is parallel to the stance foot
-  // and lands the steady step.
-  auto strides = [&](std::size_t steps_n, float turn_rad) {
-    for (std::size_t i = 0; i + 2 < steps_n; ++i) s[i] = {step_m, w + open_m, turn_rad};
-    s[steps_n - 2] = {step_m, w + open_m, 0.0f};
+  // Strides of `stride_m` that turn, but for the last two: the last swing is parallel to the
+  // stance foot and lands the steady step.
+  auto strides = [&](std::size_t steps_n, float turn_rad, float stride_m) {
+    for (std::size_t i = 0; i + 2 < steps_n; ++i) s[i] = {stride_m, w + open_m, turn_rad};
+    s[steps_n - 2] = {stride_m, w + open_m, 0.0f};
     s[steps_n - 1] = {step_m, w, 0.0f};
     n = steps_n;
   };
   switch (motion) {
-    case BasicMotion::kForward: strides(even_steps(p.forward_steps), 0.0f); return true;
-    case BasicMotion::kForwardLong: strides(even_steps(p.long_steps), 0.0f); return true;
-    case BasicMotion::kForwardShort: strides(even_steps(p.short_steps), 0.0f); return true;
+    case BasicMotion::kForward: strides(even_steps(p.forward_steps), 0.0f, step_m); return true;
+    case BasicMotion::kForwardLong: strides(even_steps(p.long_steps), 0.0f, step_m); return true;
+    case BasicMotion::kForwardShort: strides(even_steps(p.short_steps), 0.0f, step_m); return true;
+    case BasicMotion::kTurnLeftWalk:
+    case BasicMotion::kTurnRightWalk: {
+      // Two short strides turn half the turn each, one more squares the feet, the steady step
+      // hands over.
+      const float sign = motion == BasicMotion::kTurnLeftWalk ? 1.0f : -1.0f;
+      strides(4, sign * 0.5f * p.turn_rad, p.turn_walk_step_m);
+      return true;
+    }
     case BasicMotion::kWalkStart:
       s[0] = s[1] = {step_m, w, 0.0f};
       n = 2;
@@ -74,7 +82,7 @@ bool chained_walk_steps(BasicMotion motion, const LibraryParams& p, float w, flo
   float turn_rad = 0.0f;
   bool left = true;
   const std::size_t steps_n = even_steps(curve_steps(motion, p, turn_rad, left));
-  strides(steps_n, turn_rad);
+  strides(steps_n, turn_rad, step_m);
   return true;
 }
 
@@ -134,7 +142,9 @@ void motion_steps(BasicMotion motion, const LibraryParams& p, float w, float ope
       break;
     }
     case BasicMotion::kWalkStart:
-    case BasicMotion::kWalkStop: n = 0; break;  // the chained library's only
+    case BasicMotion::kWalkStop:
+    case BasicMotion::kTurnLeftWalk:
+    case BasicMotion::kTurnRightWalk: n = 0; break;  // the chained library's only
   }
 }
 
@@ -169,7 +179,8 @@ Status steps_with_opening(BasicMotion motion, const LibraryParams& p, const Gait
   motion_steps(motion, p, w, open_m, chained, first, s, n);
   if (n == 0) {
     return report_error(Status::kInvalidArgument,
-                        "gait::basic_motion_steps: walk_start and walk_stop are chained only");
+                        "gait::basic_motion_steps: walk_start, walk_stop and the walking turns are "
+                        "chained only");
   }
   const StartFeet start = chained && chained_motion_ends(motion).begins_walking
                               ? walking_feet(gait, p.step_length_m)
@@ -235,6 +246,8 @@ Status build_library(const RobotModel& model, const GaitParams& gait, const Libr
 const char* basic_motion_name(BasicMotion motion) {
   if (motion == BasicMotion::kWalkStart) return "walk_start";
   if (motion == BasicMotion::kWalkStop) return "walk_stop";
+  if (motion == BasicMotion::kTurnLeftWalk) return "turn_left_walk";
+  if (motion == BasicMotion::kTurnRightWalk) return "turn_right_walk";
   return kBasicMotionNames[static_cast<std::size_t>(motion)];
 }
 
@@ -244,7 +257,9 @@ PatternEnds chained_motion_ends(BasicMotion motion) {
     case BasicMotion::kWalkStop: return PatternEnds{true, false};
     case BasicMotion::kForward:
     case BasicMotion::kForwardLong:
-    case BasicMotion::kForwardShort: return PatternEnds{true, true};
+    case BasicMotion::kForwardShort:
+    case BasicMotion::kTurnLeftWalk:
+    case BasicMotion::kTurnRightWalk: return PatternEnds{true, true};
     default: return is_curve(motion) ? PatternEnds{true, true} : PatternEnds{};
   }
 }

@@ -210,9 +210,8 @@ struct Walked {
   float max_distance_m = 0.0f;
 };
 
-Walked walk(const GaitParams& gait, Side first, const std::array<StepCommand, kMaxFootsteps>& steps,
-            std::size_t count) {
-  const StartFeet start = standing_feet(gait, first);
+Walked walk_from(const StartFeet& start, const std::array<StepCommand, kMaxFootsteps>& steps,
+                 std::size_t count) {
   Footstep stance = start.stance, from = start.swing;
   Walked walked;
   for (std::size_t i = 0; i < count; ++i) {
@@ -228,6 +227,11 @@ Walked walk(const GaitParams& gait, Side first, const std::array<StepCommand, kM
   }
   walked.footholds.count = count;
   return walked;
+}
+
+Walked walk(const GaitParams& gait, Side first, const std::array<StepCommand, kMaxFootsteps>& steps,
+            std::size_t count) {
+  return walk_from(standing_feet(gait, first), steps, count);
 }
 
 TEST_F(BasicMotionsTest, EveryMotionKeepsTheSolesApartAlongEverySwing) {
@@ -248,6 +252,44 @@ TEST_F(BasicMotionsTest, EveryMotionKeepsTheSolesApartAlongEverySwing) {
     EXPECT_GE(walked.least_swing_m, clearance - 3e-4) << kBasicMotionNames[i];
     EXPECT_LE(walked.max_distance_m, gait.foot_distance.max_m) << kBasicMotionNames[i];
   }
+}
+
+// The walking turns, from the handover's feet: the soles clear along every swing, the turn is
+// turn_rad, the strides are short and the last step hands over (straight, a stride ahead).
+TEST_F(BasicMotionsTest, WalkingTurnsClearTheSolesTurnTheTurnAndHandOver) {
+  const LibraryParams library;
+  const GaitParams gait;
+  const StartFeet start = walking_feet(gait, library.step_length_m);
+  for (BasicMotion motion : {BasicMotion::kTurnLeftWalk, BasicMotion::kTurnRightWalk}) {
+    const float sign = motion == BasicMotion::kTurnLeftWalk ? 1.0f : -1.0f;
+    Side first = Side::kRight;
+    std::array<StepCommand, kMaxFootsteps> steps{};
+    std::size_t count = 0;
+    ASSERT_EQ(chained_motion_steps(motion, library, gait, kSole, first, steps, count), Status::kOk);
+    EXPECT_EQ(first, Side::kLeft);
+    ASSERT_EQ(count, 4u);
+    const Walked walked = walk_from(start, steps, count);
+    EXPECT_GE(walked.least_foothold_m, gait.foot_distance.clearance_m - 1e-5)
+        << basic_motion_name(motion);
+    EXPECT_GE(walked.least_swing_m, gait.foot_distance.clearance_m - 3e-4)
+        << basic_motion_name(motion);
+    EXPECT_LE(walked.max_distance_m, gait.foot_distance.max_m);
+    const Footstep& before = walked.footholds.steps[2];
+    const Footstep& last = walked.footholds.steps[3];
+    EXPECT_NEAR(before.yaw_rad, sign * library.turn_rad, 1e-6f);
+    EXPECT_NEAR(last.yaw_rad, sign * library.turn_rad, 1e-6f);
+    EXPECT_EQ(steps[3].s_x_m, library.step_length_m);
+    EXPECT_EQ(steps[3].s_y_m, gait.foot_separation_m);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(steps[i].s_x_m, library.turn_walk_step_m);
+  }
+  // The standing library has no walking turn.
+  Side first = Side::kLeft;
+  std::array<StepCommand, kMaxFootsteps> steps{};
+  std::size_t count = 0;
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(
+      basic_motion_steps(BasicMotion::kTurnLeftWalk, library, gait, kSole, first, steps, count),
+      Status::kInvalidArgument);
 }
 
 TEST_F(BasicMotionsTest, TurnsStepOutTurnInPlaceAndCloseTheStance) {

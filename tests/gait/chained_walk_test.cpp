@@ -82,7 +82,8 @@ TEST_F(ChainedWalkTest, LibraryHoldsTheWalksTheirStartAndStopAndTheCorrections) 
   for (const char* name :
        {"forward", "forward_long", "forward_short", "curve_left", "curve_right", "curve_left_long",
         "curve_right_long", "veer_left_long", "veer_right_long", "walk_start", "walk_stop",
-        "backward", "left", "right", "turn_left", "turn_right"}) {
+        "backward", "left", "right", "turn_left", "turn_right", "turn_left_walk",
+        "turn_right_walk"}) {
     EXPECT_NE(find_motion(*library_, name), nullptr) << name;
   }
   // The handover: the COM between the feet, moving forward at about the stride's speed.
@@ -99,6 +100,23 @@ TEST_F(ChainedWalkTest, LibraryHoldsTheWalksTheirStartAndStopAndTheCorrections) 
   EXPECT_LT(handover_.com_vx_m_s, 2.0f * stride_speed_m_s);
   EXPECT_LT(std::fabs(handover_.com_x_m), 0.5f * LibraryParams{}.step_length_m);
   EXPECT_LT(std::fabs(handover_.com_y_m), 0.5f * GaitParams{}.foot_separation_m);
+}
+
+// The walking turns turn as far as the spot turns, in four steps, and advance less than a
+// stride's walk of the same steps would.
+TEST_F(ChainedWalkTest, WalkingTurnsTurnAtWalkingPaceNearlyOnTheSpot) {
+  const LibraryParams params;
+  const Motion& left = motion(BasicMotion::kTurnLeftWalk);
+  const Motion& right = motion(BasicMotion::kTurnRightWalk);
+  EXPECT_EQ(left.chain, Chain::kWalk);
+  EXPECT_EQ(right.chain, Chain::kWalk);
+  EXPECT_NEAR(left.displacement.dtheta_rad, params.turn_rad, 1e-5f);
+  EXPECT_NEAR(right.displacement.dtheta_rad, -params.turn_rad, 1e-5f);
+  EXPECT_NEAR(left.duration_s, 4.0f * GaitParams{}.step_time_s, 1e-5f);
+  for (const Motion* m : {&left, &right}) {
+    EXPECT_GT(m->displacement.dx_m, 0.0f) << m->name.data();
+    EXPECT_LT(m->displacement.dx_m, 2.0f * params.step_length_m) << m->name.data();
+  }
 }
 
 TEST_F(ChainedWalkTest, EveryWalkEndsInTheJointsEveryWalkBeginsWith) {

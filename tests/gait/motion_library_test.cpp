@@ -220,7 +220,7 @@ TEST(MotionLibrary, MalformedFilesGiveOneLineNamingTheField) {
   std::string many;
   for (std::size_t i = 0; i <= config::kMaxMotions; ++i) many += motion("m" + std::to_string(i));
   EXPECT_EQ(error_of(std::string(kHeader) + many),
-            "lib.yaml: motions: 17 motions, more than the capacity 16");
+            "lib.yaml: motions: 19 motions, more than the capacity 18");
   EXPECT_EQ(error_of("robot: hit2\njoints: [r_hip_yaw]\nmotions: []\n"),
             "lib.yaml: joints: expected 12 to 24 names, got 1");
   // A robot without arms lists its 12 leg joints; each must be there.

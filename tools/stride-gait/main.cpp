@@ -280,6 +280,9 @@ int main(int argc, char** argv) {
       ->check(stride::host::FiniteRange(0.001f, 0.06f));
   gen->add_option("--turn-deg", o.turn_deg, "turn of turn_left/turn_right, deg")
       ->check(stride::host::FiniteRange(1.0f, 45.0f));
+  gen->add_option("--turn-walk-step", o.library.turn_walk_step_m,
+                  "stride of turn_left_walk / turn_right_walk (--chained), m")
+      ->check(stride::host::FiniteRange(0.0f, 0.08f));
   gen->add_option("--curve-radius", o.library.curve_radius_m, "radius of the curve motions, m")
       ->check(stride::host::FiniteRange(0.3f, 10.0f));
   gen->add_option("--veer-radius", o.library.veer_radius_m,

@@ -4,7 +4,8 @@
 // long walks forward_long, curve_left_long and curve_right_long, forward_short, and the long
 // walks on a wide arc veer_left_long and veer_right_long. The chained library plans the walking
 // ones to begin and end in the walking handover (walking_pattern.h), so they follow each other
-// at walking speed, with walk_start and walk_stop to and from standing.
+// at walking speed, with walk_start and walk_stop to and from standing, and turn_left_walk and
+// turn_right_walk to turn at walking pace with short steps.
 #pragma once
 
 #include <array>
@@ -37,6 +38,10 @@ struct LibraryParams {
   // at the foot's centre).
   float step_double_support_ratio = 0.30f;
   float step_zmp_outward_m = 0.0f;
+  // turn_left_walk / turn_right_walk (chained library): each turns by turn_rad over its first
+  // two steps, every step but the last advancing this far (foot to foot along x), so the robot
+  // turns at walking pace nearly on the spot.
+  float turn_walk_step_m = 0.0f;
 };
 
 /// The basic motions, in library order.
@@ -56,8 +61,10 @@ enum class BasicMotion : std::uint8_t {
   kForwardShort,  // two strides: between step_forward and forward, to close in on a point
   kVeerLeftLong,  // forward_long on a wide arc: heading corrections while walking
   kVeerRightLong,
-  kWalkStart,  // the chained library's only: standing -> the walking handover
-  kWalkStop,   // and back
+  kWalkStart,     // the chained library's only: standing -> the walking handover
+  kWalkStop,      // and back
+  kTurnLeftWalk,  // the chained library's only: turn_left at walking pace, between handovers
+  kTurnRightWalk,
 };
 
 /// How many basic motions the standing library has (kForward..kVeerRightLong).
@@ -70,18 +77,20 @@ inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
     "curve_left_long", "curve_right_long", "forward_short", "veer_left_long", "veer_right_long"};
 
 /// The chained library's motions, in library order: the walks that begin and end in the
-/// handover, its start and stop, and the corrections that begin and end standing (the library
-/// holds config::kMaxMotions; step_forward's approach is forward_short's and walk_stop's).
-inline constexpr std::size_t kNumChainedMotions = 16;
+/// handover, its start and stop, the corrections that begin and end standing, and the walking
+/// turns (the library holds config::kMaxMotions; step_forward's approach is forward_short's and
+/// walk_stop's).
+inline constexpr std::size_t kNumChainedMotions = 18;
 inline constexpr std::array<BasicMotion, kNumChainedMotions> kChainedMotions = {
     BasicMotion::kForward,        BasicMotion::kForwardLong,  BasicMotion::kForwardShort,
     BasicMotion::kCurveLeft,      BasicMotion::kCurveRight,   BasicMotion::kCurveLeftLong,
     BasicMotion::kCurveRightLong, BasicMotion::kVeerLeftLong, BasicMotion::kVeerRightLong,
     BasicMotion::kWalkStart,      BasicMotion::kWalkStop,     BasicMotion::kBackward,
     BasicMotion::kLeft,           BasicMotion::kRight,        BasicMotion::kTurnLeft,
-    BasicMotion::kTurnRight};
+    BasicMotion::kTurnRight,      BasicMotion::kTurnLeftWalk, BasicMotion::kTurnRightWalk};
 
-/// The name of `motion` in a library (kBasicMotionNames, walk_start, walk_stop).
+/// The name of `motion` in a library (kBasicMotionNames, walk_start, walk_stop,
+/// turn_left_walk, turn_right_walk).
 const char* basic_motion_name(BasicMotion motion);
 
 /// How `motion` begins and ends in the chained library.
@@ -91,7 +100,8 @@ PatternEnds chained_motion_ends(BasicMotion motion);
 /// that turns steps out as far as its turned soles (`sole`) need to keep the gait's
 /// foot-distance limits over every swing, to 0.1 mm, and closes the stance at its end.
 /// kInvalidArgument on non-positive sizes or a step count outside [2, kMaxFootsteps], or for
-/// walk_start / walk_stop; kOutOfRange when no opening within reach keeps the limits.
+/// the chained library's own motions (walk_start, walk_stop, the walking turns); kOutOfRange
+/// when no opening within reach keeps the limits.
 Status basic_motion_steps(BasicMotion motion, const LibraryParams& library, const GaitParams& gait,
                           const SoleSize& sole, Side& first_swing,
                           std::array<StepCommand, kMaxFootsteps>& steps, std::size_t& count);
