@@ -21,12 +21,6 @@ constexpr IntentName kIntentNames[] = {
     {decision::Intent::kSideRight, "right"},        {decision::Intent::kCurveLeft, "curve_left"},
     {decision::Intent::kCurveRight, "curve_right"},
 };
-// The walking turns of a chained library carry out the turns in their stead, so the robot turns
-// without stopping.
-constexpr IntentName kWalkingIntentNames[] = {
-    {decision::Intent::kTurnLeft, "turn_left_walk"},
-    {decision::Intent::kTurnRight, "turn_right_walk"},
-};
 
 }  // namespace
 
@@ -72,17 +66,13 @@ MarathonLibrary load_marathon_library(const std::string& path) {
 IntentMotions map_intents(const MarathonLibrary& lib, const std::string& path) {
   IntentMotions slot;
   slot.fill(decision::kNoMotion);
-  const auto map_names = [&](const auto& names) {
-    for (const IntentName& in : names) {
-      for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
-        if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, in.motion)) {
-          slot[static_cast<std::size_t>(in.intent)] = static_cast<std::int16_t>(entry);
-        }
+  for (const IntentName& in : kIntentNames) {
+    for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
+      if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, in.motion)) {
+        slot[static_cast<std::size_t>(in.intent)] = static_cast<std::int16_t>(entry);
       }
     }
-  };
-  map_names(kIntentNames);
-  map_names(kWalkingIntentNames);
+  }
   // Without curve steps the turns stand in for them.
   const auto at = [](decision::Intent i) { return static_cast<std::size_t>(i); };
   if (slot[at(decision::Intent::kCurveLeft)] == decision::kNoMotion) {

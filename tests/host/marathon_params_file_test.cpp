@@ -13,7 +13,6 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -139,23 +138,6 @@ TEST(MarathonParamsFile, TheChainedLibraryGivesTheLoopItsStartAndStop) {
       make_marathon_loop_config(lib, controller, vision, marathon::LoopParams{}, 0.01f, "x");
   EXPECT_EQ(loop.walk_start, lib.walk_start);
   EXPECT_EQ(loop.walk_stop, lib.walk_stop);
-}
-
-// A chained library's walking turns carry out the decision's turns, so it turns without
-// stopping; a library without them turns on the spot.
-TEST(MarathonParamsFile, TheChainedLibraryTurnsByItsWalkingTurns) {
-  const auto turn_names = [](const std::string& file) {
-    const MarathonLibrary lib = load_marathon_library(std::string(STRIDE_SOURCE_DIR) + file);
-    const IntentMotions intents = map_intents(lib, file);
-    const auto name = [&](decision::Intent intent) {
-      return std::string(lib.motion(intents[static_cast<std::size_t>(intent)]).name.data());
-    };
-    return std::make_pair(name(decision::Intent::kTurnLeft), name(decision::Intent::kTurnRight));
-  };
-  EXPECT_EQ(turn_names("/data/motions/hit2_chain.yaml"),
-            std::make_pair(std::string("turn_left_walk"), std::string("turn_right_walk")));
-  EXPECT_EQ(turn_names("/data/motions/hit2.yaml"),
-            std::make_pair(std::string("turn_left"), std::string("turn_right")));
 }
 
 TEST(MarathonParamsFile, AMissingKeyKeepsItsDefaultAndAnEmptyFileIsTheDefaults) {
