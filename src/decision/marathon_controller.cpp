@@ -8,6 +8,18 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
   return config.intent_motion[static_cast<std::size_t>(intent)];
 }
 
+// A motion that takes the robot back farther than this is a step back (a turn on the spot may
+// drift back a few millimetres).
+constexpr float kStepBackM = 0.05f;
+
+// Whether `motion` steps back though the goal lies ahead. Only a plan's first motion is played:
+// the next cycle takes its goal again from the line it then sees, as far along it, so a step
+// back that a plan opens with is never followed by the rest of the plan, and the robot steps
+// back and forth.
+bool steps_back_from(const planner::BasicMotion& motion, const Decision& decision) {
+  return motion.dx_m < -kStepBackM && decision.goal_x_m > 0.0f;
+}
+
 }  // namespace
 
 Status validate(const PlanParams& params) {
@@ -57,8 +69,10 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
         plan_request(config.plan, math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
                                               math::wrap_angle(step.decision.goal_theta_rad)});
     status = planner::plan_exact(table, request, step.plan);
-    // An empty plan means the goal is already within tolerance: keep walking by the intent.
-    if (status == Status::kOk && step.plan.count > 0) {
+    // An empty plan means the goal is already within tolerance, and a plan that opens with a
+    // step back is not carried through: keep walking by the intent.
+    if (status == Status::kOk && step.plan.count > 0 &&
+        !steps_back_from(table.motions[step.plan.motion[0]], step.decision)) {
       step.planned = true;
       step.motion = static_cast<std::int16_t>(step.plan.motion[0]);
     }

@@ -149,6 +149,34 @@ TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardThe
   EXPECT_TRUE(step.plan.reached);
 }
 
+TEST_F(MarathonControllerTest, APlanThatOpensWithAStepBackIsNotPlayed) {
+  // A cheap step back and a long stride: the goal 0.8 m ahead is reached only by the two
+  // together, the step back first (the long stride alone overshoots it). The next cycle would
+  // aim 0.8 m on from wherever the step back took the robot, so the robot walks by the intent.
+  enum : std::int16_t { kFwdShort, kBack, kLong, kTableSize };
+  const std::array<planner::BasicMotion, kTableSize> motions = {{
+      {0.37f, 0.0f, 0.0f, 3.0f, 11.0f},
+      {-0.12f, 0.0f, 0.0f, 1.4f, 1.0f},
+      {0.92f, 0.0f, 0.2f * kDeg, 3.0f, 5.0f},
+  }};
+  const planner::MotionTable table{motions.data(), motions.size()};
+  ControllerConfig config = make_config(true);
+  config.intent_motion.fill(kNoMotion);
+  config.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kFwdShort;
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  LineCue ahead;  // runs on out of view: aimed at lookahead_open_m (0.8 m)
+  ahead.found = true;
+  ahead.runs_out_of_view = true;
+  MarathonState state;
+  ControllerStep step;
+  ASSERT_EQ(control_step(config, table, state, ahead, {}, {}, false, step), Status::kOk);
+  ASSERT_TRUE(step.plan.reached);
+  ASSERT_EQ(step.plan.count, 2u);
+  ASSERT_EQ(step.plan.motion[0], kBack) << "the planner's cheapest reaching plan";
+  EXPECT_FALSE(step.planned);
+  EXPECT_EQ(step.motion, kFwdShort);
+}
+
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
   const ControllerConfig config = make_config(true);
   MarathonState state;
