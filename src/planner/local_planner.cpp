@@ -38,6 +38,9 @@ Status validate(const MotionTable& table, const PlanRequest& request) {
       std::fabs(request.goal.y_m) <= kMaxGoalM && request.angle_weight_m_per_rad >= 0.0f &&
       request.angle_weight_m_per_rad <= kMaxAngleWeightMPerRad && request.max_nodes >= 1;
   if (!request_ok) return report_error(Status::kInvalidArgument, "planner: malformed request");
+  bool opens = false;
+  for (std::size_t i = 0; i < table.count; ++i) opens = opens || may_open_with(request, i);
+  if (!opens) return report_error(Status::kInvalidArgument, "planner: no motion may open a plan");
   return Status::kOk;
 }
 

@@ -47,6 +47,10 @@ Status plan_random(const MotionTable& table, const PlanRequest& request,
       // Step 2: draw a motion at random and execute it (on the model).
       const std::uint32_t k = rng.below(static_cast<std::uint32_t>(n));
       ++draws;
+      if (count == 0 && !may_open_with(request, k)) {  // not allowed first: draw again
+        if (++rejections >= max_rejections) break;
+        continue;
+      }
       const FixedPose next = compose(pose, cs, fixed_step(table.motions[k]));
       // Step 3: its distance to the goal.
       const GoalError e = goal_error(next, rule);

@@ -319,6 +319,38 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceOnRandomLibrariesAndGoals) {
   EXPECT_GT(fallback, kOracleCases / 10);
 }
 
+TEST_F(LocalPlannerTest, ExactEqualsBruteForceWhenSomeMotionsMayNotOpen) {
+  std::mt19937 rng(20261217);
+  int restricted = 0;  // answers that the full set of first motions would have changed
+  for (int trial = 0; trial < kOracleCases / 2; ++trial) {
+    const std::size_t n = 6 + static_cast<std::size_t>(trial % 3);
+    const auto motions = random_library(rng, n, trial % 2 == 1);
+    const MotionTable table = table_of(motions);
+    const std::size_t horizon = 1 + static_cast<std::size_t>(trial) % kOracleMaxHorizon;
+    PlanRequest request = random_request(rng, table, horizon);
+    const Candidate unrestricted = brute_force_plan(table, request);
+    request.first_motions =
+        std::uniform_int_distribution<std::uint32_t>(1u, (std::uint32_t{1} << n) - 1u)(rng);
+    Plan plan;
+    ASSERT_TRUE(ok(plan_exact(table, request, plan)));
+    const Candidate oracle = brute_force_plan(table, request);
+    ASSERT_TRUE(same_answer(plan, oracle)) << "trial " << trial << " horizon " << horizon;
+    if (plan.count > 0) {
+      EXPECT_TRUE(may_open_with(request, plan.motion[0])) << "trial " << trial;
+    }
+    RandomPlannerParams params;
+    params.seed = static_cast<std::uint64_t>(trial);
+    params.samples = 300;
+    Plan random;
+    ASSERT_TRUE(ok(plan_random(table, request, params, random)));
+    if (random.count > 0) {
+      EXPECT_TRUE(may_open_with(request, random.motion[0])) << "trial " << trial;
+    }
+    if (!same_answer(plan, unrestricted)) ++restricted;
+  }
+  EXPECT_GT(restricted, kOracleCases / 10);
+}
+
 TEST_F(LocalPlannerTest, ExactEqualsTheUnprunedWalkAtTheMaximumHorizon) {
   // Horizons 6..kMaxHorizon with small libraries: a fixed one with a zero-energy turn and a
   // mixed motion (the corners of the bounds), and random 4-motion ones.
@@ -627,6 +659,9 @@ TEST_F(LocalPlannerTest, BadInputIsRefusedAndLeavesThePlanUntouched) {
   r.max_nodes = 0;
   EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
   r.max_nodes = kDefaultMaxNodes;
+  r.first_motions = std::uint32_t{1} << kPaperMotions.size();  // no motion of the table
+  EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
+  r.first_motions = kAnyFirstMotion;
   bad[2].dtheta_rad = 0.0f;
   bad[2].dx_m = kMaxStepM * 1.1f;
   EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));

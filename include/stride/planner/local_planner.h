@@ -12,7 +12,8 @@
 // It "reaches" the goal when its end position lies within pos_tol_m of the goal position and
 // its heading within angle_tol_rad of the goal heading, both compared in that arithmetic
 // (make_goal_rule(), goal_error()). Among sequences of 0..horizon motions (the empty sequence
-// included: a goal already within tolerance costs nothing), the answer is the reaching one of
+// included: a goal already within tolerance costs nothing) that open with a motion
+// first_motions allows, the answer is the reaching one of
 // least total energy; ties go to fewer motions, then to the lexicographically smaller list of
 // motion indices. If none reaches, the answer is the sequence whose end pose is nearest the
 // goal, by miss = distance + angle_weight_m_per_rad * |heading error| in whole micro-metres
@@ -88,6 +89,9 @@ inline constexpr std::uint32_t kDefaultMaxNodes = 100000;
 /// How often (in nodes) the exact planner asks PlanRequest::expired.
 inline constexpr std::uint32_t kExpiryPollNodes = 1024;
 
+/// Every motion may open a plan (PlanRequest::first_motions).
+inline constexpr std::uint32_t kAnyFirstMotion = ~std::uint32_t{0};
+
 /// What to plan for.
 struct PlanRequest {
   math::Pose2 goal{};                 ///< local goal in the robot frame
@@ -95,6 +99,9 @@ struct PlanRequest {
   float pos_tol_m = 0.03f;            ///< position tolerance, metres (>= 0)
   float angle_tol_rad = 0.17453293f;  ///< heading tolerance, radians (>= 0; default 10 deg)
   float angle_weight_m_per_rad = kDefaultAngleWeightMPerRad;  ///< miss weight (0..100)
+  /// The motions a sequence may open with, bit k for motion k (at least one of the table's):
+  /// a receding horizon plays only a plan's first motion, so the caller may rule some out.
+  std::uint32_t first_motions = kAnyFirstMotion;
   /// Exact planner: at most this many nodes (>= 1; the empty sequence is the first). The
   /// deterministic bound: the same request gives the same answer on every machine.
   std::uint32_t max_nodes = kDefaultMaxNodes;
@@ -103,6 +110,11 @@ struct PlanRequest {
   bool (*expired)(const void* context) = nullptr;
   const void* expired_context = nullptr;  ///< passed to `expired`
 };
+
+/// Whether `request` lets a sequence open with motion `index`.
+inline bool may_open_with(const PlanRequest& request, std::size_t index) {
+  return ((request.first_motions >> index) & 1u) != 0u;
+}
 
 /// Settings of the random planner.
 struct RandomPlannerParams {
@@ -205,9 +217,10 @@ inline std::int64_t miss_um(const GoalError& e, const GoalRule& rule) {
 /// Checks a motion table and a request: kInvalidArgument for an empty table, a null table, a
 /// motion with non-finite fields, |dtheta_rad| > pi, |dx_m| or |dy_m| > kMaxStepM, negative
 /// duration, an energy outside 0..kMaxEnergy, a non-finite goal or one beyond kMaxGoalM,
-/// negative/non-finite tolerances, a weight outside 0..kMaxAngleWeightMPerRad, or a node budget
-/// of 0; kCapacityExceeded for more than config::kMaxMotions motions; kOutOfRange for a horizon
-/// of 0 or above config::kMaxHorizon.
+/// negative/non-finite tolerances, a weight outside 0..kMaxAngleWeightMPerRad, a node budget
+/// of 0, or first_motions that let no motion of the table open a sequence; kCapacityExceeded
+/// for more than config::kMaxMotions motions; kOutOfRange for a horizon of 0 or above
+/// config::kMaxHorizon.
 Status validate(const MotionTable& table, const PlanRequest& request);
 
 /// The exact planner: the answer of docs/method.md §8, found by iterative deepening branch and
