@@ -12,12 +12,43 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
 // drift back a few millimetres).
 constexpr float kStepBackM = 0.05f;
 
-// Whether `motion` steps back though the goal lies ahead. Only a plan's first motion is played:
-// the next cycle takes its goal again from the line it then sees, as far along it, so a step
-// back that a plan opens with is never followed by the rest of the plan, and the robot steps
-// back and forth.
-bool steps_back_from(const planner::BasicMotion& motion, const Decision& decision) {
-  return motion.dx_m < -kStepBackM && decision.goal_x_m > 0.0f;
+// A motion that turns or moves sideways more than this to one side goes that way (the straight
+// motions veer by a few tenths of a degree and drift by a few millimetres).
+constexpr float kSideTurnRad = 0.05f;
+constexpr float kSideShiftM = 0.02f;
+
+// The side a correction takes the robot to (+1: left, -1: right, 0: none), and whether it
+// steps sideways rather than turns.
+float correction_side(const Decision& decision, bool& by_step) {
+  by_step = false;
+  if (decision.mode != Mode::kCorrect) return 0.0f;
+  by_step = decision.intent == Intent::kSideLeft || decision.intent == Intent::kSideRight;
+  switch (decision.intent) {
+    case Intent::kTurnLeft:
+    case Intent::kSideLeft: return 1.0f;
+    case Intent::kTurnRight:
+    case Intent::kSideRight: return -1.0f;
+    default: return 0.0f;
+  }
+}
+
+// The motions a plan toward the decision's goal may open with. Only a plan's first motion is
+// played and the next cycle plans again from the line it then sees, its goal as far along it,
+// so the rest of a plan is never followed: a plan that opens with a step back while the goal is
+// ahead, or by turning (or, for a side step, moving) against the decision's correction, takes
+// the robot the wrong way every cycle. The intent's own motion always remains.
+std::uint32_t first_motions(const planner::MotionTable& table, const Decision& decision) {
+  bool by_step = false;
+  const float side = correction_side(decision, by_step);
+  std::uint32_t allowed = 0;
+  for (std::size_t i = 0; i < table.count; ++i) {
+    const planner::BasicMotion& m = table.motions[i];
+    const bool steps_back = m.dx_m < -kStepBackM && decision.goal_x_m > 0.0f;
+    const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
+    const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
+    if (!steps_back && !turns_against && !moves_against) allowed |= std::uint32_t{1} << i;
+  }
+  return allowed != 0 ? allowed : planner::kAnyFirstMotion;
 }
 
 }  // namespace
@@ -65,14 +96,16 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
   step.motion = intent_motion(config, step.decision.intent);
   Status status = Status::kOk;
   if (config.plan.use_planner && step.decision.plan) {
-    const planner::PlanRequest request =
+    planner::PlanRequest request =
         plan_request(config.plan, math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
                                               math::wrap_angle(step.decision.goal_theta_rad)});
+    request.first_motions = first_motions(table, step.decision);
+    if (step.motion != kNoMotion) {
+      request.first_motions |= std::uint32_t{1} << static_cast<std::size_t>(step.motion);
+    }
     status = planner::plan_exact(table, request, step.plan);
-    // An empty plan means the goal is already within tolerance, and a plan that opens with a
-    // step back is not carried through: keep walking by the intent.
-    if (status == Status::kOk && step.plan.count > 0 &&
-        !steps_back_from(table.motions[step.plan.motion[0]], step.decision)) {
+    // An empty plan means the goal is already within tolerance: keep walking by the intent.
+    if (status == Status::kOk && step.plan.count > 0) {
       step.planned = true;
       step.motion = static_cast<std::int16_t>(step.plan.motion[0]);
     }

@@ -180,13 +180,25 @@ void set_goal_on_line(const DecisionParams& params, const LineCue& line, bool cu
   d.plan = true;
 }
 
+// How far the robot's heading is from the line's directions between the near part and the
+// goal (+: the line runs to the left of it): 0 while the robot heads where the line runs
+// somewhere up to the goal, else the nearer end. The correction turns by this and the planner
+// aims at the goal, so the two agree on where the robot should head.
+float heading_error_rad(float near_heading_rad, float goal_heading_rad) {
+  const float low = std::fmin(near_heading_rad, goal_heading_rad);
+  const float high = std::fmax(near_heading_rad, goal_heading_rad);
+  return low > 0.0f ? low : high < 0.0f ? high : 0.0f;
+}
+
 Decision follow_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
   Decision d;
   const float off = std::fabs(line.offset_m);
   d.warning = off > params.warning_offset_m;
   d.violation = off > params.violation_offset_m;
-  const bool misaligned = std::fabs(line.heading_rad) > params.heading_tolerance_rad;
   const bool curving = std::fabs(line.curve_rad) > params.curve_threshold_rad;
+  set_goal_on_line(params, line, curving, goal_distance_m(params, state, line), d);
+  const float heading_error = heading_error_rad(line.heading_rad, d.goal_theta_rad);
+  const bool misaligned = std::fabs(heading_error) > params.heading_tolerance_rad;
   // On a bend the line ahead already points the bend's way, so a heading error in the bend's
   // direction is the curve gait's to take, not a correction's.
   const bool bend_explains_heading =
@@ -195,7 +207,7 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
     // Step 5: turn toward the line's direction when misaligned, else step sideways onto it.
     d.mode = Mode::kCorrect;
     if (misaligned) {
-      d.intent = line.heading_rad > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
+      d.intent = heading_error > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
     } else {
       d.intent = line.offset_m > 0.0f ? Intent::kSideLeft : Intent::kSideRight;
     }
@@ -206,7 +218,6 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
     d.mode = Mode::kFollow;  // step 7
     d.intent = Intent::kForward;
   }
-  set_goal_on_line(params, line, curving, goal_distance_m(params, state, line), d);
   // Where the line leads: the local goal's side, which counts its heading and bend, not only
   // where it passed beside the robot.
   state.last_offset_m = d.goal_y_m;

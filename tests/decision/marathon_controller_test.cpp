@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "allocation_guard.h"
 #include "core_errors.h"
@@ -149,10 +150,11 @@ TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardThe
   EXPECT_TRUE(step.plan.reached);
 }
 
-TEST_F(MarathonControllerTest, APlanThatOpensWithAStepBackIsNotPlayed) {
-  // A cheap step back and a long stride: the goal 0.8 m ahead is reached only by the two
-  // together, the step back first (the long stride alone overshoots it). The next cycle would
-  // aim 0.8 m on from wherever the step back took the robot, so the robot walks by the intent.
+TEST_F(MarathonControllerTest, APlanDoesNotOpenWithAStepBackWhileTheGoalIsAhead) {
+  // A cheap step back and a long stride: the goal 0.8 m ahead is reached most cheaply by the
+  // two together (the long stride alone overshoots it), the step back first by the motions'
+  // order. The next cycle would aim 0.8 m on from wherever the step back took the robot, so the
+  // plan opens with the stride, and its step back is never played.
   enum : std::int16_t { kFwdShort, kBack, kLong, kTableSize };
   const std::array<planner::BasicMotion, kTableSize> motions = {{
       {0.37f, 0.0f, 0.0f, 3.0f, 11.0f},
@@ -170,11 +172,71 @@ TEST_F(MarathonControllerTest, APlanThatOpensWithAStepBackIsNotPlayed) {
   MarathonState state;
   ControllerStep step;
   ASSERT_EQ(control_step(config, table, state, ahead, {}, {}, false, step), Status::kOk);
-  ASSERT_TRUE(step.plan.reached);
+  EXPECT_TRUE(step.planned);
+  EXPECT_TRUE(step.plan.reached);
   ASSERT_EQ(step.plan.count, 2u);
-  ASSERT_EQ(step.plan.motion[0], kBack) << "the planner's cheapest reaching plan";
-  EXPECT_FALSE(step.planned);
-  EXPECT_EQ(step.motion, kFwdShort);
+  EXPECT_EQ(step.plan.motion[0], kLong);
+  EXPECT_EQ(step.plan.motion[1], kBack);
+  EXPECT_EQ(step.motion, kLong);
+}
+
+// The shipped HIT-2 library whole (data/motions/hit2.yaml: measured displacements, energies).
+constexpr std::array<planner::BasicMotion, 15> kHit2Motions = {{
+    {0.39193192f, -0.000723419f, -0.3602261f * kDeg, 3.0f, 7.8164644f},      // forward
+    {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 5.924127f},      // backward
+    {0.0036272218f, 0.04097639f, 0.3934373f * kDeg, 1.4f, 4.8652654f},       // left
+    {0.003566057f, -0.04098779f, -0.456341f * kDeg, 1.4f, 4.875967f},        // right
+    {0.0034862054f, 0.0019963717f, 19.739798f * kDeg, 1.8f, 5.009469f},      // turn_left
+    {0.00354003f, -0.0020108463f, -19.669409f * kDeg, 1.8f, 5.0095816f},     // turn_right
+    {0.3930152f, 0.06459274f, 19.92817f * kDeg, 3.0f, 8.378462f},            // curve_left
+    {0.39280993f, -0.06444325f, -19.908112f * kDeg, 3.0f, 8.374102f},        // curve_right
+    {0.045668367f, -4.6552013e-05f, -0.024116814f * kDeg, 1.4f, 4.792035f},  // step_forward
+    {0.8606153f, -0.0012753217f, -0.16720983f * kDeg, 5.4f, 8.5259f},        // forward_long
+    {0.7972703f, 0.3008123f, 44.20023f * kDeg, 5.4f, 9.074881f},             // curve_left_long
+    {0.7973703f, -0.30067003f, -44.141846f * kDeg, 5.4f, 9.075444f},         // curve_right_long
+    {0.15523018f, 0.001440553f, -0.15419935f * kDeg, 1.8f, 6.663553f},       // forward_short
+    {0.86107457f, 0.05453253f, 8.034631f * kDeg, 5.4f, 8.607938f},           // veer_left_long
+    {0.8607487f, -0.053154897f, -7.9559326f * kDeg, 5.4f, 8.602504f},        // veer_right_long
+}};
+
+ControllerConfig make_hit2_config() {
+  ControllerConfig config;
+  config.intent_motion = {0, 4, 5, 2, 3, 6, 7, kNoMotion};
+  return config;
+}
+
+// The robot 0.3-0.45 m outside the 1 m circle of the marathon, at 30-50 deg to it, where the
+// plans' goal (0.8 m on along the line) and the correction disagreed: each plan opened with a
+// step back or a turn against the correction, only that motion was played, and the next look
+// planned again from where it ended. The first planned motion turns the robot toward where the
+// line runs (or not at all) and never steps back.
+TEST_F(MarathonControllerTest, BesideTheCircleTheFirstPlannedMotionFollowsTheCorrection) {
+  const planner::MotionTable table{kHit2Motions.data(), kHit2Motions.size()};
+  const ControllerConfig config = make_hit2_config();
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  const float radius = 1.0f;
+  int corrections = 0;
+  for (const float outside_m : {0.3f, 0.35f, 0.4f, 0.45f}) {
+    for (const float angle_deg : {-50.0f, -40.0f, -30.0f, 30.0f, 40.0f, 50.0f}) {
+      const math::Pose2 pose{0.0f, -outside_m, angle_deg * kDeg};
+      LineCue cue = circle_cue(pose, radius);
+      cue.curvature_per_m = 1.0f / radius;
+      cue.runs_out_of_view = true;
+      MarathonState state;
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      ASSERT_TRUE(step.planned);
+      const planner::BasicMotion& first = kHit2Motions[static_cast<std::size_t>(step.motion)];
+      const std::string where = std::to_string(outside_m) + " m, " + std::to_string(angle_deg);
+      EXPECT_GT(first.dx_m, -0.05f) << where << " deg: opens with a step back";
+      const Intent intent = step.decision.intent;
+      if (step.decision.mode != Mode::kCorrect) continue;
+      ++corrections;
+      const float side = intent == Intent::kTurnLeft || intent == Intent::kSideLeft ? 1.0f : -1.0f;
+      EXPECT_GT(side * first.dtheta_rad, -0.05f) << where << " deg: turns against the correction";
+    }
+  }
+  EXPECT_GT(corrections, 12) << "most of these poses are corrections";
 }
 
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {

@@ -151,8 +151,10 @@ TEST_F(MarathonDecisionTest, ALineEndOnceSeenHoldsTheGoalShortUntilWalkedPast) {
 
 TEST_F(MarathonDecisionTest, OnABendAHeadingErrorTheBendsWayIsLeftToTheCurveGait) {
   EXPECT_EQ(step(on_line(0.0f, 0.4f, 0.5f)).intent, Intent::kCurveLeft);
-  EXPECT_EQ(step(on_line(0.0f, -0.4f, 0.5f)).intent, Intent::kTurnRight)
-      << "a heading error against the bend is still corrected";
+  EXPECT_EQ(step(on_line(0.0f, -0.6f, 0.5f)).intent, Intent::kTurnRight)
+      << "a heading error against the bend, beyond the goal's heading, is still corrected";
+  EXPECT_EQ(step(on_line(0.0f, -0.4f, 0.5f)).intent, Intent::kCurveLeft)
+      << "the bend brings the line round to the robot's heading by the goal: no turn right";
 }
 
 TEST_F(MarathonDecisionTest, WarningAndViolationBandsAreReported) {
