@@ -47,6 +47,8 @@ void dead_reckon(MarathonState& state, const HeadingCue& heading) {
     state.course_offset_m += std::sin(h) * o.dx_m - std::cos(h) * o.dy_m;
     state.course_heading_rad = math::wrap_angle(h - turn);
     state.reckoned_heading_rad = math::wrap_angle(state.reckoned_heading_rad + turn);
+    state.travel_heading_rad =
+        math::wrap_angle(state.travel_heading_rad + state.travel_bend_per_m * o.dx_m);
     state.turned_on_spot = o.dtheta_rad != 0.0f && std::fabs(o.dx_m) < kSpotTurnMaxShiftM &&
                            std::fabs(o.dy_m) < kSpotTurnMaxShiftM;
     if (state.turned_on_spot) state.spot_turn_rad = std::copysign(std::fabs(turn), o.dtheta_rad);
@@ -97,6 +99,7 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
     state.travel_known = true;
     state.travel_by_marker = false;
     state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
+    state.travel_bend_per_m = line.curvature_per_m;
   }
 }
 
@@ -282,6 +285,7 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
       state.travel_known = true;
       state.travel_by_marker = true;
       state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + h2);
+      state.travel_bend_per_m = 0.0f;  // a gap runs straight
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
     }
     // Keep to the course: steer for a point on it pursuit_m on (pure pursuit), turning when that

@@ -587,6 +587,30 @@ TEST_F(MarathonDecisionTest, ALineFoundAfterAPlainLossIsTakenWithinAQuarterTurn)
   EXPECT_EQ(state_.lines_refused, 1u);
 }
 
+// On a 1 m circle the course turns as the robot walks: lost and walked on 1.7 m without
+// turning, the robot turns on the spot a quarter turn and finds the circle 0.3 rad further left,
+// 1.87 rad from where it ran when last followed but 0.17 rad from where it runs now.
+TEST_F(MarathonDecisionTest, TheDirectionOfTravelTurnsWithTheBendWhileTheLineIsLost) {
+  HeadingCue heading;
+  heading.valid = true;
+  LineCue circle = on_line(0.0f, 0.0f, 0.3f);
+  circle.curvature_per_m = 1.0f;
+  for (int n = 0; n < params_.line_streak_min; ++n) {
+    (void)decide(params_, state_, circle, MarkerCue{}, TiltCue{}, false, heading);
+    note_motion(state_, 0.0f, 0.0f, 0.0f);
+  }
+  note_motion(state_, 1.7f, 0.0f, 0.0f);
+  ASSERT_EQ(decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading).mode,
+            Mode::kSearch);
+  note_motion(state_, 0.0f, 0.0f, 0.5f * math::kPi);
+  heading.heading_rad = 0.5f * math::kPi;
+  LineCue found = on_line(0.1f, 0.3f);
+  found.curvature_per_m = 1.0f;
+  EXPECT_NE(decide(params_, state_, found, MarkerCue{}, TiltCue{}, false, heading).mode,
+            Mode::kSearch);
+  EXPECT_EQ(state_.lines_refused, 0u);
+}
+
 TEST_F(MarathonDecisionTest, AGapIsCountedCrossedOnceItsNewLineIsFollowed) {
   MarkerCue marker;
   marker.found = true;

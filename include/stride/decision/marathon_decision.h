@@ -262,7 +262,10 @@ struct MarathonState {
   float reckoned_heading_rad = 0.0f;
   bool travel_known = false;
   float travel_heading_rad = 0.0f;
-  bool travel_by_marker = false;    // the course is a marker's corner's, no line followed since
+  bool travel_by_marker = false;  // the course is a marker's corner's, no line followed since
+  // The bend per metre of the line the direction was taken from: the course turns by it as the
+  // robot walks on (on a 1 m circle, by a quarter turn every 1.6 m).
+  float travel_bend_per_m = 0.0f;
   std::uint32_t gaps_crossed = 0;   // crossings that ended with the line followed again
   std::uint32_t lines_refused = 0;  // decisions that refused the line in view as off the course
 };
