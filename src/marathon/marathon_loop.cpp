@@ -164,18 +164,12 @@ float MarathonLoop::time_left_fraction() const {
   return left > 0.0f ? left : 0.0f;
 }
 
-float MarathonLoop::remaining_forward_m() const {
-  const gait::Motion* playing = player_.current();
-  return playing == nullptr ? 0.0f : playing->displacement.dx_m * time_left_fraction();
-}
-
 bool MarathonLoop::read_frame(float time_s, bool for_look) {
   sight_ = Sight{};
   sight_.for_look = for_look;
   sight_.frame_time_s = time_s;
   sight_.arrives_s = time_s + config_.perception_delay_s;
   sight_.motion = player_.motions_completed();
-  sight_.remaining_forward_m = remaining_forward_m();
   if (const gait::Motion* playing = player_.current()) {
     const gait::Displacement d = planned_displacement(*playing);
     const float left = time_left_fraction();
@@ -252,7 +246,7 @@ void MarathonLoop::arrive(bool finish_crossed, LoopTick& out) {
   if (!sight_.seen.marker.found) return;
   watched_marker_ = sight_.seen.marker;
   // Where it will be at the end of the motion it was seen in.
-  watched_marker_.distance_m -= sight_.remaining_forward_m;
+  watched_marker_.distance_m -= sight_.ahead.dx_m;
   watched_during_ = sight_.motion;
 }
 
@@ -261,12 +255,11 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
   out.frame_ok = sight_.frame_ok;
   out.marker = out.seen.marker;
   if (!out.marker.found && watched_marker_.found) {
-    // Seen while walking: it has come nearer by what the motion walked since (its motion may
-    // still be playing when the loop looks ahead).
+    // Seen while walking, its distance carried to the end of its motion. When the look's frame
+    // was read in that motion too, plan_from carries the marker by what the motion still walked
+    // then, as it does the line: that part is given back first, so it counts once.
     out.marker = watched_marker_;
-    if (watched_during_ == player_.motions_completed()) {
-      out.marker.distance_m += remaining_forward_m();
-    }
+    if (watched_during_ == sight_.motion) out.marker.distance_m += sight_.ahead.dx_m;
   }
   watched_marker_ = decision::MarkerCue{};
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = hal::Tilt{};

@@ -422,8 +422,11 @@ TEST_F(MarathonLoopTest, ARefusedFrameIsReadAgainNextTick) {
 }
 
 // A marker seen only while the robot walked (a long motion can walk past one the look before
-// could not see yet) reaches the next decision, nearer by what the motion walked after it.
+// could not see yet) reaches the next decision, nearer by what the motion walked after it: as
+// measured, by which the line is carried too, not as the motion's nominal displacement says.
 TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
+  motions_[0].has_measured = true;
+  motions_[0].measured = {0.09f, 0.0f, 0.0f};
   config_.loop.settle_s = 0.2f;
   config_.loop.watch_period_s = 0.25f;
   config_.perception.detect_markers = true;
@@ -443,7 +446,8 @@ TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
   EXPECT_FALSE(tick.seen.marker.found) << "the look's own frame shows none";
   ASSERT_TRUE(tick.marker.found);
   EXPECT_EQ(tick.marker.direction, decision::MarkerDirection::kForward);
-  // Where that frame put it, less what the 0.06 m motion still walked after 0.25 s of its 0.6.
+  // Where that frame put it, less what the motion (0.09 m measured) still walked after 0.25 s
+  // of its 0.6.
   camera_.grabs = 2;
   FrameBuffer frame{frame_.data(), frame_.size()};
   ASSERT_EQ(camera_.grab(frame), Status::kOk);
@@ -452,7 +456,7 @@ TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
   decision::Perception seen;
   ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
   ASSERT_TRUE(seen.marker.found);
-  EXPECT_NEAR(tick.marker.distance_m, seen.marker.distance_m - 0.06f * (1.0f - 0.25f / 0.6f),
+  EXPECT_NEAR(tick.marker.distance_m, seen.marker.distance_m - 0.09f * (1.0f - 0.25f / 0.6f),
               0.004f);
   EXPECT_EQ(loop.state().marker, decision::MarkerDirection::kForward) << "the decision took it";
 }

@@ -144,9 +144,10 @@ class MarathonLoop {
     decision::HeadingCue heading{};  // the gyro's heading at the frame
     Status status = Status::kOk;
     std::uint64_t perception_us = 0;
-    std::size_t motion = 0;            // player_.motions_completed() at the frame
-    float remaining_forward_m = 0.0f;  // what the playing motion still had to walk then
-    gait::Displacement ahead{};        // the same, as the planner sees the motion
+    std::size_t motion = 0;  // player_.motions_completed() at the frame
+    // What the playing motion still had to walk then, as the planner sees the motion: it
+    // carries the line, and the markers seen, to where the next motion starts.
+    gait::Displacement ahead{};
   };
 
   bool time_to_look(float time_s);
@@ -170,8 +171,6 @@ class MarathonLoop {
   void queue(const gait::Motion* bridge, const gait::Motion* next, LoopTick& out);
   // The part of the playing motion's time still to come (0 when none plays).
   float time_left_fraction() const;
-  // How far the playing motion has still to take the robot forward (0 when none plays).
-  float remaining_forward_m() const;
   // Reads the gyro and integrates its sample (standing: idle for heading.still_after_s).
   void read_gyro(float time_s, LoopTick& out);
 
