@@ -99,7 +99,7 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
     state.travel_known = true;
     state.travel_by_marker = false;
     state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
-    state.travel_bend_per_m = line.curvature_per_m;
+    if (line.curvature_per_m != 0.0f) state.travel_bend_per_m = line.curvature_per_m;  // 0: unknown
   }
 }
 
