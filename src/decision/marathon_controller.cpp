@@ -9,8 +9,9 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
 }
 
 // A motion that takes the robot back farther than this is a step back (a turn on the spot may
-// drift back a few millimetres).
+// drift back a few millimetres); one that takes it on farther walks on.
 constexpr float kStepBackM = 0.05f;
+constexpr float kWalkOnM = 0.05f;
 
 // A motion that turns or moves sideways more than this to one side goes that way (the straight
 // motions veer by a few tenths of a degree and drift by a few millimetres).
@@ -36,17 +37,24 @@ float correction_side(const Decision& decision, bool& by_step) {
 // played and the next cycle plans again from the line it then sees, its goal as far along it,
 // so the rest of a plan is never followed: a plan that opens with a step back while the goal is
 // ahead, or by turning (or, for a side step, moving) against the decision's correction, takes
-// the robot the wrong way every cycle. The intent's own motion always remains.
+// the robot the wrong way every cycle, and one that opens with a side step or a turn on the
+// spot where no correction is due only readies the robot for motions it never plays. The
+// intent's own motion always remains.
 std::uint32_t first_motions(const planner::MotionTable& table, const Decision& decision) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
+  const bool ahead = decision.goal_x_m > 0.0f;
+  const bool walk_on = ahead && decision.mode != Mode::kCorrect;
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
-    const bool steps_back = m.dx_m < -kStepBackM && decision.goal_x_m > 0.0f;
+    const bool steps_back = ahead && m.dx_m < -kStepBackM;
+    const bool stands = walk_on && m.dx_m < kWalkOnM;
     const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
     const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
-    if (!steps_back && !turns_against && !moves_against) allowed |= std::uint32_t{1} << i;
+    if (!steps_back && !stands && !turns_against && !moves_against) {
+      allowed |= std::uint32_t{1} << i;
+    }
   }
   return allowed != 0 ? allowed : planner::kAnyFirstMotion;
 }

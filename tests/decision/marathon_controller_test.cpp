@@ -239,6 +239,50 @@ TEST_F(MarathonControllerTest, BesideTheCircleTheFirstPlannedMotionFollowsTheCor
   EXPECT_GT(corrections, 12) << "most of these poses are corrections";
 }
 
+// The chained HIT-2 library (data/motions/hit2_chain.yaml, measured): the standing motions
+// cost the walk_stop and walk_start around them too.
+constexpr std::array<planner::BasicMotion, 14> kChainMotions = {{
+    {0.4679756f, 5.9378883e-05f, 0.11779769f * kDeg, 2.4f, 9.32801f},   // forward
+    {0.9359768f, -0.00062591245f, 0.11292963f * kDeg, 4.8f, 9.31888f},  // forward_long
+    {0.15618552f, 1.492654e-05f, 0.064107046f * kDeg, 0.8f, 9.47009f},  // forward_short
+    {0.45796543f, 0.08813697f, 20.430496f * kDeg, 2.4f, 9.73068f},      // curve_left
+    {0.46169996f, -0.077127434f, -20.502638f * kDeg, 2.4f, 9.69406f},   // curve_right
+    {0.80948687f, 0.390594f, 51.214897f * kDeg, 4.8f, 9.71279f},        // curve_left_long
+    {0.81635f, -0.38682646f, -51.329613f * kDeg, 4.8f, 9.7045f},        // curve_right_long
+    {0.9343492f, 0.0649331f, 8.040644f * kDeg, 4.8f, 9.35263f},         // veer_left_long
+    {0.9352743f, -0.063535176f, -7.962445f * kDeg, 4.8f, 9.35856f},     // veer_right_long
+    {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 19.3855f},  // backward
+    {0.0036272218f, 0.04097639f, 0.3934373f * kDeg, 1.4f, 18.3266f},    // left
+    {0.003566057f, -0.04098779f, -0.456341f * kDeg, 1.4f, 18.3373f},    // right
+    {0.0034862054f, 0.0019963717f, 19.739798f * kDeg, 1.8f, 18.4708f},  // turn_left
+    {0.00354003f, -0.0020108463f, -19.66941f * kDeg, 1.8f, 18.4709f},   // turn_right
+}};
+
+// On the 1 m circle, on the line and facing along it: the goal 0.8 m on faces 61 deg left,
+// past what the long curve turns, and the nearest plan readies the long curve with a side step
+// and a step back. Only the side step would be played, and the next look would ask the same:
+// where no correction is due, a plan opens by walking on.
+TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
+  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
+  ControllerConfig config;
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  LineCue cue;
+  cue.found = true;
+  cue.offset_m = 0.018f;
+  cue.heading_rad = 0.10f;
+  cue.curve_rad = 0.3f;
+  cue.curvature_per_m = 1.212f;
+  cue.runs_out_of_view = true;
+  MarathonState state;
+  ControllerStep step;
+  ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+  ASSERT_EQ(step.decision.mode, Mode::kCurve);
+  ASSERT_TRUE(step.planned);
+  EXPECT_GT(kChainMotions[static_cast<std::size_t>(step.motion)].dx_m, 0.05f)
+      << "opens with motion " << step.motion;
+}
+
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
   const ControllerConfig config = make_config(true);
   MarathonState state;
