@@ -3,9 +3,9 @@
 // brute_force_plan(): enumerate every sequence of 0..horizon motions (an odometer over the motion
 // indices), compose its end pose left to right from the identity in the planner's arithmetic
 // (end_pose()), sum its energy in micro-units (energy_units()), judge it by the planner's own
-// goal_error() and miss_um(), and keep the best of those that open with a motion
-// request.first_motions allows by docs/method.md §8 written out as one comparison of keys.
-// No pruning.
+// goal_error() and miss_um(), and keep the best of those that hold only motions
+// request.motions allows and open with one request.first_motions allows, by docs/method.md §8
+// written out as one comparison of keys. No pruning.
 //
 // exhaustive_dfs_plan(): the same answer by a depth-first walk that reuses each prefix's pose
 // (still no pruning): the fair speed baseline for the branch and bound.
@@ -65,7 +65,9 @@ inline Candidate brute_force_plan(const MotionTable& table, const PlanRequest& r
         c.energy += energy_units(table.motions[digits[i]].energy);
       judge(c, rule);
       ++seen;
-      if (may_open_with(request, digits[0]) && oracle_better(c, best)) best = c;
+      bool allowed = may_open_with(request, digits[0]);
+      for (std::size_t i = 1; i < length; ++i) allowed = allowed && may_hold(request, digits[i]);
+      if (allowed && oracle_better(c, best)) best = c;
       // Next index tuple: add one at the last digit, carrying to the left.
       more = false;
       for (std::size_t pos = length; pos-- > 0;) {
@@ -88,7 +90,7 @@ inline void dfs(const MotionTable& table, const PlanRequest& request, const Goal
   const CosSin cs = cos_sin(node.end_pose.theta_bam);
   const Candidate parent = node;
   for (std::size_t k = 0; k < table.count; ++k) {
-    if (parent.count == 0 && !may_open_with(request, k)) continue;
+    if (parent.count == 0 ? !may_open_with(request, k) : !may_hold(request, k)) continue;
     const BasicMotion& m = table.motions[k];
     node.end_pose = compose(parent.end_pose, cs, fixed_step(m));
     node.energy = parent.energy + energy_units(m.energy);

@@ -319,9 +319,9 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceOnRandomLibrariesAndGoals) {
   EXPECT_GT(fallback, kOracleCases / 10);
 }
 
-TEST_F(LocalPlannerTest, ExactEqualsBruteForceWhenSomeMotionsMayNotOpen) {
+TEST_F(LocalPlannerTest, ExactEqualsBruteForceWhenSomeMotionsAreRuledOut) {
   std::mt19937 rng(20261217);
-  int restricted = 0;  // answers that the full set of first motions would have changed
+  int restricted = 0;  // answers that the full set of motions would have changed
   for (int trial = 0; trial < kOracleCases / 2; ++trial) {
     const std::size_t n = 6 + static_cast<std::size_t>(trial % 3);
     const auto motions = random_library(rng, n, trial % 2 == 1);
@@ -329,14 +329,18 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceWhenSomeMotionsMayNotOpen) {
     const std::size_t horizon = 1 + static_cast<std::size_t>(trial) % kOracleMaxHorizon;
     PlanRequest request = random_request(rng, table, horizon);
     const Candidate unrestricted = brute_force_plan(table, request);
-    request.first_motions =
-        std::uniform_int_distribution<std::uint32_t>(1u, (std::uint32_t{1} << n) - 1u)(rng);
+    std::uniform_int_distribution<std::uint32_t> mask(1u, (std::uint32_t{1} << n) - 1u);
+    request.first_motions = mask(rng);
+    if (trial % 2 == 0) request.motions = mask(rng) | request.first_motions;
     Plan plan;
     ASSERT_TRUE(ok(plan_exact(table, request, plan)));
     const Candidate oracle = brute_force_plan(table, request);
     ASSERT_TRUE(same_answer(plan, oracle)) << "trial " << trial << " horizon " << horizon;
     if (plan.count > 0) {
       EXPECT_TRUE(may_open_with(request, plan.motion[0])) << "trial " << trial;
+    }
+    for (std::size_t i = 1; i < plan.count; ++i) {
+      EXPECT_TRUE(may_hold(request, plan.motion[i])) << "trial " << trial;
     }
     RandomPlannerParams params;
     params.seed = static_cast<std::uint64_t>(trial);
@@ -345,6 +349,9 @@ TEST_F(LocalPlannerTest, ExactEqualsBruteForceWhenSomeMotionsMayNotOpen) {
     ASSERT_TRUE(ok(plan_random(table, request, params, random)));
     if (random.count > 0) {
       EXPECT_TRUE(may_open_with(request, random.motion[0])) << "trial " << trial;
+    }
+    for (std::size_t i = 1; i < random.count; ++i) {
+      EXPECT_TRUE(may_hold(request, random.motion[i])) << "trial " << trial;
     }
     if (!same_answer(plan, unrestricted)) ++restricted;
   }

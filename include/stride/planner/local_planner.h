@@ -12,8 +12,8 @@
 // It "reaches" the goal when its end position lies within pos_tol_m of the goal position and
 // its heading within angle_tol_rad of the goal heading, both compared in that arithmetic
 // (make_goal_rule(), goal_error()). Among sequences of 0..horizon motions (the empty sequence
-// included: a goal already within tolerance costs nothing) that open with a motion
-// first_motions allows, the answer is the reaching one of
+// included: a goal already within tolerance costs nothing) of the motions `motions` allows,
+// opening with one first_motions allows, the answer is the reaching one of
 // least total energy; ties go to fewer motions, then to the lexicographically smaller list of
 // motion indices. If none reaches, the answer is the sequence whose end pose is nearest the
 // goal, by miss = distance + angle_weight_m_per_rad * |heading error| in whole micro-metres
@@ -89,8 +89,9 @@ inline constexpr std::uint32_t kDefaultMaxNodes = 100000;
 /// How often (in nodes) the exact planner asks PlanRequest::expired.
 inline constexpr std::uint32_t kExpiryPollNodes = 1024;
 
-/// Every motion may open a plan (PlanRequest::first_motions).
+/// Every motion may open a plan (PlanRequest::first_motions), or be in one (::motions).
 inline constexpr std::uint32_t kAnyFirstMotion = ~std::uint32_t{0};
+inline constexpr std::uint32_t kAnyMotion = ~std::uint32_t{0};
 
 /// What to plan for.
 struct PlanRequest {
@@ -102,6 +103,8 @@ struct PlanRequest {
   /// The motions a sequence may open with, bit k for motion k (at least one of the table's):
   /// a receding horizon plays only a plan's first motion, so the caller may rule some out.
   std::uint32_t first_motions = kAnyFirstMotion;
+  /// The motions a sequence may hold anywhere, bit k for motion k.
+  std::uint32_t motions = kAnyMotion;
   /// Exact planner: at most this many nodes (>= 1; the empty sequence is the first). The
   /// deterministic bound: the same request gives the same answer on every machine.
   std::uint32_t max_nodes = kDefaultMaxNodes;
@@ -111,9 +114,14 @@ struct PlanRequest {
   const void* expired_context = nullptr;  ///< passed to `expired`
 };
 
-/// Whether `request` lets a sequence open with motion `index`.
+/// Whether `request` lets a sequence hold motion `index` anywhere ...
+inline bool may_hold(const PlanRequest& request, std::size_t index) {
+  return ((request.motions >> index) & 1u) != 0u;
+}
+
+/// ... and open with it.
 inline bool may_open_with(const PlanRequest& request, std::size_t index) {
-  return ((request.first_motions >> index) & 1u) != 0u;
+  return may_hold(request, index) && ((request.first_motions >> index) & 1u) != 0u;
 }
 
 /// Settings of the random planner.
