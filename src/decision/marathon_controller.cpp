@@ -33,30 +33,37 @@ float correction_side(const Decision& decision, bool& by_step) {
   }
 }
 
-// The motions a plan toward the decision's goal may open with. Only a plan's first motion is
-// played and the next cycle plans again from the line it then sees, its goal as far along it,
-// so the rest of a plan is never followed: a plan that opens with a step back while the goal is
-// ahead, or by turning (or, for a side step, moving) against the decision's correction, takes
-// the robot the wrong way every cycle, and one that opens with a side step or a turn on the
-// spot where no correction is due only readies the robot for motions it never plays. The
-// intent's own motion always remains.
+// The motions a plan toward the decision's goal may hold. The next look places the goal as far
+// along the line again from wherever the played motion took the robot, so while the goal is
+// ahead a step back in a plan only mends an overshoot of the motions before it, and they are
+// played without it.
+std::uint32_t plan_motions(const planner::MotionTable& table, const Decision& decision) {
+  std::uint32_t allowed = 0;
+  for (std::size_t i = 0; i < table.count; ++i) {
+    const bool steps_back = decision.goal_x_m > 0.0f && table.motions[i].dx_m < -kStepBackM;
+    if (!steps_back) allowed |= std::uint32_t{1} << i;
+  }
+  return allowed;
+}
+
+// The motions a plan may open with. Only a plan's first motion is played and the rest never
+// follows: a plan that opens by turning (or, for a side step, moving) against the decision's
+// correction takes the robot the wrong way every cycle, and one that opens with a side step or
+// a turn on the spot where no correction is due only readies the robot for motions it never
+// plays.
 std::uint32_t first_motions(const planner::MotionTable& table, const Decision& decision) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
-  const bool ahead = decision.goal_x_m > 0.0f;
-  const bool walk_on = ahead && decision.mode != Mode::kCorrect;
+  const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
-    const bool steps_back = ahead && m.dx_m < -kStepBackM;
     const bool stands = walk_on && m.dx_m < kWalkOnM;
     const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
     const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
-    if (!steps_back && !stands && !turns_against && !moves_against) {
-      allowed |= std::uint32_t{1} << i;
-    }
+    if (!stands && !turns_against && !moves_against) allowed |= std::uint32_t{1} << i;
   }
-  return allowed != 0 ? allowed : planner::kAnyFirstMotion;
+  return allowed;
 }
 
 }  // namespace
@@ -107,9 +114,14 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
     planner::PlanRequest request =
         plan_request(config.plan, math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
                                               math::wrap_angle(step.decision.goal_theta_rad)});
-    request.first_motions = first_motions(table, step.decision);
-    if (step.motion != kNoMotion) {
-      request.first_motions |= std::uint32_t{1} << static_cast<std::size_t>(step.motion);
+    // The intent's own motion always remains.
+    const std::uint32_t intent =
+        step.motion != kNoMotion ? std::uint32_t{1} << static_cast<std::size_t>(step.motion) : 0u;
+    request.motions = plan_motions(table, step.decision) | intent;
+    request.first_motions = first_motions(table, step.decision) | intent;
+    if ((request.motions & request.first_motions) == 0) {  // a table without such motions
+      request.motions = planner::kAnyMotion;
+      request.first_motions = planner::kAnyFirstMotion;
     }
     status = planner::plan_exact(table, request, step.plan);
     // An empty plan means the goal is already within tolerance: keep walking by the intent.

@@ -150,11 +150,11 @@ TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardThe
   EXPECT_TRUE(step.plan.reached);
 }
 
-TEST_F(MarathonControllerTest, APlanDoesNotOpenWithAStepBackWhileTheGoalIsAhead) {
+TEST_F(MarathonControllerTest, APlanHoldsNoStepBackWhileTheGoalIsAhead) {
   // A cheap step back and a long stride: the goal 0.8 m ahead is reached most cheaply by the
-  // two together (the long stride alone overshoots it), the step back first by the motions'
-  // order. The next cycle would aim 0.8 m on from wherever the step back took the robot, so the
-  // plan opens with the stride, and its step back is never played.
+  // two together (the long stride alone overshoots it). The next cycle would aim 0.8 m on from
+  // wherever the played motion took the robot: a step back first is never followed by the
+  // stride, and a step back after the stride is never played, so the stride overshoots.
   enum : std::int16_t { kFwdShort, kBack, kLong, kTableSize };
   const std::array<planner::BasicMotion, kTableSize> motions = {{
       {0.37f, 0.0f, 0.0f, 3.0f, 11.0f},
@@ -173,11 +173,11 @@ TEST_F(MarathonControllerTest, APlanDoesNotOpenWithAStepBackWhileTheGoalIsAhead)
   ControllerStep step;
   ASSERT_EQ(control_step(config, table, state, ahead, {}, {}, false, step), Status::kOk);
   EXPECT_TRUE(step.planned);
-  EXPECT_TRUE(step.plan.reached);
+  EXPECT_TRUE(step.plan.reached) << "two short strides reach it";
   ASSERT_EQ(step.plan.count, 2u);
-  EXPECT_EQ(step.plan.motion[0], kLong);
-  EXPECT_EQ(step.plan.motion[1], kBack);
-  EXPECT_EQ(step.motion, kLong);
+  EXPECT_EQ(step.plan.motion[0], kFwdShort);
+  EXPECT_EQ(step.plan.motion[1], kFwdShort);
+  EXPECT_EQ(step.motion, kFwdShort);
 }
 
 // The shipped HIT-2 library whole (data/motions/hit2.yaml: measured displacements, energies).
