@@ -8,6 +8,64 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
   return config.intent_motion[static_cast<std::size_t>(intent)];
 }
 
+// A motion that takes the robot back farther than this is a step back (a turn on the spot may
+// drift back a few millimetres); one that takes it on farther walks on.
+constexpr float kStepBackM = 0.05f;
+constexpr float kWalkOnM = 0.05f;
+
+// A motion that turns or moves sideways more than this to one side goes that way (the straight
+// motions veer by a few tenths of a degree and drift by a few millimetres).
+constexpr float kSideTurnRad = 0.05f;
+constexpr float kSideShiftM = 0.02f;
+
+// The side a correction takes the robot to (+1: left, -1: right, 0: none), and whether it
+// steps sideways rather than turns.
+float correction_side(const Decision& decision, bool& by_step) {
+  by_step = false;
+  if (decision.mode != Mode::kCorrect) return 0.0f;
+  by_step = decision.intent == Intent::kSideLeft || decision.intent == Intent::kSideRight;
+  switch (decision.intent) {
+    case Intent::kTurnLeft:
+    case Intent::kSideLeft: return 1.0f;
+    case Intent::kTurnRight:
+    case Intent::kSideRight: return -1.0f;
+    default: return 0.0f;
+  }
+}
+
+// The motions a plan toward the decision's goal may hold. The next look places the goal as far
+// along the line again from wherever the played motion took the robot, so while the goal is
+// ahead a step back in a plan only mends an overshoot of the motions before it, and they are
+// played without it.
+std::uint32_t plan_motions(const planner::MotionTable& table, const Decision& decision) {
+  std::uint32_t allowed = 0;
+  for (std::size_t i = 0; i < table.count; ++i) {
+    const bool steps_back = decision.goal_x_m > 0.0f && table.motions[i].dx_m < -kStepBackM;
+    if (!steps_back) allowed |= std::uint32_t{1} << i;
+  }
+  return allowed;
+}
+
+// The motions a plan may open with. Only a plan's first motion is played and the rest never
+// follows: a plan that opens by turning (or, for a side step, moving) against the decision's
+// correction takes the robot the wrong way every cycle, and one that opens with a side step or
+// a turn on the spot where no correction is due only readies the robot for motions it never
+// plays.
+std::uint32_t first_motions(const planner::MotionTable& table, const Decision& decision) {
+  bool by_step = false;
+  const float side = correction_side(decision, by_step);
+  const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
+  std::uint32_t allowed = 0;
+  for (std::size_t i = 0; i < table.count; ++i) {
+    const planner::BasicMotion& m = table.motions[i];
+    const bool stands = walk_on && m.dx_m < kWalkOnM;
+    const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
+    const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
+    if (!stands && !turns_against && !moves_against) allowed |= std::uint32_t{1} << i;
+  }
+  return allowed;
+}
+
 }  // namespace
 
 Status validate(const PlanParams& params) {
@@ -53,9 +111,18 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
   step.motion = intent_motion(config, step.decision.intent);
   Status status = Status::kOk;
   if (config.plan.use_planner && step.decision.plan) {
-    const planner::PlanRequest request =
+    planner::PlanRequest request =
         plan_request(config.plan, math::Pose2{step.decision.goal_x_m, step.decision.goal_y_m,
                                               math::wrap_angle(step.decision.goal_theta_rad)});
+    // The intent's own motion always remains.
+    const std::uint32_t intent =
+        step.motion != kNoMotion ? std::uint32_t{1} << static_cast<std::size_t>(step.motion) : 0u;
+    request.motions = plan_motions(table, step.decision) | intent;
+    request.first_motions = first_motions(table, step.decision) | intent;
+    if ((request.motions & request.first_motions) == 0) {  // a table without such motions
+      request.motions = planner::kAnyMotion;
+      request.first_motions = planner::kAnyFirstMotion;
+    }
     status = planner::plan_exact(table, request, step.plan);
     // An empty plan means the goal is already within tolerance: keep walking by the intent.
     if (status == Status::kOk && step.plan.count > 0) {

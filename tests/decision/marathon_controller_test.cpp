@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cmath>
+#include <string>
 
 #include "allocation_guard.h"
 #include "core_errors.h"
@@ -147,6 +148,139 @@ TEST_F(MarathonControllerTest, PlannerChoosesTheCheapestReachingMotionsTowardThe
   EXPECT_TRUE(step.planned);
   EXPECT_EQ(step.motion, kFwd) << "straight ahead, forward steps are the cheapest way";
   EXPECT_TRUE(step.plan.reached);
+}
+
+TEST_F(MarathonControllerTest, APlanHoldsNoStepBackWhileTheGoalIsAhead) {
+  // A cheap step back and a long stride: the goal 0.8 m ahead is reached most cheaply by the
+  // two together (the long stride alone overshoots it). The next cycle would aim 0.8 m on from
+  // wherever the played motion took the robot: a step back first is never followed by the
+  // stride, and a step back after the stride is never played, so the stride overshoots.
+  enum : std::int16_t { kFwdShort, kBack, kLong, kTableSize };
+  const std::array<planner::BasicMotion, kTableSize> motions = {{
+      {0.37f, 0.0f, 0.0f, 3.0f, 11.0f},
+      {-0.12f, 0.0f, 0.0f, 1.4f, 1.0f},
+      {0.92f, 0.0f, 0.2f * kDeg, 3.0f, 5.0f},
+  }};
+  const planner::MotionTable table{motions.data(), motions.size()};
+  ControllerConfig config = make_config(true);
+  config.intent_motion.fill(kNoMotion);
+  config.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kFwdShort;
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  LineCue ahead;  // runs on out of view: aimed at lookahead_open_m (0.8 m)
+  ahead.found = true;
+  ahead.runs_out_of_view = true;
+  MarathonState state;
+  ControllerStep step;
+  ASSERT_EQ(control_step(config, table, state, ahead, {}, {}, false, step), Status::kOk);
+  EXPECT_TRUE(step.planned);
+  EXPECT_TRUE(step.plan.reached) << "two short strides reach it";
+  ASSERT_EQ(step.plan.count, 2u);
+  EXPECT_EQ(step.plan.motion[0], kFwdShort);
+  EXPECT_EQ(step.plan.motion[1], kFwdShort);
+  EXPECT_EQ(step.motion, kFwdShort);
+}
+
+// The shipped HIT-2 library whole (data/motions/hit2.yaml: measured displacements, energies).
+constexpr std::array<planner::BasicMotion, 15> kHit2Motions = {{
+    {0.39193192f, -0.000723419f, -0.3602261f * kDeg, 3.0f, 7.8164644f},      // forward
+    {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 5.924127f},      // backward
+    {0.0036272218f, 0.04097639f, 0.3934373f * kDeg, 1.4f, 4.8652654f},       // left
+    {0.003566057f, -0.04098779f, -0.456341f * kDeg, 1.4f, 4.875967f},        // right
+    {0.0034862054f, 0.0019963717f, 19.739798f * kDeg, 1.8f, 5.009469f},      // turn_left
+    {0.00354003f, -0.0020108463f, -19.669409f * kDeg, 1.8f, 5.0095816f},     // turn_right
+    {0.3930152f, 0.06459274f, 19.92817f * kDeg, 3.0f, 8.378462f},            // curve_left
+    {0.39280993f, -0.06444325f, -19.908112f * kDeg, 3.0f, 8.374102f},        // curve_right
+    {0.045668367f, -4.6552013e-05f, -0.024116814f * kDeg, 1.4f, 4.792035f},  // step_forward
+    {0.8606153f, -0.0012753217f, -0.16720983f * kDeg, 5.4f, 8.5259f},        // forward_long
+    {0.7972703f, 0.3008123f, 44.20023f * kDeg, 5.4f, 9.074881f},             // curve_left_long
+    {0.7973703f, -0.30067003f, -44.141846f * kDeg, 5.4f, 9.075444f},         // curve_right_long
+    {0.15523018f, 0.001440553f, -0.15419935f * kDeg, 1.8f, 6.663553f},       // forward_short
+    {0.86107457f, 0.05453253f, 8.034631f * kDeg, 5.4f, 8.607938f},           // veer_left_long
+    {0.8607487f, -0.053154897f, -7.9559326f * kDeg, 5.4f, 8.602504f},        // veer_right_long
+}};
+
+ControllerConfig make_hit2_config() {
+  ControllerConfig config;
+  config.intent_motion = {0, 4, 5, 2, 3, 6, 7, kNoMotion};
+  return config;
+}
+
+// The robot 0.3-0.45 m outside the 1 m circle of the marathon, at 30-50 deg to it, where the
+// plans' goal (0.8 m on along the line) and the correction disagreed: each plan opened with a
+// step back or a turn against the correction, only that motion was played, and the next look
+// planned again from where it ended. The first planned motion turns the robot toward where the
+// line runs (or not at all) and never steps back.
+TEST_F(MarathonControllerTest, BesideTheCircleTheFirstPlannedMotionFollowsTheCorrection) {
+  const planner::MotionTable table{kHit2Motions.data(), kHit2Motions.size()};
+  const ControllerConfig config = make_hit2_config();
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  const float radius = 1.0f;
+  int corrections = 0;
+  for (const float outside_m : {0.3f, 0.35f, 0.4f, 0.45f}) {
+    for (const float angle_deg : {-50.0f, -40.0f, -30.0f, 30.0f, 40.0f, 50.0f}) {
+      const math::Pose2 pose{0.0f, -outside_m, angle_deg * kDeg};
+      LineCue cue = circle_cue(pose, radius);
+      cue.curvature_per_m = 1.0f / radius;
+      cue.runs_out_of_view = true;
+      MarathonState state;
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      ASSERT_TRUE(step.planned);
+      const planner::BasicMotion& first = kHit2Motions[static_cast<std::size_t>(step.motion)];
+      const std::string where = std::to_string(outside_m) + " m, " + std::to_string(angle_deg);
+      EXPECT_GT(first.dx_m, -0.05f) << where << " deg: opens with a step back";
+      const Intent intent = step.decision.intent;
+      if (step.decision.mode != Mode::kCorrect) continue;
+      ++corrections;
+      const float side = intent == Intent::kTurnLeft || intent == Intent::kSideLeft ? 1.0f : -1.0f;
+      EXPECT_GT(side * first.dtheta_rad, -0.05f) << where << " deg: turns against the correction";
+    }
+  }
+  EXPECT_GT(corrections, 12) << "most of these poses are corrections";
+}
+
+// The chained HIT-2 library (data/motions/hit2_chain.yaml, measured): the standing motions
+// cost the walk_stop and walk_start around them too.
+constexpr std::array<planner::BasicMotion, 14> kChainMotions = {{
+    {0.4679756f, 5.9378883e-05f, 0.11779769f * kDeg, 2.4f, 9.32801f},   // forward
+    {0.9359768f, -0.00062591245f, 0.11292963f * kDeg, 4.8f, 9.31888f},  // forward_long
+    {0.15618552f, 1.492654e-05f, 0.064107046f * kDeg, 0.8f, 9.47009f},  // forward_short
+    {0.45796543f, 0.08813697f, 20.430496f * kDeg, 2.4f, 9.73068f},      // curve_left
+    {0.46169996f, -0.077127434f, -20.502638f * kDeg, 2.4f, 9.69406f},   // curve_right
+    {0.80948687f, 0.390594f, 51.214897f * kDeg, 4.8f, 9.71279f},        // curve_left_long
+    {0.81635f, -0.38682646f, -51.329613f * kDeg, 4.8f, 9.7045f},        // curve_right_long
+    {0.9343492f, 0.0649331f, 8.040644f * kDeg, 4.8f, 9.35263f},         // veer_left_long
+    {0.9352743f, -0.063535176f, -7.962445f * kDeg, 4.8f, 9.35856f},     // veer_right_long
+    {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 19.3855f},  // backward
+    {0.0036272218f, 0.04097639f, 0.3934373f * kDeg, 1.4f, 18.3266f},    // left
+    {0.003566057f, -0.04098779f, -0.456341f * kDeg, 1.4f, 18.3373f},    // right
+    {0.0034862054f, 0.0019963717f, 19.739798f * kDeg, 1.8f, 18.4708f},  // turn_left
+    {0.00354003f, -0.0020108463f, -19.66941f * kDeg, 1.8f, 18.4709f},   // turn_right
+}};
+
+// On the 1 m circle, on the line and facing along it: the goal 0.8 m on faces 61 deg left,
+// past what the long curve turns, and the nearest plan readies the long curve with a side step
+// and a step back. Only the side step would be played, and the next look would ask the same:
+// where no correction is due, a plan opens by walking on.
+TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
+  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
+  ControllerConfig config;
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  LineCue cue;
+  cue.found = true;
+  cue.offset_m = 0.018f;
+  cue.heading_rad = 0.10f;
+  cue.curve_rad = 0.3f;
+  cue.curvature_per_m = 1.212f;
+  cue.runs_out_of_view = true;
+  MarathonState state;
+  ControllerStep step;
+  ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+  ASSERT_EQ(step.decision.mode, Mode::kCurve);
+  ASSERT_TRUE(step.planned);
+  EXPECT_GT(kChainMotions[static_cast<std::size_t>(step.motion)].dx_m, 0.05f)
+      << "opens with motion " << step.motion;
 }
 
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
