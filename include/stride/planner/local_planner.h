@@ -92,6 +92,7 @@ inline constexpr std::uint32_t kExpiryPollNodes = 1024;
 /// Every motion may open a plan (PlanRequest::first_motions), or be in one (::motions).
 inline constexpr std::uint32_t kAnyFirstMotion = ~std::uint32_t{0};
 inline constexpr std::uint32_t kAnyMotion = ~std::uint32_t{0};
+static_assert(config::kMaxMotions <= 32, "a motion mask holds one bit per motion");
 
 /// What to plan for.
 struct PlanRequest {
