@@ -41,7 +41,7 @@ std::uint32_t plan_motions(const planner::MotionTable& table, const Decision& de
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const bool steps_back = decision.goal_x_m > 0.0f && table.motions[i].dx_m < -kStepBackM;
-    if (!steps_back) allowed |= std::uint32_t{1} << i;
+    if (!steps_back) allowed |= planner::motion_bit(i);
   }
   return allowed;
 }
@@ -61,7 +61,7 @@ std::uint32_t first_motions(const planner::MotionTable& table, const Decision& d
     const bool stands = walk_on && m.dx_m < kWalkOnM;
     const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
     const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
-    if (!stands && !turns_against && !moves_against) allowed |= std::uint32_t{1} << i;
+    if (!stands && !turns_against && !moves_against) allowed |= planner::motion_bit(i);
   }
   return allowed;
 }
@@ -116,7 +116,7 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
                                               math::wrap_angle(step.decision.goal_theta_rad)});
     // The intent's own motion always remains.
     const std::uint32_t intent =
-        step.motion != kNoMotion ? std::uint32_t{1} << static_cast<std::size_t>(step.motion) : 0u;
+        step.motion != kNoMotion ? planner::motion_bit(static_cast<std::size_t>(step.motion)) : 0u;
     request.motions = plan_motions(table, step.decision) | intent;
     request.first_motions = first_motions(table, step.decision) | intent;
     if ((request.motions & request.first_motions) == 0) {  // a table without such motions

@@ -104,7 +104,7 @@ class ExactSearch {
     const std::size_t rem_after = limit_ - depth - 1;  // motions still to add below a child
     for (std::size_t k = 0; k < n_; ++k) {
       const std::size_t i = order_[k];
-      if (depth == 0 ? !may_open_with(request_, i) : !may_hold(request_, i)) continue;
+      if (!may_place(request_, i, depth)) continue;
       const std::int64_t child_energy = energy + units_[i];
       seq_[depth] = static_cast<std::uint8_t>(i);
       // Children come in increasing energy: once one cannot beat the incumbent, none can.

@@ -47,7 +47,7 @@ Status plan_random(const MotionTable& table, const PlanRequest& request,
       // Step 2: draw a motion at random and execute it (on the model).
       const std::uint32_t k = rng.below(static_cast<std::uint32_t>(n));
       ++draws;
-      if (count == 0 ? !may_open_with(request, k) : !may_hold(request, k)) {  // not allowed
+      if (!may_place(request, k, count)) {
         if (++rejections >= max_rejections) break;
         continue;
       }

@@ -90,7 +90,7 @@ inline void dfs(const MotionTable& table, const PlanRequest& request, const Goal
   const CosSin cs = cos_sin(node.end_pose.theta_bam);
   const Candidate parent = node;
   for (std::size_t k = 0; k < table.count; ++k) {
-    if (parent.count == 0 ? !may_open_with(request, k) : !may_hold(request, k)) continue;
+    if (!may_place(request, k, parent.count)) continue;
     const BasicMotion& m = table.motions[k];
     node.end_pose = compose(parent.end_pose, cs, fixed_step(m));
     node.energy = parent.energy + energy_units(m.energy);

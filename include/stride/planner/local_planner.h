@@ -115,14 +115,22 @@ struct PlanRequest {
   const void* expired_context = nullptr;  ///< passed to `expired`
 };
 
+/// Motion `index`'s bit in PlanRequest::first_motions and ::motions.
+inline constexpr std::uint32_t motion_bit(std::size_t index) { return std::uint32_t{1} << index; }
+
 /// Whether `request` lets a sequence hold motion `index` anywhere ...
 inline bool may_hold(const PlanRequest& request, std::size_t index) {
-  return ((request.motions >> index) & 1u) != 0u;
+  return (request.motions & motion_bit(index)) != 0u;
 }
 
 /// ... and open with it.
 inline bool may_open_with(const PlanRequest& request, std::size_t index) {
-  return may_hold(request, index) && ((request.first_motions >> index) & 1u) != 0u;
+  return may_hold(request, index) && (request.first_motions & motion_bit(index)) != 0u;
+}
+
+/// Whether `request` lets a sequence hold motion `index` at `position` (0: the first).
+inline bool may_place(const PlanRequest& request, std::size_t index, std::size_t position) {
+  return position == 0 ? may_open_with(request, index) : may_hold(request, index);
 }
 
 /// Settings of the random planner.
