@@ -22,6 +22,7 @@ gait, the decision or the simulator and commit the new docs/results.md.
 import argparse
 import concurrent.futures
 import json
+import math
 import os
 import re
 import shlex
@@ -34,14 +35,17 @@ LAP_MAX_S = 900
 
 LIGHT_SEEDS = range(10)
 LAP_SEEDS = [(1, 0), (2, 1), (3, 2)]
-# A motion meets its target in a world when it does not fall, every component that matters of
-# the displacement the planner plans with (the library's, measured in the nominal world: world
-# 0 of this run) is met within this fraction, and its torque stays under this share of what the
-# servo has at its speed.
+# A motion meets its target in a world when it does not fall, its displacement (the step in the
+# plane, and the turn) is within this fraction of the one the planner plans with (the library's,
+# measured in the nominal world: world 0 of this run), and its torque stays under this share of
+# what the servo has at its speed.
 DISPLACEMENT_TOLERANCE = 0.10
 TORQUE_RATIO_LIMIT = 0.9
-# Components smaller than these are not compared as ratios (a sidestep's dx is noise).
-MIN_COMPONENT = {"dx": 0.01, "dy": 0.01, "dtheta_deg": 2.0}
+# Parts smaller than these are not compared as ratios (a spot turn's step is noise).
+MIN_STEP_M = 0.01
+MIN_TURN_DEG = 2.0
+# Each component alone, for the table's component column (a sidestep's dx is noise).
+MIN_COMPONENT = {"dx": MIN_STEP_M, "dy": MIN_STEP_M, "dtheta_deg": MIN_TURN_DEG}
 
 COLUMNS = ["finished", "time_s", "distance_m", "max_deviation_m", "falls", "energy",
            "realtime_factor"]
@@ -59,11 +63,11 @@ def run_json(cmd):
     return json.loads(run.stdout.strip().splitlines()[-1])
 
 
-def run_marathon(sim, scratch, track, seed, light, max_s, world):
+def run_marathon(sim, scratch, library, track, seed, light, max_s, world):
     out_dir = os.path.join(scratch, f"{track}-{seed}-{light}-{world}")
     return run_json([sim, "marathon", "--track", track, "--seed", str(seed), "--light-seed",
                      str(light), "--max-seconds", str(max_s), "--randomize", str(world),
-                     "--out", out_dir, "--lcm-url", "memq://"])
+                     "--library", library, "--out", out_dir, "--lcm-url", "memq://"])
 
 
 def run_motion(sim, library, name, repeat, world):
@@ -78,7 +82,21 @@ def library_motions(library):
 
 
 def displacement_error(summary, reference):
-    """Largest relative miss of `reference`'s components that matter (0 if none do)."""
+    """Relative miss of `reference`'s step in the plane (as a vector) or of its turn, whichever
+    is larger, counting only the parts that matter (0 if none does)."""
+    errors = []
+    step = math.hypot(reference["dx"], reference["dy"])
+    if step >= MIN_STEP_M:
+        errors.append(math.hypot(summary["dx"] - reference["dx"],
+                                 summary["dy"] - reference["dy"]) / step)
+    if abs(reference["dtheta_deg"]) >= MIN_TURN_DEG:
+        errors.append(abs(summary["dtheta_deg"] - reference["dtheta_deg"]) /
+                      abs(reference["dtheta_deg"]))
+    return max(errors, default=0.0)
+
+
+def component_error(summary, reference):
+    """Largest relative miss of one component of `reference` that matters (0 if none does)."""
     errors = [abs(summary[k] - reference[k]) / abs(reference[k])
               for k in MIN_COMPONENT if abs(reference[k]) >= MIN_COMPONENT[k]]
     return max(errors, default=0.0)
@@ -93,8 +111,9 @@ def meets_target(summary, measured):
 def motion_table(names, results, worlds):
     lines = ["| motion | planned dx, dy, dtheta | world 0: dx, dy, dtheta | world 0: error "
              "against the plan, torque | worlds 1-{0}: falls | worlds 1-{0}: worst error "
-             "against world 0, torque | target met |".format(worlds),
-             "|---|---|---|---|---|---|---|"]
+             "against world 0, torque | worlds 1-{0}: worst component against world 0 | "
+             "target met |".format(worlds),
+             "|---|---|---|---|---|---|---|---|"]
     met_all = 0
     for name in names:
         nominal, randomised = results[(name, 0)], [results[(name, k)] for k in
@@ -106,6 +125,8 @@ def motion_table(names, results, worlds):
         falls = sum(s["fell"] for s in randomised)
         worst_error = max((displacement_error(s, nominal) for s in randomised if not s["fell"]),
                           default=float("nan"))
+        worst_component = max((component_error(s, nominal) for s in randomised if not s["fell"]),
+                              default=float("nan"))
         worst_torque = max(s["max_torque_ratio"] for s in randomised)
         fell0 = " (fell)" if nominal["fell"] else ""
         lines.append(
@@ -113,7 +134,7 @@ def motion_table(names, results, worlds):
             f"{nominal['dx']:.3f}, {nominal['dy']:.3f}, {nominal['dtheta_deg']:.1f}{fell0} | "
             f"{100 * displacement_error(nominal, n):.0f} %, {nominal['max_torque_ratio']:.2f} | "
             f"{falls} | {100 * worst_error:.0f} %, {worst_torque:.2f} | "
-            f"{met} of {len(everything)} |")
+            f"{100 * worst_component:.0f} % | {met} of {len(everything)} |")
     lines.append("")
     lines.append(f"{met_all} of {len(names)} motions meet the target in every world.")
     return "\n".join(lines)
@@ -247,14 +268,16 @@ def main():
                         run_motion, args.sim, args.library, name, args.repeat, world)
             for light in LIGHT_SEEDS:
                 jobs[("circle", 0, light)] = pool.submit(
-                    run_marathon, args.sim, scratch, "circle", 1, light, CIRCLE_MAX_S, 0)
+                    run_marathon, args.sim, scratch, args.library, "circle", 1, light,
+                    CIRCLE_MAX_S, 0)
             for world in worlds[1:]:
                 jobs[("circle", world, world_light_seed(world))] = pool.submit(
-                    run_marathon, args.sim, scratch, "circle", 1, world_light_seed(world),
-                    CIRCLE_MAX_S, world)
+                    run_marathon, args.sim, scratch, args.library, "circle", 1,
+                    world_light_seed(world), CIRCLE_MAX_S, world)
             for seed, light in LAP_SEEDS:
                 jobs[("hurocup", seed, light)] = pool.submit(
-                    run_marathon, args.sim, scratch, "hurocup", seed, light, LAP_MAX_S, 0)
+                    run_marathon, args.sim, scratch, args.library, "hurocup", seed, light,
+                    LAP_MAX_S, 0)
             done = {}
             for key, future in jobs.items():
                 done[key] = future.result()
@@ -279,12 +302,15 @@ Each cell comes from
     {args.sim} motion --name NAME --repeat {args.repeat} --library {args.library} --randomize K
 
 (`dx`, `dy` in m and `dtheta` in degrees per repeat, `docs/formats.md`). An error is the
-largest relative miss of a component that matters (|dx|, |dy| >= 0.01 m, |dtheta| >= 2 deg):
-in world 0 against the walking pattern's plan (how well the generator predicts the robot), in
-worlds 1-{args.worlds} against world 0's measurement, which the library records and the planner
-plans with. Torque is the peak share of the torque the servo has at its present speed. A motion
-meets the target in a world when it does not fall, misses world 0's measurement by at most
-{DISPLACEMENT_TOLERANCE:.0%} and stays under {TORQUE_RATIO_LIMIT} of the torque.
+relative miss of the step in the plane, the vector (dx, dy), or of the turn, whichever is
+larger, counting a part only when it matters (a step of at least {MIN_STEP_M} m, a turn of at
+least {MIN_TURN_DEG:g} deg): in world 0 against the walking pattern's plan (how well the
+generator predicts the robot), in worlds 1-{args.worlds} against world 0's measurement, which
+the library records and the planner plans with. Torque is the peak share of the torque the
+servo has at its present speed. A motion meets the target in a world when it does not fall,
+misses world 0's measurement by at most {DISPLACEMENT_TOLERANCE:.0%} and stays under
+{TORQUE_RATIO_LIMIT} of the torque. The component column is the largest relative miss of dx,
+dy or dtheta alone (each when it matters), for a reader who plans with one of them.
 
 {motion_table(names, motions, args.worlds)}
 
@@ -292,7 +318,7 @@ meets the target in a world when it does not fall, misses world 0's measurement 
 
 Each row below is one run of
 
-    {args.sim} marathon --track TRACK --seed S --light-seed L --max-seconds N --randomize K --out DIR --lcm-url memq://
+    {args.sim} marathon --track TRACK --seed S --light-seed L --max-seconds N --randomize K --library {args.library} --out DIR --lcm-url memq://
 
 and shows its JSON summary (`docs/formats.md`): `time_s` is simulated time at the finish (or at
 the time limit), `distance_m` the progress along the centre line, `max_deviation_m` the largest
