@@ -75,7 +75,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sim", default="build/bin/stride-sim", help="the stride-sim binary")
     parser.add_argument("--doc", default="docs/results.md", help="the document to write into")
-    parser.add_argument("--library", default="data/motions/hit2.yaml", help="motion library")
+    parser.add_argument("--library", default="data/motions/hit2_standing.yaml", help="motion library")
     parser.add_argument("--jobs", type=int, default=1, help="runs at once")
     parser.add_argument("--repeat", type=int, default=10, help="repetitions of each motion")
     parser.add_argument("--motions", default="", help="comma-separated (default: the library's)")

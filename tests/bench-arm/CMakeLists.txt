@@ -41,7 +41,7 @@ add_custom_command(OUTPUT ${gen}/bench_inputs.h ${frame_files}
           ${PROJECT_SOURCE_DIR}/tests/data/images/fira-marathon_image900.png
           ${PROJECT_SOURCE_DIR}/data/colors/marathon.yaml
           ${PROJECT_SOURCE_DIR}/data/cameras/pro5000.yaml
-          ${PROJECT_SOURCE_DIR}/data/motions/hit2.yaml
+          ${PROJECT_SOURCE_DIR}/data/motions/hit2_standing.yaml
   COMMENT "Making the ARM cost probe's inputs")
 
 # Static, so no lazy binding of a shared library's symbols lands inside a counted region.

@@ -232,7 +232,7 @@ def main():
              "", "namespace stride::bench_arm {", ""]
     lines += colors_cpp(os.path.join(a.source, "data/colors/marathon.yaml")) + [""]
     lines += camera_cpp(os.path.join(a.source, "data/cameras/pro5000.yaml")) + [""]
-    lines += motions_cpp(os.path.join(a.source, "data/motions/hit2.yaml")) + [""]
+    lines += motions_cpp(os.path.join(a.source, "data/motions/hit2_standing.yaml")) + [""]
     lines += ["}  // namespace stride::bench_arm", ""]
     write_if_changed(a.header, "\n".join(lines).encode())
 

@@ -20,7 +20,7 @@ using math::kPi;
 
 enum MotionId : std::int16_t { kFwd, kLeft, kRight, kTurnL, kTurnR, kCurveL, kCurveR, kCount };
 
-// The shipped HIT-2 library's intent motions (data/motions/hit2.yaml, measured displacements
+// The shipped HIT-2 library's intent motions (data/motions/hit2_standing.yaml, measured displacements
 // and energies): 0.37 m strides, 4 cm side steps, 18 deg turns, 0.37 m curves of 20 deg.
 constexpr float kDeg = kPi / 180.0f;
 constexpr std::array<planner::BasicMotion, kCount> kMotions = {{
@@ -180,7 +180,7 @@ TEST_F(MarathonControllerTest, APlanHoldsNoStepBackWhileTheGoalIsAhead) {
   EXPECT_EQ(step.motion, kFwdShort);
 }
 
-// The shipped HIT-2 library whole (data/motions/hit2.yaml: measured displacements, energies).
+// The shipped HIT-2 library whole (data/motions/hit2_standing.yaml: measured displacements, energies).
 constexpr std::array<planner::BasicMotion, 15> kHit2Motions = {{
     {0.39193192f, -0.000723419f, -0.3602261f * kDeg, 3.0f, 7.8164644f},      // forward
     {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 5.924127f},      // backward
@@ -239,7 +239,7 @@ TEST_F(MarathonControllerTest, BesideTheCircleTheFirstPlannedMotionFollowsTheCor
   EXPECT_GT(corrections, 12) << "most of these poses are corrections";
 }
 
-// The chained HIT-2 library (data/motions/hit2_chain.yaml, measured): the standing motions
+// The chained HIT-2 library (data/motions/hit2.yaml, measured): the standing motions
 // cost the walk_stop and walk_start around them too.
 constexpr std::array<planner::BasicMotion, 14> kChainMotions = {{
     {0.4679756f, 5.9378883e-05f, 0.11779769f * kDeg, 2.4f, 9.32801f},   // forward

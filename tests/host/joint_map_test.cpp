@@ -197,7 +197,7 @@ TEST(JointMap, ALibraryIsCheckedAgainstItsRobot) {
   const auto kid20_library =
       load_motion_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/kid20.yaml");
   const auto hit2_library =
-      load_motion_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2.yaml");
+      load_motion_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_standing.yaml");
   EXPECT_EQ(kid20_library->joints, kid20.joints);
   EXPECT_NO_THROW(check_library_robot(*kid20_library, "k.yaml", kid20, "kid20", "k.urdf"));
   EXPECT_NO_THROW(check_library_robot(*hit2_library, "h.yaml", hit2, "hit2", "h.urdf"));

@@ -114,7 +114,7 @@ TEST(MarathonParamsFile, TheHit2LibraryGivesTheDefaultMotionSteps) {
 // kept out of the planner's table; a standing motion costs the bridges around it too.
 TEST(MarathonParamsFile, TheChainedLibraryGivesTheLoopItsStartAndStop) {
   const MarathonLibrary lib =
-      load_marathon_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_chain.yaml");
+      load_marathon_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2.yaml");
   ASSERT_NE(lib.walk_start, nullptr);
   ASSERT_NE(lib.walk_stop, nullptr);
   EXPECT_STREQ(lib.walk_start->name.data(), "walk_start");
@@ -131,7 +131,7 @@ TEST(MarathonParamsFile, TheChainedLibraryGivesTheLoopItsStartAndStop) {
   }
   EXPECT_TRUE(stands);
   const decision::ControllerConfig controller =
-      make_marathon_controller(lib, load_marathon_params(kShipped), "hit2_chain.yaml");
+      make_marathon_controller(lib, load_marathon_params(kShipped), "hit2.yaml");
   EXPECT_EQ(&start_motion(lib, controller), lib.walk_start) << "it starts standing";
   const MarathonVision vision;
   const marathon::MarathonLoopConfig loop =

@@ -97,11 +97,12 @@ def test_resume_after_interruption(slow_fakes, tmp_path):
 
 
 def test_shipped_library_needs_write_library(fakes, tmp_path, capsys):
-    shipped = os.path.join(REPO, "data", "motions", "hit2.yaml")
-    status, _, err = run_in_process(capsys, tune, *study_args(fakes, tmp_path, 1, 1),
-                                    "--library-out", shipped)
-    assert status == 1 and "--write-library" in err
-    assert not fakes.logged()
+    for name in ("hit2.yaml", "hit2_standing.yaml"):
+        shipped = os.path.join(REPO, "data", "motions", name)
+        status, _, err = run_in_process(capsys, tune, *study_args(fakes, tmp_path, 1, 1),
+                                        "--library-out", shipped)
+        assert status == 1 and "--write-library" in err, name
+        assert not fakes.logged()
 
 
 def test_bad_space_is_one_line(fakes, tmp_path, capsys):

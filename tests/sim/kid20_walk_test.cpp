@@ -39,7 +39,7 @@ TEST(Kid20, WalksForwardWithoutAFall) {
 }
 
 TEST(Kid20, RefusesTheHit2Library) {
-  const std::string hit2 = std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2.yaml";
+  const std::string hit2 = std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_standing.yaml";
   const auto r = stride_sim("motion --name forward --robot " + kKid20 + " --library " + hit2);
   EXPECT_NE(r.status, 0);
   EXPECT_TRUE(r.out.empty()) << r.out;

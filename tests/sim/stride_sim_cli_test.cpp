@@ -52,7 +52,7 @@ TEST(StrideSimCli, MotionWithARestMeasuresEachRepetitionToTheRestsEnd) {
 TEST(StrideSimCli, MotionSequencePlaysChainedWalksBackToBack) {
   const Result r =
       run("motion --library " + std::string(STRIDE_SOURCE_DIR) +
-          "/data/motions/hit2_chain.yaml --sequence walk_start,forward_short,walk_stop");
+          "/data/motions/hit2.yaml --sequence walk_start,forward_short,walk_stop");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = nlohmann::json::parse(r.out).at("sequence");
   EXPECT_EQ(s["completed"].get<int>(), 3) << r.out;

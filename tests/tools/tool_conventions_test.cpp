@@ -115,7 +115,7 @@ TEST(ToolConventions, SimulatorPlannerAndGaitPrintTidyJson) {
   expect_tidy(one_object(track), "track");
 
   const auto plan = tool("stride-plan --library " + kSource +
-                         "data/motions/hit2.yaml --goal 0.6,0.1,10 --horizon 3 --method exact");
+                         "data/motions/hit2_standing.yaml --goal 0.6,0.1,10 --horizon 3 --method exact");
   ASSERT_EQ(plan.status, 0) << plan.err;
   expect_tidy(one_object(plan), "stride-plan");
 

@@ -1,5 +1,6 @@
-// stride-gait: builds the motion library (data/motions/hit2.yaml) from the robot's URDF with
-// the ZMP preview-control pattern generator of the core, and checks a library's motions.
+// stride-gait: builds a motion library (data/motions/hit2.yaml with --chained, hit2_standing.yaml
+// without) from the robot's URDF with the ZMP preview-control pattern generator of the core, and
+// checks a library's motions.
 #include <cmath>
 #include <iostream>
 #include <memory>

@@ -54,7 +54,7 @@ struct HeadingCue {
 /// and not in data/marathon.yaml. The defaults are what the shipped HIT-2 library
 /// (data/motions/hit2.yaml) gives.
 struct MotionSteps {
-  float forward_step_m = 0.39193192f;  // one forward motion's advance, m, > 0 [0.01, 2]
+  float forward_step_m = 0.4679756f;  // one forward motion's advance, m, > 0 [0.01, 2]
   float side_step_m = 0.04097639f;    // one side step's reach, m, > 0 (sign: its side) [0.005, 0.5]
   std::uint16_t gap_turn_cycles = 5;  // turn motions that make a quarter turn [1, 1000]
   std::uint16_t search_cycles_max = 4;  // turns searched toward where the line was, then twice

@@ -63,8 +63,8 @@ def parse_args(argv):
     p.add_argument("--library-out", metavar="FILE",
                    help="where the best library goes (default OUT/best.yaml)")
     p.add_argument("--write-library", action="store_true",
-                   help="allow writing over the shipped data/motions/hit2.yaml (the default "
-                        "--library-out then)")
+                   help="allow writing over a shipped library in data/motions (the default "
+                        "--library-out then: hit2_standing.yaml, which a trial's library is like)")
     p.add_argument("--bin", metavar="DIR",
                    help="folder of stride-sim and stride-gait (default: beside this tool, "
                         "or build/bin)")
@@ -243,11 +243,13 @@ def score(result, torque_limit):
 
 
 def library_target(args, out_dir):
-    shipped = os.path.join(common.data_dir(), "motions", "hit2.yaml")
-    target = args.library_out or (shipped if args.write_library
-                                  else os.path.join(out_dir, "best.yaml"))
-    if os.path.realpath(target) == os.path.realpath(shipped) and not args.write_library:
-        raise common.BadInput(f"--library-out: {target} is the shipped library; add "
+    shipped_dir = os.path.join(common.data_dir(), "motions")
+    target = args.library_out or (os.path.join(shipped_dir, "hit2_standing.yaml")
+                                  if args.write_library else os.path.join(out_dir, "best.yaml"))
+    in_shipped_dir = (os.path.realpath(os.path.dirname(os.path.abspath(target))) ==
+                      os.path.realpath(shipped_dir))
+    if in_shipped_dir and not args.write_library:
+        raise common.BadInput(f"--library-out: {target} is a shipped library; add "
                               f"--write-library to replace it")
     return os.path.abspath(target)
 
