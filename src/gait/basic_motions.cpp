@@ -243,14 +243,6 @@ Status build_library(const RobotModel& model, const GaitParams& gait, const Libr
 
 }  // namespace
 
-const char* basic_motion_name(BasicMotion motion) {
-  if (motion == BasicMotion::kWalkStart) return "walk_start";
-  if (motion == BasicMotion::kWalkStop) return "walk_stop";
-  if (motion == BasicMotion::kTurnLeftWalk) return "turn_left_walk";
-  if (motion == BasicMotion::kTurnRightWalk) return "turn_right_walk";
-  return kBasicMotionNames[static_cast<std::size_t>(motion)];
-}
-
 PatternEnds chained_motion_ends(BasicMotion motion) {
   switch (motion) {
     case BasicMotion::kWalkStart: return PatternEnds{false, true};

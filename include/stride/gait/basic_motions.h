@@ -67,14 +67,24 @@ enum class BasicMotion : std::uint8_t {
   kTurnRightWalk,
 };
 
+/// The name of every BasicMotion in a library, in the enum's order.
+inline constexpr std::array<const char*, 19> kMotionNames = {
+    "forward",         "backward",         "left",           "right",          "turn_left",
+    "turn_right",      "curve_left",       "curve_right",    "step_forward",   "forward_long",
+    "curve_left_long", "curve_right_long", "forward_short",  "veer_left_long", "veer_right_long",
+    "walk_start",      "walk_stop",        "turn_left_walk", "turn_right_walk"};
+static_assert(kMotionNames.size() == static_cast<std::size_t>(BasicMotion::kTurnRightWalk) + 1,
+              "one name per BasicMotion");
+
 /// How many basic motions the standing library has (kForward..kVeerRightLong).
 inline constexpr std::size_t kNumBasicMotions = 15;
 
 /// Their names in the motion library.
-inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = {
-    "forward",         "backward",         "left",          "right",          "turn_left",
-    "turn_right",      "curve_left",       "curve_right",   "step_forward",   "forward_long",
-    "curve_left_long", "curve_right_long", "forward_short", "veer_left_long", "veer_right_long"};
+inline constexpr std::array<const char*, kNumBasicMotions> kBasicMotionNames = [] {
+  std::array<const char*, kNumBasicMotions> names{};
+  for (std::size_t i = 0; i < kNumBasicMotions; ++i) names[i] = kMotionNames[i];
+  return names;
+}();
 
 /// The chained library's motions, in library order: the walks that begin and end in the
 /// handover, its start and stop, the corrections that begin and end standing, and the walking
@@ -89,9 +99,10 @@ inline constexpr std::array<BasicMotion, kNumChainedMotions> kChainedMotions = {
     BasicMotion::kLeft,           BasicMotion::kRight,        BasicMotion::kTurnLeft,
     BasicMotion::kTurnRight,      BasicMotion::kTurnLeftWalk, BasicMotion::kTurnRightWalk};
 
-/// The name of `motion` in a library (kBasicMotionNames, walk_start, walk_stop,
-/// turn_left_walk, turn_right_walk).
-const char* basic_motion_name(BasicMotion motion);
+/// The name of `motion` in a library (kMotionNames).
+constexpr const char* basic_motion_name(BasicMotion motion) {
+  return kMotionNames[static_cast<std::size_t>(motion)];
+}
 
 /// How `motion` begins and ends in the chained library.
 PatternEnds chained_motion_ends(BasicMotion motion);
