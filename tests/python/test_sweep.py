@@ -8,7 +8,7 @@ import signal
 import socket
 import subprocess
 
-from conftest import last_json, run_in_process, run_tool, tool, wait_for
+from conftest import REPO, last_json, run_in_process, run_tool, tool, wait_for
 from stride_tools import sweep
 
 
@@ -118,12 +118,15 @@ def test_versions():
 
 
 def test_real_stride_sim_motion_sweep(tmp_path):
-    """Four step_forward runs of the real stride-sim in four worlds on two workers."""
+    """Four step_forward runs (the standing library's shortest walk) of the real stride-sim in
+    four worlds on two workers."""
     bin_dir = os.environ.get("STRIDE_BIN")
     assert bin_dir, "STRIDE_BIN (the build's bin/) is set by ctest"
     out = str(tmp_path / "real")
+    standing = os.path.join(REPO, "data", "motions", "hit2_standing.yaml")
     run = run_tool("stride-sweep", "motion", "--names", "step_forward", "--randomize", "0-3",
-                   "--workers", "2", "--bin", bin_dir, "--out", out, timeout=280)
+                   "--libraries", standing, "--workers", "2", "--bin", bin_dir, "--out", out,
+                   timeout=280)
     assert run.returncode == 0, run.stderr
     got = rows(out)
     assert sorted(r["randomize"] for r in got) == [0, 1, 2, 3]

@@ -35,10 +35,12 @@ TEST(StrideSimCli, StandPrintsTheContractsFields) {
   }
 }
 
-// A rest between repetitions is stood but not timed or metered as the motion: each repetition
-// still takes the motion's duration and still advances by its steps.
+// A rest between repetitions (of a standing library's motion) is stood but not timed or metered
+// as the motion: each repetition still takes the motion's duration and still advances by its
+// steps.
 TEST(StrideSimCli, MotionWithARestMeasuresEachRepetitionToTheRestsEnd) {
-  const Result r = run("motion --name step_forward --repeat 2 --rest 0.3");
+  const Result r = run("motion --name step_forward --repeat 2 --rest 0.3 --library " +
+                       std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_standing.yaml");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["completed"].get<int>(), 2) << r.out;
@@ -50,9 +52,8 @@ TEST(StrideSimCli, MotionWithARestMeasuresEachRepetitionToTheRestsEnd) {
 // The chained library's walks follow each other without a join or a rest: the sequence takes
 // the sum of the motions' durations and walks the sum of their displacements.
 TEST(StrideSimCli, MotionSequencePlaysChainedWalksBackToBack) {
-  const Result r =
-      run("motion --library " + std::string(STRIDE_SOURCE_DIR) +
-          "/data/motions/hit2.yaml --sequence walk_start,forward_short,walk_stop");
+  const Result r = run("motion --library " + std::string(STRIDE_SOURCE_DIR) +
+                       "/data/motions/hit2.yaml --sequence walk_start,forward_short,walk_stop");
   ASSERT_EQ(r.code, 0) << r.err;
   const auto s = nlohmann::json::parse(r.out).at("sequence");
   EXPECT_EQ(s["completed"].get<int>(), 3) << r.out;

@@ -106,7 +106,7 @@ TEST(ToolConventions, SimulatorPlannerAndGaitPrintTidyJson) {
   ASSERT_EQ(stand.status, 0) << stand.err;
   expect_tidy(one_object(stand), "stand");
 
-  const auto motion = tool("stride-sim motion --name step_forward");
+  const auto motion = tool("stride-sim motion --name left");
   ASSERT_EQ(motion.status, 0) << motion.err;
   expect_tidy(one_object(motion), "motion");
 
@@ -114,8 +114,9 @@ TEST(ToolConventions, SimulatorPlannerAndGaitPrintTidyJson) {
   ASSERT_EQ(track.status, 0) << track.err;
   expect_tidy(one_object(track), "track");
 
-  const auto plan = tool("stride-plan --library " + kSource +
-                         "data/motions/hit2_standing.yaml --goal 0.6,0.1,10 --horizon 3 --method exact");
+  const auto plan =
+      tool("stride-plan --library " + kSource +
+           "data/motions/hit2_standing.yaml --goal 0.6,0.1,10 --horizon 3 --method exact");
   ASSERT_EQ(plan.status, 0) << plan.err;
   expect_tidy(one_object(plan), "stride-plan");
 
