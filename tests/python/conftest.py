@@ -69,8 +69,9 @@ if argv[:2] == ["generate", "--help"]:
     sys.exit(0)
 with open(CALLS, "a") as f:
     f.write(json.dumps({{"argv": argv, "pid": os.getpid()}}) + "\n")
-params = {{argv[i][2:]: float(argv[i + 1]) for i in range(1, len(argv), 2)
-          if argv[i] not in ("--robot", "--out")}}
+options = [a for a in argv[1:] if a != "--chained"]  # the one flag without a value
+params = {{options[i][2:]: float(options[i + 1]) for i in range(0, len(options), 2)
+          if options[i] not in ("--robot", "--out")}}
 if params.get("step-length", 0) > 0.095:
     sys.exit("stride-gait: motion 'forward': out_of_range (reach); use smaller steps")
 out = argv[argv.index("--out") + 1]

@@ -1,5 +1,5 @@
 """stride-tune with the fake binaries: a study of 3 trials on a tiny space, resuming after an
-interruption, the shipped library protected, a bad space refused."""
+interruption, the shipped library protected, a bad space refused, a study of chained libraries."""
 
 import csv
 import os
@@ -117,3 +117,38 @@ def test_bad_space_is_one_line(fakes, tmp_path, capsys):
         status, _, err = run_in_process(capsys, tune, "--space", path, "--bin", fakes.dir,
                                         "--out", str(tmp_path / "t"))
         assert status == 1 and err.count("\n") == 1 and message in err and path in err, err
+
+
+def test_chained_study(fakes, tmp_path):
+    args = study_args(fakes, tmp_path, 2, 1)
+    run = run_tool("stride-tune", *args, "--chained", "--repeat", "2")
+    assert run.returncode == 0, run.stderr
+    report = last_json(run.stdout)
+    assert report["complete"] == 2
+    generated = [c["argv"] for c in fakes.logged() if c["argv"][0] == "generate"]
+    assert generated and all("--chained" in a and "--forward-steps" in a for a in generated)
+    motions = [c["argv"] for c in fakes.logged() if c["argv"][0] == "motion"]
+    assert motions and all(a[a.index("--name") + 1] == "forward" and
+                           a[a.index("--repeat") + 1] == "2" for a in motions)
+    standing = run_tool("stride-tune", *args, "--repeat", "2")
+    assert standing.returncode == 1 and "other settings (chained)" in standing.stderr
+
+
+def test_library_target_follows_the_kind(tmp_path):
+    shipped = os.path.join(REPO, "data", "motions")
+    for flags, name in ((["--chained", "--write-library"], os.path.join(shipped, "hit2.yaml")),
+                        (["--write-library"], os.path.join(shipped, "hit2_standing.yaml")),
+                        (["--chained"], str(tmp_path / "best.yaml"))):
+        target = tune.library_target(tune.parse_args(flags), str(tmp_path))
+        assert os.path.realpath(target) == os.path.realpath(name), flags
+
+
+def test_shipped_spaces_load():
+    ranges = {}
+    for path in (tune.DEFAULT_SPACE, tune.DEFAULT_CHAINED_SPACE):
+        with open(path) as f:
+            flags = [line.split(":")[0].strip() for line in f if line.startswith("  ")]
+        ranges.update({flag: ("float", 0.0, 10.0) for flag in flags})
+    standing, _ = tune.load_space(tune.DEFAULT_SPACE, ranges)
+    chained, fixed = tune.load_space(tune.DEFAULT_CHAINED_SPACE, ranges)
+    assert set(standing) <= set(chained) and fixed["curve-radius"] == 0.8

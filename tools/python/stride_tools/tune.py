@@ -1,10 +1,11 @@
 """stride-tune: an Optuna study over the gait generator's parameters, its trials on Dask.
 
-Each trial generates a motion library (stride-gait generate) and measures it: stride-sim
-motion in randomised worlds, optionally a short stride-sim marathon. Objectives: the walking
-speed (maximised) and the motion's energy (minimised); constraints: no fall, peak torque under
---torque-limit of the available torque, a library stride-gait accepts. The study lives in
-Optuna's storage (SQLite by default), so a rerun of the same command resumes it (docs/sweeps.md).
+Each trial generates a motion library (stride-gait generate, with --chained the chained one)
+and measures it: stride-sim motion in randomised worlds, optionally a short stride-sim
+marathon. Objectives: the walking speed (maximised) and the motion's energy (minimised);
+constraints: no fall, peak torque under --torque-limit of the available torque, a library
+stride-gait accepts. The study lives in Optuna's storage (SQLite by default), so a rerun of the
+same command resumes it (docs/sweeps.md).
 """
 
 import math
@@ -22,6 +23,7 @@ from . import common, dask_runner, jobs, tune_report
 
 TOOL = "stride-tune"
 DEFAULT_SPACE = os.path.join(common.PACKAGE_DIR, "gait_space.yaml")
+DEFAULT_CHAINED_SPACE = os.path.join(common.PACKAGE_DIR, "gait_space_chained.yaml")
 METRICS = ("speed_m_s", "energy")  # the study's objective values, in order
 
 
@@ -32,8 +34,13 @@ def parse_args(argv):
         epilog="A rerun with the same --storage and --study-name resumes the study. "
                "docs/sweeps.md")
     common.add_version(p, TOOL)
-    p.add_argument("--space", default=DEFAULT_SPACE, metavar="FILE",
-                   help="search space YAML (default: stride_tools/gait_space.yaml)")
+    p.add_argument("--space", metavar="FILE",
+                   help="search space YAML (default: stride_tools/gait_space.yaml, with "
+                        "--chained gait_space_chained.yaml)")
+    p.add_argument("--chained", action="store_true",
+                   help="trials generate the chained library (stride-gait generate --chained); "
+                        "a walk is measured as stride-sim motion plays it: walk_start, the "
+                        "motion --repeat times, walk_stop, timing the motion alone")
     p.add_argument("--trials", type=int, default=50, metavar="N",
                    help="finished trials the study holds at the end, earlier runs' included "
                         "(default 50)")
@@ -64,7 +71,8 @@ def parse_args(argv):
                    help="where the best library goes (default OUT/best.yaml)")
     p.add_argument("--write-library", action="store_true",
                    help="allow writing over a shipped library in data/motions (the default "
-                        "--library-out then: hit2_standing.yaml, which a trial's library is like)")
+                        "--library-out then: hit2_standing.yaml, with --chained hit2.yaml, the "
+                        "kind of library a trial generates)")
     p.add_argument("--bin", metavar="DIR",
                    help="folder of stride-sim and stride-gait (default: beside this tool, "
                         "or build/bin)")
@@ -198,11 +206,11 @@ def suggest(trial, space):
     return params
 
 
-def generate_argv(gait, robot, fixed, params):
+def generate_argv(gait, robot, fixed, params, chained):
     argv = [gait, "generate", "--robot", robot]
     for flag, value in {**fixed, **params}.items():
         argv += [f"--{flag}", repr(value)]
-    return argv
+    return argv + (["--chained"] if chained else [])
 
 
 def measure_runs(args, sim, worlds, trial_dir):
@@ -244,8 +252,9 @@ def score(result, torque_limit):
 
 def library_target(args, out_dir):
     shipped_dir = os.path.join(common.data_dir(), "motions")
-    target = args.library_out or (os.path.join(shipped_dir, "hit2_standing.yaml")
-                                  if args.write_library else os.path.join(out_dir, "best.yaml"))
+    shipped = os.path.join(shipped_dir, "hit2.yaml" if args.chained else "hit2_standing.yaml")
+    target = args.library_out or (shipped if args.write_library
+                                  else os.path.join(out_dir, "best.yaml"))
     in_shipped_dir = (os.path.realpath(os.path.dirname(os.path.abspath(target))) ==
                       os.path.realpath(shipped_dir))
     if in_shipped_dir and not args.write_library:
@@ -254,10 +263,10 @@ def library_target(args, out_dir):
     return os.path.abspath(target)
 
 
-def write_best_library(gait, robot, fixed, best, target):
+def write_best_library(gait, robot, fixed, chained, best, target):
     """Generates the best trial's library again, here, at TARGET (stride-gait writes it
     through a temporary file)."""
-    argv = generate_argv(gait, robot, fixed, best.params) + ["--out", target]
+    argv = generate_argv(gait, robot, fixed, best.params, chained) + ["--out", target]
     run = subprocess.run(argv, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=600)
     if run.returncode != 0:
         raise common.BadInput(f"--library-out: {target}: stride-gait generate exited "
@@ -276,7 +285,8 @@ def main(argv):
     sim, gait = common.binary(bin_dir, "stride-sim"), common.binary(bin_dir, "stride-gait")
     robot = common.input_file("--robot", args.robot or os.path.join(common.data_dir(), "robots",
                                                                     "hit2.urdf"))
-    space, fixed = load_space(args.space, generator_ranges(gait))
+    space_path = args.space or (DEFAULT_CHAINED_SPACE if args.chained else DEFAULT_SPACE)
+    space, fixed = load_space(space_path, generator_ranges(gait))
     worlds = common.int_list("--worlds", args.worlds)
     out_dir = os.path.abspath(args.out)
     target = library_target(args, out_dir)
@@ -288,6 +298,8 @@ def main(argv):
                 "repeat": args.repeat, "marathon": args.marathon,
                 "marathon_seconds": args.marathon_seconds, "torque_limit": args.torque_limit,
                 "robot": robot}
+    if args.chained:  # only then, so that the standing studies stored before it still resume
+        settings["chained"] = True
     study, url = open_study(args, out_dir, settings)
     started = time.monotonic()
     done = finished_count(study)
@@ -303,7 +315,7 @@ def main(argv):
                     trial = study.ask()
                     params = suggest(trial, space)
                     trial_dir = os.path.join(out_dir, "trials", f"{trial.number:05d}")
-                    spec = {"generate": generate_argv(gait, robot, fixed, params),
+                    spec = {"generate": generate_argv(gait, robot, fixed, params, args.chained),
                             "measure": measure_runs(args, sim, worlds, trial_dir),
                             "out_dir": trial_dir, "timeout_s": args.task_timeout}
                     runner.submit(jobs.tune_trial, spec, trial)
@@ -333,7 +345,7 @@ def main(argv):
     written = tune_report.write(study, out_dir, args.seed)
     best = tune_report.fastest_feasible(study)
     if best is not None:
-        write_best_library(gait, robot, fixed, best, target)
+        write_best_library(gait, robot, fixed, args.chained, best, target)
     complete = study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.COMPLETE,))
     common.print_json({
         "study": args.study_name, "storage": url, "trials": len(study.trials),
