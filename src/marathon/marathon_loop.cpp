@@ -129,7 +129,8 @@ void MarathonLoop::reset(const JointArray<float>& pose_rad) {
   watched_at_s_ = -1.0f;
   watch_motion_ = kNotLooked;
   watched_marker_ = decision::MarkerCue{};
-  watched_during_ = kNotLooked;
+  watched_walked_m_ = 0.0f;
+  walked_m_ = 0.0f;
   in_flight_ = false;
   heading_.reset();
   heading_now_ = decision::HeadingCue{};
@@ -169,11 +170,13 @@ bool MarathonLoop::read_frame(float time_s, bool for_look) {
   sight_.for_look = for_look;
   sight_.frame_time_s = time_s;
   sight_.arrives_s = time_s + config_.perception_delay_s;
-  sight_.motion = player_.motions_completed();
   if (const gait::Motion* playing = player_.current()) {
     const gait::Displacement d = planned_displacement(*playing);
     const float left = time_left_fraction();
     sight_.ahead = {d.dx_m * left, d.dy_m * left, d.dtheta_rad * left};
+    sight_.walked_m = walked_m_ + d.dx_m * (1.0f - left);
+  } else {
+    sight_.walked_m = walked_m_;
   }
   sight_.heading = heading_now_;
   in_flight_ = true;
@@ -245,9 +248,7 @@ void MarathonLoop::arrive(bool finish_crossed, LoopTick& out) {
   out.watched = true;
   if (!sight_.seen.marker.found) return;
   watched_marker_ = sight_.seen.marker;
-  // Where it will be at the end of the motion it was seen in.
-  watched_marker_.distance_m -= sight_.ahead.dx_m;
-  watched_during_ = sight_.motion;
+  watched_walked_m_ = sight_.walked_m;
 }
 
 void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
@@ -255,11 +256,11 @@ void MarathonLoop::decide(bool finish_crossed, LoopTick& out) {
   out.frame_ok = sight_.frame_ok;
   out.marker = out.seen.marker;
   if (!out.marker.found && watched_marker_.found) {
-    // Seen while walking, its distance carried to the end of its motion. When the look's frame
-    // was read in that motion too, plan_from carries the marker by what the motion still walked
-    // then, as it does the line: that part is given back first, so it counts once.
+    // Seen while walking: nearer by what the robot walked from that frame to the look's, in
+    // whatever motions (a bridge, the motion before); plan_from carries it on from there, as it
+    // does the line.
     out.marker = watched_marker_;
-    if (watched_during_ == sight_.motion) out.marker.distance_m += sight_.ahead.dx_m;
+    out.marker.distance_m -= sight_.walked_m - watched_walked_m_;
   }
   watched_marker_ = decision::MarkerCue{};
   if (tilt_sensor_.read(out.tilt) != Status::kOk) out.tilt = hal::Tilt{};
@@ -380,7 +381,12 @@ void MarathonLoop::tick(float time_s, bool finish_crossed, LoopTick& out) {
   }
   if (in_flight_ && time_s >= sight_.arrives_s - kTimeSlackS) arrive(finish_crossed, out);
   out.stopped = stopped_;
+  const gait::Motion* playing = player_.current();
+  const std::size_t completed = player_.motions_completed();
   player_.tick(out.targets_rad);
+  if (playing != nullptr && player_.motions_completed() != completed) {
+    walked_m_ += planned_displacement(*playing).dx_m;
+  }
   const gait::TiltCorrection& correction = config_.loop.tilt_correction;
   const bool correcting = correction.gain_pitch != 0.0f || correction.gain_roll != 0.0f;
   hal::Tilt balance;

@@ -611,6 +611,44 @@ TEST_F(ChainedLoopTest, TheLineIsCarriedToWhereTheNextMotionBegins) {
   EXPECT_NEAR(looks_[1].heading.heading_rad, 0.075f, 1e-4f) << "the heading cue turns with it";
 }
 
+// A marker watched for while walk_start plays reaches the decision after the walk behind it:
+// nearer by what walk_start still walked after its frame and by all of the walk, not by the
+// walk's rest after the look alone. Left 0.2 m too far, a corner's marker let the robot take
+// the corner that far past it and miss the line beyond.
+TEST_F(ChainedLoopTest, AMarkerWatchedInTheBridgeIsCarriedByTheWalkAfterIt) {
+  chained_[0].has_measured = true;
+  chained_[0].measured = {0.3f, 0.0f, 0.0f};
+  config_.loop.watch_period_s = 0.25f;
+  config_.perception.detect_markers = true;
+  // Grab 1 is the first look, standing; grab 2 the watch at walk_start's start, grab 3 the one
+  // 0.25 s into its 0.3 s.
+  camera_.marker_on_grab = 3;
+  MarathonLoop loop = make_loop();
+  ASSERT_EQ(loop.validate(), Status::kOk);
+  loop.reset(JointArray<float>{});
+  play(loop, 0, 120);
+  ASSERT_GE(looks_.size(), 2u);
+  ASSERT_EQ(looks_[0].bridge, &walk_start_);
+  const LoopTick& look = looks_[1];
+  EXPECT_FALSE(look.seen.marker.found) << "the look's own frame shows none";
+  ASSERT_TRUE(look.marker.found);
+  camera_.grabs = 2;
+  FrameBuffer frame{frame_.data(), frame_.size()};
+  ASSERT_EQ(camera_.grab(frame), Status::kOk);
+  const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
+                               vision::PixelFormat::kRgb24};
+  decision::Perception seen;
+  ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+  ASSERT_TRUE(seen.marker.found);
+  // walk_start's last 0.05 s of 0.02 m, then forward's 0.45 s of 0.6 s of 0.3 m before the
+  // look's frame.
+  const float walked_m = 0.02f * (0.05f / 0.3f) + 0.3f * (0.45f / 0.6f);
+  EXPECT_NEAR(look.marker.distance_m, seen.marker.distance_m - walked_m, 0.011f);
+  // The decision plans from forward's end.
+  EXPECT_NEAR(loop.state().marker_ahead_m, seen.marker.distance_m - walked_m - 0.3f * 0.25f,
+              0.011f);
+}
+
 TEST_F(ChainedLoopTest, ValidateRefusesWalksWithoutAStartOrStop) {
   config_.walk_stop = nullptr;
   {

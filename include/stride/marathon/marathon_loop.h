@@ -144,10 +144,12 @@ class MarathonLoop {
     decision::HeadingCue heading{};  // the gyro's heading at the frame
     Status status = Status::kOk;
     std::uint64_t perception_us = 0;
-    std::size_t motion = 0;  // player_.motions_completed() at the frame
     // What the playing motion still had to walk then, as the planner sees the motion: it
     // carries the line, and the markers seen, to where the next motion starts.
     gait::Displacement ahead{};
+    // How far forward the robot had walked then since the reset, as the planner sees the
+    // motions (walked_m_ and the playing motion's part played).
+    float walked_m = 0.0f;
   };
 
   bool time_to_look(float time_s);
@@ -201,10 +203,14 @@ class MarathonLoop {
   float idle_since_s_ = -1.0f;
   float watched_at_s_ = -1.0f;             // last watch's time (-1: none in this motion) ...
   std::size_t watch_motion_ = kNotLooked;  // ... and its motion (motions_completed())
-  // The last marker watched for since the last look, its distance carried to the end of the
-  // motion it was seen in, and that motion (motions_completed()).
+  // The last marker watched for since the last look, its distance at the frame it was seen
+  // in, and how far the robot had walked then (Sight::walked_m).
   decision::MarkerCue watched_marker_{};
-  std::size_t watched_during_ = kNotLooked;
+  float watched_walked_m_ = 0.0f;
+  // The forward part of the motions played to their end since the reset, as the planner sees
+  // them (bridges included): a marker watched for in one motion is carried by every motion
+  // played after it until the look, not by the look's motion alone.
+  float walked_m_ = 0.0f;
   Sight sight_{};
   bool in_flight_ = false;  // sight_ awaits its arrival
   bool stopped_ = false;
