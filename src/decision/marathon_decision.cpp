@@ -139,12 +139,38 @@ Decision stopped(Mode mode) {
   return d;
 }
 
+// How far ahead the corner of a left or right marker lies, dead-reckoned: just before the
+// marker, where the course turns.
+float corner_ahead_m(const DecisionParams& params, const MarathonState& state) {
+  return state.marker_ahead_m - params.marker_past_corner_m;
+}
+
+// A line in view that ends just before a left or right marker's corner, before its crossing:
+// the course turns there, a quarter turn to the marker's side.
+bool ends_at_corner(const MarathonState& state, const LineCue& line) {
+  const bool cornering =
+      state.marker == MarkerDirection::kLeft || state.marker == MarkerDirection::kRight;
+  return cornering && !state.crossing && line.found && !line.runs_out_of_view && line.end_m > 0.0f;
+}
+
+// The corner is less than corner_lead_steps forward motions ahead: it is taken now. The line's
+// end in view leads no farther, and a motion toward a goal along it would walk past the corner
+// (the robot then turns that far beyond it, and the crossing keeps as far beside the new line).
+bool corner_due(const DecisionParams& params, const MarathonState& state, const LineCue& line) {
+  return ends_at_corner(state, line) &&
+         corner_ahead_m(params, state) <= params.corner_lead_steps * params.steps.forward_step_m;
+}
+
 // How far along the line the planner should aim: the lookahead, or farther when the line runs
 // on out of view (a goal past the view lets the planner take the long motions). Where its end
 // has been seen a gap may follow, its marker just past the end: until a marker is seen the goal
-// stops where that marker would come whole into view, so the robot does not stride past it.
+// stops where that marker would come whole into view, so the robot does not stride past it; a
+// left or right marker's goal stops at its corner.
 float goal_distance_m(const DecisionParams& params, const MarathonState& state,
                       const LineCue& line) {
+  if (ends_at_corner(state, line)) {
+    return std::fmin(params.lookahead_m, corner_ahead_m(params, state));
+  }
   const bool no_marker = state.marker == MarkerDirection::kNone;
   if (line.runs_out_of_view && !state.line_end_ahead && no_marker) {
     return params.lookahead_open_m > 0.0f ? params.lookahead_open_m : params.lookahead_m;
@@ -273,7 +299,7 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
     if (cornering && !state.gap_turned) {
       // Walk on while the corner (just before the marker) is more than half a motion ahead,
       // then take it: the course now runs a quarter turn to the marker's side.
-      const float ahead = state.marker_ahead_m - params.marker_past_corner_m;
+      const float ahead = corner_ahead_m(params, state);
       if (ahead > params.corner_lead_steps * params.steps.forward_step_m) return d;
       // The new course runs from the corner, on the old line, a quarter turn to the side.
       const float h = state.course_heading_rad;
@@ -390,7 +416,8 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
       state.marker_ahead_m = marker.distance_m;
       state.gap_turns = 0;
     }
-    d = seen.found ? follow_line(params, state, seen) : without_line(params, state, heading.valid);
+    d = seen.found && !corner_due(params, state, seen) ? follow_line(params, state, seen)
+                                                       : without_line(params, state, heading.valid);
   }
   state.mode = d.mode;
   expect_motion(params.steps, state, d.intent);

@@ -245,6 +245,49 @@ TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
   EXPECT_TRUE(state_.gap_turned);
 }
 
+// The line's end in view 0.18 m ahead, its left marker 0.26 m: the corner lies under half a
+// forward motion ahead, so it is taken now. Following the line's end toward a goal at the
+// lookahead, a 0.46 m curve walked 0.3-0.4 m past the corner before the crossing turned, and
+// the robot walked on beside the new line out of the camera's view.
+TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCornerNow) {
+  params_.steps.forward_step_m = 0.47f;
+  step(on_line(0.0f));
+  LineCue end = on_line(-0.02f, -0.16f);
+  end.end_m = 0.18f;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kLeft;
+  marker.distance_m = 0.26f;
+  const Decision d = step(end, marker);
+  EXPECT_EQ(d.mode, Mode::kCrossGap);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  EXPECT_TRUE(state_.gap_turned);
+  // The new course starts at the corner 0.16 m ahead: it passes 0.16 m to the right once turned.
+  EXPECT_NEAR(state_.course_heading_rad, -0.16f + 0.5f * math::kPi, 1e-4f);
+  EXPECT_NEAR(state_.course_offset_m, -0.16f, 0.01f);
+}
+
+// Farther off, the line is followed to its corner, not past it.
+TEST_F(MarathonDecisionTest, ALineEndingAtACornerIsFollowedNoFartherThanTheCorner) {
+  params_.steps.forward_step_m = 0.47f;
+  step(on_line(0.0f));
+  LineCue end = on_line(0.0f);
+  end.end_m = 0.29f;
+  MarkerCue marker;
+  marker.found = true;
+  marker.direction = MarkerDirection::kRight;
+  marker.distance_m = 0.37f;
+  const Decision d = step(end, marker);
+  EXPECT_NE(d.mode, Mode::kCrossGap);
+  EXPECT_TRUE(d.plan);
+  EXPECT_NEAR(d.goal_x_m, 0.27f, 1e-4f);
+  // A forward marker's gap runs straight on: its goal stays at the lookahead.
+  MarathonState forward;
+  marker.direction = MarkerDirection::kForward;
+  const Decision on = decide(params_, forward, end, marker, TiltCue{}, false);
+  EXPECT_NEAR(on.goal_x_m, params_.lookahead_m, 1e-4f);
+}
+
 TEST_F(MarathonDecisionTest, ARightMarkerTurnsRightAtTheCornerTheControllerReports) {
   MarkerCue marker;
   marker.found = true;
