@@ -416,8 +416,12 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
       state.marker_ahead_m = marker.distance_m;
       state.gap_turns = 0;
     }
-    d = seen.found && !corner_due(params, state, seen) ? follow_line(params, state, seen)
-                                                       : without_line(params, state, heading.valid);
+    // Taking the corner spends the line in view: the course turns there, and the line's end,
+    // still in view as the robot turns, is not followed on.
+    const bool corner_now = corner_due(params, state, seen);
+    if (corner_now) state.line_streak = 0;
+    d = seen.found && !corner_now ? follow_line(params, state, seen)
+                                  : without_line(params, state, heading.valid);
   }
   state.mode = d.mode;
   expect_motion(params.steps, state, d.intent);

@@ -251,7 +251,7 @@ TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
 // the robot walked on beside the new line out of the camera's view.
 TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCornerNow) {
   params_.steps.forward_step_m = 0.47f;
-  step(on_line(0.0f));
+  for (int n = 0; n < params_.line_streak_min; ++n) step(on_line(0.0f));  // followed a while
   LineCue end = on_line(-0.02f, -0.16f);
   end.end_m = 0.18f;
   MarkerCue marker;
@@ -265,6 +265,17 @@ TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCorner
   // The new course starts at the corner 0.16 m ahead: it passes 0.16 m to the right once turned.
   EXPECT_NEAR(state_.course_heading_rad, -0.16f + 0.5f * math::kPi, 1e-4f);
   EXPECT_NEAR(state_.course_offset_m, -0.16f, 0.01f);
+  // One turn on, the old line's end is still in view, 20 deg farther right: it is not
+  // followed on past the corner, and the turn goes on.
+  note_motion(state_, 0.0f, 0.0f, 0.35f);
+  end.heading_rad = -0.16f - 0.35f;
+  end.end_m = 0.15f;
+  marker.distance_m = 0.23f;
+  const Decision next = step(end, marker);
+  EXPECT_EQ(next.mode, Mode::kCrossGap);
+  EXPECT_EQ(next.intent, Intent::kTurnLeft);
+  EXPECT_TRUE(state_.crossing);
+  EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
 }
 
 // Farther off, the line is followed to its corner, not past it.
