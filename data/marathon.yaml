@@ -86,6 +86,10 @@ plan:
   angle_tol_rad: 0.104719758          # 6 deg
   angle_weight_m_per_rad: 0.2
   max_nodes: 100000
+  step_back_m: 0.05
+  walk_on_m: 0.05
+  side_turn_rad: 0.05
+  side_shift_m: 0.02
 loop:
   look_ahead_s: 0
   walk_look_ahead_s: 0.3

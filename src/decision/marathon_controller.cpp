@@ -8,16 +8,6 @@ std::int16_t intent_motion(const ControllerConfig& config, Intent intent) {
   return config.intent_motion[static_cast<std::size_t>(intent)];
 }
 
-// A motion that takes the robot back farther than this is a step back (a turn on the spot may
-// drift back a few millimetres); one that takes it on farther walks on.
-constexpr float kStepBackM = 0.05f;
-constexpr float kWalkOnM = 0.05f;
-
-// A motion that turns or moves sideways more than this to one side goes that way (the straight
-// motions veer by a few tenths of a degree and drift by a few millimetres).
-constexpr float kSideTurnRad = 0.05f;
-constexpr float kSideShiftM = 0.02f;
-
 // The side a correction takes the robot to (+1: left, -1: right, 0: none), and whether it
 // steps sideways rather than turns.
 float correction_side(const Decision& decision, bool& by_step) {
@@ -37,10 +27,11 @@ float correction_side(const Decision& decision, bool& by_step) {
 // along the line again from wherever the played motion took the robot, so while the goal is
 // ahead a step back in a plan only mends an overshoot of the motions before it, and they are
 // played without it.
-std::uint32_t plan_motions(const planner::MotionTable& table, const Decision& decision) {
+std::uint32_t plan_motions(const PlanParams& params, const planner::MotionTable& table,
+                           const Decision& decision) {
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
-    const bool steps_back = decision.goal_x_m > 0.0f && table.motions[i].dx_m < -kStepBackM;
+    const bool steps_back = decision.goal_x_m > 0.0f && table.motions[i].dx_m < -params.step_back_m;
     if (!steps_back) allowed |= planner::motion_bit(i);
   }
   return allowed;
@@ -51,16 +42,17 @@ std::uint32_t plan_motions(const planner::MotionTable& table, const Decision& de
 // correction takes the robot the wrong way every cycle, and one that opens with a side step or
 // a turn on the spot where no correction is due only readies the robot for motions it never
 // plays.
-std::uint32_t first_motions(const planner::MotionTable& table, const Decision& decision) {
+std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable& table,
+                            const Decision& decision) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
   const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
-    const bool stands = walk_on && m.dx_m < kWalkOnM;
-    const bool turns_against = side * m.dtheta_rad < -kSideTurnRad;
-    const bool moves_against = by_step && side * m.dy_m < -kSideShiftM;
+    const bool stands = walk_on && m.dx_m < params.walk_on_m;
+    const bool turns_against = side * m.dtheta_rad < -params.side_turn_rad;
+    const bool moves_against = by_step && side * m.dy_m < -params.side_shift_m;
     if (!stands && !turns_against && !moves_against) allowed |= planner::motion_bit(i);
   }
   return allowed;
@@ -117,8 +109,8 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
     // The intent's own motion always remains.
     const std::uint32_t intent =
         step.motion != kNoMotion ? planner::motion_bit(static_cast<std::size_t>(step.motion)) : 0u;
-    request.motions = plan_motions(table, step.decision) | intent;
-    request.first_motions = first_motions(table, step.decision) | intent;
+    request.motions = plan_motions(config.plan, table, step.decision) | intent;
+    request.first_motions = first_motions(config.plan, table, step.decision) | intent;
     if ((request.motions & request.first_motions) == 0) {  // a table without such motions
       request.motions = planner::kAnyMotion;
       request.first_motions = planner::kAnyFirstMotion;

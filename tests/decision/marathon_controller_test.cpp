@@ -178,6 +178,15 @@ TEST_F(MarathonControllerTest, APlanHoldsNoStepBackWhileTheGoalIsAhead) {
   EXPECT_EQ(step.plan.motion[0], kFwdShort);
   EXPECT_EQ(step.plan.motion[1], kFwdShort);
   EXPECT_EQ(step.motion, kFwdShort);
+  // With a step back counted from 0.15 m on (data/marathon.yaml, plan.step_back_m), the
+  // 0.12 m one is allowed, and the cheaper plan holds it.
+  config.plan.step_back_m = 0.15f;
+  MarathonState again;
+  ASSERT_EQ(control_step(config, table, again, ahead, {}, {}, false, step), Status::kOk);
+  ASSERT_TRUE(step.planned);
+  bool backs = false;
+  for (std::size_t k = 0; k < step.plan.count; ++k) backs = backs || step.plan.motion[k] == kBack;
+  EXPECT_TRUE(backs);
 }
 
 // The shipped HIT-2 library whole (data/motions/hit2.yaml: measured displacements, energies).

@@ -38,6 +38,18 @@ struct PlanParams {
                                                                        // weight, m/rad [0, 10]
   // The exact planner's node budget: past it, the best plan so far [1, 4e9].
   std::uint32_t max_nodes = planner::kDefaultMaxNodes;
+  // Which motions a plan may hold and open with (only its first motion is played): a motion
+  // that takes the robot back farther than step_back_m is a step back, ruled out while the goal
+  // is ahead (a turn on the spot drifts back a few millimetres); in follow and curve modes the
+  // first motion walks on farther than walk_on_m. m [0, 1]
+  float step_back_m = 0.05f;
+  float walk_on_m = 0.05f;
+  // A motion that turns more than side_turn_rad, or moves sideways more than side_shift_m, to
+  // one side goes that way: no plan opens that way against the decision's correction (the
+  // straight motions veer by a few tenths of a degree and drift by a few millimetres).
+  // rad [0, pi], m [0, 1]
+  float side_turn_rad = 0.05f;
+  float side_shift_m = 0.02f;
 };
 
 /// Key, field and range of each PlanParams field (see param_ranges.h).
@@ -49,6 +61,10 @@ if_params_t<P, PlanParams> visit_params(P& p, F&& f) {
   f("angle_tol_rad", p.angle_tol_rad, 0.0f, math::kPi);
   f("angle_weight_m_per_rad", p.angle_weight_m_per_rad, 0.0f, 10.0f);
   f("max_nodes", p.max_nodes, std::uint32_t{1}, std::uint32_t{4000000000u});
+  f("step_back_m", p.step_back_m, 0.0f, 1.0f);
+  f("walk_on_m", p.walk_on_m, 0.0f, 1.0f);
+  f("side_turn_rad", p.side_turn_rad, 0.0f, math::kPi);
+  f("side_shift_m", p.side_shift_m, 0.0f, 1.0f);
 }
 
 /// kOutOfRange naming the first field outside its range.
