@@ -30,6 +30,19 @@ class MarathonDecisionTest : public test::CoreTest {
     cue.curve_rad = curve_rad;
     return cue;
   }
+  // A line whose end shows in view `end_m` ahead, and a marker seen `distance_m` ahead.
+  static LineCue ending_line(float offset_m, float heading_rad, float end_m) {
+    LineCue cue = on_line(offset_m, heading_rad);
+    cue.end_m = end_m;
+    return cue;
+  }
+  static MarkerCue marker_at(MarkerDirection direction, float distance_m) {
+    MarkerCue marker;
+    marker.found = true;
+    marker.direction = direction;
+    marker.distance_m = distance_m;
+    return marker;
+  }
   DecisionParams params_;  // the shipped tuning (data/marathon.yaml equals these defaults)
   MarathonState state_;
 };
@@ -252,12 +265,8 @@ TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
 TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCornerNow) {
   params_.steps.forward_step_m = 0.47f;
   for (int n = 0; n < params_.line_streak_min; ++n) step(on_line(0.0f));  // followed a while
-  LineCue end = on_line(-0.02f, -0.16f);
-  end.end_m = 0.18f;
-  MarkerCue marker;
-  marker.found = true;
-  marker.direction = MarkerDirection::kLeft;
-  marker.distance_m = 0.26f;
+  LineCue end = ending_line(-0.02f, -0.16f, 0.18f);
+  MarkerCue marker = marker_at(MarkerDirection::kLeft, 0.26f);
   const Decision d = step(end, marker);
   EXPECT_EQ(d.mode, Mode::kCrossGap);
   EXPECT_EQ(d.intent, Intent::kTurnLeft);
@@ -282,12 +291,8 @@ TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCorner
 TEST_F(MarathonDecisionTest, ALineEndingAtACornerIsFollowedNoFartherThanTheCorner) {
   params_.steps.forward_step_m = 0.47f;
   step(on_line(0.0f));
-  LineCue end = on_line(0.0f);
-  end.end_m = 0.29f;
-  MarkerCue marker;
-  marker.found = true;
-  marker.direction = MarkerDirection::kRight;
-  marker.distance_m = 0.37f;
+  const LineCue end = ending_line(0.0f, 0.0f, 0.29f);
+  MarkerCue marker = marker_at(MarkerDirection::kRight, 0.37f);
   const Decision d = step(end, marker);
   EXPECT_NE(d.mode, Mode::kCrossGap);
   EXPECT_TRUE(d.plan);

@@ -202,6 +202,18 @@ class MarathonLoopTest : public test::CoreTest {
     return looks;
   }
 
+  // What the vision makes of the camera's grab number `grab`.
+  decision::Perception perceive_grab(int grab) {
+    camera_.grabs = grab - 1;
+    FrameBuffer frame{frame_.data(), frame_.size()};
+    EXPECT_EQ(camera_.grab(frame), Status::kOk);
+    const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
+                                 vision::PixelFormat::kRgb24};
+    decision::Perception seen;
+    EXPECT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+    return seen;
+  }
+
   const gait::RobotModel model_ = gait::hit2_fixture();
   vision::ColorConfig colors_;
   vision::ColorTable table_;
@@ -448,13 +460,7 @@ TEST_F(MarathonLoopTest, AMarkerWatchedForWhileWalkingReachesTheNextDecision) {
   EXPECT_EQ(tick.marker.direction, decision::MarkerDirection::kForward);
   // Where that frame put it, less what the motion (0.09 m measured) still walked after 0.25 s
   // of its 0.6.
-  camera_.grabs = 2;
-  FrameBuffer frame{frame_.data(), frame_.size()};
-  ASSERT_EQ(camera_.grab(frame), Status::kOk);
-  const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
-                               vision::PixelFormat::kRgb24};
-  decision::Perception seen;
-  ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+  const decision::Perception seen = perceive_grab(camera_.marker_on_grab);
   ASSERT_TRUE(seen.marker.found);
   EXPECT_NEAR(tick.marker.distance_m, seen.marker.distance_m - 0.09f * (1.0f - 0.25f / 0.6f),
               0.004f);
@@ -632,13 +638,7 @@ TEST_F(ChainedLoopTest, AMarkerWatchedInTheBridgeIsCarriedByTheWalkAfterIt) {
   const LoopTick& look = looks_[1];
   EXPECT_FALSE(look.seen.marker.found) << "the look's own frame shows none";
   ASSERT_TRUE(look.marker.found);
-  camera_.grabs = 2;
-  FrameBuffer frame{frame_.data(), frame_.size()};
-  ASSERT_EQ(camera_.grab(frame), Status::kOk);
-  const vision::ImageView view{frame_.data(), kWidth, kHeight, kWidth * 3,
-                               vision::PixelFormat::kRgb24};
-  decision::Perception seen;
-  ASSERT_EQ(decision::perceive_line(config_.perception, view, work_, seen), Status::kOk);
+  const decision::Perception seen = perceive_grab(camera_.marker_on_grab);
   ASSERT_TRUE(seen.marker.found);
   // walk_start's last 0.05 s of 0.02 m, then forward's 0.45 s of 0.6 s of 0.3 m before the
   // look's frame.
