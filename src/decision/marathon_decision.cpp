@@ -74,6 +74,9 @@ bool is_course_line(const DecisionParams& params, const MarathonState& state, co
   if (!state.travel_known || state.line_streak >= params.line_streak_min) return true;
   const bool past_corner = state.crossing && state.gap_turned;
   if (past_corner && std::fabs(line.curve_rad) > params.max_course_bend_rad) return false;
+  // Past the corner the new line runs on from the gap's far side; a line that ends in view is
+  // the old one's end, seen as the robot turns beside it.
+  if (past_corner && !line.runs_out_of_view && line.end_m > 0.0f) return false;
   const float travel = math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
   const float tolerance = past_corner              ? params.max_course_heading_error_rad
                           : state.travel_by_marker ? params.max_rejoin_heading_error_rad

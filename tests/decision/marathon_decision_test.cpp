@@ -285,6 +285,13 @@ TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCorner
   EXPECT_EQ(next.intent, Intent::kTurnLeft);
   EXPECT_TRUE(state_.crossing);
   EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
+  // Two turns on, the old line's end, fitted as a stub near the course's direction: it ends in
+  // view, so it is not the new line either, and the course is not taken from it.
+  note_motion(state_, 0.0f, 0.0f, 0.35f);
+  const float course_rad = state_.course_heading_rad - 0.35f;  // once turned
+  const Decision stub = step(ending_line(0.1f, course_rad - 0.6f, 0.11f));
+  EXPECT_EQ(stub.mode, Mode::kCrossGap);
+  EXPECT_NEAR(state_.course_heading_rad, course_rad, 1e-6f);
 }
 
 // Farther off, the line is followed to its corner, not past it.
