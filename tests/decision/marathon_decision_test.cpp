@@ -30,6 +30,19 @@ class MarathonDecisionTest : public test::CoreTest {
     cue.curve_rad = curve_rad;
     return cue;
   }
+  // A line whose end shows in view `end_m` ahead, and a marker seen `distance_m` ahead.
+  static LineCue ending_line(float offset_m, float heading_rad, float end_m) {
+    LineCue cue = on_line(offset_m, heading_rad);
+    cue.end_m = end_m;
+    return cue;
+  }
+  static MarkerCue marker_at(MarkerDirection direction, float distance_m) {
+    MarkerCue marker;
+    marker.found = true;
+    marker.direction = direction;
+    marker.distance_m = distance_m;
+    return marker;
+  }
   DecisionParams params_;  // the shipped tuning (data/marathon.yaml equals these defaults)
   MarathonState state_;
 };
@@ -243,6 +256,59 @@ TEST_F(MarathonDecisionTest, ALeftMarkerIsWalkedToThenTurnedAtThenCrossed) {
   for (int n = 0; n < 3; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kForward) << n;
   EXPECT_EQ(state_.mode, Mode::kCrossGap);
   EXPECT_TRUE(state_.gap_turned);
+}
+
+// The line's end in view 0.18 m ahead, its left marker 0.26 m: the corner lies under half a
+// forward motion ahead, so it is taken now. Following the line's end toward a goal at the
+// lookahead, a 0.46 m curve walked 0.3-0.4 m past the corner before the crossing turned, and
+// the robot walked on beside the new line out of the camera's view.
+TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCornerNow) {
+  params_.steps.forward_step_m = 0.47f;
+  for (int n = 0; n < params_.line_streak_min; ++n) step(on_line(0.0f));  // followed a while
+  LineCue end = ending_line(-0.02f, -0.16f, 0.18f);
+  MarkerCue marker = marker_at(MarkerDirection::kLeft, 0.26f);
+  const Decision d = step(end, marker);
+  EXPECT_EQ(d.mode, Mode::kCrossGap);
+  EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  EXPECT_TRUE(state_.gap_turned);
+  // The new course starts at the corner 0.16 m ahead: it passes 0.16 m to the right once turned.
+  EXPECT_NEAR(state_.course_heading_rad, -0.16f + 0.5f * math::kPi, 1e-4f);
+  EXPECT_NEAR(state_.course_offset_m, -0.16f, 0.01f);
+  // One turn on, the old line's end is still in view, 20 deg farther right: it is not
+  // followed on past the corner, and the turn goes on.
+  note_motion(state_, 0.0f, 0.0f, 0.35f);
+  end.heading_rad = -0.16f - 0.35f;
+  end.end_m = 0.15f;
+  marker.distance_m = 0.23f;
+  const Decision next = step(end, marker);
+  EXPECT_EQ(next.mode, Mode::kCrossGap);
+  EXPECT_EQ(next.intent, Intent::kTurnLeft);
+  EXPECT_TRUE(state_.crossing);
+  EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
+  // Two turns on, the old line's end, fitted as a stub near the course's direction: it ends in
+  // view, so it is not the new line either, and the course is not taken from it.
+  note_motion(state_, 0.0f, 0.0f, 0.35f);
+  const float course_rad = state_.course_heading_rad - 0.35f;  // once turned
+  const Decision stub = step(ending_line(0.1f, course_rad - 0.6f, 0.11f));
+  EXPECT_EQ(stub.mode, Mode::kCrossGap);
+  EXPECT_NEAR(state_.course_heading_rad, course_rad, 1e-6f);
+}
+
+// Farther off, the line is followed to its corner, not past it.
+TEST_F(MarathonDecisionTest, ALineEndingAtACornerIsFollowedNoFartherThanTheCorner) {
+  params_.steps.forward_step_m = 0.47f;
+  step(on_line(0.0f));
+  const LineCue end = ending_line(0.0f, 0.0f, 0.29f);
+  MarkerCue marker = marker_at(MarkerDirection::kRight, 0.37f);
+  const Decision d = step(end, marker);
+  EXPECT_NE(d.mode, Mode::kCrossGap);
+  EXPECT_TRUE(d.plan);
+  EXPECT_NEAR(d.goal_x_m, 0.27f, 1e-4f);
+  // A forward marker's gap runs straight on: its goal stays at the lookahead.
+  MarathonState forward;
+  marker.direction = MarkerDirection::kForward;
+  const Decision on = decide(params_, forward, end, marker, TiltCue{}, false);
+  EXPECT_NEAR(on.goal_x_m, params_.lookahead_m, 1e-4f);
 }
 
 TEST_F(MarathonDecisionTest, ARightMarkerTurnsRightAtTheCornerTheControllerReports) {
