@@ -20,8 +20,9 @@ using math::kPi;
 
 enum MotionId : std::int16_t { kFwd, kLeft, kRight, kTurnL, kTurnR, kCurveL, kCurveR, kCount };
 
-// The shipped HIT-2 library's intent motions (data/motions/hit2_standing.yaml, measured displacements
-// and energies): 0.37 m strides, 4 cm side steps, 18 deg turns, 0.37 m curves of 20 deg.
+// The standing HIT-2 library's intent motions (data/motions/hit2_standing.yaml, measured
+// displacements and energies): 0.37 m strides, 4 cm side steps, 18 deg turns, 0.37 m curves of 20
+// deg.
 constexpr float kDeg = kPi / 180.0f;
 constexpr std::array<planner::BasicMotion, kCount> kMotions = {{
     {0.3705811f, 0.002260943f, -0.29415768f * kDeg, 3.0f, 11.218621f},
@@ -189,7 +190,8 @@ TEST_F(MarathonControllerTest, APlanHoldsNoStepBackWhileTheGoalIsAhead) {
   EXPECT_TRUE(backs);
 }
 
-// The shipped HIT-2 library whole (data/motions/hit2_standing.yaml: measured displacements, energies).
+// The standing HIT-2 library whole (data/motions/hit2_standing.yaml: measured displacements,
+// energies).
 constexpr std::array<planner::BasicMotion, 15> kHit2Motions = {{
     {0.39193192f, -0.000723419f, -0.3602261f * kDeg, 3.0f, 7.8164644f},      // forward
     {-0.11013976f, 0.0009246372f, 0.13275732f * kDeg, 2.2f, 5.924127f},      // backward

@@ -72,11 +72,13 @@ Message decode(const std::vector<std::uint8_t>& bytes) {
   return m;
 }
 
-// data/motions/hit2_standing.yaml without its motions longer than 2 s, its short step_forward standing in
-// for forward (turns stand in for the curves), so a walk of two motions takes a few seconds.
+// data/motions/hit2_standing.yaml without its motions longer than 2 s, its short step_forward
+// standing in for forward (turns stand in for the curves), so a walk of two motions takes a few
+// seconds.
 std::string short_library() {
   static const std::string path = [] {
-    YAML::Node root = YAML::LoadFile(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_standing.yaml");
+    YAML::Node root =
+        YAML::LoadFile(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2_standing.yaml");
     YAML::Node motions(YAML::NodeType::Sequence);
     for (YAML::Node m : root["motions"]) {
       const std::string name = m["name"].as<std::string>();

@@ -56,7 +56,8 @@ BENCHMARK(BM_StandPhysicsOnly)->Unit(benchmark::kMillisecond)->UseRealTime();
 // docs/simulator.md) the baselines.
 void BM_WalkPhysics(benchmark::State& state) {
   const RobotModel model = load_urdf(STRIDE_DATA_DIR "/robots/hit2.urdf");
-  const auto library = stride::host::load_motion_library(STRIDE_DATA_DIR "/motions/hit2_standing.yaml");
+  const auto library =
+      stride::host::load_motion_library(STRIDE_DATA_DIR "/motions/hit2_standing.yaml");
   const stride::gait::Motion& forward = *stride::gait::find_motion(*library, "forward");
   WorldConfig world;
   world.step_s = static_cast<double>(state.range(0)) * 1e-6;
