@@ -40,8 +40,9 @@ struct LibraryParams {
   float step_zmp_outward_m = 0.0f;
   // turn_left_walk / turn_right_walk (chained library): each turns by turn_rad over its first
   // two steps, every step but the last advancing this far (foot to foot along x), so the robot
-  // turns at walking pace nearly on the spot.
-  float turn_walk_step_m = 0.0f;
+  // turns at walking pace nearly on the spot. In place (0) the stance leg twists against the
+  // floor at the servo's torque cap, and a weak servo on a slippery floor falls.
+  float turn_walk_step_m = 0.01f;
 };
 
 /// The basic motions, in library order.
