@@ -44,6 +44,10 @@
 # plan.angle_tol_rad                    rad     0.104719758  [0, pi]          ... and within this of its heading (6 deg)
 # plan.angle_weight_m_per_rad           m/rad   0.2          [0, 10]          heading error's weight in the miss of a plan that does not reach
 # plan.max_nodes                        count   100000       [1, 4e9]         the exact planner's node budget: past it, the best plan so far
+# plan.step_back_m                      m       0.05         [0, 1]           a motion back farther is a step back: none in a plan while the goal is ahead
+# plan.walk_on_m                        m       0.05         [0, 1]           in follow and curve modes a plan's first motion walks on farther
+# plan.side_turn_rad                    rad     0.05         [0, pi]          a motion turning more goes that way: none against a turn; on a straight, a turn opens so
+# plan.side_shift_m                     m       0.02         [0, 1]           a motion moving sideways more goes that way: none against a side step; on a straight, one opens so
 # loop.look_ahead_s                     s       0            [0, 2]           look and decide this long before a motion ends (0: after it and settle_s)
 # loop.walk_look_ahead_s                s       0.3          [0, 2]           the same before a chained walk ends walking, so the next walk follows at speed
 # loop.settle_s                         s       0.3          [0, 2]           when idle, stand this long before looking

@@ -37,23 +37,35 @@ std::uint32_t plan_motions(const PlanParams& params, const planner::MotionTable&
   return allowed;
 }
 
+// Whether motion `m` makes a correction to `side`: turns that way, or for a side step moves.
+bool makes_correction(const PlanParams& params, const planner::BasicMotion& m, float side,
+                      bool by_step) {
+  return by_step ? side * m.dy_m > params.side_shift_m : side * m.dtheta_rad > params.side_turn_rad;
+}
+
 // The motions a plan may open with. Only a plan's first motion is played and the rest never
 // follows: a plan that opens by turning (or, for a side step, moving) against the decision's
 // correction takes the robot the wrong way every cycle, and one that opens with a side step or
 // a turn on the spot where no correction is due only readies the robot for motions it never
-// plays.
+// plays. Beside a straight line a correction's plan opens by making it: one that opened with a
+// short walk straight on, the turn or shift left to its later motions, put it off at every look
+// while the robot walked on beside the line. On a bend the curves that follow it make it.
 std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable& table,
                             const Decision& decision) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
   const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
+  const bool must_correct = side != 0.0f && !decision.bend;
   std::uint32_t allowed = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
     const bool stands = walk_on && m.dx_m < params.walk_on_m;
     const bool turns_against = side * m.dtheta_rad < -params.side_turn_rad;
     const bool moves_against = by_step && side * m.dy_m < -params.side_shift_m;
-    if (!stands && !turns_against && !moves_against) allowed |= planner::motion_bit(i);
+    const bool puts_off = must_correct && !makes_correction(params, m, side, by_step);
+    if (!stands && !turns_against && !moves_against && !puts_off) {
+      allowed |= planner::motion_bit(i);
+    }
   }
   return allowed;
 }

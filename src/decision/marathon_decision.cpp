@@ -228,6 +228,7 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
   d.warning = off > params.warning_offset_m;
   d.violation = off > params.violation_offset_m;
   const bool curving = std::fabs(line.curve_rad) > params.curve_threshold_rad;
+  d.bend = curving;
   set_goal_on_line(params, line, curving, goal_distance_m(params, state, line), d);
   const float heading_error = heading_error_rad(line.heading_rad, d.goal_theta_rad);
   const bool misaligned = std::fabs(heading_error) > params.heading_tolerance_rad;

@@ -294,6 +294,41 @@ TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
       << "opens with motion " << step.motion;
 }
 
+// Beside a straight line (0.16 m off it, or facing 0.19 rad off it, as before a hurocup gap),
+// a plan toward the goal 0.8 m on could open with forward_short and leave the side step or the
+// turn to later motions, which never play: put off at every look, the robot walked 1.25 m on
+// beside the line to its end. A correction's plan opens by making it.
+TEST_F(MarathonControllerTest, ACorrectionsPlanOpensWithAMotionThatMakesIt) {
+  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
+  ControllerConfig config;
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  int corrections = 0;
+  for (const float offset_m : {-0.16f, -0.1f, 0.0f, 0.08f, 0.12f, 0.16f}) {
+    for (const float heading_rad : {-0.25f, -0.19f, 0.0f, 0.19f, 0.25f}) {
+      LineCue cue;
+      cue.found = true;
+      cue.offset_m = offset_m;
+      cue.heading_rad = heading_rad;
+      cue.runs_out_of_view = true;
+      MarathonState state;
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      if (step.decision.mode != Mode::kCorrect) continue;
+      ++corrections;
+      const Intent intent = step.decision.intent;
+      const float side = intent == Intent::kTurnLeft || intent == Intent::kSideLeft ? 1.0f : -1.0f;
+      const bool by_step = intent == Intent::kSideLeft || intent == Intent::kSideRight;
+      const planner::BasicMotion& m = kChainMotions[static_cast<std::size_t>(step.motion)];
+      const bool made = by_step ? side * m.dy_m > config.plan.side_shift_m
+                                : side * m.dtheta_rad > config.plan.side_turn_rad;
+      EXPECT_TRUE(made) << offset_m << " m, " << heading_rad << " rad: put off, motion "
+                        << step.motion;
+    }
+  }
+  EXPECT_GE(corrections, 20) << "all but the poses on the line and facing along it";
+}
+
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
   const ControllerConfig config = make_config(true);
   MarathonState state;

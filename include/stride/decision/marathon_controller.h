@@ -45,9 +45,10 @@ struct PlanParams {
   float step_back_m = 0.05f;
   float walk_on_m = 0.05f;
   // A motion that turns more than side_turn_rad, or moves sideways more than side_shift_m, to
-  // one side goes that way: no plan opens that way against the decision's correction (the
-  // straight motions veer by a few tenths of a degree and drift by a few millimetres).
-  // rad [0, pi], m [0, 1]
+  // one side goes that way: no plan opens that way against the decision's correction, and
+  // beside a straight line a correction's plan opens with a motion that goes its way (turns,
+  // for a turn; moves, for a side step). The straight motions veer by a few tenths of a degree
+  // and drift by a few millimetres. rad [0, pi], m [0, 1]
   float side_turn_rad = 0.05f;
   float side_shift_m = 0.02f;
 };

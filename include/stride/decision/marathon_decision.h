@@ -205,6 +205,7 @@ struct Decision {
   bool warning = false;    // |offset| beyond the warning band (telemetry)
   bool violation = false;  // |offset| beyond the violation band, as far as vision can tell
   bool plan = false;       // true: let the local planner reach the goal below
+  bool bend = false;       // the line ahead bends (|alpha| beyond curve_threshold_rad)
   float goal_x_m = 0.0f;   // local goal for the planner (robot frame)
   float goal_y_m = 0.0f;
   float goal_theta_rad = 0.0f;
