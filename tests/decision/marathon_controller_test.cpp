@@ -306,10 +306,9 @@ TEST_F(MarathonControllerTest, ACorrectionsPlanOpensWithAMotionThatMakesIt) {
   int corrections = 0;
   for (const float offset_m : {-0.16f, -0.1f, 0.0f, 0.08f, 0.12f, 0.16f}) {
     for (const float heading_rad : {-0.25f, -0.19f, 0.0f, 0.19f, 0.25f}) {
-      LineCue cue;
-      cue.found = true;
-      cue.offset_m = offset_m;
-      cue.heading_rad = heading_rad;
+      // The pose from which the line shows at that offset and heading.
+      const math::Pose2 pose{0.0f, -offset_m * std::cos(heading_rad), -heading_rad};
+      LineCue cue = straight_cue(pose);
       cue.runs_out_of_view = true;
       MarathonState state;
       ControllerStep step;
