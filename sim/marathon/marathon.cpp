@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -183,6 +184,7 @@ class Walk {
   void run() {
     const auto wall_start = std::chrono::steady_clock::now();
     wall_start_ = wall_start;
+    cpu_start_ = std::clock();
     t0_ = sim_.time_s();
     true_yaw0_ = gyro_.true_yaw_rad();
     bool ended = false;
@@ -397,6 +399,7 @@ class Walk {
     result_.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     result_.realtime_factor = result_.wall_s > 0.0 ? run_s / result_.wall_s : 0.0;
+    result_.loop_cpu_s = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
   }
 
   const MarathonOptions& options_;
@@ -419,6 +422,7 @@ class Walk {
   double t0_ = 0.0, next_progress_ = 0.0, next_sample_ = 0.0, finish_time_ = -1.0;
   double stopped_at_ = -1.0;
   std::chrono::steady_clock::time_point wall_start_;
+  std::clock_t cpu_start_ = 0;
   int frame_ = 0;
   // The gap being crossed, for measure_gap_turn().
   double true_yaw0_ = 0.0, gap_true_yaw0_ = 0.0, gap_heading0_ = 0.0;

@@ -103,13 +103,14 @@ struct MarathonResult {
   double max_deviation_m = 0.0;
   bool left_track = false;  // deviation beyond 0.50 m at any time
   int falls = 0;
-  int steps = 0;        // footsteps: a foot's touchdowns after the start (footprints)
-  int motions = 0;      // basic motions played
-  double energy = 0.0;  // E = P_av + D_av + P_L of docs/method.md §7 over the whole run
-  double p_av_w = 0.0;  // its P_av: mean absolute mechanical power of the leg joints
-  double work_j = 0.0;  // P_av x run time: the leg joints' absolute mechanical work
-  double wall_s = 0.0;
-  double realtime_factor = 0.0;
+  int steps = 0;                   // footsteps: a foot's touchdowns after the start (footprints)
+  int motions = 0;                 // basic motions played
+  double energy = 0.0;             // E = P_av + D_av + P_L of docs/method.md §7 over the whole run
+  double p_av_w = 0.0;             // its P_av: mean absolute mechanical power of the leg joints
+  double work_j = 0.0;             // P_av x run time: the leg joints' absolute mechanical work
+  double wall_s = 0.0;             // the walk's wall time (setup and the closing files excluded)
+  double realtime_factor = 0.0;    // simulated seconds walked per wall second
+  double loop_cpu_s = 0.0;         // the process's CPU time over the walk (setup excluded)
   int warnings = 0;                // decision cycles that raised the warning band
   int lost_cycles = 0;             // decision cycles without the line in view
   int gaps_crossed = 0;            // crossings that ended with the new line followed

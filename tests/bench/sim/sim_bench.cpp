@@ -110,10 +110,12 @@ BENCHMARK(BM_WalkPhysics)
     ->UseRealTime();
 
 // The whole loop as `stride-sim marathon` runs it (physics, camera, perception, decision, gait,
-// telemetry into memq://) on the circle in seeded light, 15 simulated seconds an iteration.
+// telemetry into memq://) on the circle in seeded light, 30 simulated seconds an iteration.
 // Process CPU time, so that other processes on the machine do not count; the real-time factor
-// is simulated seconds per CPU second. The argument folds the servos' rows (1, ours, the default
-// world) or leaves them bounded (0, the baseline).
+// is simulated seconds per CPU second of the walk (MarathonResult::loop_cpu_s), a lap's cost.
+// The one-off setup and closing (loading the files, settling the robot, the top view) is
+// `setup_cpu_s`, per run. The argument folds the servos' rows (1, ours, the default world) or
+// leaves them bounded (0, the baseline).
 void BM_MarathonLoop(benchmark::State& state) {
   MarathonOptions options;
   options.robot = STRIDE_DATA_DIR "/robots/hit2.urdf";
@@ -122,19 +124,22 @@ void BM_MarathonLoop(benchmark::State& state) {
   options.camera = STRIDE_DATA_DIR "/cameras/pro5000.yaml";
   options.params = STRIDE_DATA_DIR "/marathon.yaml";
   options.light_seed = 7;
-  options.max_seconds = 15.0;
+  options.max_seconds = 30.0;
   options.lcm_url = "memq://";
   options.out_dir = (std::filesystem::temp_directory_path() / "stride-bench-marathon").string();
   options.world.fold_servo_rows = state.range(0) != 0;
-  double simulated_s = 0.0, cpu_s = 0.0;
+  double simulated_s = 0.0, loop_cpu_s = 0.0, setup_cpu_s = 0.0;
   for (auto _ : state) {
     const std::clock_t start = std::clock();
     const MarathonResult result = run_marathon(options);
-    cpu_s += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    const double cpu_s = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     if (result.falls > 0) state.SkipWithError("the robot fell");
     simulated_s += result.time_s;
+    loop_cpu_s += result.loop_cpu_s;
+    setup_cpu_s += cpu_s - result.loop_cpu_s;
   }
-  state.counters["realtime_factor"] = simulated_s / std::max(cpu_s, 1e-9);
+  state.counters["realtime_factor"] = simulated_s / std::max(loop_cpu_s, 1e-9);
+  state.counters["setup_cpu_s"] = setup_cpu_s / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_MarathonLoop)
     ->ArgName("fold")
