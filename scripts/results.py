@@ -13,9 +13,12 @@ Usage, from the repository root after `make sim` or `make host`:
 
     scripts/results.py [--sim build/bin/stride-sim] [--out docs/results.md] [--jobs 1]
                        [--worlds 10] [--repeat 20] [--library data/motions/hit2.yaml]
+                       [--skip-motions]
 
---jobs runs that many simulations at once (the real-time factors then drop). Python 3 standard
-library only. The document states the command that wrote it; rerun it after a change to the
+--jobs runs that many simulations at once (the real-time factors then drop). --skip-motions runs
+the marathon runs alone and keeps the motions section of --out, which names the command and
+revision that measured it (for a change to the decision, which moves no motion). Python 3
+standard library only. The document states the command that wrote it; rerun it after a change to the
 gait, the decision or the simulator and commit the new docs/results.md.
 """
 
@@ -204,6 +207,56 @@ def with_other_sections(doc, path):
     return doc.rstrip("\n") + "".join("\n\n## " + part.rstrip("\n") for part in kept) + "\n"
 
 
+def measured_by(command, revision):
+    return f"Measured by `{command}` at stride revision `{revision}`."
+
+
+def kept_motions_section(path):
+    """The motions section of the document at `path`, starting with the line that names the
+    command and revision that measured it (taken from the document's header when the section
+    has none). Exits with one line when there is no such section."""
+    try:
+        old = open(path, encoding="utf-8").read()
+    except OSError as e:
+        raise SystemExit(f"results: --skip-motions: {path}: {e.strerror}")
+    section = next((part for part in old.split("\n## ")[1:]
+                    if part.split(":")[0] == "motions"), None)
+    if section is None:
+        raise SystemExit(f"results: --skip-motions: {path} has no motions section to keep")
+    if "\nMeasured by `" not in section:
+        header = re.search(r"^Written by `([^`]*)` \(stride revision `([^`]*)`\)", old,
+                           flags=re.MULTILINE)
+        if header is None:
+            raise SystemExit(f"results: --skip-motions: {path} does not say what measured its "
+                             "motions")
+        heading, _, body = section.partition("\n")
+        section = f"{heading}\n\n{measured_by(header[1], header[2])}\n{body}"
+    return "## " + section.rstrip("\n")
+
+
+def motions_section(args, names, motions, command, revision):
+    return f"""## motions: every library motion, {args.repeat} repeats, in every world
+
+{measured_by(command, revision)}
+
+Each cell comes from
+
+    {args.sim} motion --name NAME --repeat {args.repeat} --library {args.library} --randomize K
+
+(`dx`, `dy` in m and `dtheta` in degrees per repeat, `docs/formats.md`). An error is the
+relative miss of the step in the plane, the vector (dx, dy), or of the turn, whichever is
+larger, counting a part only when it matters (a step of at least {MIN_STEP_M} m, a turn of at
+least {MIN_TURN_DEG:g} deg): in world 0 against the walking pattern's plan (how well the
+generator predicts the robot), in worlds 1-{args.worlds} against world 0's measurement, which
+the library records and the planner plans with. Torque is the peak share of the torque the
+servo has at its present speed. A motion meets the target in a world when it does not fall,
+misses world 0's measurement by at most {DISPLACEMENT_TOLERANCE:.0%} and stays under
+{TORQUE_RATIO_LIMIT} of the torque. The component column is the largest relative miss of dx,
+dy or dtheta alone (each when it matters), for a reader who plans with one of them.
+
+{motion_table(names, motions, args.worlds)}"""
+
+
 def git_revision(repo_root):
     try:
         return subprocess.run(["git", "-C", repo_root, "describe", "--always", "--dirty"],
@@ -249,20 +302,25 @@ def main():
     parser.add_argument("--worlds", type=int, default=10, help="randomised worlds 1..N")
     parser.add_argument("--repeat", type=int, default=20, help="repeats of each motion")
     parser.add_argument("--library", default="data/motions/hit2.yaml", help="motion library")
+    parser.add_argument("--skip-motions", action="store_true",
+                        help="run the marathon runs alone; keep --out's motions section")
     args = parser.parse_args()
     if not os.access(args.sim, os.X_OK):
         raise SystemExit(f"results: {args.sim}: not an executable (build it first)")
     if args.worlds < 0 or args.repeat < 1:
         raise SystemExit("results: --worlds must be >= 0 and --repeat >= 1")
-    names = library_motions(args.library)
-    if not names:
+    names = [] if args.skip_motions else library_motions(args.library)
+    if not names and not args.skip_motions:
         raise SystemExit(f"results: {args.library}: no motions found")
 
     worlds = range(args.worlds + 1)
+    kept_motions = kept_motions_section(args.out) if args.skip_motions else None
+    command = " ".join(shlex.quote(a) for a in ["scripts/results.py", *sys.argv[1:]])
+    revision = git_revision(repo_root)
     with tempfile.TemporaryDirectory(prefix="stride-results-") as scratch:
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             jobs = {}
-            for name in names:
+            for name in names if kept_motions is None else []:
                 for world in worlds:
                     jobs[("motion", name, world)] = pool.submit(
                         run_motion, args.sim, args.library, name, args.repeat, world)
@@ -283,36 +341,21 @@ def main():
                 done[key] = future.result()
                 print(f"results: {' '.join(map(str, key))}: done", file=sys.stderr)
 
-    motions = {(name, world): done[("motion", name, world)] for name in names for world in worlds}
     circle = [(str(light), done[("circle", 0, light)]) for light in LIGHT_SEEDS]
     randomised = {world: done[("circle", world, world_light_seed(world))]
                   for world in worlds[1:]}
     lap = [(f"{seed}, {light}", done[("hurocup", seed, light)]) for seed, light in LAP_SEEDS]
-    command = " ".join(shlex.quote(a) for a in ["scripts/results.py", *sys.argv[1:]])
+    if kept_motions is None:
+        motions = {(name, world): done[("motion", name, world)]
+                   for name in names for world in worlds}
+        kept_motions = motions_section(args, names, motions, command, revision)
     doc = f"""# Results
 
-Written by `{command}` (stride revision `{git_revision(repo_root)}`); do not edit by hand, rerun
-it. World 0 is the nominal world; worlds 1-{args.worlds} are drawn by `--randomize K`
-(`docs/simulator.md`).
+Written by `{command}` (stride revision `{revision}`); do not edit by hand, rerun it. The
+motions section names the run that measured it. World 0 is the nominal world; worlds
+1-{args.worlds} are drawn by `--randomize K` (`docs/simulator.md`).
 
-## motions: every library motion, {args.repeat} repeats, in every world
-
-Each cell comes from
-
-    {args.sim} motion --name NAME --repeat {args.repeat} --library {args.library} --randomize K
-
-(`dx`, `dy` in m and `dtheta` in degrees per repeat, `docs/formats.md`). An error is the
-relative miss of the step in the plane, the vector (dx, dy), or of the turn, whichever is
-larger, counting a part only when it matters (a step of at least {MIN_STEP_M} m, a turn of at
-least {MIN_TURN_DEG:g} deg): in world 0 against the walking pattern's plan (how well the
-generator predicts the robot), in worlds 1-{args.worlds} against world 0's measurement, which
-the library records and the planner plans with. Torque is the peak share of the torque the
-servo has at its present speed. A motion meets the target in a world when it does not fall,
-misses world 0's measurement by at most {DISPLACEMENT_TOLERANCE:.0%} and stays under
-{TORQUE_RATIO_LIMIT} of the torque. The component column is the largest relative miss of dx,
-dy or dtheta alone (each when it matters), for a reader who plans with one of them.
-
-{motion_table(names, motions, args.worlds)}
+{kept_motions}
 
 ## marathon runs
 

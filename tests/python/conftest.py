@@ -41,6 +41,7 @@ if argv[0] == "marathon":
     seed = int(arg("--seed", 1))
     summary = {{"finished": seed % 2 == 0, "time_s": 40.0 + seed, "distance_m": 10.0,
                "max_deviation_m": 0.01 * seed, "left_track": False, "falls": int(seed % 3 == 0),
+               "energy": 9.0, "realtime_factor": 5.0,
                "world": {{"index": int(arg("--randomize", 0)), "friction": 0.9}},
                "track_warnings": []}}
     time.sleep(0.2)

@@ -3,6 +3,8 @@
 import os
 import sys
 
+import pytest
+
 from conftest import REPO
 
 sys.path.insert(0, os.path.join(REPO, "scripts"))
@@ -30,6 +32,35 @@ def test_a_first_run_writes_only_its_own_sections(tmp_path):
     assert doc == "# Results\n\n## circle\n\nrows\n"
 
 
+OLD_DOC = ("# Results\n\nWritten by `scripts/results.py --repeat 20` (stride revision `abc1234`); "
+           "do not edit by hand.\n\n"
+           "## motions: every library motion, 20 repeats, in every world\n\nEach cell\n\n"
+           "| table |\n\n## marathon runs\n\nold runs\n")
+
+
+def test_skipped_motions_keep_their_section_naming_what_measured_it(tmp_path):
+    old = tmp_path / "results.md"
+    old.write_text(OLD_DOC)
+    section = results.kept_motions_section(str(old))
+    assert section.splitlines() == [
+        "## motions: every library motion, 20 repeats, in every world", "",
+        "Measured by `scripts/results.py --repeat 20` at stride revision `abc1234`.", "",
+        "Each cell", "", "| table |"]
+    # Kept again under a newer header, the section still names the run that measured it.
+    old.write_text("# Results\n\nWritten by `scripts/results.py --skip-motions` (stride "
+                   "revision `def5678`)\n\n" + section + "\n\n## marathon runs\n\nnew runs\n")
+    assert results.kept_motions_section(str(old)) == section
+
+
+def test_skipping_motions_without_a_motions_section_says_so(tmp_path):
+    old = tmp_path / "results.md"
+    old.write_text("# Results\n\n## marathon runs\n\nruns\n")
+    with pytest.raises(SystemExit, match="has no motions section to keep"):
+        results.kept_motions_section(str(old))
+    with pytest.raises(SystemExit, match="absent.md"):
+        results.kept_motions_section(str(tmp_path / "absent.md"))
+
+
 def motion(dx, dy, dtheta_deg):
     return {"dx": dx, "dy": dy, "dtheta_deg": dtheta_deg}
 
@@ -47,3 +78,25 @@ def test_a_short_step_or_a_short_turn_misses():
     assert results.displacement_error(motion(0.0, 0.0, 17.0), turn) > 0.10
     # A spot turn's step is below the size that matters: only its turn counts.
     assert results.displacement_error(motion(0.009, -0.005, 19.5), turn) < 0.01
+
+
+
+def test_skip_motions_runs_only_the_marathons_and_keeps_the_motions(fakes, tmp_path,
+                                                                     monkeypatch):
+    out = tmp_path / "results.md"
+    out.write_text(OLD_DOC)
+    monkeypatch.setattr(sys, "argv", ["results.py", "--sim", os.path.join(fakes.dir, "stride-sim"),
+                                      "--out", str(out), "--worlds", "2", "--jobs", "4",
+                                      "--library", "absent.yaml", "--skip-motions"])
+    assert results.main() == 0
+    assert {call["argv"][0] for call in fakes.logged()} == {"marathon"}
+    doc = out.read_text()
+    headings = [line for line in doc.splitlines() if line.startswith("## ")]
+    assert headings == ["## motions: every library motion, 20 repeats, in every world",
+                        "## marathon runs", "## circle: the paper's 6.2 m circle",
+                        "## circle in the randomised worlds",
+                        "## hurocup: one lap of the marathon course"]
+    assert "Measured by `scripts/results.py --repeat 20` at stride revision `abc1234`." in doc
+    assert "| table |" in doc and "old runs" not in doc
+    # The fake finishes even physics seeds only: the laps (2, 1), not (1, 0) or (3, 2).
+    assert "Finished 1 of 3; mean time of the finished runs: 42.0 s." in doc
