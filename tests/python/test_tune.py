@@ -47,9 +47,13 @@ def test_three_trials(fakes, tmp_path):
     for name in ("history.png", "pareto.png"):
         assert os.path.getsize(out / name) > 1000
     generated = [c for c in fakes.logged() if c["argv"][0] == "generate"]
-    motions = [c for c in fakes.logged() if c["argv"][0] == "motion"]
+    named = [c["argv"][c["argv"].index("--name") + 1] for c in fakes.logged()
+             if c["argv"][0] == "motion"]
+    motions = [n for n in named if n == "forward"]
     assert len(motions) == 2 * (len(generated) - (report["best"] is not None)) - \
         2 * report["refused"]
+    # The standing library's turns are measured in each world beside the walk (the guards).
+    assert named.count("turn_left") == named.count("turn_right") == len(motions)
     assert all("--forward-steps" in c["argv"] for c in generated)
     marathons = [c["argv"] for c in fakes.logged() if c["argv"][0] == "marathon"]
     assert len(marathons) == len(motions) // 2
@@ -128,10 +132,33 @@ def test_chained_study(fakes, tmp_path):
     generated = [c["argv"] for c in fakes.logged() if c["argv"][0] == "generate"]
     assert generated and all("--chained" in a and "--forward-steps" in a for a in generated)
     motions = [c["argv"] for c in fakes.logged() if c["argv"][0] == "motion"]
-    assert motions and all(a[a.index("--name") + 1] == "forward" and
-                           a[a.index("--repeat") + 1] == "2" for a in motions)
+    assert motions and all(a[a.index("--repeat") + 1] == "2" for a in motions)
+    named = [a[a.index("--name") + 1] for a in motions]
+    assert set(named) == {"forward", "turn_left_walk", "turn_right_walk"}
+    assert named.count("forward") == named.count("turn_left_walk")
     standing = run_tool("stride-tune", *args, "--repeat", "2")
-    assert standing.returncode == 1 and "other settings (chained)" in standing.stderr
+    assert standing.returncode == 1 and "other settings (chained, guards)" in standing.stderr
+
+
+def test_a_guard_constrains_but_does_not_score():
+    def measured(label, dx, fell, torque):
+        return {"label": label, "summary": {"dx": dx, "duration_s": 4.0, "energy": 6.0,
+                                            "fell": fell, "max_torque_ratio": torque}}
+    result = {"generated": {"forward_speed_m_s": 0.2},
+              "measured": [measured("motion-w1", 0.8, False, 0.5),
+                           measured("guard-turn_left_walk-w1", 0.1, True, 0.95)]}
+    values, attrs = tune.score(result, 0.9)
+    assert values == [0.2, 6.0]  # the walk's speed and energy alone
+    assert (attrs["falls"], attrs["guard_falls"]) == (1, 1)
+    assert attrs["constraints"][1] == 1.0 and attrs["constraints"][2] > 0.0
+
+
+def test_guards_default_to_the_librarys_turns_and_can_be_none():
+    args = tune.parse_args(["--chained"])
+    assert tune.guard_names(args) == ["turn_left_walk", "turn_right_walk"]
+    assert tune.guard_names(tune.parse_args([])) == ["turn_left", "turn_right"]
+    assert tune.guard_names(tune.parse_args(["--guards", ""])) == []
+    assert tune.guard_names(tune.parse_args(["--guards", "left, right"])) == ["left", "right"]
 
 
 def test_library_target_follows_the_kind(tmp_path):

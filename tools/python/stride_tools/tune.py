@@ -56,6 +56,11 @@ def parse_args(argv):
     p.add_argument("--study-name", default="gait", help="study name (default gait)")
     p.add_argument("--motion", default="forward", metavar="NAME",
                    help="motion measured (default forward)")
+    p.add_argument("--guards", metavar="NAMES",
+                   help="motions also measured in each world, whose falls and torque count as "
+                        "constraints but not in the objectives (default: the library's turns, "
+                        "turn_left,turn_right, with --chained turn_left_walk,turn_right_walk; "
+                        "'' for none)")
     p.add_argument("--worlds", default="1-5", metavar="LIST",
                    help="randomised worlds K of each trial (default 1-5)")
     p.add_argument("--repeat", type=int, default=1, metavar="N",
@@ -213,10 +218,25 @@ def generate_argv(gait, robot, fixed, params, chained):
     return argv + (["--chained"] if chained else [])
 
 
-def measure_runs(args, sim, worlds, trial_dir):
-    runs = [{"label": f"motion-w{k}",
-             "argv": [sim, "motion", "--library", "{library}", "--name", args.motion,
-                      "--randomize", str(k), "--repeat", str(args.repeat)]} for k in worlds]
+def guard_names(args):
+    """The --guards motions: the library's turns unless named ('' for none)."""
+    if args.guards is None:
+        return (["turn_left_walk", "turn_right_walk"] if args.chained
+                else ["turn_left", "turn_right"])
+    names = [n.strip() for n in args.guards.split(",") if n.strip()]
+    bad = [n for n in names if n == args.motion]
+    if bad:
+        raise common.BadInput(f"--guards: '{bad[0]}' is the measured --motion")
+    return names
+
+
+def measure_runs(args, sim, worlds, trial_dir, guards):
+    def motion(label, name, k):
+        return {"label": label,
+                "argv": [sim, "motion", "--library", "{library}", "--name", name,
+                         "--randomize", str(k), "--repeat", str(args.repeat)]}
+    runs = [motion(f"motion-w{k}", args.motion, k) for k in worlds]
+    runs += [motion(f"guard-{name}-w{k}", name, k) for name in guards for k in worlds]
     if args.marathon:
         track = os.path.abspath(args.marathon) if os.path.isfile(args.marathon) else args.marathon
         runs.append({"label": "marathon",
@@ -232,12 +252,17 @@ def score(result, torque_limit):
     if result.get("refused"):
         return [0.0, 0.0], {"refused": result["refused"], "constraints": [1.0, 0.0, 0.0]}
     motions = [m["summary"] for m in result["measured"] if m["label"].startswith("motion")]
+    guards = [m["summary"] for m in result["measured"] if m["label"].startswith("guard")]
     marathon = [m["summary"] for m in result["measured"] if m["label"] == "marathon"]
     speeds = [s["dx"] / s["duration_s"] if s.get("duration_s") else 0.0 for s in motions]
     energies = [s["energy"] for s in motions]
-    falls = sum(1 for s in motions if s.get("fell")) + sum(s.get("falls", 0) for s in marathon)
-    torque = max(s.get("max_torque_ratio", 0.0) for s in motions)
+    guard_falls = sum(1 for s in guards if s.get("fell"))
+    falls = (sum(1 for s in motions if s.get("fell")) + guard_falls +
+             sum(s.get("falls", 0) for s in marathon))
+    guard_torque = max((s.get("max_torque_ratio", 0.0) for s in guards), default=0.0)
+    torque = max([s.get("max_torque_ratio", 0.0) for s in motions] + [guard_torque])
     attrs = {"refused": None, "falls": falls, "max_torque_ratio": torque,
+             "guard_falls": guard_falls, "guard_max_torque_ratio": guard_torque,
              "speeds_m_s": speeds, "energies": energies,
              "min_speed_m_s": min(speeds), "nominal_forward_speed_m_s":
                  result["generated"].get("forward_speed_m_s"),
@@ -288,6 +313,7 @@ def main(argv):
     space_path = args.space or (DEFAULT_CHAINED_SPACE if args.chained else DEFAULT_SPACE)
     space, fixed = load_space(space_path, generator_ranges(gait))
     worlds = common.int_list("--worlds", args.worlds)
+    guards = guard_names(args)
     out_dir = os.path.abspath(args.out)
     target = library_target(args, out_dir)
     os.makedirs(os.path.join(out_dir, "trials"), exist_ok=True)
@@ -300,6 +326,8 @@ def main(argv):
                 "robot": robot}
     if args.chained:  # only then, so that the standing studies stored before it still resume
         settings["chained"] = True
+    if guards:  # likewise: studies stored before the guards resume with --guards ''
+        settings["guards"] = guards
     study, url = open_study(args, out_dir, settings)
     started = time.monotonic()
     done = finished_count(study)
@@ -316,7 +344,7 @@ def main(argv):
                     params = suggest(trial, space)
                     trial_dir = os.path.join(out_dir, "trials", f"{trial.number:05d}")
                     spec = {"generate": generate_argv(gait, robot, fixed, params, args.chained),
-                            "measure": measure_runs(args, sim, worlds, trial_dir),
+                            "measure": measure_runs(args, sim, worlds, trial_dir, guards),
                             "out_dir": trial_dir, "timeout_s": args.task_timeout}
                     runner.submit(jobs.tune_trial, spec, trial)
 
