@@ -43,20 +43,31 @@ bool makes_correction(const PlanParams& params, const planner::BasicMotion& m, f
   return by_step ? side * m.dy_m > params.side_shift_m : side * m.dtheta_rad > params.side_turn_rad;
 }
 
+// Whether motion `m` makes a correction to `side` past the decision's goal by more than a
+// plan's tolerance: turns beyond the goal's heading, or for a side step moves beyond its side.
+bool overshoots(const PlanParams& params, const planner::BasicMotion& m, float side, bool by_step,
+                const Decision& decision) {
+  return by_step ? side * (m.dy_m - decision.goal_y_m) > params.pos_tol_m
+                 : side * (m.dtheta_rad - decision.goal_theta_rad) > params.angle_tol_rad;
+}
+
 // The motions a plan may open with. Only a plan's first motion is played and the rest never
 // follows: a plan that opens by turning (or, for a side step, moving) against the decision's
 // correction takes the robot the wrong way every cycle, and one that opens with a side step or
 // a turn on the spot where no correction is due only readies the robot for motions it never
-// plays. Beside a straight line a correction's plan opens by making it: one that opened with a
-// short walk straight on, the turn or shift left to its later motions, put it off at every look
-// while the robot walked on beside the line. On a bend the curves that follow it make it.
+// plays. Beside a straight line a correction's plan opens by making it, and no farther than the
+// goal: one that opened with a short walk straight on, the turn or shift left to its later
+// motions, put it off at every look while the robot walked on beside the line, and one that
+// opened with the long curve for an error of half its turn, the turn back to its later motions,
+// swung the robot from one side of the line to the other at every look. A library without a
+// motion short enough corrects with the ones it has. On a bend the curves that follow it make it.
 std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable& table,
                             const Decision& decision) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
   const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
   const bool must_correct = side != 0.0f && !decision.bend;
-  std::uint32_t allowed = 0;
+  std::uint32_t allowed = 0, within_goal = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
     const bool stands = walk_on && m.dx_m < params.walk_on_m;
@@ -65,9 +76,12 @@ std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable
     const bool puts_off = must_correct && !makes_correction(params, m, side, by_step);
     if (!stands && !turns_against && !moves_against && !puts_off) {
       allowed |= planner::motion_bit(i);
+      if (!must_correct || !overshoots(params, m, side, by_step, decision)) {
+        within_goal |= planner::motion_bit(i);
+      }
     }
   }
-  return allowed;
+  return within_goal != 0 ? within_goal : allowed;
 }
 
 }  // namespace

@@ -328,6 +328,45 @@ TEST_F(MarathonControllerTest, ACorrectionsPlanOpensWithAMotionThatMakesIt) {
   EXPECT_GE(corrections, 20) << "all but the poses on the line and facing along it";
 }
 
+// Beside the straight after a bend, 25 deg off the line's direction: the plan that opened with
+// the long curve (51 deg), the turn back to its later motions, swung the robot as far off on
+// the other side at every look, over 5 m up to a gap whose marker it then missed. A
+// correction's first motion turns (or steps) no farther than the goal, within the plan's
+// tolerance.
+TEST_F(MarathonControllerTest, ACorrectionsFirstMotionStopsAtTheGoal) {
+  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
+  ControllerConfig config;
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  ASSERT_EQ(validate(config, table), Status::kOk);
+  int turns = 0;
+  for (const float offset_m : {-0.08f, -0.03f, 0.0f, 0.03f, 0.08f}) {
+    for (const float heading_rad : {-0.47f, -0.42f, -0.3f, 0.3f, 0.42f, 0.47f}) {
+      const math::Pose2 pose{0.0f, -offset_m * std::cos(heading_rad), -heading_rad};
+      LineCue cue = straight_cue(pose);
+      cue.runs_out_of_view = true;
+      MarathonState state;
+      ControllerStep step;
+      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      const Decision& d = step.decision;
+      if (d.mode != Mode::kCorrect || d.bend) continue;
+      const planner::BasicMotion& m = kChainMotions[static_cast<std::size_t>(step.motion)];
+      if (d.intent == Intent::kTurnLeft || d.intent == Intent::kTurnRight) {
+        ++turns;
+        const float side = d.intent == Intent::kTurnLeft ? 1.0f : -1.0f;
+        EXPECT_GT(side * m.dtheta_rad, config.plan.side_turn_rad);
+        EXPECT_LE(side * (m.dtheta_rad - d.goal_theta_rad), config.plan.angle_tol_rad)
+            << offset_m << " m, " << heading_rad << " rad: motion " << step.motion
+            << " turns past the goal's " << d.goal_theta_rad << " rad";
+      } else if (d.intent == Intent::kSideLeft || d.intent == Intent::kSideRight) {
+        const float side = d.intent == Intent::kSideLeft ? 1.0f : -1.0f;
+        EXPECT_LE(side * (m.dy_m - d.goal_y_m), config.plan.pos_tol_m)
+            << offset_m << " m, " << heading_rad << " rad: motion " << step.motion;
+      }
+    }
+  }
+  EXPECT_GE(turns, 20) << "every pose is a turn's correction";
+}
+
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
   const ControllerConfig config = make_config(true);
   MarathonState state;
