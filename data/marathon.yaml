@@ -40,8 +40,8 @@
 # perception.min_bend_span_m            m       0.1          [0, 1]           near and far fits this far apart on the floor give a curvature
 # plan.use_planner                      bool    true         true/false       plan with the exact local planner (false: the decision's motion)
 # plan.horizon                          count   3            [1, 8]           at most this many motions a plan
-# plan.pos_tol_m                        m       0.08         [0, 1]           a plan's end within this of the goal's position reaches it
-# plan.angle_tol_rad                    rad     0.104719758  [0, pi]          ... and within this of its heading (6 deg)
+# plan.pos_tol_m                        m       0.08         [0, 1]           a plan's end within this of the goal's position reaches it; a side step's first motion stops so
+# plan.angle_tol_rad                    rad     0.104719758  [0, pi]          ... and within this of its heading (6 deg); a turn's first motion stops so
 # plan.angle_weight_m_per_rad           m/rad   0.2          [0, 10]          heading error's weight in the miss of a plan that does not reach
 # plan.max_nodes                        count   100000       [1, 4e9]         the exact planner's node budget: past it, the best plan so far
 # plan.step_back_m                      m       0.05         [0, 1]           a motion back farther is a step back: none in a plan while the goal is ahead
