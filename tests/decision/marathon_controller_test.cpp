@@ -294,25 +294,39 @@ TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
       << "opens with motion " << step.motion;
 }
 
+// The controller of the chained library's motions (kChainMotions).
+ControllerConfig chain_config() {
+  ControllerConfig config;
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  EXPECT_EQ(validate(config, {kChainMotions.data(), kChainMotions.size()}), Status::kOk);
+  return config;
+}
+
+// A first cycle's step from the pose at which a straight line, running on out of view, shows at
+// `offset_m` and `heading_rad`.
+ControllerStep step_beside_straight(const ControllerConfig& config, float offset_m,
+                                    float heading_rad) {
+  const math::Pose2 pose{0.0f, -offset_m * std::cos(heading_rad), -heading_rad};
+  LineCue cue = straight_cue(pose);
+  cue.runs_out_of_view = true;
+  MarathonState state;
+  ControllerStep step;
+  EXPECT_EQ(control_step(config, {kChainMotions.data(), kChainMotions.size()}, state, cue, {}, {},
+                         false, step),
+            Status::kOk);
+  return step;
+}
+
 // Beside a straight line (0.16 m off it, or facing 0.19 rad off it, as before a hurocup gap),
 // a plan toward the goal 0.8 m on could open with forward_short and leave the side step or the
 // turn to later motions, which never play: put off at every look, the robot walked 1.25 m on
 // beside the line to its end. A correction's plan opens by making it.
 TEST_F(MarathonControllerTest, ACorrectionsPlanOpensWithAMotionThatMakesIt) {
-  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
-  ControllerConfig config;
-  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
-  ASSERT_EQ(validate(config, table), Status::kOk);
+  const ControllerConfig config = chain_config();
   int corrections = 0;
   for (const float offset_m : {-0.16f, -0.1f, 0.0f, 0.08f, 0.12f, 0.16f}) {
     for (const float heading_rad : {-0.25f, -0.19f, 0.0f, 0.19f, 0.25f}) {
-      // The pose from which the line shows at that offset and heading.
-      const math::Pose2 pose{0.0f, -offset_m * std::cos(heading_rad), -heading_rad};
-      LineCue cue = straight_cue(pose);
-      cue.runs_out_of_view = true;
-      MarathonState state;
-      ControllerStep step;
-      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      const ControllerStep step = step_beside_straight(config, offset_m, heading_rad);
       if (step.decision.mode != Mode::kCorrect) continue;
       ++corrections;
       const Intent intent = step.decision.intent;
@@ -334,19 +348,11 @@ TEST_F(MarathonControllerTest, ACorrectionsPlanOpensWithAMotionThatMakesIt) {
 // correction's first motion turns (or steps) no farther than the goal, within the plan's
 // tolerance.
 TEST_F(MarathonControllerTest, ACorrectionsFirstMotionStopsAtTheGoal) {
-  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
-  ControllerConfig config;
-  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
-  ASSERT_EQ(validate(config, table), Status::kOk);
+  const ControllerConfig config = chain_config();
   int turns = 0;
   for (const float offset_m : {-0.08f, -0.03f, 0.0f, 0.03f, 0.08f}) {
     for (const float heading_rad : {-0.47f, -0.42f, -0.3f, 0.3f, 0.42f, 0.47f}) {
-      const math::Pose2 pose{0.0f, -offset_m * std::cos(heading_rad), -heading_rad};
-      LineCue cue = straight_cue(pose);
-      cue.runs_out_of_view = true;
-      MarathonState state;
-      ControllerStep step;
-      ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+      const ControllerStep step = step_beside_straight(config, offset_m, heading_rad);
       const Decision& d = step.decision;
       if (d.mode != Mode::kCorrect || d.bend) continue;
       const planner::BasicMotion& m = kChainMotions[static_cast<std::size_t>(step.motion)];
