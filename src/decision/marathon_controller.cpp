@@ -139,7 +139,7 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
     request.first_motions = first_motions(config.plan, table, step.decision) | intent;
     if ((request.motions & request.first_motions) == 0) {  // a table without such motions
       request.motions = planner::kAnyMotion;
-      request.first_motions = planner::kAnyFirstMotion;
+      request.first_motions = planner::kAnyMotion;
     }
     status = planner::plan_exact(table, request, step.plan);
     // An empty plan means the goal is already within tolerance: keep walking by the intent.

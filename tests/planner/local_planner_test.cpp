@@ -668,7 +668,7 @@ TEST_F(LocalPlannerTest, BadInputIsRefusedAndLeavesThePlanUntouched) {
   r.max_nodes = kDefaultMaxNodes;
   r.first_motions = std::uint32_t{1} << kPaperMotions.size();  // no motion of the table
   EXPECT_TRUE(refused(good, r, Status::kInvalidArgument));
-  r.first_motions = kAnyFirstMotion;
+  r.first_motions = kAnyMotion;
   bad[2].dtheta_rad = 0.0f;
   bad[2].dx_m = kMaxStepM * 1.1f;
   EXPECT_TRUE(refused(table_of(bad), r, Status::kInvalidArgument));

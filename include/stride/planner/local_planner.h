@@ -89,8 +89,8 @@ inline constexpr std::uint32_t kDefaultMaxNodes = 100000;
 /// How often (in nodes) the exact planner asks PlanRequest::expired.
 inline constexpr std::uint32_t kExpiryPollNodes = 1024;
 
-/// Every motion may open a plan (PlanRequest::first_motions), or be in one (::motions).
-inline constexpr std::uint32_t kAnyFirstMotion = ~std::uint32_t{0};
+/// A motion mask holding every motion: as PlanRequest::first_motions, any may open a plan; as
+/// ::motions, any may be in one.
 inline constexpr std::uint32_t kAnyMotion = ~std::uint32_t{0};
 static_assert(config::kMaxMotions <= 32, "a motion mask holds one bit per motion");
 
@@ -103,7 +103,7 @@ struct PlanRequest {
   float angle_weight_m_per_rad = kDefaultAngleWeightMPerRad;  ///< miss weight (0..100)
   /// The motions a sequence may open with, bit k for motion k (at least one of the table's):
   /// a receding horizon plays only a plan's first motion, so the caller may rule some out.
-  std::uint32_t first_motions = kAnyFirstMotion;
+  std::uint32_t first_motions = kAnyMotion;
   /// The motions a sequence may hold anywhere, bit k for motion k.
   std::uint32_t motions = kAnyMotion;
   /// Exact planner: at most this many nodes (>= 1; the empty sequence is the first). The
