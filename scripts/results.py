@@ -191,6 +191,16 @@ def write_between_markers(path, begin, end, body, tool, append_missing=False):
     write_atomically(path, doc[:doc.index(begin)] + body + doc[doc.index(end) + len(end):])
 
 
+def sections(doc):
+    """The `## ` sections of `doc`, each from its heading's text (without the `## `) on."""
+    return doc.split("\n## ")[1:]
+
+
+def section_name(section):
+    """A section is named by its heading up to a colon: a heading's tail may hold a count."""
+    return section.splitlines()[0].split(":")[0]
+
+
 def with_other_sections(doc, path):
     """`doc` followed by the sections of the present `path` that `doc` lacks (other scripts'
     tables, e.g. tests/bench-arm/run.py's "## ARM cost"), so a rerun keeps them."""
@@ -198,12 +208,8 @@ def with_other_sections(doc, path):
         old = open(path, encoding="utf-8").read()
     except OSError:
         return doc
-    # A section is named by its heading up to a colon: a heading's tail may hold a count.
-    def name(heading):
-        return heading.split(":")[0]
-
-    names = {name(line[3:]) for line in doc.splitlines() if line.startswith("## ")}
-    kept = [part for part in old.split("\n## ")[1:] if name(part.splitlines()[0]) not in names]
+    names = {section_name(line[3:]) for line in doc.splitlines() if line.startswith("## ")}
+    kept = [part for part in sections(old) if section_name(part) not in names]
     return doc.rstrip("\n") + "".join("\n\n## " + part.rstrip("\n") for part in kept) + "\n"
 
 
@@ -219,8 +225,7 @@ def kept_motions_section(path):
         old = open(path, encoding="utf-8").read()
     except OSError as e:
         raise SystemExit(f"results: --skip-motions: {path}: {e.strerror}")
-    section = next((part for part in old.split("\n## ")[1:]
-                    if part.split(":")[0] == "motions"), None)
+    section = next((part for part in sections(old) if section_name(part) == "motions"), None)
     if section is None:
         raise SystemExit(f"results: --skip-motions: {path} has no motions section to keep")
     if "\nMeasured by `" not in section:
@@ -310,7 +315,7 @@ def main():
     if args.worlds < 0 or args.repeat < 1:
         raise SystemExit("results: --worlds must be >= 0 and --repeat >= 1")
     names = [] if args.skip_motions else library_motions(args.library)
-    if not names and not args.skip_motions:
+    if not (args.skip_motions or names):
         raise SystemExit(f"results: {args.library}: no motions found")
 
     worlds = range(args.worlds + 1)
@@ -320,7 +325,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="stride-results-") as scratch:
         with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
             jobs = {}
-            for name in names if kept_motions is None else []:
+            for name in names:
                 for world in worlds:
                     jobs[("motion", name, world)] = pool.submit(
                         run_motion, args.sim, args.library, name, args.repeat, world)

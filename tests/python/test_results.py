@@ -80,7 +80,6 @@ def test_a_short_step_or_a_short_turn_misses():
     assert results.displacement_error(motion(0.009, -0.005, 19.5), turn) < 0.01
 
 
-
 def test_skip_motions_runs_only_the_marathons_and_keeps_the_motions(fakes, tmp_path,
                                                                      monkeypatch):
     out = tmp_path / "results.md"
