@@ -7,9 +7,10 @@ import signal
 import subprocess
 
 import optuna
+import pytest
 
 from conftest import REPO, last_json, run_in_process, run_tool, tool, wait_for
-from stride_tools import tune
+from stride_tools import common, tune
 
 SPACE = """\
 parameters:
@@ -159,6 +160,8 @@ def test_guards_default_to_the_librarys_turns_and_can_be_none():
     assert tune.guard_names(tune.parse_args([])) == ["turn_left", "turn_right"]
     assert tune.guard_names(tune.parse_args(["--guards", ""])) == []
     assert tune.guard_names(tune.parse_args(["--guards", "left, right"])) == ["left", "right"]
+    with pytest.raises(common.BadInput, match="'forward' is the measured --motion"):
+        tune.guard_names(tune.parse_args(["--guards", "turn_left,forward"]))
 
 
 def test_library_target_follows_the_kind(tmp_path):

@@ -224,9 +224,8 @@ def guard_names(args):
         return (["turn_left_walk", "turn_right_walk"] if args.chained
                 else ["turn_left", "turn_right"])
     names = [n.strip() for n in args.guards.split(",") if n.strip()]
-    bad = [n for n in names if n == args.motion]
-    if bad:
-        raise common.BadInput(f"--guards: '{bad[0]}' is the measured --motion")
+    if args.motion in names:
+        raise common.BadInput(f"--guards: '{args.motion}' is the measured --motion")
     return names
 
 
