@@ -20,9 +20,8 @@
 # decision.violation_offset_m           m       0.5          [0.01, 2]        |offset| above this: off the track (the rule)
 # decision.lookahead_m                  m       0.5          [0.05, 2]        local goal this far along the line (the far end of the view)
 # decision.lookahead_open_m             m       0.8          [0, 3]           ... when the line runs on out of view (0: lookahead_m)
-# decision.marker_sight_m               m       0.3          [0, 2]           a line ending in view is closed in on until its marker would be this far ahead (0: off)
+# decision.marker_sight_m               m       0.3          [0, 2]           a line end is closed in on until its marker would be this far ahead, then in goals this short (0: off)
 # decision.marker_past_corner_m         m       0.1          [0, 1]           the marker stands this far past the line's end, where the course turns
-# decision.min_approach_m               m       0.03         [0, 0.5]         a line end this close to the marker's sight is reached: walk on
 # decision.fall_tilt_rad                rad     0.7          [0.1, 1.5]       |roll| or |pitch| above this: fallen
 # decision.search_angle_rad             rad     1.30899692   [0.05, pi]       a lost line is searched for over this much turning (75 deg)
 # decision.blind_forward_m              m       0.3          [0, 2]           a line lost straight ahead is walked on this far before a search
@@ -66,7 +65,6 @@ decision:
   lookahead_open_m: 0.8
   marker_sight_m: 0.3
   marker_past_corner_m: 0.1
-  min_approach_m: 0.03
   fall_tilt_rad: 0.7
   search_angle_rad: 1.30899692        # 75 deg
   blind_forward_m: 0.3

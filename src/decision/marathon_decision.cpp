@@ -167,8 +167,8 @@ bool corner_due(const DecisionParams& params, const MarathonState& state, const 
 // How far along the line the planner should aim: the lookahead, or farther when the line runs
 // on out of view (a goal past the view lets the planner take the long motions). Where its end
 // has been seen a gap may follow, its marker just past the end: until a marker is seen the goal
-// stops where that marker would come whole into view, so the robot does not stride past it; a
-// left or right marker's goal stops at its corner.
+// stops where that marker would come whole into view, and no nearer than marker_sight_m, so the
+// robot does not stride past it; a left or right marker's goal stops at its corner.
 float goal_distance_m(const DecisionParams& params, const MarathonState& state,
                       const LineCue& line) {
   if (ends_at_corner(state, line)) {
@@ -180,9 +180,11 @@ float goal_distance_m(const DecisionParams& params, const MarathonState& state,
   }
   const float to_sight =
       state.line_end_ahead_m + params.marker_past_corner_m - params.marker_sight_m;
-  if (params.marker_sight_m > 0.0f && state.line_end_ahead && no_marker &&
-      to_sight > params.min_approach_m) {
-    return std::fmin(params.lookahead_m, to_sight);
+  if (params.marker_sight_m > 0.0f && state.line_end_ahead && no_marker) {
+    // Never nearer than the sight: a sight point reached only by the look's prediction of where
+    // the next motion starts has not been looked from, and a goal under the plan's tolerance
+    // would give no plan. A goal this near is walked in short motions, each followed by a look.
+    return std::fmin(params.lookahead_m, std::fmax(to_sight, params.marker_sight_m));
   }
   return params.lookahead_m;
 }

@@ -124,16 +124,20 @@ TEST_F(MarathonDecisionTest, ALineRunningOutOfViewIsAimedAtFartherAlong) {
 }
 
 // A line ending in view may be a gap's start: the robot closes in until a marker 0.10 m past
-// the end would be `marker_sight_m` ahead, then walks on if it is not there.
+// the end would be `marker_sight_m` ahead, then goes on in goals no farther than that (short
+// motions, each followed by a look) until the end is passed.
 TEST_F(MarathonDecisionTest, ALineEndingInViewIsApproachedUntilItsMarkerWouldShow) {
   ASSERT_FLOAT_EQ(params_.lookahead_m, 0.5f);
   ASSERT_FLOAT_EQ(params_.marker_sight_m, 0.3f);
   ASSERT_FLOAT_EQ(params_.marker_past_corner_m, 0.1f);
   LineCue ending = on_line(0.0f);
+  ending.end_m = 0.6f;
+  EXPECT_NEAR(step(ending).goal_x_m, 0.6f + 0.10f - 0.3f, 1e-5f);
   ending.end_m = 0.45f;
-  EXPECT_NEAR(step(ending).goal_x_m, 0.45f + 0.10f - 0.3f, 1e-5f);
-  ending.end_m = 0.22f;  // the marker would be in sight now: none there
-  EXPECT_NEAR(step(ending).goal_x_m, 0.5f, 1e-6f);
+  EXPECT_NEAR(step(ending).goal_x_m, 0.3f, 1e-5f) << "never nearer than the sight";
+  ending.end_m = 0.05f;
+  EXPECT_NEAR(step(ending).goal_x_m, 0.3f, 1e-5f)
+      << "the sight point passed and no marker seen: still a short goal, not the lookahead";
   ending.end_m = 0.45f;
   MarkerCue marker;
   marker.found = true;
@@ -156,8 +160,8 @@ TEST_F(MarathonDecisionTest, ALineEndOnceSeenHoldsTheGoalShortUntilWalkedPast) {
   open.runs_out_of_view = true;
   EXPECT_NEAR(step(open).goal_x_m, 0.69f + 0.1f - 0.3f, 1e-5f) << "the end is 0.69 m ahead";
   note_motion(state_, 0.6f, 0.0f, 0.0f);
-  EXPECT_NEAR(step(open).goal_x_m, 0.5f, 1e-5f)
-      << "0.09 m to the end: its marker would be in sight, none is: the plain lookahead";
+  EXPECT_NEAR(step(open).goal_x_m, 0.3f, 1e-5f)
+      << "0.09 m to the end, no marker seen: a short goal, a look after it";
   note_motion(state_, 0.2f, 0.0f, 0.0f);
   EXPECT_NEAR(step(open).goal_x_m, 0.8f, 1e-5f) << "past the end";
 }

@@ -92,15 +92,13 @@ struct DecisionParams {
   float lookahead_open_m = 0.8f;
   // Where an arrow marker's centre shows whole in the camera's view, mid-view (0: off). A line
   // that ends in view may be a gap's start with its marker just past the end: the robot closes
-  // in until the marker would be this far ahead, instead of striding past it unseen. [0, 2]
+  // in until the marker would be this far ahead, then goes on by goals no farther than this
+  // until the end is passed, instead of striding past a marker unseen. [0, 2]
   float marker_sight_m = 0.30f;
   // The marker stands this far past the end of the painted line, where the course turns
   // (docs/formats.md: the marker stands at the gap's start; the simulator centres it 0.10 m
   // on). [0, 1]
   float marker_past_corner_m = 0.10f;
-  // A line end closer than this to where its marker would be in sight is reached: a marker not
-  // seen by then is not there (or not seen in this light), and the robot walks on. [0, 0.5]
-  float min_approach_m = 0.03f;
   float fall_tilt_rad = 0.70f;  // |roll| or |pitch| above this: fallen [0.1, 1.5]
   // A lost line is searched for over at most this much turning toward its side: more, and the
   // robot could find the line again facing back the way it came. With the turn motion's angle
@@ -150,7 +148,6 @@ if_params_t<P, DecisionParams> visit_params(P& p, F&& f) {
   f("lookahead_open_m", p.lookahead_open_m, 0.0f, 3.0f);
   f("marker_sight_m", p.marker_sight_m, 0.0f, 2.0f);
   f("marker_past_corner_m", p.marker_past_corner_m, 0.0f, 1.0f);
-  f("min_approach_m", p.min_approach_m, 0.0f, 0.5f);
   f("fall_tilt_rad", p.fall_tilt_rad, 0.1f, 1.5f);
   f("search_angle_rad", p.search_angle_rad, 0.05f, math::kPi);
   f("blind_forward_m", p.blind_forward_m, 0.0f, 2.0f);

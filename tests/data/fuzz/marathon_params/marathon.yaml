@@ -9,7 +9,6 @@ decision:
   lookahead_open_m: 0.8
   marker_sight_m: 0.3
   marker_past_corner_m: 0.1
-  min_approach_m: 0.03
   fall_tilt_rad: 0.7
   search_angle_rad: 1.30899692        # 75 deg
   blind_forward_m: 0.3
