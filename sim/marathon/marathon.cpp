@@ -182,8 +182,7 @@ class Walk {
 
   // Walks until the loop stops and its last motion is played out, a fall, or the time limit.
   void run() {
-    const auto wall_start = std::chrono::steady_clock::now();
-    wall_start_ = wall_start;
+    wall_start_ = std::chrono::steady_clock::now();
     cpu_start_ = std::clock();
     t0_ = sim_.time_s();
     true_yaw0_ = gyro_.true_yaw_rad();
@@ -221,7 +220,7 @@ class Walk {
     }
     if (options_.progress) std::fputc('\n', stderr);
     if (!ended) result_.end_mode = "time_limit";
-    summarize(wall_start);
+    summarize();
   }
 
  private:
@@ -373,8 +372,7 @@ class Walk {
   // left, estimated from the larger of the distance's and the time limit's fractions done.
   void show_progress(double t, double deviation) {
     if (!options_.progress || t < next_progress_) return;
-    const double wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    const double wall_s = wall_elapsed_s();
     const double done = std::max(referee_.s_m() / track_.finish_s_m(), t / options_.max_seconds);
     const double eta_s = done > 0.0 ? wall_s * (1.0 - std::min(done, 1.0)) / done : 0.0;
     std::fprintf(stderr,
@@ -385,7 +383,11 @@ class Walk {
     next_progress_ += 1.0;
   }
 
-  void summarize(std::chrono::steady_clock::time_point wall_start) {
+  double wall_elapsed_s() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  }
+
+  void summarize() {
     const double run_s = sim_.time_s() - t0_;
     result_.time_s = result_.finished && finish_time_ >= 0.0 ? finish_time_ : run_s;
     result_.distance_m = referee_.s_m();
@@ -396,8 +398,7 @@ class Walk {
       result_.p_av_w = static_cast<double>(energy.p_av_w);
       result_.work_j = static_cast<double>(energy.p_av_w) * run_s;
     }
-    result_.wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    result_.wall_s = wall_elapsed_s();
     result_.realtime_factor = result_.wall_s > 0.0 ? run_s / result_.wall_s : 0.0;
     result_.loop_cpu_s = static_cast<double>(std::clock() - cpu_start_) / CLOCKS_PER_SEC;
   }
