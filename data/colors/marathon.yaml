@@ -18,11 +18,14 @@ colors:
     kind: achromatic
     seed: {h: [0, 255], s: [0, 18], i: [115, 200]}
     grow: {h: [0, 255], s: [0, 40], i: [85, 235]}
-  # The marker's black square and white arrow (docs/method.md §11).
+  # The marker's black square and white arrow (docs/method.md §11). Under a colour cast a black
+  # pixel's saturation is mostly noise (S 74 at RGB 19, 10, 9), so the dark class takes any
+  # saturation the eq. 2 gate (a = 3) leaves it: the line's complement below I = 85.
   - name: marker_dark
     kind: achromatic
-    seed: {h: [0, 255], s: [0, 30], i: [0, 55]}
-    grow: {h: [0, 255], s: [0, 45], i: [0, 75]}
+    gate_a: 3.0
+    seed: {h: [0, 255], s: [0, 255], i: [0, 55]}
+    grow: {h: [0, 255], s: [0, 255], i: [0, 75]}
   - name: marker_light
     kind: achromatic
     gate_a: 0.6

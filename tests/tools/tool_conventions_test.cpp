@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -240,20 +241,39 @@ TEST(ToolConventions, TheSegmentOverlayBlendsTheLineAndLeavesTheFloor) {
   ASSERT_EQ(image.size(), overlay.size());
   // The line's blob: its painted pixels are halfway between the image and the line's colour
   // (the palette's first, yellow in BGR), so both show.
-  cv::Mat painted(image.size(), CV_8U, cv::Scalar(0));
-  int blended = 0;
+  // A pixel of the line's box may also be another class's blob, box, dot or label.
+  cv::Mat painted(image.size(), CV_8U, cv::Scalar(0)), others = painted.clone();
   for (const auto& blob : j["blobs"]) {
     if (!blob["accepted"].get<bool>() || blob["color"] == "floor") continue;
     const auto& b = blob["bbox"];
     // The box and its label above it.
-    cv::rectangle(painted, cv::Point(b[0].get<int>() - 2, b[1].get<int>() - 20),
-                  cv::Point(b[2].get<int>() + 60, b[3].get<int>() + 2), cv::Scalar(255), -1);
-    if (blob["color"] != "line") continue;
+    int baseline = 0;
+    const cv::Size label = cv::getTextSize(blob["color"].get<std::string>(),
+                                           cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
+    const cv::Point top_left(b[0].get<int>() - 2, b[1].get<int>() - 20),
+        bottom_right(std::max(b[2].get<int>(), b[0].get<int>() + label.width) + 2,
+                     b[3].get<int>() + 2);
+    // Its centroid's dot (3 px), wider than a thin blob's box.
+    const auto& c = blob["centroid"];
+    const cv::Point dot(static_cast<int>(std::lround(c[0].get<double>())),
+                        static_cast<int>(std::lround(c[1].get<double>())));
+    for (cv::Mat* mask : {&painted, &others}) {
+      if (mask == &others && blob["color"] == "line") continue;
+      cv::rectangle(*mask, top_left, bottom_right, cv::Scalar(255), -1);
+      cv::circle(*mask, dot, 4, cv::Scalar(255), -1);
+    }
+  }
+  int blended = 0;
+  for (const auto& blob : j["blobs"]) {
+    if (!blob["accepted"].get<bool>() || blob["color"] != "line") continue;
+    const auto& b = blob["bbox"];
     for (int y = b[1].get<int>() + 2; y < b[3].get<int>() - 2; ++y) {
       for (int x = b[0].get<int>() + 2; x < b[2].get<int>() - 2; ++x) {
         const cv::Vec3b was = image.at<cv::Vec3b>(y, x), now = overlay.at<cv::Vec3b>(y, x);
         const cv::Vec3b yellow(0, 255, 255);
-        if (was == now || now == yellow) continue;  // not the line, or its centroid's dot
+        if (was == now || now == yellow || others.at<std::uint8_t>(y, x) != 0) {
+          continue;  // not the line, its centroid's dot, or another class's mark
+        }
         for (int c = 0; c < 3; ++c) EXPECT_NEAR(now[c], 0.5 * was[c] + 0.5 * yellow[c], 1.0);
         ++blended;
       }
