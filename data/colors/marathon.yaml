@@ -19,13 +19,13 @@ colors:
     seed: {h: [0, 255], s: [0, 18], i: [115, 200]}
     grow: {h: [0, 255], s: [0, 40], i: [85, 235]}
   # The marker's black square and white arrow (docs/method.md §11). Under a colour cast a black
-  # pixel's saturation is mostly noise (S 74 at RGB 19, 10, 9), so the dark class takes any
-  # saturation the eq. 2 gate (a = 3) leaves it: the line's complement below I = 85.
+  # pixel's saturation is mostly noise (S 74 at RGB 19, 10, 9), so the dark class takes up to
+  # S 90 (grown: 100). A box, not a gate: a gate is tested per pixel, and on the ARM board the
+  # look then overran its budget.
   - name: marker_dark
     kind: achromatic
-    gate_a: 3.0
-    seed: {h: [0, 255], s: [0, 255], i: [0, 55]}
-    grow: {h: [0, 255], s: [0, 255], i: [0, 75]}
+    seed: {h: [0, 255], s: [0, 90], i: [0, 55]}
+    grow: {h: [0, 255], s: [0, 100], i: [0, 75]}
   - name: marker_light
     kind: achromatic
     gate_a: 0.6
