@@ -20,8 +20,8 @@ colors:
     grow: {h: [0, 255], s: [0, 40], i: [85, 235]}
   # The marker's black square and white arrow (docs/method.md §11). Under a colour cast a black
   # pixel's saturation is mostly noise (S 74 at RGB 19, 10, 9), so the dark class takes up to
-  # S 90 (grown: 100). A box, not a gate: a gate is tested per pixel, and on the ARM board the
-  # look then overran its budget.
+  # S 90 (grown: 100). A box, not an eq. 2 gate: a gate is tested per pixel, and the look's
+  # ARM budget has no room for that on every dark pixel.
   - name: marker_dark
     kind: achromatic
     seed: {h: [0, 255], s: [0, 90], i: [0, 55]}
