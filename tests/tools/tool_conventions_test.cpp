@@ -241,8 +241,9 @@ TEST(ToolConventions, TheSegmentOverlayBlendsTheLineAndLeavesTheFloor) {
   ASSERT_EQ(image.size(), overlay.size());
   // The line's blob: its painted pixels are halfway between the image and the line's colour
   // (the palette's first, yellow in BGR), so both show.
-  // A pixel of the line's box may also be another class's blob, box, dot or label.
-  cv::Mat painted(image.size(), CV_8U, cv::Scalar(0)), others = painted.clone();
+  // The marks of the line and, apart, of the other classes (a pixel of the line's box may also
+  // be another class's blob, box, dot or label).
+  cv::Mat line_marks(image.size(), CV_8U, cv::Scalar(0)), others = line_marks.clone();
   for (const auto& blob : j["blobs"]) {
     if (!blob["accepted"].get<bool>() || blob["color"] == "floor") continue;
     const auto& b = blob["bbox"];
@@ -257,11 +258,9 @@ TEST(ToolConventions, TheSegmentOverlayBlendsTheLineAndLeavesTheFloor) {
     const auto& c = blob["centroid"];
     const cv::Point dot(static_cast<int>(std::lround(c[0].get<double>())),
                         static_cast<int>(std::lround(c[1].get<double>())));
-    for (cv::Mat* mask : {&painted, &others}) {
-      if (mask == &others && blob["color"] == "line") continue;
-      cv::rectangle(*mask, top_left, bottom_right, cv::Scalar(255), -1);
-      cv::circle(*mask, dot, 4, cv::Scalar(255), -1);
-    }
+    cv::Mat& marks = blob["color"] == "line" ? line_marks : others;
+    cv::rectangle(marks, top_left, bottom_right, cv::Scalar(255), -1);
+    cv::circle(marks, dot, 4, cv::Scalar(255), -1);
   }
   int blended = 0;
   for (const auto& blob : j["blobs"]) {
@@ -285,6 +284,8 @@ TEST(ToolConventions, TheSegmentOverlayBlendsTheLineAndLeavesTheFloor) {
   cv::Mat diff;
   cv::absdiff(image, overlay, diff);
   cv::cvtColor(diff, changed, cv::COLOR_BGR2GRAY);
+  cv::Mat painted;
+  cv::bitwise_or(line_marks, others, painted);
   changed.setTo(0, painted);
   EXPECT_EQ(cv::countNonZero(changed), 0) << "the floor is left unpainted";
 }
