@@ -34,9 +34,10 @@
 # decision.max_rejoin_heading_error_rad rad     1.04719758   [0.05, pi]       after a gap, a line further off the marker's course runs back (60 deg)
 # decision.line_streak_min              count   3            [1, 255]         looks in a row with the line after a gap before its marker is spent
 # perception.line_min_points            count   3            [2, 240]         centre points the line's fit needs in each half
+# perception.line_max_gap_px            px      6            [0, 640]         a row's run of line pixels goes on across holes this wide
 # perception.marker_min_square_px       px      150          [1, 307200]      least pixels of a marker square's own colour
 # perception.marker_min_confidence      -       0.5          [0, 1]           least template correlation of a marker
-# perception.min_bend_span_m            m       0.1          [0, 1]           near and far fits this far apart on the floor give a curvature
+# perception.min_bend_span_m            m       0.1          [0, 1]           near and far fits this far apart on the floor give a bend and a curvature
 # plan.use_planner                      bool    true         true/false       plan with the exact local planner (false: the decision's motion)
 # plan.horizon                          count   3            [1, 8]           at most this many motions a plan
 # plan.pos_tol_m                        m       0.08         [0, 1]           a plan's end within this of the goal's position reaches it; a side step's first motion stops so
@@ -78,6 +79,7 @@ decision:
   line_streak_min: 3
 perception:
   line_min_points: 3
+  line_max_gap_px: 6
   marker_min_square_px: 150
   marker_min_confidence: 0.5
   min_bend_span_m: 0.1

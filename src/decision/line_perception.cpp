@@ -33,16 +33,19 @@ bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit
 // The line where the robot stands. The camera sees the line from some 0.3 m ahead, and a
 // straight fit there, carried back to the robot, misses a bend's sag: on an arc of curvature k
 // seen around x_n the straight fit's intercept lies k x_n^2 / 2 off and its direction k x_n
-// ahead. The bend (near to far fit) gives k; the cue is taken on that arc at x = 0.
+// ahead. The bend (near to far fit) gives k; the cue is taken on that arc at x = 0. Fits nearer
+// together than min_bend_span_m give no bend at all: on a piece that short (a line's end close
+// ahead) the far fit takes in the tape's end, whose rows' centres run straight up the image
+// whatever the tape's direction.
 LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& fit) {
   LineCue cue;
   cue.found = true;
   cue.offset_m = fit.near_ground.y0_m;
   cue.heading_rad = math::deg_to_rad(fit.heading_deg);
-  cue.curve_rad = math::deg_to_rad(fit.alpha_deg);
   float x_near = 0.0f, x_far = 0.0f;
   if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
       x_far - x_near > config.params.min_bend_span_m) {
+    cue.curve_rad = math::deg_to_rad(fit.alpha_deg);
     const float curvature = cue.curve_rad / (x_far - x_near);
     cue.curvature_per_m = curvature;
     cue.offset_m += 0.5f * curvature * x_near * x_near;
@@ -125,7 +128,7 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     const vision::MaskView mask{work.line_mask.data(), image.width_px, image.height_px,
                                 image.width_px};
     const vision::LineCamera camera{&config.intrinsics, &config.camera};
-    const vision::LineParams line{config.params.line_min_points};
+    const vision::LineParams line{config.params.line_min_points, config.params.line_max_gap_px};
     if (vision::extract_line(mask, blob, line, camera, p.fit) == Status::kOk && p.fit.found &&
         p.fit.on_ground) {
       p.line = cue_at_robot(config, p.fit);

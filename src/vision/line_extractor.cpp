@@ -27,22 +27,29 @@ Status extract_line(const MaskView& mask, const Blob& blob, const LineParams& pa
                     const LineCamera& camera, LineResult& out) {
   if (mask.data == nullptr || mask.width_px <= 0 || mask.height_px <= 0 ||
       blob.x1 >= mask.width_px || blob.y1 >= mask.height_px || blob.x0 > blob.x1 ||
-      blob.y0 > blob.y1 || params.min_points < 2) {
+      blob.y0 > blob.y1 || params.min_points < 2 || params.max_gap_px < 0) {
     return report_error(Status::kInvalidArgument, "vision::extract_line");
   }
   float us[config::kMaxLinePoints], vs[config::kMaxLinePoints];
   std::size_t count = 0;
   for (int v = blob.y0; v <= blob.y1 && count < config::kMaxLinePoints; ++v) {
+    // A run goes on across a hole of up to max_gap_px: under a colour cast the tape's grow mask
+    // is speckled, and the longest unbroken piece of a row would put its centre anywhere.
     int best_len = 0, best_start = 0;
-    int start = -1;
-    for (int u = blob.x0; u <= blob.x1 + 1; ++u) {
-      const bool in = u <= blob.x1 && mask.at(u, v);
-      if (in && start < 0) start = u;
-      if (!in && start >= 0) {
-        if (u - start > best_len) best_len = u - start, best_start = start;
+    const auto keep_longest = [&](int first, int last) {
+      if (last - first + 1 > best_len) best_len = last - first + 1, best_start = first;
+    };
+    int start = -1, end = -1;
+    for (int u = blob.x0; u <= blob.x1; ++u) {
+      if (!mask.at(u, v)) continue;
+      if (start >= 0 && u - end - 1 > params.max_gap_px) {
+        keep_longest(start, end);
         start = -1;
       }
+      if (start < 0) start = u;
+      end = u;
     }
+    if (start >= 0) keep_longest(start, end);
     if (best_len == 0) continue;
     us[count] = static_cast<float>(best_start) + 0.5f * static_cast<float>(best_len - 1);
     vs[count] = static_cast<float>(v);

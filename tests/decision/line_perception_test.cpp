@@ -116,6 +116,23 @@ TEST_F(LinePerceptionTest, TellsALineThatRunsOutOfViewFromOneThatEndsInIt) {
   }
 }
 
+// A line's end some 8 cm into the view: the far fit takes in the end's cut, and the two fits lie
+// closer than min_bend_span_m, so no bend is read off the piece; its heading still is.
+TEST_F(LinePerceptionTest, AShortPieceOfLineShowsNoBend) {
+  for (const float heading_deg : {-10.0f, 10.0f}) {
+    const float heading = heading_deg * kPi / 180.0f;
+    Perception p;
+    ASSERT_EQ(
+        perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, heading, true, 0.33f), p),
+        Status::kOk);
+    ASSERT_TRUE(p.line.found) << heading_deg;
+    EXPECT_FALSE(p.line.runs_out_of_view) << heading_deg;
+    EXPECT_EQ(p.line.curve_rad, 0.0f) << heading_deg;
+    EXPECT_EQ(p.line.curvature_per_m, 0.0f) << heading_deg;
+    EXPECT_NEAR(p.line.heading_rad, heading, 3.0f * kPi / 180.0f) << heading_deg;
+  }
+}
+
 TEST_F(LinePerceptionTest, AFloorWithoutTheLineIsNotFound) {
   Perception p;
   ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f, false), p),

@@ -93,7 +93,7 @@ TEST(MarathonParamsFile, TheShippedFileHoldsEveryKeyAndEqualsTheCoreDefaults) {
         << path << ": the shipped file and the core's default differ";
     ++keys;
   });
-  EXPECT_EQ(keys, 42);
+  EXPECT_EQ(keys, 43);
   EXPECT_EQ(marathon::validate(loaded), Status::kOk);
 }
 
@@ -177,7 +177,7 @@ TEST(MarathonParamsFile, EveryKeyIsAcceptedOnItsBoundsAndRefusedJustOutsideNamin
       ++refused;
     }
   });
-  EXPECT_EQ(refused, 82);  // two bounds of 41 numbers (use_planner is a bool)
+  EXPECT_EQ(refused, 84);  // two bounds of 42 numbers (use_planner is a bool)
 }
 
 TEST(MarathonParamsFile, TheMessageGivesTheRangeAsItIsWritten) {

@@ -19,12 +19,15 @@ struct FloorLine {
   /// When > 0: beyond x = bend_at_m the line turns left on an arc of this radius.
   float arc_radius_m = 0.0f;
   float bend_at_m = 0.0f;
+  /// When > 0 (a straight line): the tape ends this far along.
+  float end_at_m = 0.0f;
 };
 
 /// Distance from ground point (x, y) to the line's centre.
 inline float distance_to_line(const FloorLine& l, float x, float y) {
   const float c = std::cos(l.heading_rad), s = std::sin(l.heading_rad);
   const float along = c * x + s * y, across = -s * x + c * y - l.offset_m;
+  if (l.end_at_m > 0.0f && along > l.end_at_m) return INFINITY;
   if (l.arc_radius_m <= 0.0f || along <= l.bend_at_m) return std::fabs(across);
   // Arc centre: radius to the left of the bend point.
   const float bx = c * l.bend_at_m - s * l.offset_m, by = s * l.bend_at_m + c * l.offset_m;

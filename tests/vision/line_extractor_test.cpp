@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include "core_errors.h"
@@ -30,11 +31,13 @@ CameraIntrinsics intrinsics() {
 
 class LineExtractorTest : public test::CoreTest {
  protected:
-  // Renders, segments (seed = grow = the line) and extracts.
-  LineResult run(const test::FloorLine& line, float pitch_deg = 35.0f, bool with_camera = true) {
+  // Renders, segments (seed = grow = the line) and extracts; `hole_percent` of the line's
+  // pixels are then dropped from the mask the extraction reads (a speckled grow mask).
+  LineResult run(const test::FloorLine& line, float pitch_deg = 35.0f, bool with_camera = true,
+                 unsigned hole_percent = 0) {
     const CameraIntrinsics k = intrinsics();
     const CameraPose pose = make_camera_pose(0.0f, 0.0f, 0.40f, 0.0f, pitch_deg * kDeg, 0.0f);
-    const auto mask = test::render_line(k, pose, line);
+    auto mask = test::render_line(k, pose, line);
     std::vector<std::uint32_t> masks(mask.size());
     for (std::size_t n = 0; n < mask.size(); ++n)
       masks[n] = mask[n] ? (grow_bit(0) | seed_bit(0)) : 0u;
@@ -44,6 +47,10 @@ class LineExtractorTest : public test::CoreTest {
     EXPECT_EQ(
         seed_fill_masks(cfg, masks.data(), k.width_px, k.height_px, k.width_px, *work_, *blobs_),
         Status::kOk);
+    std::mt19937 holes(7);
+    for (auto& px : mask) {
+      if (px && holes() % 100 < hole_percent) px = 0;
+    }
     LineResult r;
     if (blobs_->count == 0) return r;
     const Blob* best = &blobs_->blobs[0];
@@ -77,6 +84,23 @@ TEST_F(LineExtractorTest, OffsetAndHeadingOfStraightLines) {
       EXPECT_NEAR(r.heading_deg, h, 3.0f) << "offset " << d;
       EXPECT_NEAR(r.alpha_deg, 0.0f, 3.0f) << d << " " << h;
     }
+  }
+}
+
+// A third of the pixels of a short piece of line (its end 0.4 m ahead, the view's bottom at
+// 0.3 m) missing at random: each row's run goes on across the holes, so its centre stays the
+// tape's, and the few rows still give the piece's offset and heading.
+TEST_F(LineExtractorTest, ASpeckledMaskGivesTheSameLine) {
+  const float cases[][2] = {{0.0f, 0.0f}, {0.05f, 10.0f}, {-0.05f, -10.0f}, {0.02f, -20.0f}};
+  for (const auto& c : cases) {
+    test::FloorLine line;
+    line.offset_m = c[0];
+    line.heading_rad = c[1] * kDeg;
+    line.end_at_m = 0.4f;
+    const LineResult r = run(line, 35.0f, true, 35);
+    ASSERT_TRUE(r.found && r.on_ground) << c[0] << " " << c[1];
+    EXPECT_NEAR(r.d_m, c[0], 0.01f) << c[1];
+    EXPECT_NEAR(r.heading_deg, c[1], 3.0f) << c[0];
   }
 }
 

@@ -24,12 +24,16 @@ namespace stride::decision {
 /// that runs (data/marathon.yaml holds the same values under `perception:`).
 struct PerceptionParams {
   std::int32_t line_min_points = 3;  // centre points the line's fit needs in each half [2, 240]
+  // A row's run of line pixels goes on across holes this wide, px: under a colour cast the
+  // tape's mask is speckled, and the longest unbroken piece would put the row's centre anywhere
+  // on the tape. Less than the tape's width anywhere in view. [0, 640]
+  std::int32_t line_max_gap_px = 6;
   std::uint32_t marker_min_square_px = 150;  // least pixels of a marker square's own colour
                                              // [1, 307200]
   float marker_min_confidence = 0.5f;        // least template correlation of a marker, 0..1 [0, 1]
   // The near and far fits' middles must lie this far apart on the floor for their bend to give
-  // a curvature, m: a line's end close ahead leaves two short fits whose bend is noise (on the
-  // HIT-2's view, 0.11-0.49 m, a whole line's fits lie some 0.15 m apart). [0, 1]
+  // a bend and a curvature, m: a line's end close ahead leaves two short fits whose bend is
+  // noise (on the HIT-2's view a whole line's fits lie some 0.15 m apart or more). [0, 1]
   float min_bend_span_m = 0.10f;
 };
 
@@ -37,6 +41,7 @@ struct PerceptionParams {
 template <class P, class F>
 if_params_t<P, PerceptionParams> visit_params(P& p, F&& f) {
   f("line_min_points", p.line_min_points, std::int32_t{2}, std::int32_t{240});
+  f("line_max_gap_px", p.line_max_gap_px, std::int32_t{0}, std::int32_t{640});
   f("marker_min_square_px", p.marker_min_square_px, std::uint32_t{1}, std::uint32_t{307200});
   f("marker_min_confidence", p.marker_min_confidence, 0.0f, 1.0f);
   f("min_bend_span_m", p.min_bend_span_m, 0.0f, 1.0f);

@@ -49,6 +49,7 @@ struct LineResult {
 /// Line-extraction tuning.
 struct LineParams {
   int min_points = 3;  ///< centre points needed in each half
+  int max_gap_px = 6;  ///< a row's run of mask pixels goes on across holes this wide
 };
 
 /// The camera the ground figures use (nullptr members: image-space fit only).
@@ -58,8 +59,8 @@ struct LineCamera {
 };
 
 /// Extracts the line of `blob` from `mask` (the blob colour's grow mask). In each row of the
-/// blob's box the longest run of mask pixels gives one centre point. kInvalidArgument for an
-/// empty mask or a blob outside it.
+/// blob's box the longest run of mask pixels (across holes of up to max_gap_px) gives one
+/// centre point. kInvalidArgument for an empty mask, a blob outside it or bad params.
 Status extract_line(const MaskView& mask, const Blob& blob, const LineParams& params,
                     const LineCamera& camera, LineResult& out);
 

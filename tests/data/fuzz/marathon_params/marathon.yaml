@@ -21,6 +21,7 @@ decision:
   line_streak_min: 3
 perception:
   line_min_points: 3
+  line_max_gap_px: 6
   marker_min_square_px: 150
   marker_min_confidence: 0.5
   min_bend_span_m: 0.1
