@@ -85,7 +85,10 @@ bool is_course_line(const DecisionParams& params, const MarathonState& state, co
 }
 
 // Takes this cycle's line as the reference of the dead reckoning, and once it has been followed
-// line_streak_min decisions in a row, as the direction of travel.
+// line_streak_min decisions in a row, as the direction of travel. Once a line has given it, the
+// direction comes only from a line long enough in view to measure its bend: a line's end close
+// ahead is a short piece whose direction is the noisiest the camera gives, and a forward gap's
+// crossing steers by the direction of travel.
 void see_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
   if (line.found) {
     state.course_heading_rad = line.heading_rad;
@@ -98,7 +101,9 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
   state.line_streak =
       line.found ? static_cast<std::uint8_t>(state.line_streak < 255 ? state.line_streak + 1 : 255)
                  : 0;
-  if (state.line_streak >= params.line_streak_min) {
+  const bool long_in_view = line.runs_out_of_view || line.curvature_per_m != 0.0f;
+  const bool travel_from_line = state.travel_known && !state.travel_by_marker;
+  if (state.line_streak >= params.line_streak_min && (long_in_view || !travel_from_line)) {
     state.travel_known = true;
     state.travel_by_marker = false;
     state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
@@ -296,7 +301,15 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
     // then up to 2 m of gap): walk on to the marker, turn its way, then walk across until the
     // line is in view again.
     ++state.gap_cycles;
-    if (!state.crossing) state.gap_walked_m = 0.0f;
+    if (!state.crossing) {
+      state.gap_walked_m = 0.0f;
+      // Past a forward marker the line runs straight on: the course is the direction of travel,
+      // not the last short piece of the line's end.
+      if (state.marker == MarkerDirection::kForward && state.travel_known) {
+        state.course_heading_rad =
+            math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
+      }
+    }
     state.crossing = true;
     Decision d;
     d.mode = Mode::kCrossGap;

@@ -351,6 +351,23 @@ TEST_F(MarathonDecisionTest, TheCrossingKeepsToTheLastDirectionOfTheLine) {
   EXPECT_NEAR(state_.course_heading_rad, 0.05f, 1e-5f);
 }
 
+// The line's end close ahead is a short piece whose direction is noise (here 17 deg off): past a
+// forward marker the crossing keeps the direction the line ran while it ran on out of view.
+TEST_F(MarathonDecisionTest, AForwardCrossingKeepsTheDirectionOfTravelNotTheEndsPiece) {
+  LineCue whole = on_line(0.0f);
+  whole.runs_out_of_view = true;
+  for (int n = 0; n < params_.line_streak_min + 1; ++n) step(whole);
+  // The planner walks on straight, whatever correction the decision asked for.
+  step(ending_line(0.0f, 0.3f, 0.35f), marker_at(MarkerDirection::kForward, 0.45f));
+  note_motion(state_, 0.2f, 0.0f, 0.0f);
+  step(ending_line(0.0f, 0.3f, 0.15f));
+  note_motion(state_, 0.2f, 0.0f, 0.0f);
+  const Decision d = step(LineCue{});
+  EXPECT_EQ(d.mode, Mode::kCrossGap);
+  EXPECT_EQ(d.intent, Intent::kForward);
+  EXPECT_NEAR(state_.course_heading_rad, 0.0f, 0.02f);
+}
+
 TEST_F(MarathonDecisionTest, TurnsAreReckonedAtTheirLibraryAngleWhateverTheLineShows) {
   // Each reported 20 deg turn moves the straight line in view by only 16 deg; once the line is
   // out of view, the next turn still counts its 20 deg.
