@@ -64,6 +64,7 @@ class StrideLogTest : public ::testing::Test {
     // STRIDE_SERVO_CMD at 50 Hz for 3 s; STRIDE_PLAN at 2 Hz.
     for (int n = 0; n < 150; ++n) {
       stride::servo_cmd_t s{};
+      s.utime = t0 + n * 20'000;
       s.target_rad[3] = 0.5f;
       s.retries = n;
       write(log, "STRIDE_SERVO_CMD", t0 + n * 20'000 + 1, s);
@@ -115,6 +116,10 @@ TEST_F(StrideLogTest, CsvHasOneRowPerMessage) {
   while (std::getline(in, line)) ++rows, last = line;
   EXPECT_EQ(rows, 150);
   EXPECT_NE(last.find(",149,"), std::string::npos) << last;  // retries of the last message
+  // Times in microseconds come back whole, to the microsecond.
+  const std::string utime = std::to_string(1'700'000'000'000'000 + 149 * 20'000);
+  EXPECT_NE(last.find("," + utime + ","), std::string::npos) << last;
+  EXPECT_NE(last.find(",0.5,"), std::string::npos) << last;
 }
 
 TEST_F(StrideLogTest, PlotWritesAPng) {

@@ -87,6 +87,18 @@ nlohmann::json summarise(const std::string& path, const stride::log::Log& log, d
           {"channels", list}};
 }
 
+// One CSV value: a whole number (a time in microseconds, a count) as an integer, since nine
+// significant digits would round a utime past 1000 s; any other value to nine digits, which
+// give a float back exactly.
+void write_value(std::ostream& out, double value) {
+  constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
+  if (std::trunc(value) == value && std::fabs(value) < kExactIntegers) {
+    out << static_cast<long long>(value);
+  } else {
+    out << value;
+  }
+}
+
 std::string to_csv(const std::string& channel, const std::vector<Event>& events) {
   const auto columns = stride::log::columns_for(channel);
   if (columns.empty()) {
@@ -108,7 +120,10 @@ std::string to_csv(const std::string& channel, const std::vector<Event>& events)
                   " does not decode as its stride type");
     }
     out << e.timestamp_us;
-    for (double v : row.values) out << ',' << v;
+    for (double v : row.values) {
+      out << ',';
+      write_value(out, v);
+    }
     out << '\n';
     ++rows;
   }
