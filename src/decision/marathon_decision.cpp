@@ -84,11 +84,16 @@ bool is_course_line(const DecisionParams& params, const MarathonState& state, co
   return std::fabs(math::wrap_angle(line.heading_rad - travel)) <= tolerance;
 }
 
+// Whether the line's direction in view can be trusted: it runs on out of view, or is long enough
+// in view for its bend to be measured. A line's end close ahead leaves a short piece whose
+// direction is the noisiest the camera gives (a few rows, some of them the tape's end).
+bool direction_holds(const LineCue& line) {
+  return line.runs_out_of_view || line.curvature_per_m != 0.0f;
+}
+
 // Takes this cycle's line as the reference of the dead reckoning, and once it has been followed
-// line_streak_min decisions in a row, as the direction of travel. Once a line has given it, the
-// direction comes only from a line long enough in view to measure its bend: a line's end close
-// ahead is a short piece whose direction is the noisiest the camera gives, and a forward gap's
-// crossing steers by the direction of travel.
+// line_streak_min decisions in a row, as the direction of travel. A direction of travel taken
+// from a line whose direction holds is renewed only by another such line.
 void see_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
   if (line.found) {
     state.course_heading_rad = line.heading_rad;
@@ -101,11 +106,11 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
   state.line_streak =
       line.found ? static_cast<std::uint8_t>(state.line_streak < 255 ? state.line_streak + 1 : 255)
                  : 0;
-  const bool long_in_view = line.runs_out_of_view || line.curvature_per_m != 0.0f;
-  const bool travel_from_line = state.travel_known && !state.travel_by_marker;
-  if (state.line_streak >= params.line_streak_min && (long_in_view || !travel_from_line)) {
+  const bool holds = direction_holds(line);
+  if (state.line_streak >= params.line_streak_min && (holds || !state.travel_holds)) {
     state.travel_known = true;
     state.travel_by_marker = false;
+    state.travel_holds = holds;
     state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + line.heading_rad);
     if (line.curvature_per_m != 0.0f) state.travel_bend_per_m = line.curvature_per_m;  // 0: unknown
   }
@@ -301,15 +306,7 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
     // then up to 2 m of gap): walk on to the marker, turn its way, then walk across until the
     // line is in view again.
     ++state.gap_cycles;
-    if (!state.crossing) {
-      state.gap_walked_m = 0.0f;
-      // Past a forward marker the line runs straight on: the course is the direction of travel,
-      // not the last short piece of the line's end.
-      if (state.marker == MarkerDirection::kForward && state.travel_known) {
-        state.course_heading_rad =
-            math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
-      }
-    }
+    if (!state.crossing) state.gap_walked_m = 0.0f;
     state.crossing = true;
     Decision d;
     d.mode = Mode::kCrossGap;
@@ -329,6 +326,7 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
       state.course_heading_rad = h2;
       state.travel_known = true;
       state.travel_by_marker = true;
+      state.travel_holds = false;
       state.travel_heading_rad = math::wrap_angle(state.reckoned_heading_rad + h2);
       state.travel_bend_per_m = 0.0f;  // a gap runs straight
       state.course_offset_m = -std::sin(h2) * cx + std::cos(h2) * cy;
@@ -428,6 +426,12 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
     LineCue seen = line;
     seen.found = is_course_line(params, state, line);
     if (line.found && !seen.found) ++state.lines_refused;
+    // A short piece of the line (its end close ahead) tells where the line is, not where it
+    // goes: it runs the way of travel. The decision, the plan's goal and the course a gap's
+    // crossing or corner keeps to then take that direction, not the piece's noise.
+    if (seen.found && !direction_holds(seen) && state.travel_holds) {
+      seen.heading_rad = math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
+    }
     see_line(params, state, seen);
     // A marker seen before its gap (not the one being crossed, if it shows again).
     if (marker.found && marker.direction != MarkerDirection::kNone && !state.crossing) {

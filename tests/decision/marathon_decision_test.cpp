@@ -298,6 +298,22 @@ TEST_F(MarathonDecisionTest, ALineEndingAtACornerWithinHalfAMotionTakesTheCorner
   EXPECT_NEAR(state_.course_heading_rad, course_rad, 1e-6f);
 }
 
+// The same corner, its line's end a few centimetres of tape that read 11 deg off: after a line
+// that ran out of view, the corner's new course is a quarter turn from the direction of travel,
+// not from the piece.
+TEST_F(MarathonDecisionTest, ACornersCourseTurnsFromTheDirectionOfTravelNotTheEndsPiece) {
+  params_.steps.forward_step_m = 0.47f;
+  LineCue whole = on_line(0.0f, -0.05f);
+  whole.runs_out_of_view = true;
+  for (int n = 0; n < params_.line_streak_min; ++n) step(whole);
+  note_motion(state_, 0.0f, 0.0f, 0.0f);
+  const Decision d =
+      step(ending_line(-0.02f, 0.14f, 0.12f), marker_at(MarkerDirection::kLeft, 0.2f));
+  EXPECT_EQ(d.intent, Intent::kTurnLeft);
+  EXPECT_TRUE(state_.gap_turned);
+  EXPECT_NEAR(state_.course_heading_rad, -0.05f + 0.5f * math::kPi, 1e-4f);
+}
+
 // Farther off, the line is followed to its corner, not past it.
 TEST_F(MarathonDecisionTest, ALineEndingAtACornerIsFollowedNoFartherThanTheCorner) {
   params_.steps.forward_step_m = 0.47f;

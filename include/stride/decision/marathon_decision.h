@@ -261,6 +261,7 @@ struct MarathonState {
   bool travel_known = false;
   float travel_heading_rad = 0.0f;
   bool travel_by_marker = false;  // the course is a marker's corner's, no line followed since
+  bool travel_holds = false;      // taken from a line whose direction holds (out of view, or long)
   // The bend per metre of the line the direction was taken from: the course turns by it as the
   // robot walks on (on a 1 m circle, by a quarter turn every 1.6 m).
   float travel_bend_per_m = 0.0f;
