@@ -23,11 +23,12 @@ namespace stride::decision {
 /// Tuning of the perception, each in its closed range [min, max]. The defaults are the tuning
 /// that runs (data/marathon.yaml holds the same values under `perception:`).
 struct PerceptionParams {
-  std::int32_t line_min_points = 3;  // centre points the line's fit needs in each half [2, 240]
+  // Centre points the line's fit needs in each half. [2, 240]
+  std::int32_t line_min_points = vision::LineParams{}.min_points;
   // A row's run of line pixels goes on across holes this wide, px: under a colour cast the
   // tape's mask is speckled, and the longest unbroken piece would put the row's centre anywhere
   // on the tape. Less than the tape's width anywhere in view. [0, 640]
-  std::int32_t line_max_gap_px = 6;
+  std::int32_t line_max_gap_px = vision::LineParams{}.max_gap_px;
   std::uint32_t marker_min_square_px = 150;  // least pixels of a marker square's own colour
                                              // [1, 307200]
   float marker_min_confidence = 0.5f;        // least template correlation of a marker, 0..1 [0, 1]
