@@ -1,5 +1,7 @@
 #include "stride/decision/marathon_controller.h"
 
+#include <cmath>
+
 namespace stride::decision {
 namespace {
 
@@ -61,8 +63,12 @@ bool overshoots(const PlanParams& params, const planner::BasicMotion& m, float s
 // opened with the long curve for an error of half its turn, the turn back to its later motions,
 // swung the robot from one side of the line to the other at every look. A library without a
 // motion short enough corrects with the ones it has. On a bend the curves that follow it make it.
+// A motion that walks past the view's far end (`view_m`) walks blind for its rest, and one that
+// turned away from where the line leads there veered off a bend that began just ahead while it
+// stepped toward the line: such a motion ends no farther from the goal's heading than the robot
+// faces now, within a plan's tolerance.
 std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable& table,
-                            const Decision& decision) {
+                            const Decision& decision, float view_m) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
   const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
@@ -74,7 +80,11 @@ std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable
     const bool turns_against = side * m.dtheta_rad < -params.side_turn_rad;
     const bool moves_against = by_step && side * m.dy_m < -params.side_shift_m;
     const bool puts_off = must_correct && !makes_correction(params, m, side, by_step);
-    if (!stands && !turns_against && !moves_against && !puts_off) {
+    const bool blind_away =
+        decision.goal_x_m > 0.0f && m.dx_m > view_m &&
+        std::fabs(math::wrap_angle(decision.goal_theta_rad - m.dtheta_rad)) >
+            std::fmax(std::fabs(math::wrap_angle(decision.goal_theta_rad)), params.angle_tol_rad);
+    if (!stands && !turns_against && !moves_against && !puts_off && !blind_away) {
       allowed |= planner::motion_bit(i);
       if (!must_correct || !overshoots(params, m, side, by_step, decision)) {
         within_goal |= planner::motion_bit(i);
@@ -136,7 +146,7 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
     const std::uint32_t intent =
         step.motion != kNoMotion ? planner::motion_bit(static_cast<std::size_t>(step.motion)) : 0u;
     request.motions = plan_motions(config.plan, table, step.decision) | intent;
-    request.first_motions = first_motions(config.plan, table, step.decision) | intent;
+    request.first_motions = first_motions(config.plan, table, step.decision, config.decision.lookahead_m) | intent;
     if ((request.motions & request.first_motions) == 0) {  // a table without such motions
       request.motions = planner::kAnyMotion;
       request.first_motions = planner::kAnyMotion;

@@ -373,6 +373,45 @@ TEST_F(MarathonControllerTest, ACorrectionsFirstMotionStopsAtTheGoal) {
   EXPECT_GE(turns, 20) << "every pose is a turn's correction";
 }
 
+// Beside a straight that bends ahead (a 1 m arc, seen as a bend beginning at the view's far
+// end), the robot a little off the line: the plan toward the goal on the arc opened with the
+// long veer away from the bend (0.9 m, -8 deg) as its side step, and walked blind off the arc.
+// A first motion that walks past the view ends no farther from the goal's heading than the
+// robot faces now.
+TEST_F(MarathonControllerTest, AFirstMotionPastTheViewDoesNotTurnAwayFromTheGoal) {
+  const ControllerConfig config = chain_config();
+  const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
+  int blind = 0, checked = 0;
+  for (const float offset_m : {-0.07f, -0.058f, -0.03f, 0.03f, 0.058f, 0.07f}) {
+    for (const float heading_rad : {-0.1f, -0.07f, 0.0f, 0.07f, 0.1f}) {
+      for (const float curvature_per_m : {-0.5f, -0.33f, 0.33f, 0.5f}) {
+        LineCue cue;
+        cue.found = true;
+        cue.runs_out_of_view = true;
+        cue.offset_m = offset_m;
+        cue.heading_rad = heading_rad;
+        cue.curvature_per_m = curvature_per_m;
+        cue.curve_rad = 0.18f * curvature_per_m;
+        MarathonState state;
+        ControllerStep step;
+        ASSERT_EQ(control_step(config, table, state, cue, {}, {}, false, step), Status::kOk);
+        if (!step.planned) continue;
+        ++checked;
+        const planner::BasicMotion& m = kChainMotions[static_cast<std::size_t>(step.motion)];
+        if (m.dx_m <= config.decision.lookahead_m) continue;
+        ++blind;
+        const float goal = step.decision.goal_theta_rad;
+        EXPECT_LE(std::fabs(goal - m.dtheta_rad),
+                  std::fmax(std::fabs(goal), config.plan.angle_tol_rad))
+            << offset_m << " m, " << heading_rad << " rad, " << curvature_per_m
+            << " 1/m: motion " << step.motion << " turns away from the goal's " << goal << " rad";
+      }
+    }
+  }
+  EXPECT_GE(checked, 100) << "nearly every pose gets a plan";
+  EXPECT_GT(blind, 0) << "the long motions still play where they head where the line leads";
+}
+
 TEST_F(MarathonControllerTest, StoppedModesPlayNothing) {
   const ControllerConfig config = make_config(true);
   MarathonState state;
