@@ -19,7 +19,7 @@ constexpr IntentName kIntentNames[] = {
     {decision::Intent::kForward, "forward"},        {decision::Intent::kTurnLeft, "turn_left"},
     {decision::Intent::kTurnRight, "turn_right"},   {decision::Intent::kSideLeft, "left"},
     {decision::Intent::kSideRight, "right"},        {decision::Intent::kCurveLeft, "curve_left"},
-    {decision::Intent::kCurveRight, "curve_right"},
+    {decision::Intent::kCurveRight, "curve_right"}, {decision::Intent::kStepBack, "backward"},
 };
 
 }  // namespace
@@ -100,6 +100,8 @@ decision::MotionSteps derive_motion_steps(const MarathonLibrary& lib, const Inte
   if (const planner::BasicMotion* side = motion_of(decision::Intent::kSideLeft)) {
     steps.side_step_m = std::max(0.005f, std::fabs(side->dy_m));
   }
+  const planner::BasicMotion* back = motion_of(decision::Intent::kStepBack);
+  steps.step_back_m = back != nullptr ? std::clamp(-back->dx_m, 0.0f, 1.0f) : 0.0f;
   const planner::BasicMotion* turn = motion_of(decision::Intent::kTurnLeft);
   const double dtheta = turn != nullptr ? std::fabs(static_cast<double>(turn->dtheta_rad)) : 0.0;
   if (dtheta > 0.01) {

@@ -19,6 +19,7 @@ std::int8_t lcm_action(decision::Intent intent, decision::Mode mode) {
     case decision::Intent::kSideRight: return decision_t::ACTION_SIDE_RIGHT;
     case decision::Intent::kCurveLeft: return decision_t::ACTION_CURVE_LEFT;
     case decision::Intent::kCurveRight: return decision_t::ACTION_CURVE_RIGHT;
+    case decision::Intent::kStepBack: return decision_t::ACTION_STEP_BACK;
     case decision::Intent::kStop: return decision_t::ACTION_STOP;
   }
   return decision_t::ACTION_STOP;

@@ -124,6 +124,10 @@ Status validate(const ControllerConfig& config, const planner::MotionTable& tabl
   if (intent_motion(config, Intent::kForward) == kNoMotion) {
     return report_error(Status::kInvalidArgument, "ControllerConfig: no forward motion");
   }
+  if (config.decision.steps.step_back_m > 0.0f &&
+      intent_motion(config, Intent::kStepBack) == kNoMotion) {
+    return report_error(Status::kInvalidArgument, "ControllerConfig: no step-back motion");
+  }
   if (config.plan.use_planner) {
     return planner::validate(table, plan_request(config.plan, math::Pose2{}));
   }

@@ -101,6 +101,10 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
     if (!line.runs_out_of_view && line.end_m > 0.0f) {
       state.line_end_ahead = true;
       state.line_end_ahead_m = line.end_m;
+      state.end_unmarked = state.marker == MarkerDirection::kNone;
+    } else if (line.runs_out_of_view) {
+      state.end_unmarked = false;
+      state.stepped_back = false;
     }
   }
   state.line_streak =
@@ -137,6 +141,7 @@ void expect_motion(const MotionSteps& steps, MarathonState& state, Intent intent
       o.dx_m = steps.forward_step_m;
       o.dtheta_rad = -turn_step_rad(steps);
       break;
+    case Intent::kStepBack: o.dx_m = -steps.step_back_m; break;
     default: break;
   }
 }
@@ -234,7 +239,8 @@ float heading_error_rad(float near_heading_rad, float goal_heading_rad) {
   return low > 0.0f ? low : high < 0.0f ? high : 0.0f;
 }
 
-Decision follow_line(const DecisionParams& params, MarathonState& state, const LineCue& line) {
+Decision follow_line(const DecisionParams& params, MarathonState& state, const LineCue& line,
+                     bool marker_fresh) {
   Decision d;
   const float off = std::fabs(line.offset_m);
   d.warning = off > params.warning_offset_m;
@@ -269,8 +275,8 @@ Decision follow_line(const DecisionParams& params, MarathonState& state, const L
   state.search_cycles = 0;
   state.blind_walked_m = 0.0f;
   // Line found again after a search, or seen line_streak_min times in a row after a gap: that
-  // marker is spent.
-  if (state.mode == Mode::kSearch ||
+  // marker is spent (not one seen in this very look, before its gap).
+  if ((state.mode == Mode::kSearch && !marker_fresh) ||
       (state.crossing && state.line_streak >= params.line_streak_min)) {
     // A crossing is over the gap once the new line is seen: past the corner, or past a forward
     // marker (before a corner, the line in view is the old one's end).
@@ -349,6 +355,18 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
       d.intent = aim > 0.0f ? Intent::kTurnLeft : Intent::kTurnRight;
       ++state.gap_turns;
     }
+    return d;
+  }
+  // The line's end went out of view below without a marker: the looks while walking missed it,
+  // or the gap has none. A gap's corner lies just past the end, beyond the reach of a search on
+  // the spot there, so the robot steps back once and looks standing, the end and the marker
+  // past it in view again.
+  if (state.end_unmarked && !state.stepped_back && state.marker == MarkerDirection::kNone &&
+      !state.crossing && state.search_cycles == 0 && params.steps.step_back_m > 0.0f) {
+    state.stepped_back = true;
+    Decision d;
+    d.mode = Mode::kSearch;
+    d.intent = Intent::kStepBack;
     return d;
   }
   // The line last led straight on: it ends (or breaks) just ahead of the camera's view, and
@@ -434,16 +452,19 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
     }
     see_line(params, state, seen);
     // A marker seen before its gap (not the one being crossed, if it shows again).
-    if (marker.found && marker.direction != MarkerDirection::kNone && !state.crossing) {
+    const bool marker_fresh =
+        marker.found && marker.direction != MarkerDirection::kNone && !state.crossing;
+    if (marker_fresh) {
       state.marker = marker.direction;
       state.marker_ahead_m = marker.distance_m;
       state.gap_turns = 0;
+      state.end_unmarked = false;
     }
     // Taking the corner spends the line in view: the course turns there, and the line's end,
     // still in view as the robot turns, is not followed on.
     const bool corner_now = corner_due(params, state, seen);
     if (corner_now) state.line_streak = 0;
-    d = seen.found && !corner_now ? follow_line(params, state, seen)
+    d = seen.found && !corner_now ? follow_line(params, state, seen, marker_fresh)
                                   : without_line(params, state, heading.valid);
   }
   state.mode = d.mode;
@@ -481,6 +502,7 @@ const char* to_string(Intent intent) {
     case Intent::kSideRight: return "right";
     case Intent::kCurveLeft: return "curve_left";
     case Intent::kCurveRight: return "curve_right";
+    case Intent::kStepBack: return "step_back";
     case Intent::kStop: return "stop";
   }
   return "unknown";

@@ -46,6 +46,7 @@ ControllerConfig make_config(bool use_planner) {
   config.intent_motion[static_cast<std::size_t>(Intent::kTurnRight)] = kTurnR;
   config.intent_motion[static_cast<std::size_t>(Intent::kCurveLeft)] = kCurveL;
   config.intent_motion[static_cast<std::size_t>(Intent::kCurveRight)] = kCurveR;
+  config.intent_motion[static_cast<std::size_t>(Intent::kStepBack)] = kNoMotion;
   config.intent_motion[static_cast<std::size_t>(Intent::kStop)] = kNoMotion;
   return config;
 }
@@ -88,6 +89,10 @@ TEST_F(MarathonControllerTest, ConfigurationIsChecked) {
   no_forward.intent_motion[static_cast<std::size_t>(Intent::kForward)] = kNoMotion;
   expect_core_error(Status::kInvalidArgument);
   EXPECT_EQ(validate(no_forward, kTable), Status::kInvalidArgument);
+  ControllerConfig no_step_back = make_config(false);
+  no_step_back.decision.steps.step_back_m = 0.11f;
+  expect_core_error(Status::kInvalidArgument);
+  EXPECT_EQ(validate(no_step_back, kTable), Status::kInvalidArgument);
 }
 
 TEST_F(MarathonControllerTest, OffsetStartConvergesOntoAStraightLine) {
@@ -212,7 +217,7 @@ constexpr std::array<planner::BasicMotion, 15> kHit2Motions = {{
 
 ControllerConfig make_hit2_config() {
   ControllerConfig config;
-  config.intent_motion = {0, 4, 5, 2, 3, 6, 7, kNoMotion};
+  config.intent_motion = {0, 4, 5, 2, 3, 6, 7, kNoMotion, kNoMotion};
   return config;
 }
 
@@ -276,7 +281,7 @@ constexpr std::array<planner::BasicMotion, 14> kChainMotions = {{
 TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
   const planner::MotionTable table{kChainMotions.data(), kChainMotions.size()};
   ControllerConfig config;
-  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion, kNoMotion};
   ASSERT_EQ(validate(config, table), Status::kOk);
   LineCue cue;
   cue.found = true;
@@ -297,7 +302,7 @@ TEST_F(MarathonControllerTest, WhereNoCorrectionIsDueAPlanOpensByWalkingOn) {
 // The controller of the chained library's motions (kChainMotions).
 ControllerConfig chain_config() {
   ControllerConfig config;
-  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion};
+  config.intent_motion = {0, 12, 13, 10, 11, 3, 4, kNoMotion, kNoMotion};
   EXPECT_EQ(validate(config, {kChainMotions.data(), kChainMotions.size()}), Status::kOk);
   return config;
 }

@@ -213,6 +213,52 @@ TEST_F(MarathonDecisionTest, LostLineSearchesTowardWhereItWasThenTheOtherWayThen
   EXPECT_EQ(step(on_line(0.0f)).intent, Intent::kStop) << "stopping is final";
 }
 
+// The chained HIT-2 library's backward (data/motions/hit2.yaml, measured).
+constexpr float kStepBackM = 0.110f;
+
+// A line's end walked up to in short motions and no marker seen by any look (the left gap of
+// the hurocup lap, under one light, walking): the end went out of view below and the search on
+// the spot at the corner could not reach the new line 1 m beyond the gap. The robot steps back
+// once and looks again standing; the marker then seen starts the crossing.
+TEST_F(MarathonDecisionTest, ALineEndPassedWithoutAMarkerIsSteppedBackFromOnce) {
+  params_.steps.step_back_m = kStepBackM;
+  step(on_line(0.0f));
+  step(ending_line(0.0f, 0.0f, 0.43f));
+  step(ending_line(0.0f, 0.0f, 0.27f));
+  const Decision back = step(LineCue{});
+  EXPECT_EQ(back.mode, Mode::kSearch);
+  ASSERT_EQ(back.intent, Intent::kStepBack);
+  // The standing look sees the end again, and the marker just past it.
+  const float end_m = 0.27f - params_.steps.forward_step_m + params_.steps.step_back_m;
+  step(ending_line(0.0f, 0.0f, end_m),
+       marker_at(MarkerDirection::kLeft, end_m + params_.marker_past_corner_m));
+  EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
+  EXPECT_NE(step(LineCue{}).intent, Intent::kStepBack);
+}
+
+TEST_F(MarathonDecisionTest, ALineEndStillWithoutAMarkerAfterTheStepBackIsSearched) {
+  params_.steps.step_back_m = kStepBackM;
+  step(on_line(0.0f));
+  step(ending_line(-0.08f, 0.0f, 0.3f));
+  ASSERT_EQ(step(LineCue{}).intent, Intent::kStepBack);
+  step(ending_line(-0.08f, 0.0f, 0.25f));  // no marker there either
+  const Decision d = step(LineCue{});
+  EXPECT_EQ(d.mode, Mode::kSearch);
+  EXPECT_EQ(d.intent, Intent::kTurnRight) << "toward where the line was";
+  // A line running on out of view, then another end: that one may be stepped back from.
+  LineCue running_on = on_line(0.0f);
+  running_on.runs_out_of_view = true;
+  step(running_on);
+  step(ending_line(0.0f, 0.0f, 0.3f));
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kStepBack);
+}
+
+TEST_F(MarathonDecisionTest, WithoutAStepBackInTheLibraryALineEndIsSearchedAsBefore) {
+  step(on_line(0.0f));
+  step(ending_line(-0.08f, 0.0f, 0.3f));
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnRight);
+}
+
 TEST_F(MarathonDecisionTest, AMarkerBeforeAGapMakesTheRobotCrossItThenFollowAgain) {
   MarkerCue marker;
   marker.found = true;

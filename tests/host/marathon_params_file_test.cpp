@@ -107,6 +107,8 @@ TEST(MarathonParamsFile, TheHit2LibraryGivesTheDefaultMotionSteps) {
   EXPECT_EQ(controller.decision.steps.side_step_m, defaults.side_step_m);
   EXPECT_EQ(controller.decision.steps.gap_turn_cycles, defaults.gap_turn_cycles);
   EXPECT_EQ(controller.decision.steps.search_cycles_max, defaults.search_cycles_max);
+  // The step back is the library's backward, as measured.
+  EXPECT_NEAR(controller.decision.steps.step_back_m, 0.110f, 0.005f);
   EXPECT_TRUE(controller.plan.use_planner);
 }
 

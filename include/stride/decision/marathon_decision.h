@@ -59,6 +59,8 @@ struct MotionSteps {
   std::uint16_t gap_turn_cycles = 5;  // turn motions that make a quarter turn [1, 1000]
   std::uint16_t search_cycles_max = 4;  // turns searched toward where the line was, then twice
                                         // as many back the other way, then stop [1, 1000]
+  float step_back_m = 0.0f;  // one step back's retreat, m (0: none, the decision never steps
+                             // back) [0, 1]
 };
 
 template <class P, class F>
@@ -67,6 +69,7 @@ if_params_t<P, MotionSteps> visit_params(P& p, F&& f) {
   f("side_step_m", p.side_step_m, 0.005f, 0.5f);
   f("gap_turn_cycles", p.gap_turn_cycles, std::uint16_t{1}, std::uint16_t{1000});
   f("search_cycles_max", p.search_cycles_max, std::uint16_t{1}, std::uint16_t{1000});
+  f("step_back_m", p.step_back_m, 0.0f, 1.0f);
 }
 
 /// Constant parameters of the decision: distances in metres, angles in radians (+: left), each
@@ -192,6 +195,7 @@ enum class Intent : std::uint8_t {
   kSideRight,
   kCurveLeft,
   kCurveRight,
+  kStepBack,
   kStop,
 };
 
@@ -250,6 +254,10 @@ struct MarathonState {
   // it just past the view's edge, where the line seems to run on.
   bool line_end_ahead = false;
   float line_end_ahead_m = 0.0f;
+  // A line's end was seen and no marker since (until a line runs on out of view), and whether
+  // the robot stepped back from it once to look for the marker standing.
+  bool end_unmarked = false;
+  bool stepped_back = false;
   Odometry odometry{};
   HeadingCue heading{};  // the gyro's heading at the last decision
   // The direction of travel, so that no line is followed back the way the robot came. Both
