@@ -150,7 +150,8 @@ Status control_step(const ControllerConfig& config, const planner::MotionTable& 
     const std::uint32_t intent =
         step.motion != kNoMotion ? planner::motion_bit(static_cast<std::size_t>(step.motion)) : 0u;
     request.motions = plan_motions(config.plan, table, step.decision) | intent;
-    request.first_motions = first_motions(config.plan, table, step.decision, config.decision.lookahead_m) | intent;
+    request.first_motions =
+        first_motions(config.plan, table, step.decision, config.decision.lookahead_m) | intent;
     if ((request.motions & request.first_motions) == 0) {  // a table without such motions
       request.motions = planner::kAnyMotion;
       request.first_motions = planner::kAnyMotion;

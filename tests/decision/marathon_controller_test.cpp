@@ -408,8 +408,8 @@ TEST_F(MarathonControllerTest, AFirstMotionPastTheViewDoesNotTurnAwayFromTheGoal
         const float goal = step.decision.goal_theta_rad;
         EXPECT_LE(std::fabs(goal - m.dtheta_rad),
                   std::fmax(std::fabs(goal), config.plan.angle_tol_rad))
-            << offset_m << " m, " << heading_rad << " rad, " << curvature_per_m
-            << " 1/m: motion " << step.motion << " turns away from the goal's " << goal << " rad";
+            << offset_m << " m, " << heading_rad << " rad, " << curvature_per_m << " 1/m: motion "
+            << step.motion << " turns away from the goal's " << goal << " rad";
       }
     }
   }
