@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "hsi_fast.h"
+#include "stride/math/se2.h"
 #include "stride/vision/color_space.h"
 
 namespace stride::vision {
@@ -265,8 +266,9 @@ void sample_levels(const ImageView& image, const std::int32_t cx[4], const std::
 
 // Scores the square with corners `corner` (ul, ur, ll, lr; inside the image) against the arrow
 // templates and keeps the best in `best`. `surround`: for a square inferred from its arrow, the
-// darkest of the floor just outside it, which must fall on the square's (light) side of the
-// split, so that the arrow stands alone on light floor (negative: no such check).
+// darkest of the floor just outside it, which must lie nearer the square's light side than the
+// arrow's mean does, so that the arrow stands alone on lighter floor (negative: no such check).
+// Under dim light the floor falls below the split between the arrow and its white square.
 void score_square(const ImageView& image, const float corner[4][2], bool dark_square, bool cut,
                   const std::uint16_t box[4], float surround, MarkerResult& best) {
   // The square's inside, sampled 3 x 3 per cell of the grid in the square's own frame through
@@ -290,7 +292,7 @@ void score_square(const ImageView& image, const float corner[4][2], bool dark_sq
   float low_mean = 0.0f, high_mean = 0.0f;
   otsu(histogram, kSamples, split, low_mean, high_mean);
   if (high_mean - low_mean < kMinContrast) return;  // one tone: no arrow inside
-  if (surround >= 0.0f && surround <= static_cast<float>(split)) return;
+  if (surround >= 0.0f && surround <= 0.5f * (low_mean + static_cast<float>(split))) return;
   // Per cell, how many of its kSub^2 samples are arrow.
   std::uint8_t grid[kCells] = {};
   std::int32_t arrow_samples = 0;
@@ -453,12 +455,35 @@ float floor_darkest(const ImageView& image, float cx, float cy, float rx, float 
   return darkest;
 }
 
+// The inferred square around an arrow centred at (cx, cy), of half sides (hx, hy), turned by
+// `tilt` (rad, image): its corners (ul, ur, ll, lr), false where one falls outside the image.
+bool turned_square(const ImageView& image, float cx, float cy, float hx, float hy, float tilt,
+                   float corner[4][2]) {
+  const float c = std::cos(tilt), s = std::sin(tilt);
+  const float ux[4] = {-hx, hx, -hx, hx}, uy[4] = {-hy, -hy, hy, hy};
+  bool inside = true;
+  for (int q = 0; q < 4; ++q) {
+    corner[q][0] = cx + c * ux[q] - s * uy[q];
+    corner[q][1] = cy + s * ux[q] + c * uy[q];
+    inside = inside && corner[q][0] >= 0.0f && corner[q][1] >= 0.0f &&
+             corner[q][0] <= static_cast<float>(image.width_px - 1) &&
+             corner[q][1] <= static_cast<float>(image.height_px - 1);
+  }
+  return inside;
+}
+
+// Least tilt of an arrow's major axis from the nearest image axis for which the square turned
+// with it is scored too.
+constexpr float kMinTiltRad = 0.03f;
+
 // A square may not be its colour at all. In bright light a light square and the floor fill
 // one blob, in dim light it falls out of its box; in a shadow a black square and the floor
 // fill one dark blob and its white arrow turns floor-grey. Its arrow still stands apart: the
 // square is inferred around a dark blob (a light square) or an accepted blob of any other
 // colour (a black one), as an arrow spans some 0.72 of its square's side, and must match its
-// arrow as closely as a square cut by the frame.
+// arrow as closely as a square cut by the frame. The square is also tried turned with the
+// arrow's major axis (from the nearest image axis): the arrow of a marker seen turned by a few
+// degrees no longer matches a square aligned with the image's axes.
 void score_inferred_squares(const ImageView& image, const MarkerParams& params,
                             const MarkerWork& work, MarkerResult& best) {
   for (std::size_t k = 0; k < work.blobs.count; ++k) {
@@ -475,15 +500,24 @@ void score_inferred_squares(const ImageView& image, const MarkerParams& params,
         cy + ry > static_cast<float>(image.height_px - 1)) {
       continue;
     }
-    // A light square must stand on light floor all round (a black one's floor may be as dark
-    // as it, in a shadow).
+    // A light square must stand on floor lighter than its arrow all round (a black one's floor
+    // may be as dark as it, in a shadow).
     const float floor_min = dark_square ? -1.0f : floor_darkest(image, cx, cy, rx, ry);
-    const float corner[4][2] = {
-        {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
     const std::uint16_t box[4] = {
         static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
         static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
-    score_square(image, corner, dark_square, true, box, floor_min, best);
+    float corner[4][2];
+    if (turned_square(image, cx, cy, hx, hy, 0.0f, corner)) {
+      score_square(image, corner, dark_square, true, box, floor_min, best);
+    }
+    // A straight arrow's major axis runs along its square's side; a bent one's between its
+    // arms, where the square aligned with the image fits it.
+    const float quarter_turn = 0.5f * math::kPi;
+    const float tilt =
+        arrow.orientation_rad - quarter_turn * std::round(arrow.orientation_rad / quarter_turn);
+    if (std::fabs(tilt) >= kMinTiltRad && turned_square(image, cx, cy, hx, hy, tilt, corner)) {
+      score_square(image, corner, dark_square, true, box, floor_min, best);
+    }
   }
 }
 
@@ -506,7 +540,9 @@ Status find_marker(const ColorTable& table, const ColorConfig& cfg, const ImageV
   }
   MarkerResult best;
   score_coloured_squares(table, image, params, work, best);
-  score_inferred_squares(image, params, work, best);
+  // A square of its colour that matches as closely as an inferred one must leaves none to infer
+  // that could beat it by much, and the look's budget has no room for them.
+  if (best.confidence < kCutMinConfidence) score_inferred_squares(image, params, work, best);
   best.found = best.confidence >= params.min_confidence;
   if (best.confidence < 0.0f) best.confidence = 0.0f;
   out = best;

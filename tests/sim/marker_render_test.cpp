@@ -107,6 +107,7 @@ TEST_F(MarkerOnRenderedFrames, EveryMarkerInViewIsFoundWithItsDirection) {
   std::map<std::uint64_t, Row> by_seed;
   std::map<double, Row> by_yaw;
   int in_view_cases = 0, in_view_right = 0, wrong = 0;
+  int seeded_cases = 0, seeded_right = 0;  // in view, facing it within 10 deg, seeded light
   for (const bool dark : {true, false}) {
     for (const MarkerDirection dir :
          {MarkerDirection::kForward, MarkerDirection::kLeft, MarkerDirection::kRight}) {
@@ -140,6 +141,10 @@ TEST_F(MarkerOnRenderedFrames, EveryMarkerInViewIsFoundWithItsDirection) {
               // gradients, shadows) the rates are recorded: the colour config's absolute
               // intensity boxes then merge a dark square with a dim floor, or a white one
               // with a bright floor, before the detector sees them.
+              if (d >= 0.20 && d <= 0.40 && std::abs(yaw) <= 10.0 && seed != 0) {
+                ++seeded_cases;
+                seeded_right += o.right_direction ? 1 : 0;
+              }
               if (d >= 0.20 && d <= 0.40 && std::abs(side) < 0.07 && seed == 0) {
                 ++in_view_cases;
                 if (o.right_direction) {
@@ -177,7 +182,12 @@ TEST_F(MarkerOnRenderedFrames, EveryMarkerInViewIsFoundWithItsDirection) {
   }
   std::printf("  fully in view (0.20-0.40 m), clean light: %d / %d\n", in_view_right,
               in_view_cases);
+  std::printf("  in view, yaw -10..10 deg, light seeds 3/7: %d / %d\n", seeded_right, seeded_cases);
   EXPECT_EQ(in_view_right, in_view_cases);
+  // Under the seeded lights a white square drops out of its colour (dim, or tinted) and is
+  // inferred around its arrow, turned with it: three in four of those in view and faced within
+  // 10 deg are read (about half with squares aligned to the image and floor on the light side).
+  EXPECT_GE(4 * seeded_right, 3 * seeded_cases);
   EXPECT_EQ(wrong, 0);
   EXPECT_GT(in_view_cases, 400);
 }

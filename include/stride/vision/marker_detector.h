@@ -3,13 +3,14 @@
 // (up = forward).
 //
 // Candidates are the seed fill's accepted blobs of the dark and the light colour that are
-// roughly square and solid once their opposite-colour inside is counted, and squares inferred
-// around an arrow-sized blob, for a square that lost its colour to the light (one blob with a
-// floor as bright, or as shadowed, as it). The inside is sampled
-// on a 16 x 16 grid over the square's box (fraction of arrow-coloured pixels per cell) and
-// compared, by normalised cross-correlation, with arrow templates: straight arrows up, left and
-// right, and the bent "turn" arrows (up, then left or right). The best template gives the
-// direction; its correlation is the confidence.
+// roughly square and solid once their opposite-colour inside is counted, and, while none of
+// those matches closely, squares inferred around an arrow-sized blob (aligned with the image,
+// and turned with the arrow's major axis) for a square that lost its colour to the light (one
+// blob with a floor as bright, or as shadowed, as it; or dim or tinted out of its colour). The
+// inside is sampled on a 16 x 16 grid over the square's box (fraction of arrow-coloured pixels
+// per cell) and compared, by normalised cross-correlation, with arrow templates: straight arrows
+// up, left and right, and the bent "turn" arrows (up, then left or right). The best template
+// gives the direction; its correlation is the confidence.
 #pragma once
 
 #include <cstdint>
