@@ -102,9 +102,11 @@ void see_line(const DecisionParams& params, MarathonState& state, const LineCue&
       state.line_end_ahead = true;
       state.line_end_ahead_m = line.end_m;
       state.end_unmarked = state.marker == MarkerDirection::kNone;
+      state.end_looked_back = state.stepped_back_m > 0.0f;
     } else if (line.runs_out_of_view) {
       state.end_unmarked = false;
-      state.stepped_back = false;
+      state.stepped_back_m = 0.0f;
+      state.end_looked_back = false;
     }
   }
   state.line_streak =
@@ -359,11 +361,12 @@ Decision without_line(const DecisionParams& params, MarathonState& state, bool b
   }
   // The line's end went out of view below without a marker: the looks while walking missed it,
   // or the gap has none. A gap's corner lies just past the end, beyond the reach of a search on
-  // the spot there, so the robot steps back once and looks standing, the end and the marker
-  // past it in view again.
-  if (state.end_unmarked && !state.stepped_back && state.marker == MarkerDirection::kNone &&
+  // the spot there, so the robot steps back and looks standing until the end is in view again
+  // (the stop before a step back carries it on a little), at most marker_sight_m back.
+  if (state.end_unmarked && !state.end_looked_back &&
+      state.stepped_back_m < params.marker_sight_m && state.marker == MarkerDirection::kNone &&
       !state.crossing && state.search_cycles == 0 && params.steps.step_back_m > 0.0f) {
-    state.stepped_back = true;
+    state.stepped_back_m += params.steps.step_back_m;
     Decision d;
     d.mode = Mode::kSearch;
     d.intent = Intent::kStepBack;

@@ -228,8 +228,9 @@ TEST_F(MarathonDecisionTest, ALineEndPassedWithoutAMarkerIsSteppedBackFromOnce) 
   const Decision back = step(LineCue{});
   EXPECT_EQ(back.mode, Mode::kSearch);
   ASSERT_EQ(back.intent, Intent::kStepBack);
+  ASSERT_EQ(step(LineCue{}).intent, Intent::kStepBack) << "the end is not in view yet";
   // The standing look sees the end again, and the marker just past it.
-  const float end_m = 0.27f - params_.steps.forward_step_m + params_.steps.step_back_m;
+  const float end_m = 0.27f - params_.steps.forward_step_m + 2.0f * params_.steps.step_back_m;
   step(ending_line(0.0f, 0.0f, end_m),
        marker_at(MarkerDirection::kLeft, end_m + params_.marker_past_corner_m));
   EXPECT_EQ(state_.marker, MarkerDirection::kLeft);
@@ -251,6 +252,15 @@ TEST_F(MarathonDecisionTest, ALineEndStillWithoutAMarkerAfterTheStepBackIsSearch
   step(running_on);
   step(ending_line(0.0f, 0.0f, 0.3f));
   EXPECT_EQ(step(LineCue{}).intent, Intent::kStepBack);
+}
+
+TEST_F(MarathonDecisionTest, ALineEndNeverBackInViewIsSteppedBackFromNoFartherThanTheSight) {
+  params_.steps.step_back_m = kStepBackM;
+  step(on_line(0.0f));
+  step(ending_line(-0.08f, 0.0f, 0.3f));
+  const int steps = static_cast<int>(std::ceil(params_.marker_sight_m / kStepBackM));
+  for (int n = 0; n < steps; ++n) ASSERT_EQ(step(LineCue{}).intent, Intent::kStepBack) << n;
+  EXPECT_EQ(step(LineCue{}).intent, Intent::kTurnRight);
 }
 
 TEST_F(MarathonDecisionTest, WithoutAStepBackInTheLibraryALineEndIsSearchedAsBefore) {

@@ -254,10 +254,12 @@ struct MarathonState {
   // it just past the view's edge, where the line seems to run on.
   bool line_end_ahead = false;
   float line_end_ahead_m = 0.0f;
-  // A line's end was seen and no marker since (until a line runs on out of view), and whether
-  // the robot stepped back from it once to look for the marker standing.
+  // A line's end was seen and no marker since (until a line runs on out of view), how far the
+  // robot stepped back from it to look for the marker standing, and whether a look from there
+  // saw the end again.
   bool end_unmarked = false;
-  bool stepped_back = false;
+  float stepped_back_m = 0.0f;
+  bool end_looked_back = false;
   Odometry odometry{};
   HeadingCue heading{};  // the gyro's heading at the last decision
   // The direction of travel, so that no line is followed back the way the robot came. Both
