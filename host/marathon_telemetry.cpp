@@ -10,7 +10,10 @@ namespace stride::host {
 namespace {
 
 std::int8_t lcm_action(decision::Intent intent, decision::Mode mode) {
-  if (mode == decision::Mode::kSearch) return decision_t::ACTION_SEARCH;
+  // A step back looks for a missed marker before the search: a log tells it apart.
+  if (mode == decision::Mode::kSearch && intent != decision::Intent::kStepBack) {
+    return decision_t::ACTION_SEARCH;
+  }
   switch (intent) {
     case decision::Intent::kForward: return decision_t::ACTION_FORWARD;
     case decision::Intent::kTurnLeft: return decision_t::ACTION_TURN_LEFT;
