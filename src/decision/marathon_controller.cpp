@@ -71,8 +71,12 @@ std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable
                             const Decision& decision, float view_m) {
   bool by_step = false;
   const float side = correction_side(decision, by_step);
-  const bool walk_on = decision.goal_x_m > 0.0f && decision.mode != Mode::kCorrect;
+  const bool goal_ahead = decision.goal_x_m > 0.0f;
+  const bool walk_on = goal_ahead && decision.mode != Mode::kCorrect;
   const bool must_correct = side != 0.0f && !decision.bend;
+  // How far from the goal's heading a motion past the view may end: no farther than now.
+  const float blind_limit_rad =
+      std::fmax(std::fabs(math::wrap_angle(decision.goal_theta_rad)), params.angle_tol_rad);
   std::uint32_t allowed = 0, within_goal = 0;
   for (std::size_t i = 0; i < table.count; ++i) {
     const planner::BasicMotion& m = table.motions[i];
@@ -81,9 +85,8 @@ std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable
     const bool moves_against = by_step && side * m.dy_m < -params.side_shift_m;
     const bool puts_off = must_correct && !makes_correction(params, m, side, by_step);
     const bool blind_away =
-        decision.goal_x_m > 0.0f && m.dx_m > view_m &&
-        std::fabs(math::wrap_angle(decision.goal_theta_rad - m.dtheta_rad)) >
-            std::fmax(std::fabs(math::wrap_angle(decision.goal_theta_rad)), params.angle_tol_rad);
+        goal_ahead && m.dx_m > view_m &&
+        std::fabs(math::wrap_angle(decision.goal_theta_rad - m.dtheta_rad)) > blind_limit_rad;
     if (!stands && !turns_against && !moves_against && !puts_off && !blind_away) {
       allowed |= planner::motion_bit(i);
       if (!must_correct || !overshoots(params, m, side, by_step, decision)) {

@@ -456,7 +456,8 @@ float floor_darkest(const ImageView& image, float cx, float cy, float rx, float 
 }
 
 // The inferred square around an arrow centred at (cx, cy), of half sides (hx, hy), turned by
-// `tilt` (rad, image): its corners (ul, ur, ll, lr), false where one falls outside the image.
+// `tilt` (rad, image): its corners (ul, ur, ll, lr), false where one falls outside the image
+// (the floor's ring keeps the square aligned with the image inside it, not a turned one).
 bool turned_square(const ImageView& image, float cx, float cy, float hx, float hy, float tilt,
                    float corner[4][2]) {
   const float c = std::cos(tilt), s = std::sin(tilt);
@@ -506,10 +507,9 @@ void score_inferred_squares(const ImageView& image, const MarkerParams& params,
     const std::uint16_t box[4] = {
         static_cast<std::uint16_t>(cx - hx), static_cast<std::uint16_t>(cy - hy),
         static_cast<std::uint16_t>(cx + hx), static_cast<std::uint16_t>(cy + hy)};
-    float corner[4][2];
-    if (turned_square(image, cx, cy, hx, hy, 0.0f, corner)) {
-      score_square(image, corner, dark_square, true, box, floor_min, best);
-    }
+    float corner[4][2] = {
+        {cx - hx, cy - hy}, {cx + hx, cy - hy}, {cx - hx, cy + hy}, {cx + hx, cy + hy}};
+    score_square(image, corner, dark_square, true, box, floor_min, best);
     // A straight arrow's major axis runs along its square's side; a bent one's between its
     // arms, where the square aligned with the image fits it.
     const float quarter_turn = 0.5f * math::kPi;
