@@ -35,16 +35,20 @@ bool fit_range_m(const PerceptionConfig& config, const vision::ImageLineFit& fit
 // seen around x_n the straight fit's intercept lies k x_n^2 / 2 off and its direction k x_n
 // ahead. The bend (near to far fit) gives k; the cue is taken on that arc at x = 0. Fits nearer
 // together than min_bend_span_m give no bend at all: on a piece that short (a line's end close
-// ahead) the far fit takes in the tape's end, whose rows' centres run straight up the image
-// whatever the tape's direction.
+// ahead, or its start at the view's far edge) the fits take in the tape's end, whose rows'
+// centres run straight up the image whatever the tape's direction.
 LineCue cue_at_robot(const PerceptionConfig& config, const vision::LineResult& fit) {
   LineCue cue;
   cue.found = true;
   cue.offset_m = fit.near_ground.y0_m;
   cue.heading_rad = math::deg_to_rad(fit.heading_deg);
   float x_near = 0.0f, x_far = 0.0f;
-  if (fit_range_m(config, fit.near_fit, x_near) && fit_range_m(config, fit.far_fit, x_far) &&
-      x_far - x_near > config.params.min_bend_span_m) {
+  if (!fit_range_m(config, fit.near_fit, x_near) || !fit_range_m(config, fit.far_fit, x_far)) {
+    return cue;
+  }
+  cue.near_m = x_near;
+  cue.short_piece = x_far - x_near <= config.params.min_bend_span_m;
+  if (!cue.short_piece) {
     cue.curve_rad = math::deg_to_rad(fit.alpha_deg);
     const float curvature = cue.curve_rad / (x_far - x_near);
     cue.curvature_per_m = curvature;

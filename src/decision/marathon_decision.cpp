@@ -85,10 +85,17 @@ bool is_course_line(const DecisionParams& params, const MarathonState& state, co
 }
 
 // Whether the line's direction in view can be trusted: it runs on out of view, or is long enough
-// in view for its bend to be measured. A line's end close ahead leaves a short piece whose
-// direction is the noisiest the camera gives (a few rows, some of them the tape's end).
+// in view for its bend to be measured. A line's end close ahead, or its start at the view's far
+// edge, leaves a short piece whose direction is the noisiest the camera gives (a few rows, some
+// of them the tape's end).
 bool direction_holds(const LineCue& line) {
-  return line.runs_out_of_view || line.curvature_per_m != 0.0f;
+  return !line.short_piece && (line.runs_out_of_view || line.curvature_per_m != 0.0f);
+}
+
+// The line seen as running `heading_rad`: turned about its near part, where it was seen.
+void turn_line(LineCue& line, float heading_rad) {
+  line.offset_m += line.near_m * (std::tan(line.heading_rad) - std::tan(heading_rad));
+  line.heading_rad = heading_rad;
 }
 
 // Takes this cycle's line as the reference of the dead reckoning, and once it has been followed
@@ -447,11 +454,13 @@ Decision decide(const DecisionParams& params, MarathonState& state, const LineCu
     LineCue seen = line;
     seen.found = is_course_line(params, state, line);
     if (line.found && !seen.found) ++state.lines_refused;
-    // A short piece of the line (its end close ahead) tells where the line is, not where it
-    // goes: it runs the way of travel. The decision, the plan's goal and the course a gap's
-    // crossing or corner keeps to then take that direction, not the piece's noise.
-    if (seen.found && !direction_holds(seen) && state.travel_holds) {
-      seen.heading_rad = math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad);
+    // A short piece of the line (its end close ahead, or the new line's start across a gap)
+    // tells where the line is, not where it goes: it runs the way of travel, as a holding line
+    // or a marker's corner turned by the gyro set it. The decision, the plan's goal and the
+    // course a gap's crossing or corner keeps to then take that direction, not the piece's noise.
+    const bool travel_trusted = state.travel_holds || (state.travel_by_marker && heading.valid);
+    if (seen.found && !direction_holds(seen) && travel_trusted) {
+      turn_line(seen, math::wrap_angle(state.travel_heading_rad - state.reckoned_heading_rad));
     }
     see_line(params, state, seen);
     // A marker seen before its gap (not the one being crossed, if it shows again).

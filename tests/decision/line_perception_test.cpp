@@ -104,6 +104,7 @@ TEST_F(LinePerceptionTest, TellsALineThatRunsOutOfViewFromOneThatEndsInIt) {
   ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f), p), Status::kOk);
   ASSERT_TRUE(p.line.found);
   EXPECT_TRUE(p.line.runs_out_of_view) << "through the top edge";
+  EXPECT_FALSE(p.line.short_piece) << "seen across the view";
   ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, -0.1f, 0.8f), p), Status::kOk);
   ASSERT_TRUE(p.line.found);
   EXPECT_TRUE(p.line.runs_out_of_view) << "through the left edge";
@@ -129,6 +130,9 @@ TEST_F(LinePerceptionTest, AShortPieceOfLineShowsNoBend) {
     EXPECT_FALSE(p.line.runs_out_of_view) << heading_deg;
     EXPECT_EQ(p.line.curve_rad, 0.0f) << heading_deg;
     EXPECT_EQ(p.line.curvature_per_m, 0.0f) << heading_deg;
+    EXPECT_TRUE(p.line.short_piece) << heading_deg;
+    EXPECT_GT(p.line.near_m, 0.25f) << "inside the view, " << heading_deg;
+    EXPECT_LT(p.line.near_m, 0.33f) << "before the end, " << heading_deg;
     EXPECT_NEAR(p.line.heading_rad, heading, 3.0f * kPi / 180.0f) << heading_deg;
   }
 }

@@ -700,6 +700,46 @@ TEST_F(MarathonDecisionTest, AfterARightGapTheLineItCameAlongIsRefusedAndTheNewO
   EXPECT_EQ(state_.lines_refused, 1u);
 }
 
+// Across a right gap, the new line's start comes into view at the view's far edge: a short
+// piece whose direction is noise (here 14 deg right of the course). It runs the corner's course,
+// turned about where it was seen; followed as measured, the robot would turn away from the line
+// and the crossing would keep to the piece's course, not the gap's.
+TEST_F(MarathonDecisionTest, AShortPieceOfTheNewLineAcrossAGapRunsTheCornersCourse) {
+  const float turn_rad = -0.5f * math::kPi / static_cast<float>(params_.steps.gap_turn_cycles);
+  HeadingCue heading;
+  heading.valid = true;
+  MarkerCue marker = marker_at(MarkerDirection::kRight, params_.marker_past_corner_m);
+  for (int n = 0; n < params_.line_streak_min; ++n) {
+    (void)decide(params_, state_, on_line(0.0f), marker, TiltCue{}, false, heading);
+  }
+  Decision d;
+  for (int n = 0; n < 10; ++n) {
+    d = decide(params_, state_, LineCue{}, MarkerCue{}, TiltCue{}, false, heading);
+    if (d.intent != Intent::kTurnRight) break;
+    note_motion(state_, 0.0f, 0.0f, turn_rad);
+    heading.heading_rad += turn_rad;
+  }
+  ASSERT_EQ(d.mode, Mode::kCrossGap);
+  ASSERT_EQ(d.intent, Intent::kForward) << "turned at the corner";
+  note_motion(state_, 0.3f, 0.0f, 0.0f);
+  const float course_rad = state_.course_heading_rad;
+  LineCue start = on_line(0.205f, -0.244f);
+  start.runs_out_of_view = true;
+  start.near_m = 0.46f;
+  start.short_piece = true;
+  MarathonState measured = state_;
+  LineCue long_line = start;
+  long_line.short_piece = false;
+  EXPECT_EQ(decide(params_, measured, long_line, MarkerCue{}, TiltCue{}, false, heading).intent,
+            Intent::kTurnRight)
+      << "a line long in view is followed as measured";
+  d = decide(params_, state_, start, MarkerCue{}, TiltCue{}, false, heading);
+  EXPECT_NE(d.intent, Intent::kTurnRight);
+  EXPECT_NEAR(state_.course_heading_rad, course_rad, 1e-4f);
+  const float seen_y_m = 0.205f + 0.46f * std::tan(-0.244f);
+  EXPECT_NEAR(state_.course_offset_m, seen_y_m - 0.46f * std::tan(course_rad), 1e-4f);
+}
+
 // Lost, and spun right round (the gyro says so): the line it came along is straight ahead,
 // pointing back. It is refused until the robot faces the course again.
 TEST_F(MarathonDecisionTest, ALinePointingBackIsRefusedUntilTheRobotFacesTheCourse) {
