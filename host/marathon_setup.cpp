@@ -8,21 +8,6 @@
 #include "stride/math/se2.h"
 
 namespace stride::host {
-namespace {
-
-// The intent each library motion name carries out.
-struct IntentName {
-  decision::Intent intent;
-  const char* motion;
-};
-constexpr IntentName kIntentNames[] = {
-    {decision::Intent::kForward, "forward"},        {decision::Intent::kTurnLeft, "turn_left"},
-    {decision::Intent::kTurnRight, "turn_right"},   {decision::Intent::kSideLeft, "left"},
-    {decision::Intent::kSideRight, "right"},        {decision::Intent::kCurveLeft, "curve_left"},
-    {decision::Intent::kCurveRight, "curve_right"}, {decision::Intent::kStepBack, "backward"},
-};
-
-}  // namespace
 
 MarathonLibrary load_marathon_library(const std::string& path) {
   MarathonLibrary lib;
@@ -66,10 +51,12 @@ MarathonLibrary load_marathon_library(const std::string& path) {
 IntentMotions map_intents(const MarathonLibrary& lib, const std::string& path) {
   IntentMotions slot;
   slot.fill(decision::kNoMotion);
-  for (const IntentName& in : kIntentNames) {
+  for (std::size_t intent = 0; intent < slot.size(); ++intent) {
+    const char* name = decision::intent_motion_name(static_cast<decision::Intent>(intent));
+    if (name == nullptr) continue;
     for (std::size_t entry = 0; entry < lib.table.size(); ++entry) {
-      if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, in.motion)) {
-        slot[static_cast<std::size_t>(in.intent)] = static_cast<std::int16_t>(entry);
+      if (gait::name_equals(lib.motion(static_cast<std::int16_t>(entry)).name, name)) {
+        slot[intent] = static_cast<std::int16_t>(entry);
       }
     }
   }

@@ -99,6 +99,15 @@ std::uint32_t first_motions(const PlanParams& params, const planner::MotionTable
 
 }  // namespace
 
+const char* intent_motion_name(Intent intent) {
+  // The library's motions carry the intents' names, but for the step back's: its `backward`.
+  switch (intent) {
+    case Intent::kStepBack: return "backward";
+    case Intent::kStop: return nullptr;
+    default: return to_string(intent);
+  }
+}
+
 Status validate(const PlanParams& params) {
   if (const char* key = first_out_of_range(params)) return report_error(Status::kOutOfRange, key);
   return Status::kOk;

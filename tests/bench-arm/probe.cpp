@@ -359,19 +359,11 @@ void loop_calls() {
   config.controller.decision = params.decision;
   config.controller.plan = params.plan;
   config.controller.intent_motion.fill(decision::kNoMotion);
-  const struct {
-    decision::Intent intent;
-    const char* motion;
-  } intents[] = {
-      {decision::Intent::kForward, "forward"},       {decision::Intent::kTurnLeft, "turn_left"},
-      {decision::Intent::kTurnRight, "turn_right"},  {decision::Intent::kSideLeft, "left"},
-      {decision::Intent::kSideRight, "right"},       {decision::Intent::kCurveLeft, "curve_left"},
-      {decision::Intent::kCurveRight, "curve_right"}};
-  for (const auto& in : intents) {
-    for (std::size_t k = 0; k < kMotionCount; ++k) {
-      if (std::strcmp(kMotionNames[k], in.motion) == 0) {
-        config.controller.intent_motion[static_cast<std::size_t>(in.intent)] =
-            static_cast<std::int16_t>(k);
+  for (std::size_t intent = 0; intent < decision::kIntentCount; ++intent) {
+    const char* name = decision::intent_motion_name(static_cast<decision::Intent>(intent));
+    for (std::size_t k = 0; name != nullptr && k < kMotionCount; ++k) {
+      if (std::strcmp(kMotionNames[k], name) == 0) {
+        config.controller.intent_motion[intent] = static_cast<std::int16_t>(k);
       }
     }
   }

@@ -112,6 +112,26 @@ TEST(MarathonParamsFile, TheHit2LibraryGivesTheDefaultMotionSteps) {
   EXPECT_TRUE(controller.plan.use_planner);
 }
 
+// The shipped library has a motion of every intent's name (the step back's is "backward").
+TEST(MarathonParamsFile, EveryIntentButStopPlaysTheLibraryMotionOfItsName) {
+  const MarathonLibrary lib =
+      load_marathon_library(std::string(STRIDE_SOURCE_DIR) + "/data/motions/hit2.yaml");
+  const decision::ControllerConfig controller =
+      make_marathon_controller(lib, load_marathon_params(kShipped), "hit2.yaml");
+  for (std::size_t k = 0; k < decision::kIntentCount; ++k) {
+    const auto intent = static_cast<decision::Intent>(k);
+    const std::int16_t entry = controller.intent_motion[k];
+    const char* name = decision::intent_motion_name(intent);
+    if (intent == decision::Intent::kStop) {
+      EXPECT_EQ(name, nullptr);
+      continue;
+    }
+    ASSERT_NE(name, nullptr) << decision::to_string(intent);
+    ASSERT_NE(entry, decision::kNoMotion) << name;
+    EXPECT_STREQ(lib.motion(entry).name.data(), name);
+  }
+}
+
 // The chained library's start and stop are the loop's bridges, found by their chain field and
 // kept out of the planner's table; a standing motion costs the bridges around it too.
 TEST(MarathonParamsFile, TheChainedLibraryGivesTheLoopItsStartAndStop) {

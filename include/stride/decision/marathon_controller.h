@@ -85,6 +85,10 @@ struct ControllerConfig {
   std::array<std::int16_t, kIntentCount> intent_motion{};
 };
 
+/// The name of the library motion that carries out `intent` (include/stride/gait/basic_motions.h),
+/// from which intent_motion is filled; nullptr for kStop, which plays nothing.
+const char* intent_motion_name(Intent intent);
+
 /// What one cycle chose.
 struct ControllerStep {
   Decision decision{};
