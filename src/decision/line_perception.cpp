@@ -137,6 +137,9 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
         p.fit.on_ground) {
       p.line = cue_at_robot(config, p.fit);
       p.line.runs_out_of_view = runs_out_of_view(image, blob, work);
+      // A piece that leaves through a side, not the top, is a bend taken out of view: short as
+      // it is, it runs where the line goes.
+      if (p.line.runs_out_of_view && blob.y0 > 0) p.line.short_piece = false;
       if (!p.line.runs_out_of_view) p.line.end_m = far_end_m(config, p.fit);
     }
   }

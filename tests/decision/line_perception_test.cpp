@@ -28,8 +28,8 @@ vision::CameraIntrinsics small_camera() {
 // A grey floor with a 4 cm red line y = offset + tan(heading) x, seen from `pose`.
 std::vector<std::uint8_t> draw_floor(const vision::CameraIntrinsics& in,
                                      const vision::CameraPose& pose, float offset_m,
-                                     float heading_rad, bool with_line = true,
-                                     float end_x_m = 1e9f) {
+                                     float heading_rad, bool with_line = true, float end_x_m = 1e9f,
+                                     float start_x_m = -1e9f) {
   std::vector<std::uint8_t> rgb(static_cast<std::size_t>(kWidth * kHeight * 3), 0);
   for (int v = 0; v < kHeight; ++v) {
     for (int u = 0; u < kWidth; ++u) {
@@ -41,7 +41,7 @@ std::vector<std::uint8_t> draw_floor(const vision::CameraIntrinsics& in,
       }
       const float dist =
           std::fabs((g.y() - offset_m) * std::cos(heading_rad) - g.x() * std::sin(heading_rad));
-      const bool on_line = with_line && dist < 0.02f && g.x() < end_x_m;
+      const bool on_line = with_line && dist < 0.02f && g.x() < end_x_m && g.x() > start_x_m;
       px[0] = on_line ? 200 : 150;
       px[1] = on_line ? 30 : 150;
       px[2] = on_line ? 35 : 145;
@@ -135,6 +135,36 @@ TEST_F(LinePerceptionTest, AShortPieceOfLineShowsNoBend) {
     EXPECT_LT(p.line.near_m, 0.33f) << "before the end, " << heading_deg;
     EXPECT_NEAR(p.line.heading_rad, heading, 3.0f * kPi / 180.0f) << heading_deg;
   }
+}
+
+// The new line's start across a gap, at the view's far edge: a short piece, seen about where it
+// starts. A piece as short that leaves through a side is a bend taken out of view, and holds.
+TEST_F(LinePerceptionTest, ALinesStartAtTheViewsFarEdgeIsAShortPiece) {
+  config_.params.min_bend_span_m = 0.3f;  // this camera sees 0.25-1.9 m ahead
+  for (const float heading_deg : {-15.0f, 15.0f}) {
+    const float heading = heading_deg * kPi / 180.0f;
+    Perception p;
+    ASSERT_EQ(
+        perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, heading, true, 1e9f, 1.5f),
+                 p),
+        Status::kOk);
+    ASSERT_TRUE(p.line.found) << heading_deg;
+    EXPECT_TRUE(p.line.runs_out_of_view) << heading_deg;
+    EXPECT_TRUE(p.line.short_piece) << heading_deg;
+    EXPECT_GT(p.line.near_m, 1.5f) << heading_deg;
+    EXPECT_LT(p.line.near_m, 1.9f) << heading_deg;
+  }
+  // Fits within 1 m of each other all count as short here: the line through the top edge is,
+  // the one through the left edge is not.
+  config_.params.min_bend_span_m = 1.0f;
+  Perception p;
+  ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f), p), Status::kOk);
+  ASSERT_TRUE(p.line.found);
+  EXPECT_TRUE(p.line.short_piece) << "through the top edge";
+  ASSERT_EQ(perceive(draw_floor(config_.intrinsics, config_.camera, -0.1f, 0.8f), p), Status::kOk);
+  ASSERT_TRUE(p.line.found);
+  ASSERT_TRUE(p.line.runs_out_of_view);
+  EXPECT_FALSE(p.line.short_piece) << "through the left edge";
 }
 
 TEST_F(LinePerceptionTest, AFloorWithoutTheLineIsNotFound) {

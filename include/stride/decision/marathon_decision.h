@@ -25,7 +25,8 @@ struct LineCue {
   bool runs_out_of_view = false;  // its far end leaves the camera's view: it goes on beyond ...
   float end_m = 0.0f;             // ... else it ends in view this far ahead (0: unknown)
   float near_m = 0.0f;  // how far ahead the near part's fit lies, the cue carried back from there
-  bool short_piece = false;  // its two parts lie too near together for a direction to be measured
+  bool short_piece = false;  // its parts lie too near together to measure where it goes (not
+                             // one that leaves through a side: a bend taken out of view)
 };
 
 using vision::MarkerDirection;
