@@ -64,19 +64,23 @@ float far_end_m(const PerceptionConfig& config, const vision::LineResult& fit) {
   return fit_range_at_m(config, fit.far_fit, fit.far_fit.v_min_px, x_m) ? x_m : 0.0f;
 }
 
-// Whether the line's far end leaves the image (its top edge, or a side in the blob's upper
-// half): then it goes on past the view; else its end is in view.
-bool runs_out_of_view(const vision::ImageView& image, const vision::Blob& blob,
-                      const PerceptionWork& work) {
-  if (blob.y0 == 0) return true;
+// Where the line's far end leaves the image: its top edge, or a side in the blob's upper half
+// (then it goes on past the view); else its end is in view.
+enum class ViewExit : std::uint8_t { kNone, kTop, kSide };
+
+ViewExit view_exit(const vision::ImageView& image, const vision::Blob& blob,
+                   const PerceptionWork& work) {
+  if (blob.y0 == 0) return ViewExit::kTop;
   const int right = image.width_px - 1;
-  if (blob.x0 > 0 && blob.x1 < right) return false;
+  if (blob.x0 > 0 && blob.x1 < right) return ViewExit::kNone;
   const auto width = static_cast<std::size_t>(image.width_px);
   for (int y = blob.y0; y <= (blob.y0 + blob.y1) / 2; ++y) {
     const std::uint8_t* row = work.line_mask.data() + static_cast<std::size_t>(y) * width;
-    if ((blob.x0 == 0 && row[0] != 0) || (blob.x1 == right && row[right] != 0)) return true;
+    if ((blob.x0 == 0 && row[0] != 0) || (blob.x1 == right && row[right] != 0)) {
+      return ViewExit::kSide;
+    }
   }
-  return false;
+  return ViewExit::kNone;
 }
 
 vision::MarkerParams marker_params(const PerceptionConfig& config) {
@@ -136,10 +140,11 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
     if (vision::extract_line(mask, blob, line, camera, p.fit) == Status::kOk && p.fit.found &&
         p.fit.on_ground) {
       p.line = cue_at_robot(config, p.fit);
-      p.line.runs_out_of_view = runs_out_of_view(image, blob, work);
+      const ViewExit leaves = view_exit(image, blob, work);
+      p.line.runs_out_of_view = leaves != ViewExit::kNone;
       // A piece that leaves through a side, not the top, is a bend taken out of view: short as
       // it is, it runs where the line goes.
-      if (p.line.runs_out_of_view && blob.y0 > 0) p.line.short_piece = false;
+      if (leaves == ViewExit::kSide) p.line.short_piece = false;
       if (!p.line.runs_out_of_view) p.line.end_m = far_end_m(config, p.fit);
     }
   }
