@@ -328,6 +328,16 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
     const YAML::Node root = host::parse_yaml_text(text, source);
     if (!root.IsMap()) throw Error(source + ": a track file is a YAML mapping");
     Spec spec;
+    const YAML::Node base = root["base"];
+    if (base) {
+      const std::string name = host::yaml_string(base, source, "base");
+      const auto it = builtins().find(name);
+      if (it == builtins().end()) {
+        host::yaml_fail(source, "base",
+                        "unknown built-in track '" + name + "' (" + builtin_list() + ")");
+      }
+      spec = it->second();
+    }
     spec.name = source;
     if (const auto line = root["line"]) {
       if (line["width_m"]) spec.line_width_m = positive(line["width_m"], source, "line.width_m");
@@ -352,6 +362,12 @@ Track Track::from_yaml(const std::string& text, const std::string& source) {
           kDeg;
     }
     const auto segments = root["segments"];
+    if (base) {
+      if (segments) host::yaml_fail(source, "segments", "not with base (the built-in gives them)");
+      if (root["finish"])
+        host::yaml_fail(source, "finish", "not with base (the built-in gives it)");
+      return from_spec(spec);
+    }
     if (!segments || !segments.IsSequence() || segments.size() == 0) {
       throw Error(source + ": 'segments' must be a non-empty list");
     }

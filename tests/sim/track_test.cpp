@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -102,6 +104,38 @@ TEST(Track, MalformedYamlIsRefusedNamingTheField) {
   expect_error("segments: [{arc: {radius: 1}}]", "angle_deg");
   expect_error(": : :", "bad.yaml");
   EXPECT_THROW(Track::load("/no/such/track.yaml", false), stride::host::Error);
+}
+
+TEST(Track, ABaseTrackInOtherColoursKeepsItsCourse) {
+  const Track hurocup = Track::builtin("hurocup");
+  const Track recoloured = Track::from_yaml(
+      "base: hurocup\nline: {width_m: 0.05, rgb: [240, 240, 235]}\nfloor: {rgb: [40, 110, 50]}",
+      "white-green.yaml");
+  EXPECT_EQ(recoloured.name(), "white-green.yaml");
+  EXPECT_NEAR(recoloured.length_m(), hurocup.length_m(), 1e-12);
+  EXPECT_NEAR(recoloured.finish_s_m(), hurocup.finish_s_m(), 1e-12);
+  EXPECT_TRUE(recoloured.closed());
+  ASSERT_EQ(recoloured.segments().size(), hurocup.segments().size());
+  ASSERT_EQ(recoloured.markers().size(), hurocup.markers().size());
+  for (std::size_t k = 0; k < hurocup.markers().size(); ++k) {
+    EXPECT_EQ(recoloured.markers()[k].direction, hurocup.markers()[k].direction);
+    EXPECT_EQ(recoloured.markers()[k].dark_square, hurocup.markers()[k].dark_square);
+  }
+  EXPECT_EQ(recoloured.line_rgb(), (std::array<std::uint8_t, 3>{240, 240, 235}));
+  EXPECT_EQ(recoloured.floor_rgb(), (std::array<std::uint8_t, 3>{40, 110, 50}));
+  EXPECT_DOUBLE_EQ(recoloured.line_width_m(), 0.05);
+  // A start moves the whole course.
+  const Track moved = Track::from_yaml("base: straight\nstart: {x: 1, y: 2, heading_deg: 90}", "m");
+  EXPECT_NEAR(moved.pose_at(1.0).x_m, 1.0, 1e-9);
+  EXPECT_NEAR(moved.pose_at(1.0).y_m, 3.0, 1e-9);
+  EXPECT_NEAR(moved.finish_s_m(), Track::builtin("straight").finish_s_m(), 1e-12);
+}
+
+TEST(Track, ABaseIsABuiltinAndGivesTheCourseAlone) {
+  expect_error("base: marathon", "unknown built-in track 'marathon' (circle, hurocup");
+  expect_error("base: [hurocup]", "base");
+  expect_error("base: circle\nsegments: [{straight: 1}]", "segments: not with base");
+  expect_error("base: circle\nfinish: 3", "finish: not with base");
 }
 
 TEST(Track, LawBreachesAreFound) {
