@@ -219,7 +219,12 @@ class Walk {
       show_progress(t, deviation);
     }
     if (options_.progress) std::fputc('\n', stderr);
-    if (!ended) result_.end_mode = "time_limit";
+    if (!ended) {
+      // A finish crossed inside the limit counts, though the limit cuts the last motion short.
+      result_.finished = finish_time_ >= 0.0;
+      result_.end_mode =
+          result_.finished ? decision::to_string(decision::Mode::kFinished) : "time_limit";
+    }
     summarize();
   }
 

@@ -65,6 +65,24 @@ TEST(Marathon, ARunCutByTheTimeLimitSaysSo) {
   EXPECT_EQ(MarathonOptions{}.max_seconds, 3600.0) << "the laws' hour by default";
 }
 
+// The laws time the finish line: a run whose limit falls while its last motion plays out, after
+// the finish, has finished at the crossing.
+TEST(Marathon, AFinishCrossedJustInsideTheTimeLimitCounts) {
+  MarathonOptions o =
+      shipped_marathon_options(STRIDE_TEST_DATA_DIR "/marathon/short-straight.yaml");
+  const MarathonResult whole = run_marathon(o);
+  ASSERT_TRUE(whole.finished);
+  o.max_seconds = whole.time_s + 0.2;
+  const MarathonResult cut = run_marathon(o);
+  EXPECT_TRUE(cut.finished) << cut.end_mode;
+  EXPECT_EQ(cut.end_mode, "finished");
+  EXPECT_DOUBLE_EQ(cut.time_s, whole.time_s);
+  o.max_seconds = whole.time_s - 0.2;
+  const MarathonResult short_of_it = run_marathon(o);
+  EXPECT_FALSE(short_of_it.finished);
+  EXPECT_EQ(short_of_it.end_mode, "time_limit");
+}
+
 // The log is stamped in simulated time (the messages' own utime, 100 Hz truth), and the video's
 // frames show each instant: a camera pane from the first frame on, a caption that moves on.
 TEST(Marathon, TheLogIsInSimulatedTimeAndTheVideoShowsEachInstant) {
