@@ -46,6 +46,18 @@ def test_four_runs_table_summary_and_rerun(fakes, tmp_path):
     assert len(fakes.logged()) == 4
 
 
+def test_paired_seeds_run_the_kth_physics_seed_with_the_kth_light_seed(fakes, tmp_path):
+    out = str(tmp_path / "sweep")
+    run = run_tool("stride-sweep", "marathon", "--tracks", "circle", "--seeds", "1-3",
+                   "--light-seeds", "0,5,2", "--paired", "--workers", "2", "--bin", fakes.dir,
+                   "--out", out)
+    assert run.returncode == 0, run.stderr
+    assert sorted((r["seed"], r["light_seed"]) for r in rows(out)) == [(1, 0), (2, 5), (3, 2)]
+    argv = [c["argv"] for c in fakes.logged()]
+    assert sorted((a[a.index("--seed") + 1], a[a.index("--light-seed") + 1]) for a in argv) == [
+        ("1", "0"), ("2", "5"), ("3", "2")]
+
+
 def test_failed_and_killed_runs_are_retried_once_and_reported(fakes, tmp_path):
     out = str(tmp_path / "sweep")
     run = run_tool("stride-sweep", "marathon", "--tracks", "circle,bad,kill,flaky",
@@ -101,6 +113,8 @@ def test_interrupted_sweep_keeps_its_results(fakes, tmp_path):
 def test_bad_input_is_one_line(fakes, tmp_path, capsys):
     for args, message in (
             (["marathon", "--seeds", "3-1", "--bin", fakes.dir], "--seeds: '3-1'"),
+            (["marathon", "--seeds", "1-3", "--light-seeds", "0-1", "--paired", "--bin",
+              fakes.dir], "--paired: 3 seeds but 2 light seeds"),
             (["marathon", "--params", str(tmp_path / "none.yaml"), "--bin", fakes.dir],
              "none.yaml: not a file"),
             (["motion", "--bin", str(tmp_path)], "--bin:")):

@@ -1,6 +1,7 @@
 """stride-sweep: a grid of stride-sim runs on Dask, one results table, a summary and plots.
 
     stride-sweep marathon --tracks circle,hurocup --seeds 1-10 --light-seeds 0-9 --out DIR
+    stride-sweep marathon --tracks hurocup --seeds 1-10 --light-seeds 0-9 --paired -- --laps 15
     stride-sweep motion --names forward,forward_long --randomize 1-10 --out DIR
 
 OUT/results.jsonl gets one line per run as it finishes (its inputs, then every field of its
@@ -44,6 +45,10 @@ def parse_args(argv):
                           help="physics seeds: 1-10, 1,3,5 (default 1)")
     marathon.add_argument("--light-seeds", default="0", metavar="LIST",
                           help="light seeds (default 0)")
+    marathon.add_argument("--paired", action="store_true",
+                          help="pair the k-th seed with the k-th light seed instead of crossing "
+                               "them: --seeds 1-3 --light-seeds 0-2 --paired runs (1,0) (2,1) "
+                               "(3,2)")
     marathon.add_argument("--params", metavar="FILE[,FILE...]",
                           help="marathon parameter files (default stride-sim's)")
     marathon.add_argument("--max-seconds", type=float, metavar="S",
@@ -83,6 +88,18 @@ def _track_arg(track):
     return os.path.abspath(track) if os.path.isfile(track) else track
 
 
+def _seed_pairs(args):
+    """The (physics seed, light seed) pairs: every combination, or with --paired the k-th of
+    each."""
+    seeds = common.int_list("--seeds", args.seeds)
+    lights = common.int_list("--light-seeds", args.light_seeds)
+    if not args.paired:
+        return list(itertools.product(seeds, lights))
+    if len(seeds) != len(lights):
+        raise common.BadInput(f"--paired: {len(seeds)} seeds but {len(lights)} light seeds")
+    return list(zip(seeds, lights))
+
+
 def plan_runs(args):
     """Every run of the grid: (key, inputs, argv tail after the binary)."""
     worlds = common.int_list("--randomize", args.randomize)
@@ -92,10 +109,9 @@ def plan_runs(args):
         tracks = common.text_list(args.tracks)
         if not tracks:
             raise common.BadInput("--tracks: no track given")
-        grid = itertools.product(tracks, common.int_list("--seeds", args.seeds),
-                                 common.int_list("--light-seeds", args.light_seeds), worlds,
+        grid = itertools.product(tracks, _seed_pairs(args), worlds,
                                  _optional_files("--params", args.params), libraries)
-        for track, seed, light, world, params, library in grid:
+        for track, (seed, light), world, params, library in grid:
             inputs = {"mode": "marathon", "track": track, "seed": seed, "light_seed": light,
                       "randomize": world, "params": params, "library": library,
                       "max_seconds": args.max_seconds, "args": " ".join(args.extra)}
