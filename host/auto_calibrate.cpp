@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <tuple>
+#include <vector>
 
 #include "stride/config.h"
 #include "stride/host/error.h"
@@ -346,8 +347,24 @@ FrameParts find_parts(const CalibrationFrame& frame) {
   cv::dilate(unlike, near_unlike, cv::Mat(), cv::Point(-1, -1), 3);
   parts.floor_mask = (contrast < parts.threshold / 2) & (near_unlike == 0);
   parts.floor_mask /= 255;
+  // The rest keeps out all that is unlike the floor and joins the traced line: the line goes on
+  // where the trace stops (a bend out through a side, a shadow's edge) and is no other colour.
+  cv::Mat labels;
+  const int label_count = cv::connectedComponents(unlike, labels, 8, CV_32S);
+  std::vector<std::uint8_t> joins_line(static_cast<std::size_t>(label_count), 0);
+  for (const Span& s : parts.line) {
+    const int* row = labels.ptr<int>(s.y);
+    for (int x = s.x0; x <= s.x1; ++x) joins_line[static_cast<std::size_t>(row[x])] = 1;
+  }
+  joins_line[0] = 0;  // the floor's label
+  cv::Mat line_region = parts.line_mask.clone();
+  for (int y = 0; y < rgb.rows; ++y) {
+    const int* row = labels.ptr<int>(y);
+    std::uint8_t* out = line_region.ptr<std::uint8_t>(y);
+    for (int x = 0; x < rgb.cols; ++x) out[x] |= joins_line[static_cast<std::size_t>(row[x])];
+  }
   cv::Mat apart;
-  cv::dilate(parts.line_mask, apart, cv::Mat(), cv::Point(-1, -1), 2);
+  cv::dilate(line_region, apart, cv::Mat(), cv::Point(-1, -1), 2);
   if (parts.marker) apart(parts.marker_box) = 1;
   for (int y = 0; y < rgb.rows; y += 2) {
     const std::uint8_t* m = parts.floor_mask.ptr<std::uint8_t>(y);
@@ -502,9 +519,10 @@ void narrow(vision::HsiBox& box, const vision::HsiBox& core, const Samples& px,
 }
 
 // A colour from its pixels, kept apart from `others`: the seed box holds 90 % of the pixels
-// (less when that takes in the others), the grow box 98 %, widened by up to `reach`.
+// (less when that takes in the others), widened by up to `seed_reach`; the grow box 98 %,
+// widened by up to `reach`.
 vision::ColorSpec make_color(const Samples& px, const Samples& others, bool achromatic,
-                             const Reach& reach, const Budget& budget) {
+                             const Reach& reach, const Reach& seed_reach, const Budget& budget) {
   const Histograms hist = histograms(px);
   vision::ColorSpec spec;
   spec.kind = !achromatic && median_of(hist.s) >= kChromaticMedianS
@@ -519,6 +537,9 @@ vision::ColorSpec make_color(const Samples& px, const Samples& others, bool achr
       break;
     }
   }
+  Reach seed_r = seed_reach;
+  if (hue) seed_r[4] = std::max(0, std::min(seed_r[4], spec.seed.i_min - kMinChromaticI));
+  widen(spec.seed, others, seed_r, budget.seed);
   spec.grow = fraction_box(hist, 0.98, hue, &spec.seed);
   spec.grow.s_min = std::min(spec.grow.s_min, spec.seed.s_min);
   spec.grow.s_max = std::max(spec.grow.s_max, spec.seed.s_max);
@@ -531,18 +552,32 @@ vision::ColorSpec make_color(const Samples& px, const Samples& others, bool achr
   return spec;
 }
 
+// How far a colour's light may differ from its frames': shares of its intensity down and up.
+struct LightSpan {
+  double down, up;
+};
+// A colour seen only where the frames see it: some 40 % darker (a shadow), 30 % brighter.
+constexpr LightSpan kFramesLight{0.4, 0.3};
+// The line and the floor, seen all along the course: its shadows (down to 0.55 of the light)
+// and gradients reach further than the start's frames show.
+constexpr LightSpan kCourseLight{0.55, 0.5};
+
 // Reaches of a colour's grow box beyond its frames' pixels: the hue by `hue_units`, the
-// saturation by noise, the intensity by some 40 % down and 30 % up (a shadow, a brighter lamp).
-Reach reach_for(const Samples& px, int hue_units) {
+// saturation by noise, the intensity by the shares of `light`.
+Reach reach_for(const Samples& px, int hue_units, const LightSpan& light) {
   const Histograms hist = histograms(px);
   const auto i = histogram_range(hist.i, 0.98);
   return {hue_units,
           hue_units,
           30,
           30,
-          std::max(20, static_cast<int>(0.4 * i.first)),
-          std::max(20, static_cast<int>(0.3 * i.second))};
+          std::max(20, static_cast<int>(light.down * i.first)),
+          std::max(20, static_cast<int>(light.up * i.second))};
 }
+
+// The seed box's reach: the grow box's in intensity alone. A blob starts only from a seed, so a
+// seed box that holds only the start's light loses the line in every shadow.
+Reach intensity_reach(const Reach& reach) { return {0, 0, 0, 0, reach[4], reach[5]}; }
 
 Samples joined(std::initializer_list<const Samples*> parts) {
   Samples out;
@@ -672,19 +707,22 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
   };
   // Each colour keeps out the rest of the frames; the line and the marker may share colours
   // (white tape, a white arrow), the marker's two parts may not.
-  add("line", make_color(line, rest, false, reach_for(line, 10), kStrict), "frames", line.size());
-  add("floor", make_color(floor, line, false, reach_for(floor, 10), kStrict), "frames",
-      floor.size());
+  const Reach line_reach = reach_for(line, 10, kCourseLight);
+  const Reach floor_reach = reach_for(floor, 10, kCourseLight);
+  add("line", make_color(line, rest, false, line_reach, intensity_reach(line_reach), kStrict),
+      "frames", line.size());
+  add("floor", make_color(floor, line, false, floor_reach, intensity_reach(floor_reach), kStrict),
+      "frames", floor.size());
   const bool marker = !dark.empty();
   for (const auto& [name, px, other] :
        {std::tuple<std::string, const Samples*, const Samples*>{"marker_dark", &dark, &light},
         std::tuple<std::string, const Samples*, const Samples*>{"marker_light", &light, &dark}}) {
     const bool is_dark = name == "marker_dark";
     if (marker) {
-      Reach reach = reach_for(*px, 0);
+      Reach reach = reach_for(*px, 0, kFramesLight);
       (is_dark ? reach[4] : reach[5]) = 255;  // black and white reach the ends of the scale
-      vision::ColorSpec spec =
-          make_color(*px, joined({&rest, other}), true, reach, is_dark ? kStrict : kLightMarker);
+      vision::ColorSpec spec = make_color(*px, joined({&rest, other}), true, reach, Reach{},
+                                          is_dark ? kStrict : kLightMarker);
       if (is_dark) {
         // Its intensity stops midway to the floor's darkest: cracks and seams lie in between,
         // too few to count but enough to join the square to far parts of the floor.

@@ -3,6 +3,8 @@
 // floor classes hold the true line and floor pixels; and `--auto-colors` walks such a course.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "stride/host/color_config.h"
 #include "stride/vision/camera_model.h"
 #include "stride/vision/color_table.h"
+#include "stride/vision/seed_fill.h"
 #include "track/track.h"
 
 namespace stride::sim {
@@ -94,6 +97,65 @@ TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
       // The shipped red-line colours do not see these lines: the calibration is what does.
       const Shares red = classify_against_truth(track, shipped, later, in, pose);
       EXPECT_LT(red.line_on_line, 0.5);
+    }
+  }
+}
+
+// The line's largest accepted blob through the core's seed fill, in pixels (0: none).
+std::uint32_t line_blob_px(const host::ColorConfigFile& colors, const cv::Mat& rgb) {
+  vision::ColorTable table;
+  EXPECT_EQ(vision::build_color_table(colors.config, table), Status::kOk);
+  const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
+                               vision::PixelFormat::kRgb24};
+  auto work = std::make_unique<vision::SeedFillWork>();
+  auto blobs = std::make_unique<vision::BlobList>();
+  EXPECT_EQ(vision::seed_fill(table, colors.config, view, *work, *blobs), Status::kOk);
+  std::uint32_t best = 0;
+  for (std::size_t k = 0; k < blobs->count; ++k) {
+    const vision::Blob& b = blobs->blobs[k];
+    if (b.color == 0 && b.accepted) best = std::max(best, b.n_high);
+  }
+  return best;
+}
+
+// Calibrated at the start, the line is seen all along the course: in its shadows and
+// gradients, and where the start's frames lose it out of a side.
+TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
+  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  constexpr int kPoses = 8;
+  for (const char* scheme : kSchemes) {
+    const Track track = Track::from_file(kTracks + scheme);
+    // Light 9 lays a shadow's edge along the line at the bottom of this camera's start view,
+    // where the trace cannot tell the two apart (the marathon's standing camera sees past it).
+    for (std::uint64_t light = 0; light < 9; ++light) {
+      SCOPED_TRACE(std::string(scheme) + " light " + std::to_string(light));
+      RenderOptions options;
+      options.light_seed = light;
+      const FloorRenderer renderer(track, options);
+      const auto camera_at = [&](double s_m) {
+        const Pose2 p = track.pose_at(s_m);
+        return vision::make_camera_pose(static_cast<float>(p.x_m), static_cast<float>(p.y_m),
+                                        0.405f, static_cast<float>(p.heading_rad), 0.61f, 0.0f);
+      };
+      std::vector<host::CalibrationFrame> frames;
+      for (std::uint64_t k = 0; k < 3; ++k) {
+        cv::Mat rgb;
+        renderer.render(in, camera_at(0.0), rgb, k);
+        frames.push_back({rgb, "frame " + std::to_string(k)});
+      }
+      const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+      for (const auto& frame : result.report["frames"]) {
+        EXPECT_GT(frame["line_blob_px"].get<int>(), 0) << frame["image"];
+      }
+      int seen = 0;
+      for (int k = 0; k < kPoses; ++k) {
+        cv::Mat rgb;
+        renderer.render(in, camera_at(track.length_m() * k / kPoses), rgb,
+                        static_cast<std::uint64_t>(20 + k));
+        seen += line_blob_px(result.colors, rgb) > 500 ? 1 : 0;
+      }
+      EXPECT_EQ(seen, kPoses);
     }
   }
 }

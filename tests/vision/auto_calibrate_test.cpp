@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 #include <vector>
 
@@ -145,6 +146,25 @@ TEST(AutoCalibrate, WithoutAMarkerInViewTakesTheBaseMarkerColours) {
   EXPECT_EQ(back.names, result.colors.names);
   EXPECT_EQ(back.config.colors[0].grow.h_min, result.colors.config.colors[0].grow.h_min);
   EXPECT_EQ(back.config.lambda_rows, shipped.config.lambda_rows);
+}
+
+// A line that runs up from the bottom and bends out through a side: the trace stops at the bend,
+// and the line beyond it is still the line's colour, not one the line's boxes keep out.
+TEST(AutoCalibrate, ALineBentOutThroughASideIsOneColour) {
+  cv::Mat rgb(240, 320, CV_8UC3, cv::Scalar(128, 128, 128));
+  const cv::Scalar yellow(220, 185, 30);
+  cv::rectangle(rgb, cv::Point(145, 110), cv::Point(175, 239), yellow, cv::FILLED);
+  cv::rectangle(rgb, cv::Point(0, 80), cv::Point(175, 110), yellow, cv::FILLED);
+  cv::Mat noise(rgb.size(), CV_8UC3);
+  cv::randn(noise, cv::Scalar::all(0), cv::Scalar::all(6));
+  cv::Mat noisy;
+  cv::add(rgb, noise, noisy, cv::noArray(), CV_8UC3);
+  cv::subtract(noisy, cv::Scalar::all(3), noisy);
+  const ColorConfigFile shipped = stride::host::load_color_config(kShipped);
+  const auto result = stride::host::auto_calibrate({{noisy, "bend.png"}}, shipped);
+  const auto& report = result.report["frames"][0];
+  EXPECT_LT(report["line_rows"][0].get<int>(), 120) << "the trace runs up to the bend";
+  EXPECT_GT(report["line_blob_px"].get<int>(), 5000) << report;
 }
 
 TEST(AutoCalibrate, RefusesFramesWithoutALineOrTooLarge) {
