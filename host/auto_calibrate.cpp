@@ -579,6 +579,19 @@ Reach reach_for(const Samples& px, int hue_units, const LightSpan& light) {
 // seed box that holds only the start's light loses the line in every shadow.
 Reach intensity_reach(const Reach& reach) { return {0, 0, 0, 0, reach[4], reach[5]}; }
 
+// The floor stops above the seeds of the marker's dark part where their saturations meet: the
+// seed fill gives each pixel to one blob, and a floor blob grown over the square's seeds takes
+// the square in. (Above its seeds, not its whole grow box: a dark floor, green carpet, lies
+// within the dark part's grow box.)
+void keep_floor_above(vision::ColorSpec& floor, const vision::HsiBox& dark) {
+  if (floor.grow.s_min > dark.s_max || floor.grow.i_min > dark.i_max || dark.i_max == 255) return;
+  const auto above = static_cast<std::uint8_t>(dark.i_max + 1);
+  floor.grow.i_min = above;
+  floor.seed.i_min = std::max(floor.seed.i_min, above);
+  floor.seed.i_max = std::max(floor.seed.i_max, floor.seed.i_min);
+  floor.grow.i_max = std::max(floor.grow.i_max, floor.seed.i_max);
+}
+
 Samples joined(std::initializer_list<const Samples*> parts) {
   Samples out;
   for (const Samples* p : parts) out.insert(out.end(), p->begin(), p->end());
@@ -736,6 +749,16 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
     } else if (std::find(base.names.begin(), base.names.end(), name) != base.names.end()) {
       add(name, base.config.colors[base.index_of(name, "--colors")], "base", 0);
     }
+  }
+  const auto at = [&c](const char* name) {
+    return static_cast<std::size_t>(std::find(c.names.begin(), c.names.end(), name) -
+                                    c.names.begin());
+  };
+  if (at("marker_dark") < c.names.size()) {
+    vision::ColorSpec& floor_spec = c.config.colors[at("floor")];
+    keep_floor_above(floor_spec, c.config.colors[at("marker_dark")].seed);
+    colors_report["floor"]["seed"] = box_json(floor_spec.seed);
+    colors_report["floor"]["grow"] = box_json(floor_spec.grow);
   }
   if (!ok(vision::validate(c.config))) throw Error(names + ": calibrated colours are inconsistent");
   vision::ColorTable table;

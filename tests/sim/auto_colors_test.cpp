@@ -16,6 +16,7 @@
 #include "stride/host/color_config.h"
 #include "stride/vision/camera_model.h"
 #include "stride/vision/color_table.h"
+#include "stride/vision/marker_detector.h"
 #include "stride/vision/seed_fill.h"
 #include "track/track.h"
 
@@ -92,8 +93,9 @@ TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
       EXPECT_GE(s.line_on_line, 0.9);
       EXPECT_LE(s.line_on_floor, 0.005);
       // Floor under a shadow band darker than the grow box's reach (two bands make 0.3 of the
-      // light) is left out of the floor class, which the line's perception does not use.
-      EXPECT_GE(s.floor_on_floor, 0.85);
+      // light), or as dark as the marker's black seeds (green carpet in shadow), is left out of
+      // the floor class, which the line's perception does not use.
+      EXPECT_GE(s.floor_on_floor, 0.75);
       // The shipped red-line colours do not see these lines: the calibration is what does.
       const Shares red = classify_against_truth(track, shipped, later, in, pose);
       EXPECT_LT(red.line_on_line, 0.5);
@@ -158,6 +160,47 @@ TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
       EXPECT_EQ(seen, kPoses);
     }
   }
+}
+
+// With no marker in the start's frames, the marker's colours are the base's, and the floor
+// calibrated under a dim light stops above its black: the square is still found.
+TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
+  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  const Track track = Track::from_file(kTracks + "hurocup-yellow-grey.yaml");
+  RenderOptions options;
+  options.light_seed = 3;  // dim: the grey floor's shadows reach the black square's intensity
+  const FloorRenderer renderer(track, options);
+  std::vector<host::CalibrationFrame> frames;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    cv::Mat rgb;
+    renderer.render(in, vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f), rgb, k);
+    frames.push_back({rgb, "frame " + std::to_string(k)});
+  }
+  const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+  ASSERT_EQ(result.colors.names[2], "marker_dark");
+  EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "base");
+  EXPECT_GT(result.colors.config.colors[1].grow.i_min, result.colors.config.colors[2].seed.i_max);
+  // The forward gap's marker, 0.5 m ahead.
+  const Marker& marker = track.markers().front();
+  cv::Mat rgb;
+  renderer.render(in,
+                  vision::make_camera_pose(static_cast<float>(marker.pose.x_m - 0.5), 0.0f, 0.405f,
+                                           0.0f, 0.61f, 0.0f),
+                  rgb, 30);
+  vision::ColorTable table;
+  ASSERT_EQ(vision::build_color_table(result.colors.config, table), Status::kOk);
+  vision::MarkerParams params;
+  params.dark_color = 2;
+  params.light_color = 3;
+  auto work = std::make_unique<vision::MarkerWork>();
+  vision::MarkerResult found;
+  const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
+                               vision::PixelFormat::kRgb24};
+  ASSERT_EQ(vision::detect_marker(table, result.colors.config, view, params, *work, found),
+            Status::kOk);
+  EXPECT_TRUE(found.found);
+  EXPECT_EQ(found.direction, vision::MarkerDirection::kForward);
 }
 
 TEST(AutoColors, MarathonWalksABlueOnBeigeCourseOnItsOwnColours) {
