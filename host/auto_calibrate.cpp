@@ -575,9 +575,12 @@ Reach reach_for(const Samples& px, int hue_units, const LightSpan& light) {
           std::max(20, static_cast<int>(light.up * i.second))};
 }
 
-// The seed box's reach: the grow box's in intensity alone. A blob starts only from a seed, so a
-// seed box that holds only the start's light loses the line in every shadow.
-Reach intensity_reach(const Reach& reach) { return {0, 0, 0, 0, reach[4], reach[5]}; }
+// The seed box's reach: the grow box's in intensity, half of it in saturation, none in hue. A
+// blob starts only from a seed and needs a share of them (the lambda table), so a seed box that
+// holds only the start's light loses the line in every shadow and under another colour cast.
+Reach seed_reach(const Reach& reach) {
+  return {0, 0, reach[2] / 2, reach[3] / 2, reach[4], reach[5]};
+}
 
 // The floor stops above the seeds of the marker's dark part where their saturations meet: the
 // seed fill gives each pixel to one blob, and a floor blob grown over the square's seeds takes
@@ -722,9 +725,9 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
   // (white tape, a white arrow), the marker's two parts may not.
   const Reach line_reach = reach_for(line, 10, kCourseLight);
   const Reach floor_reach = reach_for(floor, 10, kCourseLight);
-  add("line", make_color(line, rest, false, line_reach, intensity_reach(line_reach), kStrict),
-      "frames", line.size());
-  add("floor", make_color(floor, line, false, floor_reach, intensity_reach(floor_reach), kStrict),
+  add("line", make_color(line, rest, false, line_reach, seed_reach(line_reach), kStrict), "frames",
+      line.size());
+  add("floor", make_color(floor, line, false, floor_reach, seed_reach(floor_reach), kStrict),
       "frames", floor.size());
   const bool marker = !dark.empty();
   for (const auto& [name, px, other] :

@@ -162,6 +162,28 @@ TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
   }
 }
 
+// Under light 7's colour cast, the white tape on the first arc is more saturated than at the
+// start: the seed box reaches for it, so the blob holds its share of seeds (the lambda table).
+TEST(AutoColors, TheLineOnTheArcKeepsItsSeedsUnderAnotherCast) {
+  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  const Track track = Track::from_file(kTracks + "hurocup-white-green.yaml");
+  RenderOptions options;
+  options.light_seed = 7;
+  const FloorRenderer renderer(track, options);
+  std::vector<host::CalibrationFrame> frames;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    cv::Mat rgb;
+    renderer.render(in, vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f), rgb, k);
+    frames.push_back({rgb, "frame " + std::to_string(k)});
+  }
+  const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+  cv::Mat rgb;  // on the arc at s 5.9, heading 60 deg, the head pitched 50 deg down
+  renderer.render(in, vision::make_camera_pose(5.60f, 0.75f, 0.405f, 1.047f, 0.873f, 0.0f), rgb,
+                  30);
+  EXPECT_GT(line_blob_px(result.colors, rgb), 3000u);
+}
+
 // With no marker in the start's frames, the marker's colours are the base's, and the floor
 // calibrated under a dim light stops above its black: the square is still found.
 TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
