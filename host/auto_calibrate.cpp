@@ -769,8 +769,15 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
     throw Error(names + ": calibrated colours rejected by the core");
   }
   nlohmann::ordered_json frames_report = nlohmann::ordered_json::array();
+  bool line_blob = false;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     frames_report.push_back(check_frame(parts[k], frames[k].rgb, c, table));
+    line_blob = line_blob || frames_report.back().value("line_blob_px", 0) > 0;
+  }
+  // Colours the core's own seed fill cannot find the line with would walk the course blind.
+  if (!line_blob) {
+    throw Error(names + ": the calibrated line gives the seed fill no line blob in " +
+                (frames.size() == 1 ? "the frame" : "any frame"));
   }
   out.report["frames"] = frames_report;
   out.report["colors"] = colors_report;

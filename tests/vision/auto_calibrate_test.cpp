@@ -175,6 +175,16 @@ TEST(AutoCalibrate, RefusesFramesWithoutALineOrTooLarge) {
   } catch (const stride::host::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no line"), std::string::npos) << e.what();
   }
+  // Colours the core's seed fill finds no line with (every blob under the base's min_blob).
+  ColorConfigFile no_blobs = shipped;
+  no_blobs.config.min_blob = 200000;
+  try {
+    (void)stride::host::auto_calibrate({frame("fira-marathon_image0.png")}, no_blobs);
+    FAIL() << "a calibration without a line blob was accepted";
+  } catch (const stride::host::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no line blob in the frame"), std::string::npos)
+        << e.what();
+  }
   const CalibrationFrame big{cv::Mat(600, 800, CV_8UC3, cv::Scalar(120, 120, 120)), "big.png"};
   EXPECT_THROW((void)stride::host::auto_calibrate({big}, shipped), stride::host::Error);
   EXPECT_THROW((void)stride::host::auto_calibrate({}, shipped), stride::host::Error);
