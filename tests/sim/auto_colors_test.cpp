@@ -67,11 +67,31 @@ Shares classify_against_truth(const Track& track, const host::ColorConfigFile& c
           static_cast<double>(floor_hit) / static_cast<double>(floor_px)};
 }
 
+// The standing robot's head camera at (x, y) heading `heading_rad`, about as the marathon has
+// it (pitched 35 deg down unless told).
+vision::CameraPose head_at(double x_m, double y_m, double heading_rad,
+                           float pitch_down_rad = 0.61f) {
+  return vision::make_camera_pose(static_cast<float>(x_m), static_cast<float>(y_m), 0.405f,
+                                  static_cast<float>(heading_rad), pitch_down_rad, 0.0f);
+}
+
+// Three frames at `pose`, as the marathon calibrates from the standing robot's first frames.
+std::vector<host::CalibrationFrame> frames_at(const FloorRenderer& renderer,
+                                              const vision::CameraIntrinsics& in,
+                                              const vision::CameraPose& pose) {
+  std::vector<host::CalibrationFrame> frames;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    cv::Mat rgb;
+    renderer.render(in, pose, rgb, k);
+    frames.push_back({rgb, "frame " + std::to_string(k)});
+  }
+  return frames;
+}
+
 TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
   const host::ColorConfigFile shipped = host::load_color_config(kShipped);
   const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
-  // The standing robot's head camera at the start, about as the marathon has it.
-  const vision::CameraPose pose = vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f);
+  const vision::CameraPose pose = head_at(0.0, 0.0, 0.0);
   for (const char* scheme : kSchemes) {
     const Track track = Track::from_file(kTracks + scheme);
     for (const std::uint64_t light : {0u, 1u, 2u}) {
@@ -79,13 +99,8 @@ TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
       RenderOptions options;
       options.light_seed = light;
       const FloorRenderer renderer(track, options);
-      std::vector<host::CalibrationFrame> frames;
-      for (std::uint64_t k = 0; k < 3; ++k) {
-        cv::Mat rgb;
-        renderer.render(in, pose, rgb, k);
-        frames.push_back({rgb, "frame " + std::to_string(k)});
-      }
-      const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+      const host::AutoCalibration result =
+          host::auto_calibrate(frames_at(renderer, in, pose), shipped);
       // A later frame of the same light: the classes hold beyond the frames they came from.
       cv::Mat later;
       renderer.render(in, pose, later, 10);
@@ -137,16 +152,10 @@ TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
       const FloorRenderer renderer(track, options);
       const auto camera_at = [&](double s_m) {
         const Pose2 p = track.pose_at(s_m);
-        return vision::make_camera_pose(static_cast<float>(p.x_m), static_cast<float>(p.y_m),
-                                        0.405f, static_cast<float>(p.heading_rad), 0.61f, 0.0f);
+        return head_at(p.x_m, p.y_m, p.heading_rad);
       };
-      std::vector<host::CalibrationFrame> frames;
-      for (std::uint64_t k = 0; k < 3; ++k) {
-        cv::Mat rgb;
-        renderer.render(in, camera_at(0.0), rgb, k);
-        frames.push_back({rgb, "frame " + std::to_string(k)});
-      }
-      const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+      const host::AutoCalibration result =
+          host::auto_calibrate(frames_at(renderer, in, camera_at(0.0)), shipped);
       for (const auto& frame : result.report["frames"]) {
         EXPECT_GT(frame["line_blob_px"].get<int>(), 0) << frame["image"];
       }
@@ -171,16 +180,10 @@ TEST(AutoColors, TheLineOnTheArcKeepsItsSeedsUnderAnotherCast) {
   RenderOptions options;
   options.light_seed = 7;
   const FloorRenderer renderer(track, options);
-  std::vector<host::CalibrationFrame> frames;
-  for (std::uint64_t k = 0; k < 3; ++k) {
-    cv::Mat rgb;
-    renderer.render(in, vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f), rgb, k);
-    frames.push_back({rgb, "frame " + std::to_string(k)});
-  }
-  const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+  const host::AutoCalibration result =
+      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
   cv::Mat rgb;  // on the arc at s 5.9, heading 60 deg, the head pitched 50 deg down
-  renderer.render(in, vision::make_camera_pose(5.60f, 0.75f, 0.405f, 1.047f, 0.873f, 0.0f), rgb,
-                  30);
+  renderer.render(in, head_at(5.60, 0.75, 1.047, 0.873f), rgb, 30);
   EXPECT_GT(line_blob_px(result.colors, rgb), 3000u);
 }
 
@@ -193,23 +196,15 @@ TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
   RenderOptions options;
   options.light_seed = 3;  // dim: the grey floor's shadows reach the black square's intensity
   const FloorRenderer renderer(track, options);
-  std::vector<host::CalibrationFrame> frames;
-  for (std::uint64_t k = 0; k < 3; ++k) {
-    cv::Mat rgb;
-    renderer.render(in, vision::make_camera_pose(0.0f, 0.0f, 0.405f, 0.0f, 0.61f, 0.0f), rgb, k);
-    frames.push_back({rgb, "frame " + std::to_string(k)});
-  }
-  const host::AutoCalibration result = host::auto_calibrate(frames, shipped);
+  const host::AutoCalibration result =
+      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
   ASSERT_EQ(result.colors.names[2], "marker_dark");
   EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "base");
   EXPECT_GT(result.colors.config.colors[1].grow.i_min, result.colors.config.colors[2].seed.i_max);
   // The forward gap's marker, 0.5 m ahead.
   const Marker& marker = track.markers().front();
   cv::Mat rgb;
-  renderer.render(in,
-                  vision::make_camera_pose(static_cast<float>(marker.pose.x_m - 0.5), 0.0f, 0.405f,
-                                           0.0f, 0.61f, 0.0f),
-                  rgb, 30);
+  renderer.render(in, head_at(marker.pose.x_m - 0.5, 0.0, 0.0), rgb, 30);
   vision::ColorTable table;
   ASSERT_EQ(vision::build_color_table(result.colors.config, table), Status::kOk);
   vision::MarkerParams params;
