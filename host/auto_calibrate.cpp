@@ -595,6 +595,14 @@ void keep_floor_above(vision::ColorSpec& floor, const vision::HsiBox& dark) {
   floor.grow.i_max = std::max(floor.grow.i_max, floor.seed.i_max);
 }
 
+// The colour's boxes end at intensity `ceiling`, the seed box inside the grow box.
+void cap_intensity(vision::ColorSpec& spec, int ceiling) {
+  spec.grow.i_max = static_cast<std::uint8_t>(std::clamp(ceiling, 0, int{spec.grow.i_max}));
+  spec.grow.i_min = std::min(spec.grow.i_min, spec.grow.i_max);
+  spec.seed.i_max = std::min(spec.seed.i_max, spec.grow.i_max);
+  spec.seed.i_min = std::min(spec.seed.i_min, spec.seed.i_max);
+}
+
 Samples joined(std::initializer_list<const Samples*> parts) {
   Samples out;
   for (const Samples* p : parts) out.insert(out.end(), p->begin(), p->end());
@@ -730,6 +738,7 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
   add("floor", make_color(floor, line, false, floor_reach, seed_reach(floor_reach), kStrict),
       "frames", floor.size());
   const bool marker = !dark.empty();
+  const int floor_darkest = histogram_range(histograms(floor).i, 0.98).first;
   for (const auto& [name, px, other] :
        {std::tuple<std::string, const Samples*, const Samples*>{"marker_dark", &dark, &light},
         std::tuple<std::string, const Samples*, const Samples*>{"marker_light", &light, &dark}}) {
@@ -739,18 +748,25 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
       (is_dark ? reach[4] : reach[5]) = 255;  // black and white reach the ends of the scale
       vision::ColorSpec spec = make_color(*px, joined({&rest, other}), true, reach, Reach{},
                                           is_dark ? kStrict : kLightMarker);
-      if (is_dark) {
-        // Its intensity stops midway to the floor's darkest: cracks and seams lie in between,
-        // too few to count but enough to join the square to far parts of the floor.
-        const int ceiling =
-            (median_of(histograms(*px).i) + histogram_range(histograms(floor).i, 0.98).first) / 2;
-        spec.grow.i_max = static_cast<std::uint8_t>(std::min<int>(spec.grow.i_max, ceiling));
-        spec.seed.i_max = std::min(spec.seed.i_max, spec.grow.i_max);
-        spec.seed.i_min = std::min(spec.seed.i_min, spec.seed.i_max);
-      }
+      // Its intensity stops midway to the floor's darkest: cracks and seams lie in between,
+      // too few to count but enough to join the square to far parts of the floor.
+      if (is_dark) cap_intensity(spec, (median_of(histograms(*px).i) + floor_darkest) / 2);
       add(name, spec, "frames", px->size());
     } else if (std::find(base.names.begin(), base.names.end(), name) != base.names.end()) {
-      add(name, base.config.colors[base.index_of(name, "--colors")], "base", 0);
+      vision::ColorSpec spec = base.config.colors[base.index_of(name, "--colors")];
+      // Unseen, the dark part stops below the floor's darkest in a shadow: a dim venue's dark
+      // carpet lies inside the base's dark boxes, and a square grown into the floor is no marker.
+      // The light part reaches this light's cast and shadows as far as the rest allows.
+      if (is_dark) {
+        cap_intensity(spec, static_cast<int>((1.0 - kFramesLight.down) * floor_darkest));
+      } else {
+        const Reach reach{0, 0, 0, 30, static_cast<int>(kFramesLight.down * spec.grow.i_min), 0};
+        widen(spec.grow, rest, reach, kLightMarker.grow);
+        widen(spec.seed, rest, seed_reach(reach), kLightMarker.seed);
+        spec.seed.s_max = std::min(spec.seed.s_max, spec.grow.s_max);
+        spec.seed.i_min = std::max(spec.seed.i_min, spec.grow.i_min);
+      }
+      add(name, spec, "base", 0);
     }
   }
   const auto at = [&c](const char* name) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <string>
@@ -86,6 +87,27 @@ std::vector<host::CalibrationFrame> frames_at(const FloorRenderer& renderer,
     frames.push_back({rgb, "frame " + std::to_string(k)});
   }
   return frames;
+}
+
+// The marker of `colors` (dark part 2, light part 3) detected from 0.5 m before `marker`.
+vision::MarkerResult marker_ahead(const FloorRenderer& renderer, const vision::CameraIntrinsics& in,
+                                  const host::ColorConfigFile& colors, const Marker& marker) {
+  const double h = marker.pose.heading_rad;
+  cv::Mat rgb;
+  renderer.render(
+      in, head_at(marker.pose.x_m - 0.5 * std::cos(h), marker.pose.y_m - 0.5 * std::sin(h), h), rgb,
+      30);
+  vision::ColorTable table;
+  EXPECT_EQ(vision::build_color_table(colors.config, table), Status::kOk);
+  vision::MarkerParams params;
+  params.dark_color = 2;
+  params.light_color = 3;
+  auto work = std::make_unique<vision::MarkerWork>();
+  vision::MarkerResult found;
+  const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
+                               vision::PixelFormat::kRgb24};
+  EXPECT_EQ(vision::detect_marker(table, colors.config, view, params, *work, found), Status::kOk);
+  return found;
 }
 
 TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
@@ -201,23 +223,29 @@ TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
   ASSERT_EQ(result.colors.names[2], "marker_dark");
   EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "base");
   EXPECT_GT(result.colors.config.colors[1].grow.i_min, result.colors.config.colors[2].seed.i_max);
-  // The forward gap's marker, 0.5 m ahead.
-  const Marker& marker = track.markers().front();
-  cv::Mat rgb;
-  renderer.render(in, head_at(marker.pose.x_m - 0.5, 0.0, 0.0), rgb, 30);
-  vision::ColorTable table;
-  ASSERT_EQ(vision::build_color_table(result.colors.config, table), Status::kOk);
-  vision::MarkerParams params;
-  params.dark_color = 2;
-  params.light_color = 3;
-  auto work = std::make_unique<vision::MarkerWork>();
-  vision::MarkerResult found;
-  const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
-                               vision::PixelFormat::kRgb24};
-  ASSERT_EQ(vision::detect_marker(table, result.colors.config, view, params, *work, found),
-            Status::kOk);
+  const vision::MarkerResult found = marker_ahead(renderer, in, result.colors, track.markers()[0]);
   EXPECT_TRUE(found.found);
   EXPECT_EQ(found.direction, vision::MarkerDirection::kForward);
+}
+
+// Unseen at the start, the markers' colours are the base's, fitted to the start's light: under
+// a dim, tinted light the green carpet keeps out of the black's boxes, and the white square's
+// tint, in the light part's, so that both kinds of marker are found.
+TEST(AutoColors, UnseenMarkersAreFoundUnderTheStartsLight) {
+  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  const Track track = Track::from_file(kTracks + "hurocup-white-green.yaml");
+  RenderOptions options;
+  options.light_seed = 9;
+  const FloorRenderer renderer(track, options);
+  const host::AutoCalibration result =
+      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
+  EXPECT_EQ(result.report["colors"]["marker_light"]["source"], "base");
+  for (const Marker& marker : track.markers()) {
+    const vision::MarkerResult found = marker_ahead(renderer, in, result.colors, marker);
+    EXPECT_TRUE(found.found) << marker.pose.x_m << " " << marker.pose.y_m;
+    EXPECT_EQ(found.direction, marker.direction) << marker.pose.x_m << " " << marker.pose.y_m;
+  }
 }
 
 TEST(AutoColors, MarathonWalksABlueOnBeigeCourseOnItsOwnColours) {

@@ -77,6 +77,20 @@ LineSeen see_line(const ColorConfigFile& colors, const cv::Mat& rgb) {
   return seen;
 }
 
+// The marker of `colors` (dark part 2, light part 3) in `rgb`.
+sv::MarkerResult marker_in(const ColorConfigFile& colors, const cv::Mat& rgb) {
+  sv::MarkerParams params;
+  params.dark_color = 2;
+  params.light_color = 3;
+  sv::ColorTable table;
+  EXPECT_EQ(sv::build_color_table(colors.config, table), stride::Status::kOk);
+  auto work = std::make_unique<sv::MarkerWork>();
+  sv::MarkerResult marker;
+  EXPECT_EQ(sv::detect_marker(table, colors.config, view_of(rgb), params, *work, marker),
+            stride::Status::kOk);
+  return marker;
+}
+
 double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
   long both = 0, either = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -120,26 +134,28 @@ TEST(AutoCalibrate, FindsTheLineTheShippedColoursFindOnTheRealFrames) {
   // image560's marker is seen at the line's end and reads as the shipped colours read it.
   EXPECT_TRUE(result.report["frames"][1]["marker"]);
   EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "frames");
-  sv::MarkerParams params;
-  params.dark_color = 2;
-  params.light_color = 3;
-  sv::ColorTable table;
-  ASSERT_EQ(sv::build_color_table(result.colors.config, table), stride::Status::kOk);
-  auto work = std::make_unique<sv::MarkerWork>();
-  sv::MarkerResult marker;
-  ASSERT_EQ(
-      sv::detect_marker(table, result.colors.config, view_of(frames[1].rgb), params, *work, marker),
-      stride::Status::kOk);
+  const sv::MarkerResult marker = marker_in(result.colors, frames[1].rgb);
   EXPECT_TRUE(marker.found);
   EXPECT_EQ(marker.direction, sv::MarkerDirection::kRight);
 }
 
-TEST(AutoCalibrate, WithoutAMarkerInViewTakesTheBaseMarkerColours) {
+TEST(AutoCalibrate, WithoutAMarkerInViewFitsTheBaseMarkerColoursToTheLight) {
   const ColorConfigFile shipped = stride::host::load_color_config(kShipped);
   const auto result = stride::host::auto_calibrate({frame("fira-marathon_image0.png")}, shipped);
   ASSERT_EQ(result.colors.names.size(), 4u);
   EXPECT_EQ(result.report["colors"]["marker_light"]["source"], "base");
-  EXPECT_EQ(result.colors.config.colors[3].seed.i_min, shipped.config.colors[3].seed.i_min);
+  // Fitted to the frame's light, the light part's boxes hold the base's; the marker of image560
+  // is found with them.
+  const sv::ColorSpec &light = result.colors.config.colors[3],
+                      &base_light = shipped.config.colors[3];
+  EXPECT_LE(light.seed.i_min, base_light.seed.i_min);
+  EXPECT_GE(light.seed.s_max, base_light.seed.s_max);
+  EXPECT_LE(light.grow.i_min, base_light.grow.i_min);
+  EXPECT_GE(light.grow.s_max, base_light.grow.s_max);
+  EXPECT_LE(result.colors.config.colors[2].grow.i_max, shipped.config.colors[2].grow.i_max);
+  const sv::MarkerResult marker = marker_in(result.colors, frame("fira-marathon_image560.png").rgb);
+  EXPECT_TRUE(marker.found);
+  EXPECT_EQ(marker.direction, sv::MarkerDirection::kRight);
   // The written configuration loads back as the same colours.
   const ColorConfigFile back = stride::host::parse_color_config(
       stride::host::color_config_yaml(result.colors, "test\nframes"), "written");
