@@ -83,6 +83,26 @@ ViewExit view_exit(const vision::ImageView& image, const vision::Blob& blob,
   return ViewExit::kNone;
 }
 
+// Whether `line` lies within a marker's dark square: white tape is the colour of the square's
+// arrow. A dark blob over half the view wide or high is no square (a marker in view is far
+// smaller) but a dark floor, whose lines are lines.
+bool in_dark_square(const PerceptionConfig& config, const vision::ImageView& image,
+                    const vision::BlobList& blobs, const vision::Blob& line) {
+  if (!config.detect_markers) return false;
+  for (std::size_t k = 0; k < blobs.count; ++k) {
+    const vision::Blob& dark = blobs.blobs[k];
+    if (dark.color != config.marker_dark_color || !dark.accepted) continue;
+    if (2 * (dark.x1 - dark.x0 + 1) > image.width_px ||
+        2 * (dark.y1 - dark.y0 + 1) > image.height_px) {
+      continue;
+    }
+    if (line.x0 >= dark.x0 && line.x1 <= dark.x1 && line.y0 >= dark.y0 && line.y1 <= dark.y1) {
+      return true;
+    }
+  }
+  return false;
+}
+
 vision::MarkerParams marker_params(const PerceptionConfig& config) {
   vision::MarkerParams marker;
   marker.dark_color = config.marker_dark_color;
@@ -125,7 +145,9 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
   Perception p;
   for (std::size_t k = 0; k < blobs.count; ++k) {
     const vision::Blob& b = blobs.blobs[k];
-    if (b.color != config.line_color || !b.accepted) continue;
+    if (b.color != config.line_color || !b.accepted || in_dark_square(config, image, blobs, b)) {
+      continue;
+    }
     if (p.line_blob < 0 || b.n_high > blobs.blobs[static_cast<std::size_t>(p.line_blob)].n_high) {
       p.line_blob = static_cast<std::int32_t>(k);
     }

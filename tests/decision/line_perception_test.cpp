@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -14,6 +16,7 @@ namespace {
 
 using math::kPi;
 constexpr int kWidth = 160, kHeight = 120;
+constexpr std::array<std::uint8_t, 3> kBlack{20, 20, 20}, kRed{200, 30, 35};
 
 vision::CameraIntrinsics small_camera() {
   vision::CameraIntrinsics in;
@@ -48,6 +51,22 @@ std::vector<std::uint8_t> draw_floor(const vision::CameraIntrinsics& in,
     }
   }
   return rgb;
+}
+
+// Paints the floor's box [x0, x1] x [y0, y1] (m, ahead and left) in `color` over `rgb`.
+void paint_box(std::vector<std::uint8_t>& rgb, const vision::CameraIntrinsics& in,
+               const vision::CameraPose& pose, float x0_m, float x1_m, float y0_m, float y1_m,
+               const std::array<std::uint8_t, 3>& color) {
+  for (int v = 0; v < kHeight; ++v) {
+    for (int u = 0; u < kWidth; ++u) {
+      Eigen::Vector2f g;
+      if (!vision::pixel_to_ground(in, pose, static_cast<float>(u), static_cast<float>(v), g) ||
+          g.x() < x0_m || g.x() > x1_m || g.y() < y0_m || g.y() > y1_m) {
+        continue;
+      }
+      std::copy(color.begin(), color.end(), &rgb[static_cast<std::size_t>((v * kWidth + u) * 3)]);
+    }
+  }
 }
 
 vision::ColorConfig red_line_colors() {
@@ -165,6 +184,48 @@ TEST_F(LinePerceptionTest, ALinesStartAtTheViewsFarEdgeIsAShortPiece) {
   ASSERT_TRUE(p.line.found);
   ASSERT_TRUE(p.line.runs_out_of_view);
   EXPECT_FALSE(p.line.short_piece) << "through the left edge";
+}
+
+// Tape of the arrow's colour (white tape, a white arrow): a piece of the line's colour inside a
+// marker's dark square is the arrow. Over a dark floor, a blob wider than half the view, a line
+// is a line.
+TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
+  colors_.color_count = 3;
+  colors_.colors[1].kind = vision::ColorKind::kAchromatic;  // the black square
+  colors_.colors[1].seed = {0, 255, 0, 255, 0, 40};
+  colors_.colors[1].grow = {0, 255, 0, 255, 0, 50};
+  colors_.colors[2].kind = vision::ColorKind::kAchromatic;  // a white arrow, absent here
+  colors_.colors[2].seed = {0, 255, 0, 20, 230, 255};
+  colors_.colors[2].grow = {0, 255, 0, 30, 220, 255};
+  ASSERT_EQ(vision::build_color_table(colors_, table_), Status::kOk);
+  config_.detect_markers = true;
+  config_.marker_dark_color = 1;
+  config_.marker_light_color = 2;
+  const auto with_square = [this](std::vector<std::uint8_t> rgb, bool square) {
+    if (square)
+      paint_box(rgb, config_.intrinsics, config_.camera, 0.40f, 0.60f, -0.1f, 0.1f, kBlack);
+    paint_box(rgb, config_.intrinsics, config_.camera, 0.44f, 0.56f, -0.03f, 0.03f, kRed);
+    return rgb;
+  };
+  const std::vector<std::uint8_t> bare =
+      draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f, false);
+  Perception p;
+  ASSERT_EQ(perceive(with_square(bare, false), p), Status::kOk);
+  EXPECT_TRUE(p.line.found) << "on the floor, the piece is a line's";
+  ASSERT_EQ(perceive(with_square(bare, true), p), Status::kOk);
+  EXPECT_FALSE(p.line.found) << "in the square, it is the arrow";
+  ASSERT_EQ(
+      perceive(with_square(draw_floor(config_.intrinsics, config_.camera, 0.25f, 0.0f), true), p),
+      Status::kOk);
+  ASSERT_TRUE(p.line.found) << "the line beside the marker";
+  EXPECT_NEAR(p.line.offset_m, 0.25f, 0.02f);
+  std::vector<std::uint8_t> dark_floor = draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f);
+  for (std::size_t k = 0; k < dark_floor.size(); k += 3) {
+    if (dark_floor[k] == 150) std::copy(kBlack.begin(), kBlack.end(), &dark_floor[k]);
+  }
+  ASSERT_EQ(perceive(dark_floor, p), Status::kOk);
+  EXPECT_TRUE(p.line.found) << "over a dark floor";
+  EXPECT_NEAR(p.line.offset_m, 0.0f, 0.02f);
 }
 
 TEST_F(LinePerceptionTest, AFloorWithoutTheLineIsNotFound) {
