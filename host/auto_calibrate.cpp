@@ -638,9 +638,12 @@ nlohmann::ordered_json color_json(const vision::ColorSpec& c, const std::string&
 double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 
 // The configuration on one frame through the core: the line class against the traced line,
-// the floor class on the sure floor, and the seed fill's line blob.
+// the floor class on the sure floor, and the seed fill's line blob (its pixels in
+// `line_blob_px`, 0: none).
 nlohmann::ordered_json check_frame(const FrameParts& parts, const cv::Mat& rgb,
-                                   const ColorConfigFile& colors, const vision::ColorTable& table) {
+                                   const ColorConfigFile& colors, const vision::ColorTable& table,
+                                   std::uint32_t& line_blob_px) {
+  line_blob_px = 0;
   const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
                                vision::PixelFormat::kRgb24};
   std::vector<std::uint32_t> masks(static_cast<std::size_t>(rgb.cols));
@@ -683,7 +686,8 @@ nlohmann::ordered_json check_frame(const FrameParts& parts, const cv::Mat& rgb,
     if (b.color == 0 && b.accepted && (best == nullptr || b.n_high > best->n_high)) best = &b;
   }
   j["seed_fill"] = "ok";
-  j["line_blob_px"] = best != nullptr ? best->n_high : 0;
+  line_blob_px = best != nullptr ? best->n_high : 0;
+  j["line_blob_px"] = line_blob_px;
   return j;
 }
 
@@ -787,8 +791,9 @@ AutoCalibration auto_calibrate(const std::vector<CalibrationFrame>& frames,
   nlohmann::ordered_json frames_report = nlohmann::ordered_json::array();
   bool line_blob = false;
   for (std::size_t k = 0; k < frames.size(); ++k) {
-    frames_report.push_back(check_frame(parts[k], frames[k].rgb, c, table));
-    line_blob = line_blob || frames_report.back().value("line_blob_px", 0) > 0;
+    std::uint32_t line_blob_px = 0;
+    frames_report.push_back(check_frame(parts[k], frames[k].rgb, c, table, line_blob_px));
+    line_blob = line_blob || line_blob_px > 0;
   }
   // Colours the core's own seed fill cannot find the line with would walk the course blind.
   if (!line_blob) {
