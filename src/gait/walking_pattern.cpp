@@ -64,6 +64,11 @@ Status pattern_timing(const GaitParams& params, std::size_t count, std::size_t l
   t.ds_n = samples_for(params.step_time_s * params.double_support_ratio, dt);
   t.ss_n = t.step_n - t.ds_n;
   const std::size_t ratio = samples_for(params.keyframe_period_s, dt);
+  // A start (from standing to a handover at walking speed) stretches its first double support
+  // by less than a keyframe, so that the handover falls on a keyframe whatever the step's timing.
+  if (lead_in == 0 && lead_out > 0 && lead_out < count) {
+    while (t.handover_after(count - lead_out - 1) % ratio != 0) ++t.start_n;
+  }
   t.first = lead_in > 0 ? t.handover_after(lead_in - 1) : 0;
   t.settle_n = samples_for(params.settle_time_s, dt);
   t.total = t.start_n + count * t.step_n + t.settle_n + 1;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "allocation_guard.h"
@@ -280,6 +281,35 @@ TEST_F(ChainedWalkTest, StartWalksStopReturnsToStandingWithoutAJoin) {
   EXPECT_NEAR(start.displacement.dx_m, 1.5f * stride_m, 1e-5f);
   EXPECT_NEAR(stop.displacement.dx_m, 0.5f * stride_m, 1e-5f);
   EXPECT_NEAR(motion(BasicMotion::kForward).displacement.dx_m, 6.0f * stride_m, 1e-5f);
+}
+
+// At step timings whose steps alone would hand over between two keyframes, walk_start's first
+// double support is stretched by less than a keyframe: the library builds, and the start ends
+// in the joints forward begins with.
+TEST_F(ChainedWalkTest, AStartHandsOverOnAKeyframeAtAnyStepTiming) {
+  for (const auto& [step_time_s, double_support] :
+       {std::pair{0.44f, 0.1f}, std::pair{0.44f, 0.15f}, std::pair{0.46f, 0.15f}}) {
+    GaitParams gait;
+    gait.step_time_s = step_time_s;
+    gait.double_support_ratio = double_support;
+    auto library = std::make_unique<MotionLibrary>();
+    auto scratch = std::make_unique<LibraryScratch>();
+    std::array<MotionReport, kNumChainedMotions> reports{};
+    std::size_t failed = 0;
+    ASSERT_EQ(build_chained_library(kModel, gait, LibraryParams{}, gains_, *scratch, *library,
+                                    reports, failed),
+              Status::kOk)
+        << step_time_s << " " << double_support << ": motion " << failed;
+    const Motion* start = find_motion(*library, basic_motion_name(BasicMotion::kWalkStart));
+    const Motion* forward = find_motion(*library, basic_motion_name(BasicMotion::kForward));
+    ASSERT_NE(start, nullptr);
+    ASSERT_NE(forward, nullptr);
+    for (std::size_t j = 0; j < kNumJoints; ++j) {
+      EXPECT_NEAR(start->keyframes[start->keyframe_count - 1].angle_rad[j],
+                  forward->keyframes[0].angle_rad[j], kHandoverJointToleranceRad)
+          << step_time_s << " " << double_support << " " << kJointNames[j];
+    }
+  }
 }
 
 TEST_F(ChainedWalkTest, PlanningAllocatesNothingAndRejectsABrokenParity) {
