@@ -89,6 +89,26 @@ std::vector<host::CalibrationFrame> frames_at(const FloorRenderer& renderer,
   return frames;
 }
 
+RenderOptions lit(std::uint64_t light_seed) {
+  RenderOptions options;
+  options.light_seed = light_seed;
+  return options;
+}
+
+// A course of data/tracks under one light, its colours calibrated from the standing robot's
+// frames at the start (the shipped configuration as the base).
+struct CalibratedCourse {
+  CalibratedCourse(const std::string& track_file, std::uint64_t light_seed)
+      : track(Track::from_file(kTracks + track_file)),
+        renderer(track, lit(light_seed)),
+        result(host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)),
+                                    host::load_color_config(kShipped))) {}
+  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
+  const Track track;
+  const FloorRenderer renderer;
+  const host::AutoCalibration result;
+};
+
 // The marker of `colors` (dark part 2, light part 3) detected from 0.5 m before `marker`.
 vision::MarkerResult marker_ahead(const FloorRenderer& renderer, const vision::CameraIntrinsics& in,
                                   const host::ColorConfigFile& colors, const Marker& marker) {
@@ -118,9 +138,7 @@ TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {
     const Track track = Track::from_file(kTracks + scheme);
     for (const std::uint64_t light : {0u, 1u, 2u}) {
       SCOPED_TRACE(std::string(scheme) + " light " + std::to_string(light));
-      RenderOptions options;
-      options.light_seed = light;
-      const FloorRenderer renderer(track, options);
+      const FloorRenderer renderer(track, lit(light));
       const host::AutoCalibration result =
           host::auto_calibrate(frames_at(renderer, in, pose), shipped);
       // A later frame of the same light: the classes hold beyond the frames they came from.
@@ -169,9 +187,7 @@ TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
     // where the trace cannot tell the two apart (the marathon's standing camera sees past it).
     for (std::uint64_t light = 0; light < 9; ++light) {
       SCOPED_TRACE(std::string(scheme) + " light " + std::to_string(light));
-      RenderOptions options;
-      options.light_seed = light;
-      const FloorRenderer renderer(track, options);
+      const FloorRenderer renderer(track, lit(light));
       const auto camera_at = [&](double s_m) {
         const Pose2 p = track.pose_at(s_m);
         return head_at(p.x_m, p.y_m, p.heading_rad);
@@ -196,34 +212,23 @@ TEST(AutoColors, TheLineCalibratedAtTheStartIsSeenAllAroundTheCourse) {
 // Under light 7's colour cast, the white tape on the first arc is more saturated than at the
 // start: the seed box reaches for it, so the blob holds its share of seeds (the lambda table).
 TEST(AutoColors, TheLineOnTheArcKeepsItsSeedsUnderAnotherCast) {
-  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
-  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
-  const Track track = Track::from_file(kTracks + "hurocup-white-green.yaml");
-  RenderOptions options;
-  options.light_seed = 7;
-  const FloorRenderer renderer(track, options);
-  const host::AutoCalibration result =
-      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
+  const CalibratedCourse course("hurocup-white-green.yaml", 7);
   cv::Mat rgb;  // on the arc at s 5.9, heading 60 deg, the head pitched 50 deg down
-  renderer.render(in, head_at(5.60, 0.75, 1.047, 0.873f), rgb, 30);
-  EXPECT_GT(line_blob_px(result.colors, rgb), 3000u);
+  course.renderer.render(course.in, head_at(5.60, 0.75, 1.047, 0.873f), rgb, 30);
+  EXPECT_GT(line_blob_px(course.result.colors, rgb), 3000u);
 }
 
 // With no marker in the start's frames, the marker's colours are the base's, and the floor
 // calibrated under a dim light stops above its black: the square is still found.
 TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
-  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
-  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
-  const Track track = Track::from_file(kTracks + "hurocup-yellow-grey.yaml");
-  RenderOptions options;
-  options.light_seed = 3;  // dim: the grey floor's shadows reach the black square's intensity
-  const FloorRenderer renderer(track, options);
-  const host::AutoCalibration result =
-      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
+  // Light 3 is dim: the grey floor's shadows reach the black square's intensity.
+  const CalibratedCourse course("hurocup-yellow-grey.yaml", 3);
+  const host::AutoCalibration& result = course.result;
   ASSERT_EQ(result.colors.names[2], "marker_dark");
   EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "base");
   EXPECT_GT(result.colors.config.colors[1].grow.i_min, result.colors.config.colors[2].seed.i_max);
-  const vision::MarkerResult found = marker_ahead(renderer, in, result.colors, track.markers()[0]);
+  const vision::MarkerResult found =
+      marker_ahead(course.renderer, course.in, result.colors, course.track.markers()[0]);
   EXPECT_TRUE(found.found);
   EXPECT_EQ(found.direction, vision::MarkerDirection::kForward);
 }
@@ -232,17 +237,11 @@ TEST(AutoColors, TheFloorLeavesTheMarkersBlackToTheMarker) {
 // a dim, tinted light the green carpet keeps out of the black's boxes, and the white square's
 // tint, in the light part's, so that both kinds of marker are found.
 TEST(AutoColors, UnseenMarkersAreFoundUnderTheStartsLight) {
-  const host::ColorConfigFile shipped = host::load_color_config(kShipped);
-  const vision::CameraIntrinsics in = head_camera_intrinsics(320, 240);
-  const Track track = Track::from_file(kTracks + "hurocup-white-green.yaml");
-  RenderOptions options;
-  options.light_seed = 9;
-  const FloorRenderer renderer(track, options);
-  const host::AutoCalibration result =
-      host::auto_calibrate(frames_at(renderer, in, head_at(0.0, 0.0, 0.0)), shipped);
-  EXPECT_EQ(result.report["colors"]["marker_light"]["source"], "base");
-  for (const Marker& marker : track.markers()) {
-    const vision::MarkerResult found = marker_ahead(renderer, in, result.colors, marker);
+  const CalibratedCourse course("hurocup-white-green.yaml", 9);
+  EXPECT_EQ(course.result.report["colors"]["marker_light"]["source"], "base");
+  for (const Marker& marker : course.track.markers()) {
+    const vision::MarkerResult found =
+        marker_ahead(course.renderer, course.in, course.result.colors, marker);
     EXPECT_TRUE(found.found) << marker.pose.x_m << " " << marker.pose.y_m;
     EXPECT_EQ(found.direction, marker.direction) << marker.pose.x_m << " " << marker.pose.y_m;
   }
