@@ -1,5 +1,7 @@
 #include "stride/decision/line_perception.h"
 
+#include <algorithm>
+
 #include "stride/math/se2.h"
 
 namespace stride::decision {
@@ -84,11 +86,18 @@ ViewExit view_exit(const vision::ImageView& image, const vision::Blob& blob,
 }
 
 // Whether `line` lies within a marker's dark square: white tape is the colour of the square's
-// arrow. A dark blob over half the view wide or high is no square (a marker in view is far
-// smaller) but a dark floor, whose lines are lines.
+// arrow. Within is inside the square's box with the square (or the frame's edge) close on both
+// sides of the piece on its middle row: the old line's end beside a square has floor on one
+// side. A dark blob over half the view wide or high is no square (a marker in view is far
+// smaller) but a dark floor, whose lines are lines. Uses work.line_mask's middle row as scratch.
 bool in_dark_square(const PerceptionConfig& config, const vision::ImageView& image,
-                    const vision::BlobList& blobs, const vision::Blob& line) {
+                    const vision::BlobList& blobs, const vision::Blob& line, PerceptionWork& work) {
+  constexpr int kSidePx = 3;  // the arrow's blurred edge lies between it and the square's black
   if (!config.detect_markers) return false;
+  const int row = (line.y0 + line.y1) / 2;
+  const std::uint8_t* mask_row =
+      work.line_mask.data() +
+      static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width_px);
   for (std::size_t k = 0; k < blobs.count; ++k) {
     const vision::Blob& dark = blobs.blobs[k];
     if (dark.color != config.marker_dark_color || !dark.accepted) continue;
@@ -96,9 +105,23 @@ bool in_dark_square(const PerceptionConfig& config, const vision::ImageView& ima
         2 * (dark.y1 - dark.y0 + 1) > image.height_px) {
       continue;
     }
-    if (line.x0 >= dark.x0 && line.x1 <= dark.x1 && line.y0 >= dark.y0 && line.y1 <= dark.y1) {
-      return true;
-    }
+    if (line.x0 < dark.x0 || line.x1 > dark.x1 || line.y0 < dark.y0 || line.y1 > dark.y1) continue;
+    // The piece's ends on the row, then the dark beside them.
+    vision::paint_color_mask(work.vision.fill, blobs, config.line_color, line.x0, row, line.x1, row,
+                             work.line_mask.data(), image.width_px);
+    int left = line.x0, right = line.x1;
+    while (left < right && mask_row[left] == 0) ++left;
+    while (right > left && mask_row[right] == 0) --right;
+    vision::paint_color_mask(
+        work.vision.fill, blobs, config.marker_dark_color, std::max(0, left - kSidePx), row,
+        std::min(image.width_px - 1, right + kSidePx), row, work.line_mask.data(), image.width_px);
+    const auto dark_beside = [&](int from, int step) {
+      for (int x = from; x != from + step * kSidePx; x += step) {
+        if (x < 0 || x >= image.width_px || mask_row[x] != 0) return true;
+      }
+      return false;
+    };
+    return dark_beside(left - 1, -1) && dark_beside(right + 1, 1);
   }
   return false;
 }
@@ -145,7 +168,8 @@ Status perceive_line(const PerceptionConfig& config, const vision::ImageView& im
   Perception p;
   for (std::size_t k = 0; k < blobs.count; ++k) {
     const vision::Blob& b = blobs.blobs[k];
-    if (b.color != config.line_color || !b.accepted || in_dark_square(config, image, blobs, b)) {
+    if (b.color != config.line_color || !b.accepted ||
+        in_dark_square(config, image, blobs, b, work)) {
       continue;
     }
     if (p.line_blob < 0 || b.n_high > blobs.blobs[static_cast<std::size_t>(p.line_blob)].n_high) {

@@ -187,8 +187,8 @@ TEST_F(LinePerceptionTest, ALinesStartAtTheViewsFarEdgeIsAShortPiece) {
 }
 
 // Tape of the arrow's colour (white tape, a white arrow): a piece of the line's colour inside a
-// marker's dark square is the arrow. Over a dark floor, a blob wider than half the view, a line
-// is a line.
+// marker's dark square is the arrow; beside dark, or over a dark floor (a blob wider than half
+// the view), a line is a line.
 TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
   colors_.color_count = 3;
   colors_.colors[1].kind = vision::ColorKind::kAchromatic;  // the black square
@@ -219,6 +219,15 @@ TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
       Status::kOk);
   ASSERT_TRUE(p.line.found) << "the line beside the marker";
   EXPECT_NEAR(p.line.offset_m, 0.25f, 0.02f);
+  // Within its box, a piece with floor on one side is beside the dark, not in it (the old
+  // line's end beside a square): a dark region open on the piece's left.
+  std::vector<std::uint8_t> open_left = bare;
+  paint_box(open_left, config_.intrinsics, config_.camera, 0.40f, 0.60f, -0.1f, -0.03f, kBlack);
+  paint_box(open_left, config_.intrinsics, config_.camera, 0.40f, 0.44f, -0.1f, 0.1f, kBlack);
+  paint_box(open_left, config_.intrinsics, config_.camera, 0.56f, 0.60f, -0.1f, 0.1f, kBlack);
+  paint_box(open_left, config_.intrinsics, config_.camera, 0.44f, 0.56f, -0.03f, 0.03f, kRed);
+  ASSERT_EQ(perceive(open_left, p), Status::kOk);
+  EXPECT_TRUE(p.line.found) << "beside the dark";
   std::vector<std::uint8_t> dark_floor = draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f);
   for (std::size_t k = 0; k < dark_floor.size(); k += 3) {
     if (dark_floor[k] == 150) std::copy(kBlack.begin(), kBlack.end(), &dark_floor[k]);
