@@ -201,7 +201,8 @@ TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
   config_.detect_markers = true;
   config_.marker_dark_color = 1;
   config_.marker_light_color = 2;
-  const auto with_square = [this](std::vector<std::uint8_t> rgb, bool square) {
+  // The piece of the line's colour, 12 x 6 cm, over `rgb`, in a 20 cm square when told.
+  const auto with_piece = [this](std::vector<std::uint8_t> rgb, bool square) {
     if (square)
       paint_box(rgb, config_.intrinsics, config_.camera, 0.40f, 0.60f, -0.1f, 0.1f, kBlack);
     paint_box(rgb, config_.intrinsics, config_.camera, 0.44f, 0.56f, -0.03f, 0.03f, kRed);
@@ -210,12 +211,12 @@ TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
   const std::vector<std::uint8_t> bare =
       draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f, false);
   Perception p;
-  ASSERT_EQ(perceive(with_square(bare, false), p), Status::kOk);
+  ASSERT_EQ(perceive(with_piece(bare, false), p), Status::kOk);
   EXPECT_TRUE(p.line.found) << "on the floor, the piece is a line's";
-  ASSERT_EQ(perceive(with_square(bare, true), p), Status::kOk);
+  ASSERT_EQ(perceive(with_piece(bare, true), p), Status::kOk);
   EXPECT_FALSE(p.line.found) << "in the square, it is the arrow";
   ASSERT_EQ(
-      perceive(with_square(draw_floor(config_.intrinsics, config_.camera, 0.25f, 0.0f), true), p),
+      perceive(with_piece(draw_floor(config_.intrinsics, config_.camera, 0.25f, 0.0f), true), p),
       Status::kOk);
   ASSERT_TRUE(p.line.found) << "the line beside the marker";
   EXPECT_NEAR(p.line.offset_m, 0.25f, 0.02f);
@@ -225,8 +226,7 @@ TEST_F(LinePerceptionTest, AnArrowOfTheLinesColourInADarkSquareIsNotTheLine) {
   paint_box(open_left, config_.intrinsics, config_.camera, 0.40f, 0.60f, -0.1f, -0.03f, kBlack);
   paint_box(open_left, config_.intrinsics, config_.camera, 0.40f, 0.44f, -0.1f, 0.1f, kBlack);
   paint_box(open_left, config_.intrinsics, config_.camera, 0.56f, 0.60f, -0.1f, 0.1f, kBlack);
-  paint_box(open_left, config_.intrinsics, config_.camera, 0.44f, 0.56f, -0.03f, 0.03f, kRed);
-  ASSERT_EQ(perceive(open_left, p), Status::kOk);
+  ASSERT_EQ(perceive(with_piece(open_left, false), p), Status::kOk);
   EXPECT_TRUE(p.line.found) << "beside the dark";
   std::vector<std::uint8_t> dark_floor = draw_floor(config_.intrinsics, config_.camera, 0.0f, 0.0f);
   for (std::size_t k = 0; k < dark_floor.size(); k += 3) {
