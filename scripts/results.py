@@ -3,8 +3,7 @@
 
 The runs: every motion of the library repeated in the nominal world and in the randomised worlds
 1-N (`stride-sim motion --randomize K`), the paper's circle (`--track circle`, physics seed 1) on
-light seeds 0-9 in the nominal world and once in each randomised world K (light seed
-(K - 1) mod 10), and one hurocup lap
+light seeds 0-9 in the nominal world and in each randomised world K, and one hurocup lap
 (`--track hurocup`) for the (physics seed, light seed) pairs (1, 0), (2, 1), (3, 2). Marathon runs
 are `stride-sim marathon ... --lcm-url memq://` (no telemetry log) into a scratch directory; the
 tables hold what the JSON summaries say (docs/formats.md).
@@ -29,6 +28,7 @@ import math
 import os
 import re
 import shlex
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -278,23 +278,26 @@ def world_cells(summary):
                      for k, v in world.items() if not isinstance(v, (dict, list)))
 
 
-def world_light_seed(world):
-    """The light seed the circle of randomised world K walks in: 0-9 over worlds 1-10."""
-    return (world - 1) % len(LIGHT_SEEDS)
-
-
 def randomised_circle_table(results, worlds):
-    lines = ["| world | light seed | finished | time_s | max_deviation_m | falls | drawn values |",
-             "|---|---|---|---|---|---|---|"]
-    finished = 0
+    """One row per randomised world K: its circles over light seeds 0-9, and K's drawn values."""
+    lines = ["| world | finished | time_s median | time_s min-max | max_deviation_m median "
+             "| max_deviation_m max | falls | drawn values |",
+             "|---|---|---|---|---|---|---|---|"]
+    finished_runs = 0
     for world in range(1, worlds + 1):
-        s = results[world]
-        finished += bool(s["finished"])
-        lines.append(f"| {world} | {world_light_seed(world)} | {cell('finished', s['finished'])} "
-                     f"| {s['time_s']:.1f} | {s['max_deviation_m']:.3f} | {s['falls']} | "
-                     f"{world_cells(s)} |")
+        runs = [results[(world, light)] for light in LIGHT_SEEDS]
+        finished = [s for s in runs if s["finished"]]
+        finished_runs += len(finished)
+        times = [s["time_s"] for s in finished]
+        deviations = [s["max_deviation_m"] for s in runs]
+        time_cells = (f"{statistics.median(times):.1f} | {min(times):.1f}-{max(times):.1f}"
+                      if times else "- | -")
+        lines.append(f"| {world} | {len(finished)} of {len(runs)} | {time_cells} "
+                     f"| {statistics.median(deviations):.3f} | {max(deviations):.3f} "
+                     f"| {sum(s['falls'] for s in runs)} | {world_cells(runs[0])} |")
     lines.append("")
-    lines.append(f"Finished {finished} of {worlds}.")
+    lines.append(f"Finished {finished_runs} of {worlds * len(LIGHT_SEEDS)}; the times are over "
+                 "the finished runs.")
     return "\n".join(lines)
 
 
@@ -334,9 +337,10 @@ def main():
                     run_marathon, args.sim, scratch, args.library, "circle", 1, light,
                     CIRCLE_MAX_S, 0)
             for world in worlds[1:]:
-                jobs[("circle", world, world_light_seed(world))] = pool.submit(
-                    run_marathon, args.sim, scratch, args.library, "circle", 1,
-                    world_light_seed(world), CIRCLE_MAX_S, world)
+                for light in LIGHT_SEEDS:
+                    jobs[("circle", world, light)] = pool.submit(
+                        run_marathon, args.sim, scratch, args.library, "circle", 1, light,
+                        CIRCLE_MAX_S, world)
             for seed, light in LAP_SEEDS:
                 jobs[("hurocup", seed, light)] = pool.submit(
                     run_marathon, args.sim, scratch, args.library, "hurocup", seed, light,
@@ -347,8 +351,8 @@ def main():
                 print(f"results: {' '.join(map(str, key))}: done", file=sys.stderr)
 
     circle = [(str(light), done[("circle", 0, light)]) for light in LIGHT_SEEDS]
-    randomised = {world: done[("circle", world, world_light_seed(world))]
-                  for world in worlds[1:]}
+    randomised = {(world, light): done[("circle", world, light)]
+                  for world in worlds[1:] for light in LIGHT_SEEDS}
     lap = [(f"{seed}, {light}", done[("hurocup", seed, light)]) for seed, light in LAP_SEEDS]
     if kept_motions is None:
         motions = {(name, world): done[("motion", name, world)]
@@ -383,7 +387,7 @@ HIT-2 took 62 s.
 
 ## circle in the randomised worlds
 
-World K walks the circle once, in light seed (K - 1) mod 10, physics seed 1.
+World K walks the circle in light seeds 0-9, physics seed 1, at most {CIRCLE_MAX_S} s each.
 
 {randomised_circle_table(randomised, args.worlds)}
 

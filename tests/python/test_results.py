@@ -99,3 +99,18 @@ def test_skip_motions_runs_only_the_marathons_and_keeps_the_motions(fakes, tmp_p
     assert "| table |" in doc and "old runs" not in doc
     # The fake finishes even physics seeds only: the laps (2, 1), not (1, 0) or (3, 2).
     assert "Finished 1 of 3; mean time of the finished runs: 42.0 s." in doc
+
+
+def circle_run(finished, time_s, deviation_m, friction):
+    return {"finished": finished, "time_s": time_s, "max_deviation_m": deviation_m, "falls": 0,
+            "world": {"friction": friction, "index": 1}}
+
+
+def test_a_randomised_world_row_counts_its_lights_and_times_only_the_finished():
+    runs = {(1, light): circle_run(light != 4, 40.0 + light, 0.1 + 0.01 * light, 0.71)
+            for light in results.LIGHT_SEEDS}
+    runs[(1, 4)]["time_s"] = 300.0  # unfinished: at the time limit
+    table = results.randomised_circle_table(runs, 1)
+    row = table.splitlines()[2]
+    assert row.startswith("| 1 | 9 of 10 | 45.0 | 40.0-49.0 | 0.145 | 0.190 | 0 | friction 0.71")
+    assert table.endswith("Finished 9 of 10; the times are over the finished runs.")
