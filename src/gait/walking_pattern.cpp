@@ -66,7 +66,9 @@ Status pattern_timing(const GaitParams& params, std::size_t count, std::size_t l
   const std::size_t ratio = samples_for(params.keyframe_period_s, dt);
   // A start (from standing to a handover at walking speed) stretches its first double support
   // by less than a keyframe, so that the handover falls on a keyframe whatever the step's timing.
-  if (lead_in == 0 && lead_out > 0 && lead_out < count) {
+  // A walking end always follows steps of the walk's own (plan_chained_walk and
+  // walking_handover give it two or more), so count - lead_out - 1 does not wrap, here or below.
+  if (lead_in == 0 && lead_out > 0) {
     while (t.handover_after(count - lead_out - 1) % ratio != 0) ++t.start_n;
   }
   t.first = lead_in > 0 ? t.handover_after(lead_in - 1) : 0;
