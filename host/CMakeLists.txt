@@ -7,7 +7,7 @@
 set(host_sources
   cli.cpp data_dir.cpp file_io.cpp camera_config.cpp color_config.cpp c3024_config.cpp
   motion_library.cpp robot_model_urdf.cpp urdf_reader.cpp marathon_setup.cpp marathon_params.cpp
-  servo_file.cpp joint_map.cpp robot_defaults.cpp)
+  servo_file.cpp joint_map.cpp robot_defaults.cpp marker_finder.cpp)
 set(host_lcm_sources telemetry.cpp marathon_telemetry.cpp)
 set(host_opencv_sources image_io.cpp auto_calibrate.cpp)
 

@@ -15,6 +15,7 @@
 #include "shipped_marathon_options.h"
 #include "stride/host/auto_calibrate.h"
 #include "stride/host/color_config.h"
+#include "stride/host/marker_finder.h"
 #include "stride/vision/camera_model.h"
 #include "stride/vision/color_table.h"
 #include "stride/vision/marker_detector.h"
@@ -109,7 +110,7 @@ struct CalibratedCourse {
   const host::AutoCalibration result;
 };
 
-// The marker of `colors` (dark part 2, light part 3) detected from 0.5 m before `marker`.
+// The marker of `colors` seen from 0.5 m before `marker`.
 vision::MarkerResult marker_ahead(const FloorRenderer& renderer, const vision::CameraIntrinsics& in,
                                   const host::ColorConfigFile& colors, const Marker& marker) {
   const double h = marker.pose.heading_rad;
@@ -117,17 +118,9 @@ vision::MarkerResult marker_ahead(const FloorRenderer& renderer, const vision::C
   renderer.render(
       in, head_at(marker.pose.x_m - 0.5 * std::cos(h), marker.pose.y_m - 0.5 * std::sin(h), h), rgb,
       30);
-  vision::ColorTable table;
-  EXPECT_EQ(vision::build_color_table(colors.config, table), Status::kOk);
-  vision::MarkerParams params;
-  params.dark_color = 2;
-  params.light_color = 3;
-  auto work = std::make_unique<vision::MarkerWork>();
-  vision::MarkerResult found;
   const vision::ImageView view{rgb.data, rgb.cols, rgb.rows, static_cast<int>(rgb.step[0]),
                                vision::PixelFormat::kRgb24};
-  EXPECT_EQ(vision::detect_marker(table, colors.config, view, params, *work, found), Status::kOk);
-  return found;
+  return host::find_marker(colors, view, "auto", "the view of the marker");
 }
 
 TEST(AutoColors, RenderedCoursesOfOtherColoursAreCalibrated) {

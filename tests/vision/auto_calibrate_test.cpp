@@ -13,6 +13,7 @@
 #include "stride/host/color_config.h"
 #include "stride/host/error.h"
 #include "stride/host/image_io.h"
+#include "stride/host/marker_finder.h"
 #include "stride/vision/line_extractor.h"
 #include "stride/vision/marker_detector.h"
 #include "stride/vision/seed_fill.h"
@@ -77,20 +78,6 @@ LineSeen see_line(const ColorConfigFile& colors, const cv::Mat& rgb) {
   return seen;
 }
 
-// The marker of `colors` (dark part 2, light part 3) in `rgb`.
-sv::MarkerResult marker_in(const ColorConfigFile& colors, const cv::Mat& rgb) {
-  sv::MarkerParams params;
-  params.dark_color = 2;
-  params.light_color = 3;
-  sv::ColorTable table;
-  EXPECT_EQ(sv::build_color_table(colors.config, table), stride::Status::kOk);
-  auto work = std::make_unique<sv::MarkerWork>();
-  sv::MarkerResult marker;
-  EXPECT_EQ(sv::detect_marker(table, colors.config, view_of(rgb), params, *work, marker),
-            stride::Status::kOk);
-  return marker;
-}
-
 double iou(const std::vector<std::uint8_t>& a, const std::vector<std::uint8_t>& b) {
   long both = 0, either = 0;
   for (std::size_t k = 0; k < a.size(); ++k) {
@@ -134,7 +121,8 @@ TEST(AutoCalibrate, FindsTheLineTheShippedColoursFindOnTheRealFrames) {
   // image560's marker is seen at the line's end and reads as the shipped colours read it.
   EXPECT_TRUE(result.report["frames"][1]["marker"]);
   EXPECT_EQ(result.report["colors"]["marker_dark"]["source"], "frames");
-  const sv::MarkerResult marker = marker_in(result.colors, frames[1].rgb);
+  const sv::MarkerResult marker =
+      stride::host::find_marker(result.colors, view_of(frames[1].rgb), "auto", "image");
   EXPECT_TRUE(marker.found);
   EXPECT_EQ(marker.direction, sv::MarkerDirection::kRight);
 }
@@ -153,7 +141,8 @@ TEST(AutoCalibrate, WithoutAMarkerInViewFitsTheBaseMarkerColoursToTheLight) {
   EXPECT_LE(light.grow.i_min, base_light.grow.i_min);
   EXPECT_GE(light.grow.s_max, base_light.grow.s_max);
   EXPECT_LE(result.colors.config.colors[2].grow.i_max, shipped.config.colors[2].grow.i_max);
-  const sv::MarkerResult marker = marker_in(result.colors, frame("fira-marathon_image560.png").rgb);
+  const sv::MarkerResult marker = stride::host::find_marker(
+      result.colors, view_of(frame("fira-marathon_image560.png").rgb), "auto", "image560");
   EXPECT_TRUE(marker.found);
   EXPECT_EQ(marker.direction, sv::MarkerDirection::kRight);
   // The written configuration loads back as the same colours.

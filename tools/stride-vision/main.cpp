@@ -18,6 +18,7 @@
 #include "stride/host/color_config.h"
 #include "stride/host/data_dir.h"
 #include "stride/host/image_io.h"
+#include "stride/host/marker_finder.h"
 #include "stride/math/se2.h"
 #include "stride/vision/color_space.h"
 #include "stride/vision/color_table.h"
@@ -520,18 +521,8 @@ void run_calibrate_auto(const std::vector<std::string>& images, const std::strin
 // ---- marker ---------------------------------------------------------------------------------
 void run_marker(const std::string& colors, const std::string& image) {
   const auto cfg = stride::host::load_color_config(colors);
-  sv::MarkerParams params;
-  params.dark_color = static_cast<std::uint8_t>(cfg.index_of("marker_dark", colors));
-  params.light_color = static_cast<std::uint8_t>(cfg.index_of("marker_light", colors));
-  const auto table = build_table(cfg, colors);
   const Frame f = load_frame(image, "");
-  auto work = std::make_unique<sv::MarkerWork>();
-  sv::MarkerResult m;
-  const stride::Status status = sv::detect_marker(table, cfg.config, f.view, params, *work, m);
-  if (status == stride::Status::kCapacityExceeded) {
-    throw Error(image + ": too many blobs or runs for the core's capacities");
-  }
-  if (!ok(status)) throw Error(image + ": the marker detector rejected the image");
+  const sv::MarkerResult m = stride::host::find_marker(cfg, f.view, colors, image);
   ordered_json j;
   j["found"] = m.found;
   if (m.found) {
