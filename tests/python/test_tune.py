@@ -133,12 +133,28 @@ def test_chained_study(fakes, tmp_path):
     generated = [c["argv"] for c in fakes.logged() if c["argv"][0] == "generate"]
     assert generated and all("--chained" in a and "--forward-steps" in a for a in generated)
     motions = [c["argv"] for c in fakes.logged() if c["argv"][0] == "motion"]
-    assert motions and all(a[a.index("--repeat") + 1] == "2" for a in motions)
     named = [a[a.index("--name") + 1] for a in motions]
     assert set(named) == {"forward", "turn_left_walk", "turn_right_walk"}
     assert named.count("forward") == named.count("turn_left_walk")
+    # The walk repeats --repeat times; each guard walks a quarter turn of 20 deg turn walks.
+    repeats = {(n, a[a.index("--repeat") + 1]) for n, a in zip(named, motions)}
+    assert repeats == {("forward", "2"), ("turn_left_walk", "5"), ("turn_right_walk", "5")}
     standing = run_tool("stride-tune", *args, "--repeat", "2")
     assert standing.returncode == 1 and "other settings (chained, guards)" in standing.stderr
+    shorter = run_tool("stride-tune", *args, "--chained", "--repeat", "2", "--guard-repeat", "2")
+    assert shorter.returncode == 1 and "other settings (guard_repeat)" in shorter.stderr
+
+
+def test_a_study_whose_guards_walk_as_often_as_the_motion_resumes(fakes, tmp_path):
+    args = study_args(fakes, tmp_path, 1, 1)
+    first = run_tool("stride-tune", *args, "--guard-repeat", "1")
+    assert first.returncode == 0, first.stderr
+    storage = "sqlite:///" + str(tmp_path / "tune" / "study.db")
+    settings = optuna.load_study(study_name="gait", storage=storage).user_attrs["settings"]
+    assert "guard_repeat" not in settings and settings["repeat"] == 1
+    again = run_tool("stride-tune", *study_args(fakes, tmp_path, 2, 1), "--guard-repeat", "1")
+    assert again.returncode == 0, again.stderr
+    assert last_json(again.stdout)["complete"] == 2
 
 
 def test_a_guard_constrains_but_does_not_score():

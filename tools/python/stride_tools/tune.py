@@ -61,6 +61,9 @@ def parse_args(argv):
                         "constraints but not in the objectives (default: the library's turns, "
                         "turn_left,turn_right, with --chained turn_left_walk,turn_right_walk; "
                         "'' for none)")
+    p.add_argument("--guard-repeat", type=int, default=5, metavar="N",
+                   help="repetitions of each guard in each world (default 5: a quarter turn of "
+                        "the library's 20 deg turns, as a gap's corner chains them)")
     p.add_argument("--worlds", default="1-5", metavar="LIST",
                    help="randomised worlds K of each trial (default 1-5)")
     p.add_argument("--repeat", type=int, default=1, metavar="N",
@@ -230,12 +233,13 @@ def guard_names(args):
 
 
 def measure_runs(args, sim, worlds, trial_dir, guards):
-    def motion(label, name, k):
+    def motion(label, name, k, repeat):
         return {"label": label,
                 "argv": [sim, "motion", "--library", "{library}", "--name", name,
-                         "--randomize", str(k), "--repeat", str(args.repeat)]}
-    runs = [motion(f"motion-w{k}", args.motion, k) for k in worlds]
-    runs += [motion(f"guard-{name}-w{k}", name, k) for name in guards for k in worlds]
+                         "--randomize", str(k), "--repeat", str(repeat)]}
+    runs = [motion(f"motion-w{k}", args.motion, k, args.repeat) for k in worlds]
+    runs += [motion(f"guard-{name}-w{k}", name, k, args.guard_repeat)
+             for name in guards for k in worlds]
     if args.marathon:
         track = os.path.abspath(args.marathon) if os.path.isfile(args.marathon) else args.marathon
         runs.append({"label": "marathon",
@@ -300,6 +304,7 @@ def write_best_library(gait, robot, fixed, chained, best, target):
 def main(argv):
     args = parse_args(argv)
     for flag, value, low in (("--trials", args.trials, 1), ("--repeat", args.repeat, 1),
+                             ("--guard-repeat", args.guard_repeat, 1),
                              ("--workers", args.workers, 1)):
         if value is not None and value < low:
             raise common.BadInput(f"{flag}: must be >= {low}")
@@ -327,6 +332,10 @@ def main(argv):
         settings["chained"] = True
     if guards:  # likewise: studies stored before the guards resume with --guards ''
         settings["guards"] = guards
+        # likewise: studies stored before it walked the guards --repeat times, and resume with
+        # --guard-repeat equal to their --repeat
+        if args.guard_repeat != args.repeat:
+            settings["guard_repeat"] = args.guard_repeat
     study, url = open_study(args, out_dir, settings)
     started = time.monotonic()
     done = finished_count(study)
