@@ -134,11 +134,12 @@ def test_chained_study(fakes, tmp_path):
     assert generated and all("--chained" in a and "--forward-steps" in a for a in generated)
     motions = [c["argv"] for c in fakes.logged() if c["argv"][0] == "motion"]
     named = [a[a.index("--name") + 1] for a in motions]
-    assert set(named) == {"forward", "turn_left_walk", "turn_right_walk"}
+    assert set(named) == {"forward", "turn_left_walk", "turn_right_walk", "walk_start"}
     assert named.count("forward") == named.count("turn_left_walk")
-    # The walk repeats --repeat times; each guard walks a quarter turn of 20 deg turn walks.
+    # The walk repeats --repeat times, each guard --guard-repeat's default 5.
     repeats = {(n, a[a.index("--repeat") + 1]) for n, a in zip(named, motions)}
-    assert repeats == {("forward", "2"), ("turn_left_walk", "5"), ("turn_right_walk", "5")}
+    assert repeats == {("forward", "2"), ("turn_left_walk", "5"), ("turn_right_walk", "5"),
+                       ("walk_start", "5")}
     standing = run_tool("stride-tune", *args, "--repeat", "2")
     assert standing.returncode == 1 and "other settings (chained, guards)" in standing.stderr
     shorter = run_tool("stride-tune", *args, "--chained", "--repeat", "2", "--guard-repeat", "2")
@@ -172,7 +173,7 @@ def test_a_guard_constrains_but_does_not_score():
 
 def test_guards_default_to_the_librarys_turns_and_can_be_none():
     args = tune.parse_args(["--chained"])
-    assert tune.guard_names(args) == ["turn_left_walk", "turn_right_walk"]
+    assert tune.guard_names(args) == ["turn_left_walk", "turn_right_walk", "walk_start"]
     assert tune.guard_names(tune.parse_args([])) == ["turn_left", "turn_right"]
     assert tune.guard_names(tune.parse_args(["--guards", ""])) == []
     assert tune.guard_names(tune.parse_args(["--guards", "left, right"])) == ["left", "right"]

@@ -59,7 +59,8 @@ def parse_args(argv):
     p.add_argument("--guards", metavar="NAMES",
                    help="motions also measured in each world, whose falls and torque count as "
                         "constraints but not in the objectives (default: the library's turns, "
-                        "turn_left,turn_right, with --chained turn_left_walk,turn_right_walk; "
+                        "turn_left,turn_right, with --chained turn_left_walk,turn_right_walk,"
+                        "walk_start (start and stop pairs); "
                         "'' for none)")
     p.add_argument("--guard-repeat", type=int, default=5, metavar="N",
                    help="repetitions of each guard in each world (default 5: a quarter turn of "
@@ -222,9 +223,10 @@ def generate_argv(gait, robot, fixed, params, chained):
 
 
 def guard_names(args):
-    """The --guards motions: the library's turns unless named ('' for none)."""
+    """The --guards motions: the library's turns unless named ('' for none), and for a chained
+    library its start and stop, which the marathon walks around every standing motion."""
     if args.guards is None:
-        return (["turn_left_walk", "turn_right_walk"] if args.chained
+        return (["turn_left_walk", "turn_right_walk", "walk_start"] if args.chained
                 else ["turn_left", "turn_right"])
     names = [n.strip() for n in args.guards.split(",") if n.strip()]
     if args.motion in names:
