@@ -202,4 +202,11 @@ std::string color_entry_yaml(const std::string& name, const vision::ColorSpec& s
   return o.str();
 }
 
+void make_color_table(const ColorConfigFile& colors, const std::string& where,
+                      vision::ColorTable& table) {
+  if (!ok(vision::build_color_table(colors.config, table))) {
+    throw Error(where + ": colour configuration rejected by the core");
+  }
+}
+
 }  // namespace stride::host

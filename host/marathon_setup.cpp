@@ -131,9 +131,7 @@ std::unique_ptr<MarathonVision> make_marathon_vision(const std::string& colors_p
   v.colors = load_color_config(colors_path);
   v.table = std::make_unique<vision::ColorTable>();
   const std::size_t line_color = v.colors.index_of("line", "--colors");
-  if (vision::build_color_table(v.colors.config, *v.table) != Status::kOk) {
-    throw Error(colors_path + ": colour configuration rejected by the core");
-  }
+  make_color_table(v.colors, colors_path, *v.table);
   decision::PerceptionConfig& p = v.perception;
   p.table = v.table.get();
   p.colors = &v.colors.config;

@@ -12,9 +12,7 @@ vision::MarkerResult find_marker(const ColorConfigFile& colors, const vision::Im
   params.dark_color = static_cast<std::uint8_t>(colors.index_of("marker_dark", colors_path));
   params.light_color = static_cast<std::uint8_t>(colors.index_of("marker_light", colors_path));
   vision::ColorTable table;
-  if (!ok(vision::build_color_table(colors.config, table))) {
-    throw Error(colors_path + ": colour configuration rejected by the core");
-  }
+  make_color_table(colors, colors_path, table);
   auto work = std::make_unique<vision::MarkerWork>();  // large: on the heap, not the stack
   vision::MarkerResult marker;
   const Status status = vision::detect_marker(table, colors.config, image, params, *work, marker);

@@ -86,9 +86,7 @@ cv::Mat frame_rgb(const Frame& f) {
 
 sv::ColorTable build_table(const stride::host::ColorConfigFile& cfg, const std::string& path) {
   sv::ColorTable table;
-  if (!ok(sv::build_color_table(cfg.config, table))) {
-    throw Error(path + ": colour configuration rejected by the core");
-  }
+  stride::host::make_color_table(cfg, path, table);
   return table;
 }
 

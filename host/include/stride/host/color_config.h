@@ -24,6 +24,11 @@ ColorConfigFile parse_color_config(const std::string& yaml_text, const std::stri
 /// Reads and parses a colour configuration file. Throws Error.
 ColorConfigFile load_color_config(const std::string& path);
 
+/// Builds the core's lookup table of `colors` into `table`. Throws Error naming `where` (the
+/// file) when the core rejects the configuration.
+void make_color_table(const ColorConfigFile& colors, const std::string& where,
+                      vision::ColorTable& table);
+
 /// One `colors:` list entry as YAML (the indented "- name: ..." block).
 std::string color_entry_yaml(const std::string& name, const vision::ColorSpec& spec);
 
